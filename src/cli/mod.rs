@@ -1,0 +1,41 @@
+//! The `ridesim` subcommands: each parses its arguments, calls the library
+//! and writes files. No science lives here.
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::io::IsTerminal;
+
+/// A terminal progress bar behind the library's [`ridesim::progress::Progress`];
+/// hidden when stderr is not a terminal or `--quiet` is given.
+pub struct TerminalProgress {
+    bar: ProgressBar,
+}
+
+impl TerminalProgress {
+    pub fn new(quiet: bool) -> Self {
+        let bar = ProgressBar::hidden();
+        if !quiet && std::io::stderr().is_terminal() {
+            bar.set_draw_target(ProgressDrawTarget::stderr());
+        }
+        bar.set_style(
+            ProgressStyle::with_template("{msg:>24} [{bar:40}] {pos}/{len} ({eta})")
+                .unwrap_or_else(|_| ProgressStyle::default_bar())
+                .progress_chars("=> "),
+        );
+        TerminalProgress { bar }
+    }
+}
+
+impl ridesim::progress::Progress for TerminalProgress {
+    fn start(&self, total: u64, what: &str) {
+        self.bar.reset();
+        self.bar.set_length(total);
+        self.bar.set_position(0);
+        self.bar.set_message(what.to_string());
+    }
+    fn advance(&self, done: u64) {
+        self.bar.inc(done);
+    }
+    fn finish(&self) {
+        self.bar.finish_and_clear();
+    }
+}

@@ -1,0 +1,140 @@
+//! File boundary: atomic writes and CSV output shared by every command.
+//!
+//! Every output file is written to a temporary file in the destination
+//! folder and renamed into place, so a failed run never leaves a
+//! half-written file behind.
+
+use std::fmt::Display;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// An I/O failure, with the path it concerns.
+#[derive(Debug, thiserror::Error)]
+pub enum IoError {
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+impl IoError {
+    pub fn at(path: &Path, source: std::io::Error) -> Self {
+        IoError::Io {
+            path: path.to_path_buf(),
+            source,
+        }
+    }
+}
+
+/// Creates `dir` and its parents if needed.
+pub fn ensure_dir(dir: &Path) -> Result<(), IoError> {
+    std::fs::create_dir_all(dir).map_err(|e| IoError::at(dir, e))
+}
+
+/// The folder a file at `path` lives in (`.` for a bare file name).
+fn parent_dir(path: &Path) -> PathBuf {
+    match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+/// Writes a file atomically: `fill` writes into a temporary file next to
+/// `path`, which is renamed onto `path` only if `fill` succeeds.
+pub fn write_atomic_with<F>(path: &Path, fill: F) -> Result<(), IoError>
+where
+    F: FnOnce(&mut dyn Write) -> std::io::Result<()>,
+{
+    let dir = parent_dir(path);
+    ensure_dir(&dir)?;
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".ridesim-")
+        .suffix(".tmp")
+        .tempfile_in(&dir)
+        .map_err(|e| IoError::at(&dir, e))?;
+    {
+        let mut buffered = std::io::BufWriter::new(tmp.as_file_mut());
+        fill(&mut buffered).map_err(|e| IoError::at(path, e))?;
+        buffered.flush().map_err(|e| IoError::at(path, e))?;
+    }
+    tmp.persist(path).map_err(|e| IoError::at(path, e.error))?;
+    Ok(())
+}
+
+/// Writes `bytes` to `path` atomically.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
+    write_atomic_with(path, |w| w.write_all(bytes))
+}
+
+/// A temporary path in `path`'s folder with the same extension, for writers
+/// (such as the PNG encoder) that insist on opening a path themselves.
+/// Rename it onto `path` with [`TempPath::persist`].
+pub fn temp_path_for(path: &Path) -> Result<tempfile::TempPath, IoError> {
+    let dir = parent_dir(path);
+    ensure_dir(&dir)?;
+    let suffix = path
+        .extension()
+        .map(|e| format!(".{}", e.to_string_lossy()))
+        .unwrap_or_default();
+    let tmp = tempfile::Builder::new()
+        .prefix(".ridesim-")
+        .suffix(&suffix)
+        .tempfile_in(&dir)
+        .map_err(|e| IoError::at(&dir, e))?;
+    Ok(tmp.into_temp_path())
+}
+
+/// Formats one CSV field: numbers with enough digits to round-trip,
+/// `None` as an empty field.
+pub fn csv_number(value: Option<f64>) -> String {
+    match value {
+        Some(v) => format!("{v}"),
+        None => String::new(),
+    }
+}
+
+/// Writes a CSV table atomically: a header row, then one row per record.
+pub fn write_csv<S: Display>(
+    path: &Path,
+    header: &[&str],
+    rows: impl IntoIterator<Item = Vec<S>>,
+) -> Result<(), IoError> {
+    write_atomic_with(path, |w| {
+        let mut out = csv::Writer::from_writer(w);
+        out.write_record(header).map_err(std::io::Error::other)?;
+        for row in rows {
+            out.write_record(row.iter().map(|v| v.to_string()))
+                .map_err(std::io::Error::other)?;
+        }
+        out.flush()
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn atomic_write_replaces_and_leaves_no_temp_files() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("sub/out.csv");
+        write_csv(&path, &["a", "b"], vec![vec![1.0, 2.5], vec![3.0, 4.0]]).unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "a,b\n1,2.5\n3,4\n");
+        let entries = std::fs::read_dir(path.parent().unwrap()).unwrap().count();
+        assert_eq!(entries, 1, "only the output file remains");
+    }
+
+    #[test]
+    fn failed_fill_leaves_nothing() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("out.txt");
+        let r = write_atomic_with(&path, |w| {
+            w.write_all(b"partial")?;
+            Err(std::io::Error::other("boom"))
+        });
+        assert!(r.is_err());
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+    }
+}
