@@ -5,6 +5,8 @@
 //! Axes, signs and names are those of `docs/CONVENTIONS.md`. The library
 //! never prints and never exits; the `ridesim` binary does both.
 
+pub mod analysis;
 pub mod io;
 pub mod plot;
 pub mod progress;
+pub mod road;

@@ -1,0 +1,259 @@
+//! ISO 2631-1 whole-body vibration (CONVENTIONS §6): the Wk frequency
+//! weighting (vertical, seated; ISO 2631-1 Annex A), weighted rms, VDV and
+//! the comfort scale.
+//!
+//! Wk(s) = H_h H_l H_t H_s (Annex A, eqs. A.1-A.4), w_i = 2 pi f_i:
+//! - band limit, high-pass, f1 = 0.4 Hz: H_h = s^2 / (s^2 + w1 s / Q1 + w1^2), Q1 = 1/sqrt2;
+//! - band limit, low-pass, f2 = 100 Hz: H_l = w2^2 / (s^2 + w2 s / Q1 + w2^2);
+//! - a-v transition, f3 = f4 = 12.5 Hz, Q4 = 0.63:
+//!   H_t = (1 + s / w3) / (1 + s / (Q4 w4) + s^2 / w4^2);
+//! - upward step, f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91:
+//!   H_s = (1 + s / (Q5 w5) + s^2 / w5^2) / (1 + s / (Q6 w6) + s^2 / w6^2) (w5 / w6)^2.
+
+use super::{invalid, AnalysisError, Complex};
+use std::f64::consts::{PI, SQRT_2};
+
+const F1_HZ: f64 = 0.4;
+const F2_HZ: f64 = 100.0;
+const Q1: f64 = 1.0 / SQRT_2;
+const F3_HZ: f64 = 12.5;
+const F4_HZ: f64 = 12.5;
+const Q4: f64 = 0.63;
+const F5_HZ: f64 = 2.37;
+const Q5: f64 = 0.91;
+const F6_HZ: f64 = 3.35;
+const Q6: f64 = 0.91;
+
+/// Analog second-order section (c0 + c1 s + c2 s^2) / (d0 + d1 s + d2 s^2),
+/// with the frequency (rad/s) at which its bilinear transform is pre-warped.
+#[derive(Debug, Clone, Copy)]
+struct AnalogSection {
+    num: [f64; 3],
+    den: [f64; 3],
+    prewarp_rad_s: f64,
+}
+
+fn w(f_hz: f64) -> f64 {
+    2.0 * PI * f_hz
+}
+
+/// The four sections of Wk.
+fn wk_sections() -> [AnalogSection; 4] {
+    let (w1, w2, w3, w4, w5, w6) = (w(F1_HZ), w(F2_HZ), w(F3_HZ), w(F4_HZ), w(F5_HZ), w(F6_HZ));
+    let step = (w5 / w6).powi(2);
+    [
+        AnalogSection {
+            num: [0.0, 0.0, 1.0],
+            den: [w1 * w1, w1 / Q1, 1.0],
+            prewarp_rad_s: w1,
+        },
+        AnalogSection {
+            num: [w2 * w2, 0.0, 0.0],
+            den: [w2 * w2, w2 / Q1, 1.0],
+            prewarp_rad_s: w2,
+        },
+        AnalogSection {
+            num: [1.0, 1.0 / w3, 0.0],
+            den: [1.0, 1.0 / (Q4 * w4), 1.0 / (w4 * w4)],
+            prewarp_rad_s: w4,
+        },
+        AnalogSection {
+            num: [step, step / (Q5 * w5), step / (w5 * w5)],
+            den: [1.0, 1.0 / (Q6 * w6), 1.0 / (w6 * w6)],
+            prewarp_rad_s: (w5 * w6).sqrt(),
+        },
+    ]
+}
+
+impl AnalogSection {
+    fn response(&self, s: Complex<f64>) -> Complex<f64> {
+        let n = self.num[0] + s * (self.num[1] + s * self.num[2]);
+        let d = self.den[0] + s * (self.den[1] + s * self.den[2]);
+        n / d
+    }
+}
+
+/// Complex Wk(j 2 pi f) of ISO 2631-1 Annex A.
+pub fn wk_response(f_hz: f64) -> Complex<f64> {
+    let s = Complex::new(0.0, w(f_hz));
+    wk_sections().iter().map(|sec| sec.response(s)).product()
+}
+
+/// |Wk(j 2 pi f)| (CHECK-VALUES: 0.4825 at 1 Hz, 1.054 at 6.3 Hz).
+pub fn wk_magnitude(f_hz: f64) -> f64 {
+    wk_response(f_hz).norm()
+}
+
+/// Digital biquad, transposed direct form II.
+#[derive(Debug, Clone, Copy)]
+struct Biquad {
+    b: [f64; 3],
+    a1: f64,
+    a2: f64,
+    s1: f64,
+    s2: f64,
+}
+
+impl Biquad {
+    /// Bilinear transform s = K (1 - z^-1) / (1 + z^-1), K = w_p / tan(w_p T / 2),
+    /// which matches the analog response exactly at w_p.
+    fn bilinear(sec: &AnalogSection, sample_rate_hz: f64) -> Self {
+        let k = sec.prewarp_rad_s / (sec.prewarp_rad_s / (2.0 * sample_rate_hz)).tan();
+        let z = |c: &[f64; 3]| {
+            let (c0, c1, c2) = (c[0], c[1] * k, c[2] * k * k);
+            [c0 + c1 + c2, 2.0 * (c0 - c2), c0 - c1 + c2]
+        };
+        let n = z(&sec.num);
+        let d = z(&sec.den);
+        Self {
+            b: [n[0] / d[0], n[1] / d[0], n[2] / d[0]],
+            a1: d[1] / d[0],
+            a2: d[2] / d[0],
+            s1: 0.0,
+            s2: 0.0,
+        }
+    }
+
+    #[inline]
+    fn process(&mut self, x: f64) -> f64 {
+        let y = self.b[0] * x + self.s1;
+        self.s1 = self.b[1] * x - self.a1 * y + self.s2;
+        self.s2 = self.b[2] * x - self.a2 * y;
+        y
+    }
+}
+
+/// Streaming time-domain Wk filter: the four Annex A sections, each mapped
+/// by the bilinear transform pre-warped at its own corner frequency (H_s at
+/// sqrt(f5 f6)), as a biquad cascade. Starts at rest.
+#[derive(Debug, Clone)]
+pub struct WkFilter {
+    sections: [Biquad; 4],
+}
+
+impl WkFilter {
+    /// Filter for `sample_rate_hz`, which must exceed 200 Hz (twice the
+    /// 100 Hz band limit, so every section is representable).
+    pub fn new(sample_rate_hz: f64) -> Result<Self, AnalysisError> {
+        if !(sample_rate_hz.is_finite() && sample_rate_hz > 2.0 * F2_HZ) {
+            return Err(invalid(
+                "sample_rate_hz",
+                sample_rate_hz,
+                "a finite rate > 200 Hz (twice ISO 2631-1's 100 Hz band limit)",
+            ));
+        }
+        let secs = wk_sections();
+        Ok(Self {
+            sections: secs.map(|s| Biquad::bilinear(&s, sample_rate_hz)),
+        })
+    }
+
+    /// Weighted sample a_w for input sample a.
+    #[inline]
+    pub fn process(&mut self, a: f64) -> f64 {
+        self.sections.iter_mut().fold(a, |x, s| s.process(x))
+    }
+
+    /// Back to rest.
+    pub fn reset(&mut self) {
+        for s in &mut self.sections {
+            s.s1 = 0.0;
+            s.s2 = 0.0;
+        }
+    }
+}
+
+/// Wk-weighted rms (m/s^2) of acceleration `signal` (m/s^2) at `sample_rate_hz`,
+/// filtering from rest over the whole signal (ISO 2631-1 eq. 1).
+pub fn weighted_rms(signal: &[f64], sample_rate_hz: f64) -> Result<f64, AnalysisError> {
+    let mut f = WkFilter::new(sample_rate_hz)?;
+    let mut sum = 0.0;
+    for &a in signal {
+        let y = f.process(a);
+        sum += y * y;
+    }
+    Ok(if signal.is_empty() {
+        0.0
+    } else {
+        (sum / signal.len() as f64).sqrt()
+    })
+}
+
+/// Wk-weighted rms from a one-sided acceleration PSD: sqrt(integral |Wk(f)|^2 G(f) df),
+/// trapezoidal rule over the given bins (sorted by frequency).
+pub fn weighted_rms_from_psd(frequency_hz: &[f64], psd: &[f64]) -> f64 {
+    let g: Vec<f64> = frequency_hz
+        .iter()
+        .zip(psd)
+        .map(|(&f, &p)| wk_magnitude(f).powi(2) * p)
+        .collect();
+    let integral: f64 = frequency_hz
+        .windows(2)
+        .zip(g.windows(2))
+        .map(|(f, g)| 0.5 * (g[0] + g[1]) * (f[1] - f[0]))
+        .sum();
+    integral.max(0.0).sqrt()
+}
+
+/// Streaming vibration dose value VDV = (integral a_w^4 dt)^(1/4) (m/s^1.75,
+/// ISO 2631-1 eq. 6), rectangle rule.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Vdv {
+    dt_s: f64,
+    sum4: f64,
+}
+
+impl Vdv {
+    /// Accumulator for samples `1 / sample_rate_hz` apart.
+    pub fn new(sample_rate_hz: f64) -> Result<Self, AnalysisError> {
+        if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
+            return Err(invalid(
+                "sample_rate_hz",
+                sample_rate_hz,
+                "a finite number > 0",
+            ));
+        }
+        Ok(Self {
+            dt_s: 1.0 / sample_rate_hz,
+            sum4: 0.0,
+        })
+    }
+
+    /// Add one weighted sample a_w (m/s^2).
+    #[inline]
+    pub fn push(&mut self, a_w: f64) {
+        let a2 = a_w * a_w;
+        self.sum4 += a2 * a2 * self.dt_s;
+    }
+
+    /// VDV so far (m/s^1.75).
+    pub fn value(&self) -> f64 {
+        self.sum4.powf(0.25)
+    }
+}
+
+/// VDV (m/s^1.75) of an already Wk-weighted signal.
+pub fn vdv(weighted_signal: &[f64], sample_rate_hz: f64) -> Result<f64, AnalysisError> {
+    let mut v = Vdv::new(sample_rate_hz)?;
+    for &a in weighted_signal {
+        v.push(a);
+    }
+    Ok(v.value())
+}
+
+/// ISO 2631-1 (C.2.3) comfort wording for a weighted rms (m/s^2). The
+/// standard's bands overlap (less than 0.315; 0.315-0.63; 0.5-1; 0.8-1.6;
+/// 1.25-2.5; more than 2); here each band runs up to its own upper limit, so the label changes
+/// at 0.315, 0.63, 1.0, 1.6 and 2.5 m/s^2 (the lower label is kept
+/// throughout an overlap).
+pub fn comfort_label(a_w_rms_m_s2: f64) -> &'static str {
+    match a_w_rms_m_s2 {
+        a if a.is_nan() => "undefined",
+        a if a < 0.315 => "not uncomfortable",
+        a if a < 0.63 => "a little uncomfortable",
+        a if a < 1.0 => "fairly uncomfortable",
+        a if a < 1.6 => "uncomfortable",
+        a if a < 2.5 => "very uncomfortable",
+        _ => "extremely uncomfortable",
+    }
+}

@@ -1,0 +1,143 @@
+//! Front/rear axle road inputs through a ring buffer (CONVENTIONS §4,
+//! paper eqs. 6-7: q_r(t) = q_f(t - tau), tau = (a + b) / v).
+
+use super::{require_finite, ProfileGenerator, RoadError};
+
+/// Delay line of one road profile read at the front axle x and at the rear
+/// axle x - (a + b), both with linear interpolation on the generator's grid.
+///
+/// The generator is started at grid index -(ceil(L / dx) + 1), one sample
+/// behind x = -L, so the rear input exists (and, for a stationary road, is
+/// stationary) from x_front = 0. The ring buffer holds
+/// next_power_of_two(ceil(L / dx) + 4) samples, allocated once; memory does
+/// not grow with the length of the run.
+pub struct AxleInputs {
+    generator: Box<dyn ProfileGenerator>,
+    wheelbase_m: f64,
+    spacing_m: f64,
+    inv_spacing: f64,
+    first_index: i64,
+    /// Highest grid index loaded so far (first_index - 1 before any).
+    loaded_to: i64,
+    mask: usize,
+    buffer: Vec<f64>,
+}
+
+impl std::fmt::Debug for AxleInputs {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("AxleInputs")
+            .field("wheelbase_m", &self.wheelbase_m)
+            .field("spacing_m", &self.spacing_m)
+            .field("capacity", &self.buffer.len())
+            .finish()
+    }
+}
+
+impl AxleInputs {
+    /// Delay line for axles `wheelbase_m` = a + b apart (0 for a quarter car:
+    /// the rear reads the front). Positions refer to the front axle.
+    pub fn new(
+        mut generator: Box<dyn ProfileGenerator>,
+        wheelbase_m: f64,
+    ) -> Result<Self, RoadError> {
+        require_finite("wheelbase_m", wheelbase_m)?;
+        if wheelbase_m < 0.0 {
+            return Err(RoadError::Negative {
+                key: "wheelbase_m",
+                value: wheelbase_m,
+            });
+        }
+        let spacing_m = generator.spacing_m();
+        super::require_positive("spacing_m", spacing_m)?;
+        let delay_samples = (wheelbase_m / spacing_m).ceil();
+        if delay_samples > 1e8 {
+            return Err(RoadError::NotPositive {
+                key: "spacing_m",
+                value: spacing_m,
+            });
+        }
+        let delay_samples = delay_samples as usize;
+        let capacity = (delay_samples + 4).next_power_of_two();
+        let first_index = -(delay_samples as i64) - 1;
+        generator.start_at_index(first_index);
+        Ok(Self {
+            generator,
+            wheelbase_m,
+            spacing_m,
+            inv_spacing: 1.0 / spacing_m,
+            first_index,
+            loaded_to: first_index - 1,
+            mask: capacity - 1,
+            buffer: vec![0.0; capacity],
+        })
+    }
+
+    /// Axle distance a + b (m).
+    pub fn wheelbase_m(&self) -> f64 {
+        self.wheelbase_m
+    }
+
+    /// Road grid spacing (m).
+    pub fn spacing_m(&self) -> f64 {
+        self.spacing_m
+    }
+
+    /// Ring buffer length (samples).
+    pub fn capacity(&self) -> usize {
+        self.buffer.len()
+    }
+
+    /// Lowest front position (m) still readable: the rear sample it needs is buffered.
+    pub fn oldest_front_m(&self) -> f64 {
+        let oldest = (self.loaded_to - self.mask as i64).max(self.first_index);
+        oldest as f64 * self.spacing_m + self.wheelbase_m
+    }
+
+    #[inline]
+    fn slot(&self, index: i64) -> usize {
+        ((index - self.first_index) as usize) & self.mask
+    }
+
+    #[inline]
+    fn interpolate(&self, x_m: f64) -> f64 {
+        let u = x_m * self.inv_spacing;
+        let i = u.floor();
+        let frac = u - i;
+        let i = i as i64;
+        let q0 = self.buffer[self.slot(i)];
+        let q1 = self.buffer[self.slot(i + 1)];
+        q0 + frac * (q1 - q0)
+    }
+
+    /// (q_f, q_r) = (q(x_front), q(x_front - (a + b))) in m, or an error when
+    /// `x_front_m` is not finite or so far behind earlier calls that the rear
+    /// sample has left the buffer (positions must be non-decreasing, a step
+    /// back of up to a few samples is tolerated).
+    pub fn try_at(&mut self, x_front_m: f64) -> Result<(f64, f64), RoadError> {
+        require_finite("x_front_m", x_front_m)?;
+        let x_rear_m = x_front_m - self.wheelbase_m;
+        let need = (x_front_m * self.inv_spacing).floor() as i64 + 1;
+        while self.loaded_to < need {
+            self.loaded_to += 1;
+            let slot = self.slot(self.loaded_to);
+            self.buffer[slot] = self.generator.next_sample();
+        }
+        let oldest = (self.loaded_to - self.mask as i64).max(self.first_index);
+        if ((x_rear_m * self.inv_spacing).floor() as i64) < oldest {
+            return Err(RoadError::PositionBehindBuffer {
+                x_front_m,
+                oldest_m: self.oldest_front_m(),
+            });
+        }
+        Ok((self.interpolate(x_front_m), self.interpolate(x_rear_m)))
+    }
+
+    /// As [`AxleInputs::try_at`], for the simulation loop where x_front is
+    /// v t with t increasing from 0: cannot fail there. On a position the
+    /// buffer cannot serve (NaN, or far behind) it returns (NaN, NaN), which
+    /// propagates visibly instead of panicking.
+    #[inline]
+    pub fn at(&mut self, x_front_m: f64) -> (f64, f64) {
+        self.try_at(x_front_m).unwrap_or((f64::NAN, f64::NAN))
+    }
+}
