@@ -430,3 +430,48 @@ fn road_spec_reads_scenario_tables() {
         RoadSpec::iso_class("D")
     );
 }
+
+#[test]
+fn band_limited_noise_is_anchored_and_its_backward_past_is_stationary() {
+    let v = 40.0 / 3.6;
+    let spec = RoadSpec::BandLimitedWhiteNoise {
+        noise_power_m3: 256e-6,
+        sample_time_s: 0.01,
+    };
+    // q_f(x >= 0) is the same through axle lines of any wheelbase.
+    let mut lines: Vec<AxleInputs> = [0.0, 2.5, 3.1]
+        .iter()
+        .map(|&l| AxleInputs::new(spec.generator(v, 0.01, 5).unwrap(), l).unwrap())
+        .collect();
+    for j in 0..3000 {
+        let q: Vec<f64> = lines
+            .iter_mut()
+            .map(|l| l.at(j as f64 * 0.0137).0)
+            .collect();
+        assert_eq!(q[0], q[1]);
+        assert_eq!(q[0], q[2]);
+    }
+    // 1e6 samples generated backward (x < 0) and 1e6 forward: same variance
+    // (closed form mean variance; 100 km each, rms relative std 0.6 %, tolerance
+    // 2.5 %) and same one-step increment statistics (std of the estimate ~0.3 %).
+    let mut road = BandLimitedWhiteNoiseRoad::new(v, 256e-6, 0.01, 0.1, 8).unwrap();
+    road.start_at_index(-1_000_000);
+    let q = samples(&mut road, 2_000_000);
+    let (past, future) = q.split_at(1_000_000);
+    let closed = road.mean_variance_m2();
+    for part in [past, future] {
+        let rel = (mean_square(part) / closed).sqrt() - 1.0;
+        assert!(rel.abs() < 0.025, "rms off by {rel}");
+    }
+    let inc = |p: &[f64]| mean_square(&p.windows(2).map(|w| w[1] - w[0]).collect::<Vec<_>>());
+    let ratio = inc(past) / inc(future);
+    assert!(
+        (ratio - 1.0).abs() < 0.02,
+        "increment variance ratio {ratio}"
+    );
+    // Continuity at x = 0 and agreement with a stream started at 0.
+    let mut from_zero = BandLimitedWhiteNoiseRoad::new(v, 256e-6, 0.01, 0.1, 8).unwrap();
+    assert_eq!(samples(&mut from_zero, 1000), future[..1000].to_vec());
+    let jump = (future[0] - past[past.len() - 1]).abs();
+    assert!(jump < 10.0 * inc(future).sqrt(), "jump {jump} at x = 0");
+}

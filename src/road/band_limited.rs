@@ -23,8 +23,14 @@ use std::f64::consts::PI;
 /// G_d(n0) = 512e-6, sqrt(2) rougher (in rms) than class C.
 ///
 /// Unlike [`super::Iso8608Road`] this source is defined in time: its profile
-/// in space changes with the speed. Its hold clock starts at the first sample
-/// of the stream (translation invariant, so the start index is ignored).
+/// in space changes with the speed. At a given speed it is anchored like the
+/// ISO road: x = 0 is a hold boundary (t = x / v = 0), q(0) ~ N(0, V0) and
+/// the future comes from one random stream; the past (x < 0, behind the rear
+/// axle) is generated backward from q(0) with another. That is exact: at the
+/// hold boundaries q_n is a stationary Gaussian AR(1) process, hence
+/// reversible; going back, q_n = phi q_(n+1) + sqrt(V0 (1 - phi^2)) N(0,1) and
+/// the held input u_n = (q_(n+1) - phi q_n) / g, g = (beta/alpha)(1 - phi),
+/// follows. So q(x >= 0) does not depend on the wheelbase or start index.
 #[derive(Debug, Clone)]
 pub struct BandLimitedWhiteNoiseRoad {
     speed_m_s: f64,
@@ -34,7 +40,11 @@ pub struct BandLimitedWhiteNoiseRoad {
     alpha: f64,
     beta: f64,
     held_std: f64,
+    seed: u64,
     rng: Pcg64,
+    /// Samples behind x = 0 still to emit, last element first.
+    pending_m: Vec<f64>,
+    /// Forward grid index of the next forward sample, counted from x = 0.
     sample_index: u64,
     hold_index: u64,
     q_m: f64,
@@ -59,6 +69,8 @@ impl BandLimitedWhiteNoiseRoad {
         require_positive("spacing_m", spacing_m)?;
         let (rng, _) = seeded_streams(seed);
         Ok(Self {
+            seed,
+            pending_m: Vec::new(),
             speed_m_s,
             noise_power_m3,
             sample_time_s,
@@ -123,14 +135,69 @@ impl ProfileGenerator for BandLimitedWhiteNoiseRoad {
         self.spacing_m
     }
 
+    fn start_at_index(&mut self, first_index: i64) {
+        let (mut forward, mut backward) = seeded_streams(self.seed);
+        // Stationary start at the hold boundary x = 0: q ~ N(0, V0), then u_0.
+        let v0 = self.boundary_variance_m2();
+        let n: f64 = forward.sample(StandardNormal);
+        let q0 = v0.sqrt() * n;
+        self.rng = forward;
+        self.q_m = q0;
+        self.draw_input();
+        self.sample_index = 0;
+        self.hold_index = 0;
+        self.pending_m.clear();
+        self.started = true;
+        if first_index < 0 {
+            let te = self.sample_time_s;
+            let phi = (-self.alpha * te).exp();
+            let g = (self.beta / self.alpha) * (1.0 - phi);
+            let innovation_std = (v0 * (1.0 - phi * phi)).sqrt();
+            let dt = self.spacing_m / self.speed_m_s;
+            // Hold intervals n = -1, -2, ... back to the one holding the first sample:
+            // (q_n at its start, u_n), generated backward from q(0).
+            let earliest = ((first_index as f64 * dt) / te).floor() as i64;
+            let count = earliest.unsigned_abs() as usize;
+            let mut intervals = Vec::with_capacity(count);
+            let mut q_next = q0;
+            for _ in 0..count {
+                let n: f64 = backward.sample(StandardNormal);
+                let q_start = phi * q_next + innovation_std * n;
+                intervals.push((q_start, (q_next - phi * q_start) / g));
+                q_next = q_start;
+            }
+            let behind = first_index.unsigned_abs() as usize;
+            self.pending_m.reserve_exact(behind);
+            // pending holds index -1 first ... first_index last (popped first).
+            for i in (first_index..0).rev() {
+                let t = i as f64 * dt;
+                let n = ((t / te).floor() as i64).clamp(earliest, -1);
+                let (q_start, u) = intervals[(-n - 1) as usize];
+                let e = (-self.alpha * (t - n as f64 * te)).exp();
+                self.pending_m
+                    .push(e * q_start + (self.beta * u / self.alpha) * (1.0 - e));
+            }
+        } else {
+            for _ in 0..first_index {
+                self.advance();
+            }
+        }
+    }
+
     fn next_sample(&mut self) -> f64 {
         if !self.started {
-            // Stationary start at a hold boundary: q ~ N(0, V0), then the first held input.
-            let n: f64 = self.rng.sample(StandardNormal);
-            self.q_m = self.boundary_variance_m2().sqrt() * n;
-            self.draw_input();
-            self.started = true;
+            self.start_at_index(0);
         }
+        if let Some(q) = self.pending_m.pop() {
+            return q;
+        }
+        self.advance()
+    }
+}
+
+impl BandLimitedWhiteNoiseRoad {
+    /// Emit the current forward sample and integrate to the next grid point.
+    fn advance(&mut self) -> f64 {
         let out = self.q_m;
         let dt = self.spacing_m / self.speed_m_s;
         let mut t = self.sample_index as f64 * dt;
