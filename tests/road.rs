@@ -453,7 +453,7 @@ fn band_limited_noise_is_anchored_and_its_backward_past_is_stationary() {
     }
     // 1e6 samples generated backward (x < 0) and 1e6 forward: same variance
     // (closed form mean variance; 100 km each, rms relative std 0.6 %, tolerance
-    // 2.5 %) and same one-step increment statistics (std of the estimate ~0.3 %).
+    // 2.5 %) and same one-step increment statistics.
     let mut road = BandLimitedWhiteNoiseRoad::new(v, 256e-6, 0.01, 0.1, 8).unwrap();
     road.start_at_index(-1_000_000);
     let q = samples(&mut road, 2_000_000);
@@ -464,7 +464,16 @@ fn band_limited_noise_is_anchored_and_its_backward_past_is_stationary() {
         assert!(rel.abs() < 0.025, "rms off by {rel}");
     }
     let inc = |p: &[f64]| mean_square(&p.windows(2).map(|w| w[1] - w[0]).collect::<Vec<_>>());
-    let ratio = inc(past) / inc(future);
+    // On a fine grid (dx = 0.01 m, 11 samples per hold) the increments are
+    // mostly beta u dt, so they test the reconstructed held inputs u_n (a
+    // wrong u_n gives a ratio far from 1; halving it gives 3.4). Increments
+    // share u over a hold, so ~9e4 independent ones per half: the ratio has
+    // std ~0.7 %, tolerance 2 %.
+    let mut fine = BandLimitedWhiteNoiseRoad::new(v, 256e-6, 0.01, 0.01, 9).unwrap();
+    fine.start_at_index(-1_000_000);
+    let qf = samples(&mut fine, 2_000_000);
+    let ratio = inc(&qf[..1_000_000]) / inc(&qf[1_000_000..]);
+    eprintln!("backward/forward increment variance ratio {ratio}");
     assert!(
         (ratio - 1.0).abs() < 0.02,
         "increment variance ratio {ratio}"
