@@ -176,6 +176,10 @@ fn welch_streaming_chunks_and_errors() {
     b.push_chunk(&x[..3000], &[&y[..3000]]);
     b.push_chunk(&x[3000..], &[&y[3000..]]);
     assert_eq!(a.finish().unwrap(), b.finish().unwrap());
+    // Bins k f_s / N; up_to keeps f <= 10 Hz: k = 1..=51 (51 x 100/512 = 9.96 Hz).
+    let cut = a.finish().unwrap()[0].up_to(10.0);
+    assert_eq!(cut.frequency_hz.len(), 51);
+    assert!((cut.frequency_hz[50] - 51.0 * 100.0 / 512.0).abs() < 1e-12);
     // Gain exactly 2 (y = 2x), within rounding.
     assert!(a.finish().unwrap()[0]
         .gain

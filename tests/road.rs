@@ -167,12 +167,12 @@ fn rear_input_equals_front_delayed_by_tau_at_40_kmh() {
     let v = 40.0 / 3.6;
     let h = 1e-3;
     let wheelbase: f64 = 1.2 + 1.3;
-    assert!((wheelbase / v - 0.225).abs() < 1e-15);
     let mut line = AxleInputs::new(
         RoadSpec::iso_class("C").generator(v, 0.01, 1).unwrap(),
         wheelbase,
     )
     .unwrap();
+    assert!((line.delay_s(v) - 0.225).abs() < 1e-15);
     let (mut f, mut r) = (Vec::new(), Vec::new());
     for k in 0..1800 {
         let (qf, qr) = line.at(v * (k as f64 * h));

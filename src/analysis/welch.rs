@@ -30,6 +30,27 @@ pub struct FrfEstimate {
     pub output_psd: Vec<f64>,
 }
 
+impl FrfEstimate {
+    /// The bins with frequency <= `max_frequency_hz` (e.g. the scenario's
+    /// `frf.max_frequency_hz`).
+    pub fn up_to(&self, max_frequency_hz: f64) -> FrfEstimate {
+        let n = self
+            .frequency_hz
+            .iter()
+            .take_while(|&&f| f <= max_frequency_hz)
+            .count();
+        FrfEstimate {
+            frequency_hz: self.frequency_hz[..n].to_vec(),
+            h1: self.h1[..n].to_vec(),
+            gain: self.gain[..n].to_vec(),
+            coherence: self.coherence[..n].to_vec(),
+            segments: self.segments,
+            input_psd: self.input_psd[..n].to_vec(),
+            output_psd: self.output_psd[..n].to_vec(),
+        }
+    }
+}
+
 /// One-sided power spectral density estimate.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PsdEstimate {

@@ -77,6 +77,11 @@ impl AxleInputs {
         self.wheelbase_m
     }
 
+    /// Front-to-rear delay tau = (a + b) / v (s) at `speed_m_s` (paper eq. 7).
+    pub fn delay_s(&self, speed_m_s: f64) -> f64 {
+        self.wheelbase_m / speed_m_s
+    }
+
     /// Road grid spacing (m).
     pub fn spacing_m(&self) -> f64 {
         self.spacing_m
@@ -98,12 +103,21 @@ impl AxleInputs {
         ((index - self.first_index) as usize) & self.mask
     }
 
+    /// floor(u) as an integer without a libm call (u finite, |u| < 2^62).
     #[inline]
-    fn interpolate(&self, x_m: f64) -> f64 {
-        let u = x_m * self.inv_spacing;
-        let i = u.floor();
-        let frac = u - i;
-        let i = i as i64;
+    fn floor_index(u: f64) -> i64 {
+        let i = u as i64;
+        if (i as f64) > u {
+            i - 1
+        } else {
+            i
+        }
+    }
+
+    /// Linear interpolation at grid coordinate u = x / dx with i = floor(u).
+    #[inline]
+    fn interpolate(&self, u: f64, i: i64) -> f64 {
+        let frac = u - i as f64;
         let q0 = self.buffer[self.slot(i)];
         let q1 = self.buffer[self.slot(i + 1)];
         q0 + frac * (q1 - q0)
@@ -115,21 +129,32 @@ impl AxleInputs {
     /// back of up to a few samples is tolerated).
     pub fn try_at(&mut self, x_front_m: f64) -> Result<(f64, f64), RoadError> {
         require_finite("x_front_m", x_front_m)?;
-        let x_rear_m = x_front_m - self.wheelbase_m;
-        let need = (x_front_m * self.inv_spacing).floor() as i64 + 1;
-        while self.loaded_to < need {
+        let u_front = x_front_m * self.inv_spacing;
+        let u_rear = (x_front_m - self.wheelbase_m) * self.inv_spacing;
+        if u_front.abs() >= 4e18 {
+            return Err(RoadError::NotFinite {
+                key: "x_front_m",
+                value: x_front_m,
+            });
+        }
+        let i_front = Self::floor_index(u_front);
+        let i_rear = Self::floor_index(u_rear);
+        while self.loaded_to <= i_front {
             self.loaded_to += 1;
             let slot = self.slot(self.loaded_to);
             self.buffer[slot] = self.generator.next_sample();
         }
         let oldest = (self.loaded_to - self.mask as i64).max(self.first_index);
-        if ((x_rear_m * self.inv_spacing).floor() as i64) < oldest {
+        if i_rear < oldest {
             return Err(RoadError::PositionBehindBuffer {
                 x_front_m,
                 oldest_m: self.oldest_front_m(),
             });
         }
-        Ok((self.interpolate(x_front_m), self.interpolate(x_rear_m)))
+        Ok((
+            self.interpolate(u_front, i_front),
+            self.interpolate(u_rear, i_rear),
+        ))
     }
 
     /// As [`AxleInputs::try_at`], for the simulation loop where x_front is
