@@ -39,12 +39,14 @@ fn long_class_c_road_has_19_12_mm_rms() {
     let mut road = Iso8608Road::new(CLASS_C, 0.01, 1).unwrap();
     let q = samples(&mut road, 4_000_000);
     let rms_mm = mean_square(&q).sqrt() * 1e3;
+    eprintln!("class C, 40 km at 0.01 m: rms {rms_mm:.3} mm");
     assert!((rms_mm / 19.12 - 1.0).abs() < 0.05, "rms {rms_mm} mm");
     // 400 km at 0.1 m (same samples count, variance exact at any spacing):
     // relative std of the rms 0.43 %, assert within 4 sigma = 1.7 %.
     let mut road = Iso8608Road::new(CLASS_C, 0.1, 2).unwrap();
     let q = samples(&mut road, 4_000_000);
     let rms_mm = mean_square(&q).sqrt() * 1e3;
+    eprintln!("class C, 400 km at 0.1 m: rms {rms_mm:.3} mm");
     assert!((rms_mm / 19.12 - 1.0).abs() < 0.017, "rms {rms_mm} mm");
 }
 
@@ -95,6 +97,7 @@ fn welch_psd_of_iso_road_matches_the_model_psd() {
             .map(|i| exact(psd.frequency_hz[i]))
             .sum::<f64>()
             / 17.0;
+        eprintln!("PSD at n = {n} cycle/m: Welch/model = {:.4}", est / model);
         assert!(
             (est / model - 1.0).abs() < 0.06,
             "n = {n}: {est} vs {model}"
@@ -298,6 +301,11 @@ fn band_limited_noise_variance_matches_closed_form() {
     // 400 km (4e6 samples): relative std of the rms sqrt(2/(a L))/2 = 0.43 %; 4 sigma = 1.7 %.
     let q = samples(&mut road, 4_000_000);
     let var = mean_square(&q);
+    eprintln!(
+        "band-limited P = 256e-6 at 40 km/h: rms {:.3} mm, closed form {:.3} mm",
+        var.sqrt() * 1e3,
+        closed.sqrt() * 1e3
+    );
     assert!(
         (var.sqrt() / closed.sqrt() - 1.0).abs() < 0.017,
         "{var} vs {closed}"

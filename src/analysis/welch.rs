@@ -16,7 +16,7 @@ use std::sync::Arc;
 pub struct FrfEstimate {
     /// Bin frequencies k f_s / N, k = 1..=N/2 (DC left out: the mean is removed).
     pub frequency_hz: Vec<f64>,
-    /// H1 = P_xy / P_xx (output units per input unit).
+    /// H1 = P_xy / P_xx (output units per input unit); NaN where the input has no power.
     pub h1: Vec<Complex<f64>>,
     /// |H1|.
     pub gain: Vec<f64>,
