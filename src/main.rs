@@ -18,11 +18,18 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     // Each subcommand: a variant here, its arguments and `run` in src/cli/<name>.rs.
+    /// Bump and steer sweeps of a design: bump.csv, steer.csv, PNGs, a table.
+    Kinematics(cli::kinematics::KinematicsArgs),
+    /// Compare designs' bump curves (camber and toe, as the paper's Figs. 9-10).
+    Compare(cli::kinematics::CompareArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result: anyhow::Result<()> = match cli.command {};
+    let result: anyhow::Result<()> = match cli.command {
+        Command::Kinematics(a) => cli::kinematics::run(a),
+        Command::Compare(a) => cli::kinematics::run_compare(a),
+    };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -1,0 +1,35 @@
+//! Speed targets of the kinematics issue: one solved point with all
+//! outputs <= 1 us, a 61-point bump sweep <= 50 us, one core.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use ridesim::io::design::load_design;
+use ridesim::kinematics::{Linkage, SweepRange};
+
+fn benches(c: &mut Criterion) {
+    let design = load_design("scenarios/designs/paper-original.toml").expect("paper design");
+    let linkage = Linkage::new(&design).expect("linkage");
+    let from = linkage.solve(10.0, 0.0).expect("solve");
+    c.bench_function("one point, all outputs (travel 10 -> 11 mm)", |b| {
+        b.iter(|| {
+            let s = linkage
+                .step(black_box(&from), black_box(11.0), 0.0)
+                .unwrap();
+            black_box(linkage.bump_point(&s))
+        })
+    });
+    let bump = SweepRange::paper_bump();
+    c.bench_function("bump sweep -30..30 step 1 (61 points)", |b| {
+        b.iter(|| black_box(linkage.bump_sweep(black_box(&bump)).unwrap()))
+    });
+    let steer = SweepRange::default_steer();
+    c.bench_function("design evaluation: prepare + bump 61 + steer 25", |b| {
+        b.iter(|| {
+            let l = Linkage::new(black_box(&design)).unwrap();
+            black_box(l.bump_sweep(&bump).unwrap());
+            black_box(l.steer_sweep(&steer).unwrap())
+        })
+    });
+}
+
+criterion_group!(kinematics, benches);
+criterion_main!(kinematics);

@@ -1,0 +1,75 @@
+//! Double-wishbone kinematics from hardpoints (paper section 2, eqs. 1-4):
+//! the linkage solved over bump and rack travel, with the wheel-alignment
+//! metrics of CONVENTIONS §1.
+//!
+//! Typical use, e.g. in an optimizer evaluating many designs:
+//! ```
+//! use ridesim::kinematics::{Linkage, Quantity, SweepRange};
+//! let design = ridesim::io::design::load_design("scenarios/designs/paper-original.toml").unwrap();
+//! let linkage = Linkage::new(&design).unwrap();          // precomputes lengths and axes
+//! let bump = linkage.bump_sweep(&SweepRange::paper_bump()).unwrap();
+//! let camber_range = bump.range(Quantity::Camber).unwrap();
+//! assert!(camber_range > 0.5 && camber_range < 2.0);
+//! ```
+
+pub mod alignment;
+pub mod hardpoints;
+pub mod newton;
+pub mod solver;
+pub mod sweep;
+
+pub use hardpoints::{
+    Axle, Design, Hardpoints, SpringArm, Wheel, COINCIDENT_MM, HARDPOINT_KEYS, SPRING_KEYS,
+};
+pub use solver::{AssemblyFailure, Linkage, Pose, SolverState};
+pub use sweep::{
+    bump_sweep, steer_sweep, BumpPoint, BumpSweep, Quantity, SteerPoint, SteerSweep, SweepError,
+    SweepRange, BUMP_CSV_COLUMNS, MAX_SWEEP_POINTS, STEER_CSV_COLUMNS,
+};
+
+use crate::io::design::DesignError;
+
+fn fmt_last(t: &Option<f64>, r: &Option<f64>) -> String {
+    match (t, r) {
+        (Some(t), Some(r)) => format!(" (last assembled at travel {t} mm, rack {r} mm)"),
+        _ => String::new(),
+    }
+}
+
+/// Why a design cannot be solved: never a panic, whatever the hardpoints.
+#[derive(Debug, thiserror::Error)]
+pub enum KinematicsError {
+    /// The design fails validation (degenerate geometry, non-finite values).
+    #[error(transparent)]
+    Design(#[from] DesignError),
+    #[error(transparent)]
+    Sweep(#[from] SweepError),
+    /// The linkage cannot assemble at the named point.
+    #[error(
+        "the linkage cannot assemble at travel {travel_mm} mm, rack {rack_mm} mm{}: {reason}",
+        fmt_last(last_travel_mm, last_rack_mm)
+    )]
+    CannotAssemble {
+        travel_mm: f64,
+        rack_mm: f64,
+        last_travel_mm: Option<f64>,
+        last_rack_mm: Option<f64>,
+        reason: AssemblyFailure,
+    },
+    /// The mirror-image (left) corner cannot assemble at the named rack
+    /// value (the right corner at the opposite rack value).
+    #[error(
+        "the left corner cannot assemble at travel {travel_mm} mm, rack {rack_mm} mm{}: {reason}",
+        fmt_last(last_travel_mm, last_rack_mm)
+    )]
+    CannotAssembleLeft {
+        travel_mm: f64,
+        rack_mm: f64,
+        last_travel_mm: Option<f64>,
+        last_rack_mm: Option<f64>,
+        reason: AssemblyFailure,
+    },
+    /// A steer sweep was asked of a rear corner (its tie rod is a toe link).
+    #[error("a rear-axle design has no steering rack: no steer sweep")]
+    NotSteered,
+}

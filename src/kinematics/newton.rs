@@ -1,0 +1,194 @@
+//! An independent reference solver: a general Newton iteration on the
+//! whole constraint set, used to check the closed-form fast path.
+//!
+//! Unknowns: the upright's six degrees of freedom (the position of B and
+//! an incremental rotation). Equations: the paper's constant lengths
+//! (eqs. 2-4) |A-B|, |C-B|, |D-E|, |F-E|, |I-G| (the upright's own lengths
+//! B-E-G-H-J hold by construction, it being moved rigidly), and the travel
+//! of K, found from eq. (1), K_z - K0_z = travel. The Jacobian is taken by
+//! central differences: no use is made of the arms' rotation axes, the
+//! circle intersections or the analytic velocities of the fast path.
+
+use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
+
+use super::solver::Pose;
+use super::{AssemblyFailure, Design, Hardpoints, KinematicsError};
+
+type V3 = Vector3<f64>;
+
+/// The reference solver for one design.
+#[derive(Debug, Clone)]
+pub struct NewtonSolver {
+    a: V3,
+    c: V3,
+    d: V3,
+    f: V3,
+    i0: V3,
+    /// Upright points at design: B, E, G, H, J.
+    body0: [V3; 5],
+    lengths: [f64; 5],
+    radius: f64,
+    k0_z: f64,
+}
+
+/// K from eq. (1): the point of the wheel circle (centre H, axis H - J)
+/// lowest in z, written as H - R unit(s x (z x s)).
+fn contact_from_points(h: &V3, j: &V3, radius: f64) -> V3 {
+    let s = (h - j).normalize();
+    let down = s.cross(&V3::z().cross(&s)).normalize();
+    h - down * radius
+}
+
+/// An orthonormal frame from the kingpin and the tie-rod arm (columns).
+fn frame(b: &V3, e: &V3, g: &V3) -> Matrix3<f64> {
+    let x = (e - b).normalize();
+    let y = ((g - b) - x * (g - b).dot(&x)).normalize();
+    Matrix3::from_columns(&[x, y, x.cross(&y)])
+}
+
+impl NewtonSolver {
+    /// The reference solver of a validated design.
+    pub fn new(design: &Design) -> Result<NewtonSolver, KinematicsError> {
+        design.validate()?;
+        Ok(Self::from_hardpoints(
+            &design.hardpoints,
+            design.wheel.loaded_radius_mm,
+        ))
+    }
+
+    /// The reference solver of any hardpoint set, unchecked: e.g. the
+    /// mirror-image (left) corner, which is not a valid right-corner design.
+    pub fn from_hardpoints(hp: &Hardpoints, radius: f64) -> NewtonSolver {
+        let body0 = [
+            hp.lower_ball_joint,
+            hp.upper_ball_joint,
+            hp.tie_rod_outer,
+            hp.wheel_center,
+            hp.spindle_point,
+        ];
+        let lengths = [
+            (hp.lower_ball_joint - hp.lower_front_pivot).norm(),
+            (hp.lower_ball_joint - hp.lower_rear_pivot).norm(),
+            (hp.upper_ball_joint - hp.upper_front_pivot).norm(),
+            (hp.upper_ball_joint - hp.upper_rear_pivot).norm(),
+            (hp.tie_rod_outer - hp.tie_rod_inner).norm(),
+        ];
+        let k0 = contact_from_points(&hp.wheel_center, &hp.spindle_point, radius);
+        NewtonSolver {
+            a: hp.lower_front_pivot,
+            c: hp.lower_rear_pivot,
+            d: hp.upper_front_pivot,
+            f: hp.upper_rear_pivot,
+            i0: hp.tie_rod_inner,
+            body0,
+            lengths,
+            radius,
+            k0_z: k0.z,
+        }
+    }
+
+    /// The design position as a pose (start of a sweep).
+    pub fn design_pose(&self) -> Pose {
+        let [b, e, g, h, j] = self.body0;
+        Pose {
+            travel_mm: 0.0,
+            rack_mm: 0.0,
+            lower_ball_joint: b,
+            upper_ball_joint: e,
+            tie_rod_outer: g,
+            tie_rod_inner: self.i0,
+            wheel_center: h,
+            spindle_point: j,
+            spin_axis: (h - j).normalize(),
+            contact_point: contact_from_points(&h, &j, self.radius),
+            spring_lower: None,
+        }
+    }
+
+    /// The upright's points for position `b` of B and rotation `r` from design.
+    fn place(&self, b: &V3, r: &Matrix3<f64>) -> [V3; 5] {
+        let b0 = self.body0[0];
+        self.body0.map(|p| b + r * (p - b0))
+    }
+
+    fn residual(&self, pts: &[V3; 5], travel_mm: f64, rack_mm: f64) -> SVector<f64, 6> {
+        let [b, e, g, h, j] = pts;
+        let i = self.i0 + V3::new(0.0, rack_mm, 0.0);
+        let k = contact_from_points(h, j, self.radius);
+        SVector::<f64, 6>::from([
+            (b - self.a).norm() - self.lengths[0],
+            (b - self.c).norm() - self.lengths[1],
+            (e - self.d).norm() - self.lengths[2],
+            (e - self.f).norm() - self.lengths[3],
+            (g - i).norm() - self.lengths[4],
+            k.z - self.k0_z - travel_mm,
+        ])
+    }
+
+    /// Solves (`travel_mm`, `rack_mm`) by Newton's method from the pose
+    /// `start` (e.g. the previous point of a sweep).
+    pub fn solve(
+        &self,
+        travel_mm: f64,
+        rack_mm: f64,
+        start: &Pose,
+    ) -> Result<Pose, KinematicsError> {
+        let fail = || KinematicsError::CannotAssemble {
+            travel_mm,
+            rack_mm,
+            last_travel_mm: Some(start.travel_mm),
+            last_rack_mm: Some(start.rack_mm),
+            reason: AssemblyFailure::LockUp,
+        };
+        let [b0, e0, g0, _, _] = self.body0;
+        let mut b = start.lower_ball_joint;
+        let mut r = frame(&b, &start.upper_ball_joint, &start.tie_rod_outer)
+            * frame(&b0, &e0, &g0).transpose();
+        let perturbed = |b: &V3, r: &Matrix3<f64>, dx: &SVector<f64, 6>| {
+            let nb = b + V3::new(dx[0], dx[1], dx[2]);
+            let rot = Rotation3::new(V3::new(dx[3], dx[4], dx[5]));
+            (nb, rot.matrix() * r)
+        };
+        for _ in 0..60 {
+            let pts = self.place(&b, &r);
+            let res = self.residual(&pts, travel_mm, rack_mm);
+            if res.amax() < 1e-12 {
+                let [lb, ue, to, wc, sp] = pts;
+                let s = (wc - sp).normalize();
+                return Ok(Pose {
+                    travel_mm,
+                    rack_mm,
+                    lower_ball_joint: lb,
+                    upper_ball_joint: ue,
+                    tie_rod_outer: to,
+                    tie_rod_inner: self.i0 + V3::new(0.0, rack_mm, 0.0),
+                    wheel_center: wc,
+                    spindle_point: sp,
+                    spin_axis: s,
+                    contact_point: contact_from_points(&wc, &sp, self.radius),
+                    spring_lower: None,
+                });
+            }
+            let mut jac = SMatrix::<f64, 6, 6>::zeros();
+            for col in 0..6 {
+                let h = if col < 3 { 1e-5 } else { 1e-8 };
+                let mut dx = SVector::<f64, 6>::zeros();
+                dx[col] = h;
+                let (bp, rp) = perturbed(&b, &r, &dx);
+                let (bm, rm) = perturbed(&b, &r, &(-dx));
+                let fp = self.residual(&self.place(&bp, &rp), travel_mm, rack_mm);
+                let fm = self.residual(&self.place(&bm, &rm), travel_mm, rack_mm);
+                jac.set_column(col, &((fp - fm) / (2.0 * h)));
+            }
+            let step = jac.lu().solve(&(-res)).ok_or_else(fail)?;
+            if !step.iter().all(|v| v.is_finite()) {
+                return Err(fail());
+            }
+            let (nb, nr) = perturbed(&b, &r, &step);
+            b = nb;
+            // Re-orthonormalize against rounding drift.
+            r = Rotation3::from_matrix(&nr).into_inner();
+        }
+        Err(fail())
+    }
+}

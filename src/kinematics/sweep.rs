@@ -1,0 +1,511 @@
+//! Bump and steer sweeps: grids of travel / rack values solved by
+//! continuation from the design position, and the quantities read from
+//! them.
+
+// `!(x > limit)` is deliberate: a NaN must fail every check.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use std::str::FromStr;
+
+use super::solver::{Linkage, SolverState};
+use super::{Axle, Design, KinematicsError};
+
+/// Most points a sweep may have.
+pub const MAX_SWEEP_POINTS: usize = 1_000_000;
+
+/// A bad sweep specification.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SweepError {
+    #[error("sweep `{text}`: expected MIN:MAX:STEP, three numbers in mm separated by ':' (e.g. -30:30:1)")]
+    Format { text: String },
+    #[error("sweep {min}:{max}:{step}: expected finite numbers")]
+    NonFinite { min: f64, max: f64, step: f64 },
+    #[error("sweep {min}:{max}:{step}: step {step} mm: expected a step > 0 mm")]
+    Step { min: f64, max: f64, step: f64 },
+    #[error("sweep {min}:{max}:{step}: expected MIN <= MAX")]
+    Order { min: f64, max: f64, step: f64 },
+    #[error("sweep {min}:{max}:{step}: {count} points, expected at most {MAX_SWEEP_POINTS}")]
+    TooMany {
+        min: f64,
+        max: f64,
+        step: f64,
+        count: f64,
+    },
+}
+
+/// A grid of travel (or rack) values: MIN, MIN + STEP, ... up to MAX, mm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepRange {
+    pub min_mm: f64,
+    pub max_mm: f64,
+    pub step_mm: f64,
+}
+
+impl SweepRange {
+    /// A checked range: finite numbers, step > 0, min <= max, at most
+    /// [`MAX_SWEEP_POINTS`] points.
+    pub fn new(min_mm: f64, max_mm: f64, step_mm: f64) -> Result<SweepRange, SweepError> {
+        let (min, max, step) = (min_mm, max_mm, step_mm);
+        if !(min.is_finite() && max.is_finite() && step.is_finite()) {
+            return Err(SweepError::NonFinite { min, max, step });
+        }
+        if !(step > 0.0) {
+            return Err(SweepError::Step { min, max, step });
+        }
+        if min > max {
+            return Err(SweepError::Order { min, max, step });
+        }
+        let count = ((max - min) / step + 1e-9).floor() + 1.0;
+        if !(count <= MAX_SWEEP_POINTS as f64) {
+            return Err(SweepError::TooMany {
+                min,
+                max,
+                step,
+                count,
+            });
+        }
+        Ok(SweepRange {
+            min_mm,
+            max_mm,
+            step_mm,
+        })
+    }
+
+    /// The paper's bump sweep, -30..30 mm in 1 mm steps (61 points).
+    pub fn paper_bump() -> SweepRange {
+        SweepRange {
+            min_mm: -30.0,
+            max_mm: 30.0,
+            step_mm: 1.0,
+        }
+    }
+
+    /// The default steer sweep, rack -30..30 mm in 2.5 mm steps.
+    pub fn default_steer() -> SweepRange {
+        SweepRange {
+            min_mm: -30.0,
+            max_mm: 30.0,
+            step_mm: 2.5,
+        }
+    }
+
+    /// The number of grid points.
+    pub fn len(&self) -> usize {
+        ((self.max_mm - self.min_mm) / self.step_mm + 1e-9).floor() as usize + 1
+    }
+
+    /// Always false: a range has at least one point.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// The grid values MIN + i STEP (no accumulated rounding), ascending.
+    pub fn values(&self) -> Vec<f64> {
+        (0..self.len())
+            .map(|i| (self.min_mm + i as f64 * self.step_mm).min(self.max_mm))
+            .collect()
+    }
+}
+
+impl FromStr for SweepRange {
+    type Err = SweepError;
+
+    /// Parses "MIN:MAX:STEP" (mm).
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        let parts: Vec<&str> = text.split(':').collect();
+        let format = || SweepError::Format {
+            text: text.to_string(),
+        };
+        if parts.len() != 3 {
+            return Err(format());
+        }
+        let mut v = [0.0; 3];
+        for (slot, p) in v.iter_mut().zip(&parts) {
+            *slot = p.trim().parse::<f64>().map_err(|_| format())?;
+        }
+        SweepRange::new(v[0], v[1], v[2])
+    }
+}
+
+impl std::fmt::Display for SweepRange {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}:{}:{}", self.min_mm, self.max_mm, self.step_mm)
+    }
+}
+
+/// All metrics at one bump-travel point (CONVENTIONS §1), the columns of
+/// `bump.csv`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BumpPoint {
+    pub travel_mm: f64,
+    pub wheel_center_travel_mm: f64,
+    pub camber_deg: f64,
+    pub toe_deg: f64,
+    pub caster_deg: f64,
+    pub kpi_deg: f64,
+    pub scrub_radius_mm: f64,
+    pub caster_offset_mm: f64,
+    pub mechanical_trail_mm: f64,
+    pub half_track_change_mm: f64,
+    pub wheelbase_change_mm: f64,
+    pub roll_center_height_ground_mm: f64,
+    pub roll_center_height_body_mm: f64,
+    /// L - L0, + = extension; `None` without a spring.
+    pub spring_travel_mm: Option<f64>,
+    /// -dL/d(travel); `None` without a spring.
+    pub motion_ratio: Option<f64>,
+}
+
+/// A quantity of a bump sweep (every `bump.csv` column but travel).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Quantity {
+    WheelCenterTravel,
+    Camber,
+    Toe,
+    Caster,
+    Kpi,
+    ScrubRadius,
+    CasterOffset,
+    MechanicalTrail,
+    HalfTrackChange,
+    WheelbaseChange,
+    RollCenterHeightGround,
+    RollCenterHeightBody,
+    SpringTravel,
+    MotionRatio,
+}
+
+impl Quantity {
+    /// Every quantity, in `bump.csv` column order.
+    pub const ALL: [Quantity; 14] = [
+        Quantity::WheelCenterTravel,
+        Quantity::Camber,
+        Quantity::Toe,
+        Quantity::Caster,
+        Quantity::Kpi,
+        Quantity::ScrubRadius,
+        Quantity::CasterOffset,
+        Quantity::MechanicalTrail,
+        Quantity::HalfTrackChange,
+        Quantity::WheelbaseChange,
+        Quantity::RollCenterHeightGround,
+        Quantity::RollCenterHeightBody,
+        Quantity::SpringTravel,
+        Quantity::MotionRatio,
+    ];
+
+    /// The `bump.csv` column name, e.g. "camber_deg".
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::WheelCenterTravel => "wheel_center_travel_mm",
+            Quantity::Camber => "camber_deg",
+            Quantity::Toe => "toe_deg",
+            Quantity::Caster => "caster_deg",
+            Quantity::Kpi => "kpi_deg",
+            Quantity::ScrubRadius => "scrub_radius_mm",
+            Quantity::CasterOffset => "caster_offset_mm",
+            Quantity::MechanicalTrail => "mechanical_trail_mm",
+            Quantity::HalfTrackChange => "half_track_change_mm",
+            Quantity::WheelbaseChange => "wheelbase_change_mm",
+            Quantity::RollCenterHeightGround => "roll_center_height_ground_mm",
+            Quantity::RollCenterHeightBody => "roll_center_height_body_mm",
+            Quantity::SpringTravel => "spring_travel_mm",
+            Quantity::MotionRatio => "motion_ratio",
+        }
+    }
+
+    /// The quantity of a column name.
+    pub fn from_name(name: &str) -> Option<Quantity> {
+        Quantity::ALL.into_iter().find(|q| q.name() == name)
+    }
+
+    /// A human label with unit, for tables and plots.
+    pub fn label(self) -> &'static str {
+        match self {
+            Quantity::WheelCenterTravel => "wheel-centre travel (mm)",
+            Quantity::Camber => "camber (deg)",
+            Quantity::Toe => "toe (deg)",
+            Quantity::Caster => "caster (deg)",
+            Quantity::Kpi => "KPI (deg)",
+            Quantity::ScrubRadius => "scrub radius (mm)",
+            Quantity::CasterOffset => "caster offset (mm)",
+            Quantity::MechanicalTrail => "mechanical trail (mm)",
+            Quantity::HalfTrackChange => "half-track change (mm)",
+            Quantity::WheelbaseChange => "wheelbase change (mm)",
+            Quantity::RollCenterHeightGround => "roll-centre height to ground (mm)",
+            Quantity::RollCenterHeightBody => "roll-centre height to body (mm)",
+            Quantity::SpringTravel => "spring travel (mm)",
+            Quantity::MotionRatio => "motion ratio (-)",
+        }
+    }
+
+    /// The value at one point (`None`: spring quantities without a spring).
+    pub fn value(self, p: &BumpPoint) -> Option<f64> {
+        Some(match self {
+            Quantity::WheelCenterTravel => p.wheel_center_travel_mm,
+            Quantity::Camber => p.camber_deg,
+            Quantity::Toe => p.toe_deg,
+            Quantity::Caster => p.caster_deg,
+            Quantity::Kpi => p.kpi_deg,
+            Quantity::ScrubRadius => p.scrub_radius_mm,
+            Quantity::CasterOffset => p.caster_offset_mm,
+            Quantity::MechanicalTrail => p.mechanical_trail_mm,
+            Quantity::HalfTrackChange => p.half_track_change_mm,
+            Quantity::WheelbaseChange => p.wheelbase_change_mm,
+            Quantity::RollCenterHeightGround => p.roll_center_height_ground_mm,
+            Quantity::RollCenterHeightBody => p.roll_center_height_body_mm,
+            Quantity::SpringTravel => return p.spring_travel_mm,
+            Quantity::MotionRatio => return p.motion_ratio,
+        })
+    }
+}
+
+/// The `bump.csv` header.
+pub const BUMP_CSV_COLUMNS: [&str; 15] = [
+    "travel_mm",
+    "wheel_center_travel_mm",
+    "camber_deg",
+    "toe_deg",
+    "caster_deg",
+    "kpi_deg",
+    "scrub_radius_mm",
+    "caster_offset_mm",
+    "mechanical_trail_mm",
+    "half_track_change_mm",
+    "wheelbase_change_mm",
+    "roll_center_height_ground_mm",
+    "roll_center_height_body_mm",
+    "spring_travel_mm",
+    "motion_ratio",
+];
+
+/// The `steer.csv` header.
+pub const STEER_CSV_COLUMNS: [&str; 5] = [
+    "rack_mm",
+    "toe_right_deg",
+    "toe_left_deg",
+    "camber_right_deg",
+    "camber_left_deg",
+];
+
+/// A solved bump sweep (rack at 0).
+#[derive(Debug, Clone)]
+pub struct BumpSweep {
+    /// One point per grid value, ascending travel.
+    pub points: Vec<BumpPoint>,
+    /// The design position (travel 0), solved whether or not 0 is on the grid.
+    pub design_point: BumpPoint,
+}
+
+impl BumpSweep {
+    /// The static value (at travel 0, the design position).
+    pub fn static_value(&self, q: Quantity) -> Option<f64> {
+        q.value(&self.design_point)
+    }
+
+    fn fold(&self, q: Quantity, f: fn(f64, f64) -> f64) -> Option<f64> {
+        self.points.iter().filter_map(|p| q.value(p)).reduce(f)
+    }
+
+    /// The least value over the sweep.
+    pub fn min(&self, q: Quantity) -> Option<f64> {
+        self.fold(q, f64::min)
+    }
+
+    /// The largest value over the sweep.
+    pub fn max(&self, q: Quantity) -> Option<f64> {
+        self.fold(q, f64::max)
+    }
+
+    /// max - min over the sweep (the paper's "variation").
+    pub fn range(&self, q: Quantity) -> Option<f64> {
+        Some(self.max(q)? - self.min(q)?)
+    }
+
+    /// (travel, value) pairs, for plotting.
+    pub fn curve(&self, q: Quantity) -> Vec<(f64, f64)> {
+        self.points
+            .iter()
+            .filter_map(|p| q.value(p).map(|v| (p.travel_mm, v)))
+            .collect()
+    }
+}
+
+/// Toe and camber of the right corner and of its mirror image (the left)
+/// at one rack displacement, travel 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteerPoint {
+    pub rack_mm: f64,
+    pub toe_right_deg: f64,
+    pub toe_left_deg: f64,
+    pub camber_right_deg: f64,
+    pub camber_left_deg: f64,
+}
+
+/// A solved steer sweep.
+#[derive(Debug, Clone)]
+pub struct SteerSweep {
+    pub points: Vec<SteerPoint>,
+}
+
+/// Solves `values` (ascending) of one coordinate by continuation from the
+/// design position: the values >= 0 upward from 0, the values < 0
+/// downward, so every point is reached along the design's assembly branch.
+fn walk(
+    linkage: &Linkage,
+    values: &[f64],
+    at: impl Fn(f64) -> (f64, f64),
+) -> Result<Vec<SolverState>, KinematicsError> {
+    let split = values.partition_point(|v| *v < 0.0);
+    let mut out: Vec<Option<SolverState>> = vec![None; values.len()];
+    let mut state = linkage.design_state();
+    for (idx, v) in values.iter().enumerate().skip(split) {
+        let (t, r) = at(*v);
+        state = linkage.step(&state, t, r)?;
+        out[idx] = Some(state);
+    }
+    let mut state = linkage.design_state();
+    for idx in (0..split).rev() {
+        let (t, r) = at(values[idx]);
+        state = linkage.step(&state, t, r)?;
+        out[idx] = Some(state);
+    }
+    Ok(out.into_iter().flatten().collect())
+}
+
+impl Linkage {
+    /// The bump sweep over `range`, rack at 0.
+    pub fn bump_sweep(&self, range: &SweepRange) -> Result<BumpSweep, KinematicsError> {
+        let values = range.values();
+        let states = walk(self, &values, |t| (t, 0.0))?;
+        Ok(BumpSweep {
+            points: states.iter().map(|s| self.bump_point(s)).collect(),
+            design_point: self.bump_point(&self.design_state()),
+        })
+    }
+
+    /// The steer sweep over rack `range` at travel 0. The left corner is
+    /// the mirror image (y -> -y); the rack is one rigid body, so a +y rack
+    /// move shifts the left inner tie-rod point by +y as well, which in the
+    /// left corner's own (mirrored) frame is an inboard move: the left
+    /// corner at rack r is the right corner at rack -r.
+    pub fn steer_sweep(&self, range: &SweepRange) -> Result<SteerSweep, KinematicsError> {
+        if self.axle() == Axle::Rear {
+            return Err(KinematicsError::NotSteered);
+        }
+        let grid = range.values();
+        let mut racks: Vec<f64> = grid.iter().flat_map(|r| [*r, -*r]).collect();
+        racks.sort_by(f64::total_cmp);
+        racks.dedup();
+        let states = walk(self, &racks, |r| (0.0, r)).map_err(|e| match e {
+            KinematicsError::CannotAssemble {
+                travel_mm,
+                rack_mm,
+                last_travel_mm,
+                last_rack_mm,
+                reason,
+            } if !grid.contains(&rack_mm) => KinematicsError::CannotAssembleLeft {
+                travel_mm,
+                rack_mm: -rack_mm,
+                last_travel_mm,
+                last_rack_mm: last_rack_mm.map(|r| -r),
+                reason,
+            },
+            other => other,
+        })?;
+        let find = |r: f64| {
+            let idx = racks.partition_point(|v| *v < r);
+            &states[idx]
+        };
+        let points = grid
+            .iter()
+            .map(|r| {
+                let right = self.pose(find(*r));
+                let left = self.pose(find(-*r));
+                SteerPoint {
+                    rack_mm: *r,
+                    toe_right_deg: right.toe_deg(),
+                    toe_left_deg: left.toe_deg(),
+                    camber_right_deg: right.camber_deg(),
+                    camber_left_deg: left.camber_deg(),
+                }
+            })
+            .collect();
+        Ok(SteerSweep { points })
+    }
+}
+
+/// The bump sweep of a design (prepares a [`Linkage`] first).
+pub fn bump_sweep(design: &Design, range: &SweepRange) -> Result<BumpSweep, KinematicsError> {
+    Linkage::new(design)?.bump_sweep(range)
+}
+
+/// The steer sweep of a design (front axle only).
+pub fn steer_sweep(design: &Design, range: &SweepRange) -> Result<SteerSweep, KinematicsError> {
+    Linkage::new(design)?.steer_sweep(range)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_and_rejects_ranges() {
+        let r: SweepRange = "-30:30:1".parse().unwrap();
+        assert_eq!(r.len(), 61);
+        let v = r.values();
+        assert_eq!(v[0], -30.0);
+        assert_eq!(v[30], 0.0);
+        assert_eq!(v[60], 30.0);
+        let r: SweepRange = "-30:30:2.5".parse().unwrap();
+        assert_eq!(r.len(), 25);
+        // 0.1 steps: 0, 0.1, ..., 1.0 is 11 points despite rounding.
+        assert_eq!("0:1:0.1".parse::<SweepRange>().unwrap().len(), 11);
+        // A step that does not divide the span stops at or below MAX.
+        let v = "0:10:3".parse::<SweepRange>().unwrap().values();
+        assert_eq!(v, vec![0.0, 3.0, 6.0, 9.0]);
+        assert!(matches!(
+            "0:1:0".parse::<SweepRange>(),
+            Err(SweepError::Step { .. })
+        ));
+        assert!(matches!(
+            "0:1:-1".parse::<SweepRange>(),
+            Err(SweepError::Step { .. })
+        ));
+        assert!(matches!(
+            "2:1:1".parse::<SweepRange>(),
+            Err(SweepError::Order { .. })
+        ));
+        assert!(matches!(
+            "0:nan:1".parse::<SweepRange>(),
+            Err(SweepError::NonFinite { .. })
+        ));
+        assert!(matches!(
+            "0:inf:1".parse::<SweepRange>(),
+            Err(SweepError::NonFinite { .. })
+        ));
+        assert!(matches!(
+            "0:1".parse::<SweepRange>(),
+            Err(SweepError::Format { .. })
+        ));
+        assert!(matches!(
+            "a:1:1".parse::<SweepRange>(),
+            Err(SweepError::Format { .. })
+        ));
+        assert!(matches!(
+            "0:1e9:1e-3".parse::<SweepRange>(),
+            Err(SweepError::TooMany { .. })
+        ));
+        let e = "0:1:0".parse::<SweepRange>().unwrap_err().to_string();
+        assert!(e.contains("step 0 mm") && e.contains("> 0"), "{e}");
+    }
+
+    #[test]
+    fn quantity_names_round_trip_and_match_csv_columns() {
+        for (q, col) in Quantity::ALL.iter().zip(&BUMP_CSV_COLUMNS[1..]) {
+            assert_eq!(q.name(), *col);
+            assert_eq!(Quantity::from_name(col), Some(*q));
+        }
+        assert_eq!(Quantity::from_name("travel_mm"), None);
+    }
+}
