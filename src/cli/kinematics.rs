@@ -19,6 +19,9 @@ use ridesim::plot::linkage::linkage_views;
 use ridesim::plot::{write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series};
 use ridesim::progress::Progress;
 
+/// Pixel size of one linkage view.
+const LINKAGE_PANEL_PX: (u32, u32) = (900, 800);
+
 fn parse_range(text: &str) -> Result<SweepRange, String> {
     text.parse::<SweepRange>().map_err(|e| e.to_string())
 }
@@ -113,6 +116,49 @@ fn steer_rows(steer: &SteerSweep) -> Vec<Vec<String>> {
         .collect()
 }
 
+/// Puts the legend in a corner the curves leave free (a box of 40 % of
+/// the width and 25 % of the height); where none is free, adds headroom
+/// above the curves for it.
+fn place_legend(chart: &mut LineChart) {
+    let pts: Vec<(f64, f64)> = chart
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().copied())
+        .filter(|(x, y)| x.is_finite() && y.is_finite())
+        .collect();
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for (x, y) in &pts {
+        x0 = x0.min(*x);
+        x1 = x1.max(*x);
+        y0 = y0.min(*y);
+        y1 = y1.max(*y);
+    }
+    if pts.is_empty() {
+        return;
+    }
+    let (w, h) = ((x1 - x0).max(1e-12), (y1 - y0).max(1e-12));
+    let free = |left: bool, top: bool| {
+        !pts.iter().any(|(x, y)| {
+            let fx = (x - x0) / w;
+            let fy = (y - y0) / h;
+            (if left { fx < 0.4 } else { fx > 0.6 }) && (if top { fy > 0.75 } else { fy < 0.25 })
+        })
+    };
+    chart.legend = if free(true, true) {
+        LegendPosition::UpperLeft
+    } else if free(false, true) {
+        LegendPosition::UpperRight
+    } else if free(true, false) {
+        LegendPosition::LowerLeft
+    } else if free(false, false) {
+        LegendPosition::LowerRight
+    } else {
+        let pad = 0.05 * h;
+        chart.y_range = Some((y0 - pad, y1 + 0.1 * h + 0.1 * h * chart.series.len() as f64));
+        LegendPosition::UpperLeft
+    };
+}
+
 fn curve_chart(title: &str, q: Quantity, curves: &[(String, Vec<(f64, f64)>)]) -> LineChart {
     let mut chart = LineChart::new(title, "travel (mm, + bump)", q.label());
     for (i, (label, pts)) in curves.iter().enumerate() {
@@ -127,7 +173,7 @@ fn curve_chart(title: &str, q: Quantity, curves: &[(String, Vec<(f64, f64)>)]) -
                 .color(i),
         );
     }
-    chart.legend = LegendPosition::UpperLeft;
+    place_legend(&mut chart);
     chart
 }
 
@@ -204,7 +250,7 @@ pub fn run(args: KinematicsArgs) -> anyhow::Result<()> {
     // Charts (data only, nothing written yet).
     let one = |q: Quantity| {
         curve_chart(
-            &format!("{name}: {} vs bump travel", q.label()),
+            &format!("{name}: {} vs bump travel", q.title()),
             q,
             &[(name.clone(), solved.bump.curve(q))],
         )
@@ -222,7 +268,7 @@ pub fn run(args: KinematicsArgs) -> anyhow::Result<()> {
         Series::new("to body", solved.bump.curve(Quantity::RollCenterHeightBody))
             .style(LineStyle::Dashed),
     );
-    rc.legend = LegendPosition::UpperLeft;
+    place_legend(&mut rc);
     let charts = [
         ("camber.png", one(Quantity::Camber)),
         ("toe.png", one(Quantity::Toe)),
@@ -255,6 +301,8 @@ pub fn run(args: KinematicsArgs) -> anyhow::Result<()> {
         camber
             .series
             .push(Series::new("left", pts(|p| p.camber_left_deg)).style(LineStyle::Dashed));
+        place_legend(&mut toe);
+        place_legend(&mut camber);
         [toe, camber]
     });
     let pose_refs: Vec<(&str, _)> = poses.iter().map(|(l, p)| (l.as_str(), *p)).collect();
@@ -263,6 +311,7 @@ pub fn run(args: KinematicsArgs) -> anyhow::Result<()> {
         linkage.hardpoints(),
         design.wheel.loaded_radius_mm,
         &pose_refs,
+        LINKAGE_PANEL_PX,
     );
 
     // Write.
@@ -281,7 +330,12 @@ pub fn run(args: KinematicsArgs) -> anyhow::Result<()> {
     if let Some(sc) = &steer_charts {
         write_panels(sc, 2, (1800, 650), &out.join("steer.png"))?;
     }
-    write_panels(&views, 2, (1800, 800), &out.join("linkage.png"))?;
+    write_panels(
+        &views,
+        2,
+        (2 * LINKAGE_PANEL_PX.0, LINKAGE_PANEL_PX.1),
+        &out.join("linkage.png"),
+    )?;
 
     // Table.
     let mut t = String::new();
@@ -354,7 +408,7 @@ pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
             .iter()
             .map(|s| (s.design.name.clone(), s.bump.curve(q)))
             .collect();
-        curve_chart(&format!("{} vs bump travel ({fig})", q.label()), q, &curves)
+        curve_chart(&format!("{} vs bump travel ({fig})", q.title()), q, &curves)
     };
     let camber = overlay(Quantity::Camber, "cf. paper Fig. 10");
     let toe = overlay(Quantity::Toe, "cf. paper Fig. 9");

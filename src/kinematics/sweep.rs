@@ -223,11 +223,11 @@ impl Quantity {
     pub fn label(self) -> &'static str {
         match self {
             Quantity::WheelCenterTravel => "wheel-centre travel (mm)",
-            Quantity::Camber => "camber (deg)",
-            Quantity::Toe => "toe (deg)",
-            Quantity::Caster => "caster (deg)",
-            Quantity::Kpi => "KPI (deg)",
-            Quantity::ScrubRadius => "scrub radius (mm)",
+            Quantity::Camber => "camber (deg, + top out)",
+            Quantity::Toe => "toe (deg, + toe-in)",
+            Quantity::Caster => "caster (deg, + top rearward)",
+            Quantity::Kpi => "KPI (deg, + top inboard)",
+            Quantity::ScrubRadius => "scrub radius (mm, + axis inboard of K)",
             Quantity::CasterOffset => "caster offset (mm)",
             Quantity::MechanicalTrail => "mechanical trail (mm)",
             Quantity::HalfTrackChange => "half-track change (mm)",
@@ -237,6 +237,12 @@ impl Quantity {
             Quantity::SpringTravel => "spring travel (mm)",
             Quantity::MotionRatio => "motion ratio (-)",
         }
+    }
+
+    /// The label's name part, without unit and sign note (chart titles).
+    pub fn title(self) -> &'static str {
+        let l = self.label();
+        l.split(" (").next().unwrap_or(l)
     }
 
     /// The value at one point (`None`: spring quantities without a spring).

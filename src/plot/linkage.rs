@@ -1,6 +1,9 @@
 //! Drawings of the linkage: front view (y-z) and side view (x-z), several
 //! poses overlaid, as [`LineChart`]s with equal axis scales.
 
+// `!(a <= b)` is deliberate: NaN bounds skip the fit.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use nalgebra::Vector3;
 
 use super::{LegendPosition, LineChart, LineStyle, Series};
@@ -40,13 +43,43 @@ fn segments(hp: &Hardpoints, p: &Pose, radius: f64) -> Vec<Vec<V3>> {
     out
 }
 
+/// Axis ranges around all points of `chart` with the same mm per pixel on
+/// both axes, for a panel of `panel_px` pixels (the plot area estimated as
+/// in [`super::write_panels`]: 110 px less each way).
+fn equal_scale_ranges(chart: &mut LineChart, panel_px: (u32, u32)) {
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for (x, y) in chart.series.iter().flat_map(|s| s.points.iter()) {
+        x0 = x0.min(*x);
+        x1 = x1.max(*x);
+        y0 = y0.min(*y);
+        y1 = y1.max(*y);
+    }
+    if !(x0 <= x1 && y0 <= y1) {
+        return;
+    }
+    let pad = 0.05 * (x1 - x0).max(y1 - y0).max(1.0);
+    let (x0, x1, y0, y1) = (x0 - pad, x1 + pad, y0 - pad, y1 + pad);
+    let ratio = (panel_px.0 as f64 - 110.0).max(1.0) / (panel_px.1 as f64 - 110.0).max(1.0);
+    let (xs, ys) = (x1 - x0, y1 - y0);
+    let (xs, ys) = if xs / ys < ratio {
+        (ys * ratio, ys)
+    } else {
+        (xs, xs / ratio)
+    };
+    let (xm, ym) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+    chart.x_range = Some((xm - xs / 2.0, xm + xs / 2.0));
+    chart.y_range = Some((ym - ys / 2.0, ym + ys / 2.0));
+}
+
 /// Front (y-z) and side (x-z) views of `poses` (label, pose), each pose in
-/// its own colour; the first is drawn solid, the others dashed.
+/// its own colour; the first is drawn solid, the others dashed. The views
+/// are scaled equally on both axes for panels of `panel_px` pixels.
 pub fn linkage_views(
     title: &str,
     hp: &Hardpoints,
     radius_mm: f64,
     poses: &[(&str, Pose)],
+    panel_px: (u32, u32),
 ) -> [LineChart; 2] {
     let mut front = LineChart::new(
         format!("{title}: front view"),
@@ -95,6 +128,7 @@ pub fn linkage_views(
         );
     }
     for chart in [&mut front, &mut side] {
+        equal_scale_ranges(chart, panel_px);
         chart.equal_aspect = true;
         chart.legend = LegendPosition::UpperLeft;
     }

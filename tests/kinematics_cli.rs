@@ -1,0 +1,303 @@
+//! The `ridesim kinematics` and `ridesim compare` binaries on the shipped
+//! designs and on broken ones (tests/data/designs/).
+
+use assert_cmd::Command;
+use std::path::Path;
+
+fn ridesim() -> Command {
+    Command::cargo_bin("ridesim").unwrap()
+}
+
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut r = csv::Reader::from_path(path).unwrap();
+    let header = r.headers().unwrap().iter().map(String::from).collect();
+    let rows = r
+        .records()
+        .map(|x| x.unwrap().iter().map(String::from).collect())
+        .collect();
+    (header, rows)
+}
+
+const BUMP_HEADER: &str = "travel_mm,wheel_center_travel_mm,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_radius_mm,caster_offset_mm,mechanical_trail_mm,half_track_change_mm,wheelbase_change_mm,roll_center_height_ground_mm,roll_center_height_body_mm,spring_travel_mm,motion_ratio";
+
+#[test]
+fn paper_designs_write_csvs_pngs_and_a_table() {
+    for name in ["paper-original", "paper-optimized"] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("k");
+        let res = ridesim()
+            .args([
+                "kinematics",
+                &format!("scenarios/designs/{name}.toml"),
+                "--out",
+            ])
+            .arg(&out)
+            .assert()
+            .success();
+        let stdout = String::from_utf8(res.get_output().stdout.clone()).unwrap();
+        for col in [
+            "camber_deg",
+            "toe_deg",
+            "caster_deg",
+            "kpi_deg",
+            "range",
+            "static",
+        ] {
+            assert!(stdout.contains(col), "{stdout}");
+        }
+        let (header, rows) = read_csv(&out.join("bump.csv"));
+        assert_eq!(header.join(","), BUMP_HEADER);
+        // -30..30 step 1: 61 rows, travel 0 at row 30 with zero camber
+        // and toe (J is straight inboard of H).
+        assert_eq!(rows.len(), 61);
+        assert_eq!(rows[0][0], "-30");
+        assert_eq!(rows[30][0], "0");
+        assert!(rows[30][2].parse::<f64>().unwrap().abs() < 1e-9);
+        assert!(rows[30][3].parse::<f64>().unwrap().abs() < 1e-9);
+        assert!(rows.iter().all(|r| r.len() == 15 && !r[14].is_empty()));
+        let (header, rows) = read_csv(&out.join("steer.csv"));
+        assert_eq!(
+            header.join(","),
+            "rack_mm,toe_right_deg,toe_left_deg,camber_right_deg,camber_left_deg"
+        );
+        // -30..30 step 2.5: 25 rows; the mirror image gives
+        // toe_left(r) = toe_right(-r).
+        assert_eq!(rows.len(), 25);
+        for (a, b) in rows.iter().zip(rows.iter().rev()) {
+            assert_eq!(a[2], b[1]);
+            assert_eq!(a[4], b[3]);
+        }
+        for png in [
+            "camber.png",
+            "toe.png",
+            "caster.png",
+            "kpi.png",
+            "roll_center.png",
+            "half_track.png",
+            "steer.png",
+            "linkage.png",
+        ] {
+            let bytes = std::fs::read(out.join(png)).unwrap();
+            assert_eq!(&bytes[1..4], b"PNG", "{png}");
+        }
+        // Nothing but the outputs (no temp files left).
+        assert_eq!(std::fs::read_dir(&out).unwrap().count(), 10);
+    }
+}
+
+#[test]
+fn custom_sweeps_and_the_default_folder_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = std::env::current_dir().unwrap();
+    ridesim()
+        .current_dir(dir.path())
+        .args(["kinematics"])
+        .arg(root.join("scenarios/designs/paper-original.toml"))
+        .args(["--bump", "-10:20:5", "--steer=-5:5:5"])
+        .assert()
+        .success();
+    let out = dir.path().join("results/kinematics/paper-original");
+    assert_eq!(read_csv(&out.join("bump.csv")).1.len(), 7);
+    assert_eq!(read_csv(&out.join("steer.csv")).1.len(), 3);
+}
+
+#[test]
+fn rear_axle_skips_the_steer_sweep_with_a_note() {
+    let dir = tempfile::tempdir().unwrap();
+    let res = ridesim()
+        .args(["kinematics", "tests/data/designs/rear.toml", "--out"])
+        .arg(dir.path())
+        .assert()
+        .success();
+    let stdout = String::from_utf8(res.get_output().stdout.clone()).unwrap();
+    assert!(stdout.contains("no steer sweep"), "{stdout}");
+    assert!(dir.path().join("bump.csv").exists());
+    assert!(!dir.path().join("steer.csv").exists());
+    assert!(!dir.path().join("steer.png").exists());
+}
+
+#[test]
+fn design_without_spring_leaves_spring_columns_empty() {
+    let dir = tempfile::tempdir().unwrap();
+    ridesim()
+        .args(["kinematics", "tests/data/designs/no_spring.toml", "--out"])
+        .arg(dir.path())
+        .assert()
+        .success();
+    let (_, rows) = read_csv(&dir.path().join("bump.csv"));
+    assert!(rows.iter().all(|r| r[13].is_empty() && r[14].is_empty()));
+}
+
+/// Runs `args`, expects failure with every `needles` in stderr, and no
+/// output folder.
+fn fails(args: &[&str], needles: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let res = ridesim()
+        .args(args)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .failure();
+    let stderr = String::from_utf8(res.get_output().stderr.clone()).unwrap();
+    for n in needles {
+        assert!(stderr.contains(n), "expected {n:?} in: {stderr}");
+    }
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(!out.exists(), "partial output left in {}", out.display());
+}
+
+#[test]
+fn broken_designs_fail_with_file_key_and_expectation() {
+    let d = |f: &str| format!("tests/data/designs/{f}.toml");
+    let cases: [(&str, &[&str]); 10] = [
+        (
+            "unknown_key",
+            &["unknown_key.toml", "upper_strut_mount", "unknown field"],
+        ),
+        (
+            "missing_key",
+            &["missing_key.toml", "tie_rod_inner", "missing"],
+        ),
+        (
+            "two_numbers",
+            &[
+                "two_numbers.toml",
+                "hardpoints.wheel_center",
+                "three finite numbers",
+            ],
+        ),
+        (
+            "nan_point",
+            &[
+                "nan_point.toml",
+                "hardpoints.upper_ball_joint",
+                "NaN",
+                "three finite numbers",
+            ],
+        ),
+        ("text_point", &["text_point.toml", "string", "line 8"]),
+        (
+            "coincident_pivots",
+            &[
+                "coincident_pivots.toml",
+                "lower_rear_pivot",
+                "coincides with lower_front_pivot",
+            ],
+        ),
+        (
+            "zero_upper_axis",
+            &["zero_upper_axis.toml", "upper_rear_pivot", "zero length"],
+        ),
+        (
+            "bad_axle",
+            &["bad_axle.toml", "axle", "middle", "\"front\" or \"rear\""],
+        ),
+        // A 15 mm tie rod cannot follow the steering arm far: the error names
+        // the travel where it fails.
+        (
+            "short_tie_rod",
+            &[
+                "short_tie_rod.toml",
+                "tie rod cannot reach",
+                "at travel 18 mm",
+            ],
+        ),
+        ("does_not_exist", &["does_not_exist.toml", "cannot read"]),
+    ];
+    for (file, needles) in cases {
+        fails(&["kinematics", &d(file)], needles);
+    }
+}
+
+#[test]
+fn bad_sweeps_and_lock_up_fail_without_output() {
+    let paper = "scenarios/designs/paper-original.toml";
+    fails(
+        &["kinematics", paper, "--bump", "0:30:0"],
+        &["--bump", "step 0 mm", "> 0"],
+    );
+    fails(
+        &["kinematics", paper, "--bump", "30:-30:1"],
+        &["MIN <= MAX"],
+    );
+    fails(&["kinematics", paper, "--steer", "0:nan:1"], &["finite"]);
+    fails(
+        &["kinematics", paper, "--bump", "-30:30"],
+        &["MIN:MAX:STEP"],
+    );
+    // Part-way lock-up and a rack the tie rod cannot follow: the failing
+    // value and the last one that assembled are named.
+    fails(
+        &["kinematics", paper, "--bump=-30:800:10"],
+        &[
+            "paper-original.toml",
+            "cannot assemble at travel",
+            "last assembled at travel",
+        ],
+    );
+    fails(
+        &["kinematics", paper, "--steer", "-200:200:10"],
+        &["steer sweep", "rack 70 mm", "tie rod cannot reach"],
+    );
+    fails(
+        &["compare", paper, "tests/data/designs/nan_point.toml"],
+        &["nan_point.toml", "upper_ball_joint"],
+    );
+}
+
+#[test]
+fn compare_writes_csv_overlays_and_ranges() {
+    let dir = tempfile::tempdir().unwrap();
+    let res = ridesim()
+        .args([
+            "compare",
+            "scenarios/designs/paper-original.toml",
+            "scenarios/designs/paper-optimized.toml",
+            "--out",
+        ])
+        .arg(dir.path())
+        .assert()
+        .success();
+    let stdout = String::from_utf8(res.get_output().stdout.clone()).unwrap();
+    assert!(stdout.contains("paper-original") && stdout.contains("paper-optimized"));
+    let (header, rows) = read_csv(&dir.path().join("compare.csv"));
+    assert_eq!(header.join(","), "design,quantity,static,min,max,range");
+    assert_eq!(rows.len(), 2 * 14);
+    for r in &rows {
+        let (mn, mx, range): (f64, f64, f64) = (
+            r[3].parse().unwrap(),
+            r[4].parse().unwrap(),
+            r[5].parse().unwrap(),
+        );
+        assert!((mx - mn - range).abs() < 1e-12);
+    }
+    // The compare ranges equal the kinematics command's bump.csv ranges.
+    let k = dir.path().join("k");
+    ridesim()
+        .args([
+            "kinematics",
+            "scenarios/designs/paper-original.toml",
+            "--out",
+        ])
+        .arg(&k)
+        .assert()
+        .success();
+    let (_, bump) = read_csv(&k.join("bump.csv"));
+    let camber: Vec<f64> = bump.iter().map(|r| r[2].parse().unwrap()).collect();
+    let range = camber.iter().cloned().fold(f64::MIN, f64::max)
+        - camber.iter().cloned().fold(f64::MAX, f64::min);
+    let row = rows
+        .iter()
+        .find(|r| r[0] == "paper-original" && r[1] == "camber_deg")
+        .unwrap();
+    assert_eq!(row[5].parse::<f64>().unwrap(), range);
+    for png in ["camber.png", "toe.png"] {
+        assert!(dir.path().join(png).exists());
+    }
+    // One design is not a comparison.
+    ridesim()
+        .args(["compare", "scenarios/designs/paper-original.toml"])
+        .assert()
+        .failure();
+}
