@@ -421,3 +421,110 @@ fn hardpoint_keys_address_the_fields() {
     assert!(d.hardpoints.get("spring_lower").is_some());
     assert!(d.hardpoints.get("nonsense").is_none());
 }
+
+#[test]
+fn static_values_come_from_the_design_position_off_the_grid() {
+    // A grid 5..30 that does not contain 0: the static value is still the
+    // design position's (camber 0, caster atan(18/228.8)).
+    let d = paper("paper-original");
+    let s = bump_sweep(&d, &"5:30:5".parse().unwrap()).unwrap();
+    assert_eq!(s.points.len(), 6);
+    assert!(s.static_value(Quantity::Camber).unwrap().abs() < 1e-12);
+    let caster = (18.0f64 / 228.8).atan().to_degrees();
+    assert!((s.static_value(Quantity::Caster).unwrap() - caster).abs() < 1e-9);
+    // A range built without `new` is still checked.
+    let bad = SweepRange {
+        min_mm: 0.0,
+        max_mm: 1.0,
+        step_mm: 0.0,
+    };
+    assert!(matches!(
+        bump_sweep(&d, &bad),
+        Err(KinematicsError::Sweep(SweepError::Step { .. }))
+    ));
+}
+
+#[test]
+fn ga_like_designs_agree_with_newton() {
+    // 20 designs with the paper's ten coordinates moved within +-10 mm
+    // (the GA's default bounds): every bump point's angles agree with the
+    // independent Newton solve to 1e-6 deg, lengths held to 1e-9 mm.
+    let base = paper("paper-original");
+    let vars = [
+        ("lower_front_pivot", 1),
+        ("lower_front_pivot", 2),
+        ("lower_rear_pivot", 1),
+        ("lower_rear_pivot", 2),
+        ("upper_front_pivot", 1),
+        ("upper_front_pivot", 2),
+        ("upper_rear_pivot", 1),
+        ("upper_rear_pivot", 2),
+        ("tie_rod_outer", 1),
+        ("tie_rod_outer", 2),
+    ];
+    let mut seed = 99u64;
+    let mut rnd = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    };
+    for _ in 0..20 {
+        let mut d = base.clone();
+        for (key, axis) in vars {
+            d.hardpoints.get_mut(key).unwrap()[axis] += 10.0 * rnd();
+        }
+        let l = Linkage::new(&d).unwrap();
+        let n = NewtonSolver::new(&d).unwrap();
+        let reference = lengths(&d.hardpoints, &design_pose(&d));
+        let mut prev = n.design_pose();
+        for t in (0..=30).chain((-30..0).rev()) {
+            let t = t as f64;
+            if t == -1.0 {
+                prev = n.design_pose();
+            }
+            let fast = l.pose(&l.solve(t, 0.0).unwrap());
+            let slow = n.solve(t, 0.0, &prev).unwrap();
+            for ((name, l0), (_, len)) in reference.iter().zip(lengths(&d.hardpoints, &fast)) {
+                assert!((len - l0).abs() < 1e-9, "{name}");
+            }
+            assert!((fast.camber_deg() - slow.camber_deg()).abs() < 1e-6);
+            assert!((fast.toe_deg() - slow.toe_deg()).abs() < 1e-6);
+            assert!((fast.kpi_deg() - slow.kpi_deg()).abs() < 1e-6);
+            assert!((fast.caster_deg() - slow.caster_deg()).abs() < 1e-6);
+            prev = slow;
+        }
+    }
+}
+
+#[test]
+fn spring_on_the_upper_arm_matches_finite_differences() {
+    // A spring end on the upper arm (between its pivots and E) turns with
+    // the upper arm; motion ratio -dL/dtravel by central differences.
+    let mut d = paper("paper-original");
+    d.spring_arm = SpringArm::Upper;
+    d.hardpoints.spring_lower = Some(V3::new(0.0, 450.0, 90.0));
+    d.hardpoints.spring_upper = Some(V3::new(0.0, 420.0, 400.0));
+    let l = Linkage::new(&d).unwrap();
+    let hp = &d.hardpoints;
+    let sl0 = hp.spring_lower.unwrap();
+    for t in [-20.0, 0.0, 20.0] {
+        let s = l.solve(t, 0.0).unwrap();
+        let sl = l.pose(&s).spring_lower.unwrap();
+        // The end keeps its distances to D and F (it rides on the upper arm)
+        // and to E.
+        for pivot in [hp.upper_front_pivot, hp.upper_rear_pivot] {
+            assert!(((sl - pivot).norm() - (sl0 - pivot).norm()).abs() < 1e-9);
+        }
+        let e = l.pose(&s).upper_ball_joint;
+        assert!(((sl - e).norm() - (sl0 - hp.upper_ball_joint).norm()).abs() < 1e-9);
+        let len =
+            |st: &SolverState| (hp.spring_upper.unwrap() - l.pose(st).spring_lower.unwrap()).norm();
+        let h = 1e-3;
+        let fd = -(len(&l.step(&s, t + h, 0.0).unwrap()) - len(&l.step(&s, t - h, 0.0).unwrap()))
+            / (2.0 * h);
+        let mr = l.bump_point(&s).motion_ratio.unwrap();
+        assert!((mr - fd).abs() < 1e-7, "t={t}: {mr} vs {fd}");
+        assert!(mr > 0.0);
+    }
+}

@@ -690,3 +690,50 @@ impl Linkage {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn circle_sphere_solutions_lie_on_both() {
+        // Circle: centre 0, radius 2 in the x-y plane (u = x, w = y);
+        // sphere: centre (3, 0, 1), radius 2. |p - c|^2 = 4 + 10 - 12 cos phi
+        // = 4 gives cos phi = 10/12 -> phi = +-33.557 deg.
+        let c = V3::new(3.0, 0.0, 1.0);
+        let (p, q, s) = (
+            2.0 * 2.0 * (-c).dot(&V3::x()),
+            2.0 * 2.0 * (-c).dot(&V3::y()),
+            4.0 - c.norm_squared() - 4.0,
+        );
+        let mut sines = Vec::new();
+        for sign in [1.0, -1.0] {
+            let (cp, sp) = circle_sphere(p, q, s, sign).unwrap();
+            assert!((cp - 10.0 / 12.0).abs() < 1e-15);
+            assert!((sp.abs() - (1.0 - (10.0f64 / 12.0).powi(2)).sqrt()).abs() < 1e-15);
+            sines.push(sp);
+            let pt = V3::new(2.0 * cp, 2.0 * sp, 0.0);
+            assert!(((pt - c).norm() - 2.0).abs() < 1e-14);
+        }
+        // The two branches are the two distinct intersections.
+        assert!((sines[0] + sines[1]).abs() < 1e-15 && sines[0] != 0.0);
+        // A sphere of radius 0.5 there misses the circle; a degenerate
+        // circle (P = Q = 0) has no solution either.
+        assert!(circle_sphere(p, q, 0.25 - c.norm_squared() - 4.0, 1.0).is_none());
+        assert!(circle_sphere(0.0, 0.0, 1.0, 1.0).is_none());
+        assert!(circle_sphere(f64::NAN, 1.0, 1.0, 1.0).is_none());
+    }
+
+    #[test]
+    fn circle_of_a_point_about_an_axis() {
+        let c = Circle::of(
+            &V3::new(1.0, 5.0, 0.0),
+            &V3::new(0.0, 0.0, 0.0),
+            &V3::new(2.0, 0.0, 0.0),
+        );
+        assert_eq!(c.center, V3::new(1.0, 0.0, 0.0));
+        assert_eq!(c.radius, 5.0);
+        // Quarter turn about +x takes +y to +z.
+        assert!((c.at(0.0, 1.0) - V3::new(1.0, 0.0, 5.0)).norm() < 1e-15);
+    }
+}

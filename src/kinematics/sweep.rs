@@ -382,6 +382,8 @@ fn walk(
 impl Linkage {
     /// The bump sweep over `range`, rack at 0.
     pub fn bump_sweep(&self, range: &SweepRange) -> Result<BumpSweep, KinematicsError> {
+        // The fields are public: re-check a range built without `new`.
+        let range = SweepRange::new(range.min_mm, range.max_mm, range.step_mm)?;
         let values = range.values();
         let states = walk(self, &values, |t| (t, 0.0))?;
         Ok(BumpSweep {
@@ -399,6 +401,7 @@ impl Linkage {
         if self.axle() == Axle::Rear {
             return Err(KinematicsError::NotSteered);
         }
+        let range = SweepRange::new(range.min_mm, range.max_mm, range.step_mm)?;
         let grid = range.values();
         let mut racks: Vec<f64> = grid.iter().flat_map(|r| [*r, -*r]).collect();
         racks.sort_by(f64::total_cmp);
