@@ -192,3 +192,57 @@ impl NewtonSolver {
         Err(fail())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::design::parse_design;
+
+    const PAPER: &str = include_str!("../../scenarios/designs/paper-original.toml");
+
+    #[test]
+    fn newton_holds_every_constraint_and_the_travel() {
+        let d = parse_design(PAPER, "paper").unwrap();
+        let n = NewtonSolver::new(&d).unwrap();
+        let start = n.design_pose();
+        // At the design point the design pose itself is the solution.
+        let p0 = n.solve(0.0, 0.0, &start).unwrap();
+        assert!((p0.upper_ball_joint - start.upper_ball_joint).norm() < 1e-12);
+        for (t, r) in [(15.0, 0.0), (-25.0, 0.0), (0.0, 10.0), (20.0, -10.0)] {
+            let p = n.solve(t, r, &start).unwrap();
+            let hp = &d.hardpoints;
+            let pairs = [
+                (
+                    p.lower_ball_joint,
+                    hp.lower_front_pivot,
+                    hp.lower_ball_joint,
+                ),
+                (p.lower_ball_joint, hp.lower_rear_pivot, hp.lower_ball_joint),
+                (
+                    p.upper_ball_joint,
+                    hp.upper_front_pivot,
+                    hp.upper_ball_joint,
+                ),
+                (p.upper_ball_joint, hp.upper_rear_pivot, hp.upper_ball_joint),
+            ];
+            for (moved, fixed, design) in pairs {
+                assert!(((moved - fixed).norm() - (design - fixed).norm()).abs() < 1e-10);
+            }
+            let tie = (p.tie_rod_outer - p.tie_rod_inner).norm();
+            assert!((tie - (hp.tie_rod_outer - hp.tie_rod_inner).norm()).abs() < 1e-10);
+            assert_eq!(p.tie_rod_inner.y, hp.tie_rod_inner.y + r);
+            // Travel at K: 300 mm below H at design, K_z = -300 + t.
+            assert!((p.contact_point.z - (-300.0 + t)).abs() < 1e-10);
+            // Eq. (1): (H - J).(K - H) = 0.
+            let eq1 = (p.wheel_center - p.spindle_point).dot(&(p.contact_point - p.wheel_center));
+            assert!(eq1.abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn newton_reports_an_unreachable_point() {
+        let d = parse_design(PAPER, "paper").unwrap();
+        let n = NewtonSolver::new(&d).unwrap();
+        assert!(n.solve(2000.0, 0.0, &n.design_pose()).is_err());
+    }
+}

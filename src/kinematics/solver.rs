@@ -213,7 +213,11 @@ impl Pose {
 /// Convergence tolerance on the contact point's height, mm.
 const TRAVEL_TOL_MM: f64 = 1e-11;
 const MAX_NEWTON_ITERATIONS: usize = 40;
-const MAX_SUBSTEP_DEPTH: u32 = 10;
+/// Substep levels (the step split in halves) before a point is declared
+/// unreachable: locates the failure within 1/64 of a grid step.
+const MAX_SUBSTEP_DEPTH: u32 = 6;
+const MAX_STEP_HALVINGS: usize = 16;
+const MAX_SLOW_STEPS: usize = 4;
 
 /// A prepared solver for one design: every constant length, axis and
 /// local coordinate is computed once, so that a solved point costs well
@@ -498,55 +502,60 @@ impl Linkage {
             Err(_) => self.eval(from.ev.theta, rack_mm)?,
         };
         let mut f = ev.k.z - target;
+        let done = |ev: Eval| SolverState {
+            travel_mm,
+            rack_mm,
+            ev,
+        };
+        // Iterations in a row that did not halve |f|: Newton converges
+        // quadratically on a reachable target, so a run of slow steps
+        // means the target lies beyond a fold of K_z(theta) (lock-up).
+        let mut slow = 0;
         for _ in 0..MAX_NEWTON_ITERATIONS {
             if f.abs() < TRAVEL_TOL_MM {
-                return Ok(SolverState {
-                    travel_mm,
-                    rack_mm,
-                    ev,
-                });
+                return Ok(done(ev));
             }
             let slope = ev.k_rate.z;
             if !(slope.abs() > 1e-6) {
                 return Err(AssemblyFailure::LockUp);
             }
             let mut step = (-f / slope).clamp(-0.2, 0.2);
-            let mut accepted = false;
+            let mut next_ev = None;
             let mut last_err = AssemblyFailure::LockUp;
-            for _ in 0..30 {
+            for _ in 0..MAX_STEP_HALVINGS {
                 match self.eval(ev.theta + step, rack_mm) {
-                    Ok(next) => {
-                        let fn_ = next.k.z - target;
-                        if fn_.abs() < f.abs() || fn_.abs() < TRAVEL_TOL_MM {
-                            ev = next;
-                            f = fn_;
-                            accepted = true;
-                            break;
-                        }
+                    Ok(next) if (next.k.z - target).abs() < f.abs() => {
+                        next_ev = Some(next);
+                        break;
                     }
+                    Ok(_) => {}
                     Err(err) => last_err = err,
                 }
                 step *= 0.5;
             }
-            if !accepted {
-                return Err(if f.abs() < 1e-7 {
-                    // Converged as far as rounding allows.
-                    return Ok(SolverState {
-                        travel_mm,
-                        rack_mm,
-                        ev,
-                    });
+            let Some(next) = next_ev else {
+                // No step reduces |f|: converged as far as rounding allows,
+                // or stuck against an assembly limit.
+                return if f.abs() < 1e-7 {
+                    Ok(done(ev))
                 } else {
-                    last_err
-                });
+                    Err(last_err)
+                };
+            };
+            let f_next = next.k.z - target;
+            slow = if f_next.abs() > 0.5 * f.abs() {
+                slow + 1
+            } else {
+                0
+            };
+            ev = next;
+            f = f_next;
+            if slow >= MAX_SLOW_STEPS && f.abs() > 1e-7 {
+                return Err(last_err);
             }
         }
         if f.abs() < 1e-7 {
-            Ok(SolverState {
-                travel_mm,
-                rack_mm,
-                ev,
-            })
+            Ok(done(ev))
         } else {
             Err(AssemblyFailure::LockUp)
         }
