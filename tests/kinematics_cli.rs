@@ -176,7 +176,10 @@ fn broken_designs_fail_with_file_key_and_expectation() {
                 "three finite numbers",
             ],
         ),
-        ("text_point", &["text_point.toml", "string", "line 8"]),
+        (
+            "text_point",
+            &["text_point.toml", "string", "line 8", "lower_ball_joint"],
+        ),
         (
             "coincident_pivots",
             &[

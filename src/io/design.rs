@@ -111,20 +111,38 @@ fn point(source: &str, key: &str, v: &[f64]) -> Result<Vector3<f64>, DesignError
     Ok(Vector3::new(v[0], v[1], v[2]))
 }
 
+/// The TOML error with its line and, where the line is `key = ...`, the key.
+fn parse_message(text: &str, e: &toml::de::Error) -> String {
+    let mut msg = e.message().trim_end().to_string();
+    if let Some(span) = e.span() {
+        let start = span.start.min(text.len());
+        let bytes = text.as_bytes();
+        let line_no = bytes[..start].iter().filter(|b| **b == b'\n').count() + 1;
+        let line_start = bytes[..start]
+            .iter()
+            .rposition(|b| *b == b'\n')
+            .map_or(0, |i| i + 1);
+        let line = String::from_utf8_lossy(&bytes[line_start..])
+            .lines()
+            .next()
+            .unwrap_or("")
+            .to_string();
+        match line.split_once('=') {
+            Some((key, _)) if !key.trim().is_empty() && !key.trim().starts_with('[') => {
+                msg += &format!(" (line {line_no}, key `{}`)", key.trim());
+            }
+            _ => msg += &format!(" (line {line_no})"),
+        }
+    }
+    msg + "; expected the keys and values of docs/kinematics.md (name, description, axle, [hardpoints] points as [x, y, z] mm, [wheel] loaded_radius_mm, optional [spring] arm)"
+}
+
 /// Parses and validates a design from TOML text; `source_name` (usually
 /// the file name) prefixes every error message.
 pub fn parse_design(text: &str, source_name: &str) -> Result<Design, DesignError> {
     let raw: RawDesign = toml::from_str(text).map_err(|e| DesignError::Parse {
         file: source_name.to_string(),
-        message: e.message().trim_end().to_string()
-            + &e
-                .span()
-                .map(|s| {
-                    let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
-                    format!(" (line {line})")
-                })
-                .unwrap_or_default()
-            + "; expected the keys of docs/kinematics.md (name, description, axle, [hardpoints], [wheel], [spring])",
+        message: parse_message(text, &e),
     })?;
     let s = source_name;
     let axle = Axle::from_name(&raw.axle).ok_or_else(|| {
@@ -373,5 +391,38 @@ mod tests {
             e.contains("lower_rear_pivot") && e.contains("zero length"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn spring_section_is_checked() {
+        let text = PAPER.replace("arm = \"lower\"", "arm = \"middle\"");
+        let e = parse_design(&text, "f.toml").unwrap_err().to_string();
+        assert!(e.contains("spring.arm") && e.contains("middle"), "{e}");
+        // [spring] without the spring points.
+        let no_points: String = PAPER
+            .lines()
+            .filter(|l| !l.starts_with("spring_"))
+            .map(|l| format!("{l}\n"))
+            .collect();
+        let e = parse_design(&no_points, "f.toml").unwrap_err().to_string();
+        assert!(
+            e.contains("spring.arm") && e.contains("only together"),
+            "{e}"
+        );
+        // One spring point without the other.
+        let one: String = PAPER
+            .lines()
+            .filter(|l| !l.starts_with("spring_upper"))
+            .map(|l| format!("{l}\n"))
+            .collect();
+        let e = parse_design(&one, "f.toml").unwrap_err().to_string();
+        assert!(e.contains("spring_upper") && e.contains("together"), "{e}");
+        // No spring at all is fine.
+        let none: String = no_points
+            .lines()
+            .filter(|l| !l.starts_with("[spring]") && !l.starts_with("arm"))
+            .map(|l| format!("{l}\n"))
+            .collect();
+        assert!(!parse_design(&none, "f.toml").unwrap().has_spring());
     }
 }
