@@ -528,3 +528,43 @@ fn spring_on_the_upper_arm_matches_finite_differences() {
         assert!(mr > 0.0);
     }
 }
+
+#[test]
+fn roll_centre_equals_the_front_view_instant_centre_construction() {
+    // A planar linkage: pivot axes along x, B, E, H, J at x = 0, so the
+    // upright moves in the y-z plane about the instant centre IC where the
+    // arm lines meet (front view). The tie rod points at the IC, so at the
+    // design position it does not turn the upright (zero bump steer rate).
+    // Then the roll centre is where the line K-IC crosses y = 0.
+    let mut d = paper("paper-original");
+    let hp = &mut d.hardpoints;
+    hp.lower_front_pivot = V3::new(-150.0, 200.0, -130.0);
+    hp.lower_rear_pivot = V3::new(150.0, 200.0, -130.0);
+    hp.lower_ball_joint = V3::new(0.0, 580.0, -120.0);
+    hp.upper_front_pivot = V3::new(-150.0, 260.0, 80.0);
+    hp.upper_rear_pivot = V3::new(150.0, 260.0, 80.0);
+    hp.upper_ball_joint = V3::new(0.0, 560.0, 110.0);
+    // Arm lines (y, z): lower through (200, -130) and (580, -120), upper
+    // through (260, 80) and (560, 110).
+    let (sl, su) = (10.0 / 380.0, 30.0 / 300.0);
+    let ic_y = (80.0 - 260.0 * su - (-130.0 - 200.0 * sl)) / (sl - su);
+    let ic_z = -130.0 + sl * (ic_y - 200.0);
+    let g = V3::new(-70.0, 575.0, -100.0);
+    let to_ic = V3::new(0.0, ic_y - g.y, ic_z - g.z).normalize();
+    hp.tie_rod_outer = g;
+    hp.tie_rod_inner = g + to_ic * 350.0;
+    let l = Linkage::new(&d).unwrap();
+    let p = l.bump_point(&l.design_state());
+    // K = (0, 622, -300): the line K-IC at y = 0.
+    let rc = (ic_z + 300.0) * (0.0 - 622.0) / (ic_y - 622.0);
+    assert!(ic_y < 0.0 && rc > 0.0, "ic ({ic_y}, {ic_z}), rc {rc}");
+    assert!(
+        (p.roll_center_height_ground_mm - rc).abs() < 1e-9,
+        "{} vs {rc}",
+        p.roll_center_height_ground_mm
+    );
+    // Zero bump-steer rate at design: toe changes only to second order.
+    let toe = |t: f64| l.bump_point(&l.solve(t, 0.0).unwrap()).toe_deg;
+    let rate = (toe(0.01) - toe(-0.01)) / 0.02;
+    assert!(rate.abs() < 1e-6, "toe rate {rate} deg/mm");
+}

@@ -62,28 +62,32 @@ pub struct CompareArgs {
     pub quiet: bool,
 }
 
-/// A design file and its solved sweeps.
+/// A design (from a file or from memory) and its solved bump sweep.
 struct Solved {
-    path: PathBuf,
+    /// The file it came from, or the design's name.
+    origin: String,
     design: Design,
     linkage: Linkage,
     bump: BumpSweep,
 }
 
-fn solve_bump(path: &Path, range: &SweepRange) -> anyhow::Result<Solved> {
-    let design = load_design(path)?;
-    let file = path.display();
+fn solve_design(design: Design, origin: String, range: &SweepRange) -> anyhow::Result<Solved> {
     let linkage =
-        Linkage::new(&design).with_context(|| format!("{file}: design does not solve"))?;
+        Linkage::new(&design).with_context(|| format!("{origin}: design does not solve"))?;
     let bump = linkage
         .bump_sweep(range)
-        .with_context(|| format!("{file}: bump sweep {range}"))?;
+        .with_context(|| format!("{origin}: bump sweep {range}"))?;
     Ok(Solved {
-        path: path.to_path_buf(),
+        origin,
         design,
         linkage,
         bump,
     })
+}
+
+fn solve_bump(path: &Path, range: &SweepRange) -> anyhow::Result<Solved> {
+    let design = load_design(path)?;
+    solve_design(design, path.display().to_string(), range)
 }
 
 fn bump_rows(bump: &BumpSweep) -> Vec<Vec<String>> {
@@ -395,14 +399,39 @@ pub fn run(args: KinematicsArgs) -> anyhow::Result<()> {
 /// `ridesim compare DESIGN DESIGN...`: overlaid camber and toe curves
 /// (the paper's Figs. 9-10), compare.csv and ranges side by side.
 pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
+    let designs = args
+        .designs
+        .iter()
+        .map(|path| Ok((path.display().to_string(), load_design(path)?)))
+        .collect::<anyhow::Result<Vec<_>>>()?;
     let progress = super::TerminalProgress::new(args.quiet);
-    progress.start(args.designs.len() as u64, "solving designs");
-    let mut solved = Vec::with_capacity(args.designs.len());
-    for path in &args.designs {
-        solved.push(solve_bump(path, &args.bump)?);
+    let report = compare_designs(&designs, &args.bump, &args.out, &progress)?;
+    emit(&report)
+}
+
+/// Compares designs held in memory, each with its origin (a file name or a
+/// label, used in messages; e.g. an optimizer's original, paper and
+/// optimized designs): writes `compare.csv`, `camber.png` and `toe.png` to
+/// `out` over the bump sweep `bump`, and returns the side-by-side range
+/// table that `ridesim compare` prints. Nothing is written if any design
+/// fails to solve.
+pub fn compare_designs(
+    designs: &[(String, Design)],
+    bump: &SweepRange,
+    out: &Path,
+    progress: &dyn Progress,
+) -> anyhow::Result<String> {
+    progress.start(designs.len() as u64, "solving designs");
+    let mut solved = Vec::with_capacity(designs.len());
+    for (origin, design) in designs {
+        solved.push(solve_design(design.clone(), origin.clone(), bump)?);
         progress.advance(1);
     }
     progress.finish();
+    write_comparison(&solved, bump, out)
+}
+
+fn write_comparison(solved: &[Solved], bump: &SweepRange, out: &Path) -> anyhow::Result<String> {
     let overlay = |q: Quantity, fig: &str| {
         let curves: Vec<(String, Vec<(f64, f64)>)> = solved
             .iter()
@@ -413,7 +442,7 @@ pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
     let camber = overlay(Quantity::Camber, "cf. paper Fig. 10");
     let toe = overlay(Quantity::Toe, "cf. paper Fig. 9");
     let mut rows = Vec::new();
-    for s in &solved {
+    for s in solved {
         for q in Quantity::ALL {
             rows.push(vec![
                 s.design.name.clone(),
@@ -425,7 +454,6 @@ pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
             ]);
         }
     }
-    let out = &args.out;
     ensure_dir(out)?;
     write_csv(
         &out.join("compare.csv"),
@@ -436,7 +464,7 @@ pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
     write_line_chart(&toe, &out.join("toe.png"))?;
 
     let mut t = String::new();
-    outln!(t, "range (max - min) over bump {} mm:", args.bump);
+    outln!(t, "range (max - min) over bump {} mm:", bump);
     let width = solved
         .iter()
         .map(|s| s.design.name.len())
@@ -444,20 +472,20 @@ pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
         .unwrap_or(0)
         .max(11);
     out!(t, "{:<30}", "quantity");
-    for s in &solved {
+    for s in solved {
         out!(t, " {:>width$}", s.design.name);
     }
     outln!(t);
     for q in Quantity::ALL {
         out!(t, "{:<30}", q.name());
-        for s in &solved {
+        for s in solved {
             out!(t, " {}", fmt_opt(s.bump.range(q), width));
         }
         outln!(t);
     }
-    for s in &solved {
-        outln!(t, "  {} = {}", s.design.name, s.path.display());
+    for s in solved {
+        outln!(t, "  {} = {}", s.design.name, s.origin);
     }
     outln!(t, "wrote {}", out.display());
-    emit(&t)
+    Ok(t)
 }
