@@ -72,8 +72,8 @@ fn circle_sphere(p: f64, q: f64, s: f64, sign: f64) -> Option<(f64, f64)> {
     if !(r2 > 1e-18) {
         return None;
     }
-    let r = r2.sqrt();
-    let mut c = s / r;
+    let inv_r = 1.0 / r2.sqrt();
+    let mut c = s * inv_r;
     if !(c.abs() <= 1.0) {
         // Allow rounding at an exact tangency; anything beyond is a miss.
         if (c.abs() - 1.0) < 1e-12 {
@@ -83,7 +83,7 @@ fn circle_sphere(p: f64, q: f64, s: f64, sign: f64) -> Option<(f64, f64)> {
         }
     }
     let sb = sign * (1.0 - c * c).sqrt();
-    let (ca, sa) = (p / r, q / r);
+    let (ca, sa) = (p * inv_r, q * inv_r);
     Some((ca * c - sa * sb, sa * c + ca * sb))
 }
 
@@ -230,6 +230,7 @@ pub struct Linkage {
     lower: Circle,
     upper: Circle,
     kingpin_length: f64,
+    inv_kingpin_length: f64,
     upper_sign: f64,
     /// Reference direction (world) for the upright's rotation about the
     /// kingpin axis: G0's offset from the axis at design, unit.
@@ -310,6 +311,7 @@ impl Linkage {
             lower,
             upper,
             kingpin_length,
+            inv_kingpin_length: 1.0 / kingpin_length,
             upper_sign: 1.0,
             ref_dir,
             g_axial,
@@ -412,7 +414,8 @@ impl Linkage {
         .ok_or(AssemblyFailure::UpperArmCannotReach)?;
         let e = up.at(cos_phi, sin_phi);
         let kvec = e - b;
-        let khat = kvec.normalize();
+        // |E - B| is the kingpin length by construction.
+        let khat = kvec * self.inv_kingpin_length;
         // 3. Rotation about the kingpin axis from the tie rod.
         let pref = self.ref_dir - khat * self.ref_dir.dot(&khat);
         let pn = pref.norm();

@@ -357,26 +357,31 @@ pub struct SteerSweep {
 /// Solves `values` (ascending) of one coordinate by continuation from the
 /// design position: the values >= 0 upward from 0, the values < 0
 /// downward, so every point is reached along the design's assembly branch.
-fn walk(
+/// `read` turns each solved state into the output kept.
+fn walk<T>(
     linkage: &Linkage,
     values: &[f64],
     at: impl Fn(f64) -> (f64, f64),
-) -> Result<Vec<SolverState>, KinematicsError> {
+    read: impl Fn(&SolverState) -> T,
+) -> Result<Vec<T>, KinematicsError> {
     let split = values.partition_point(|v| *v < 0.0);
-    let mut out: Vec<Option<SolverState>> = vec![None; values.len()];
+    let mut upward = Vec::with_capacity(values.len() - split);
     let mut state = linkage.design_state();
-    for (idx, v) in values.iter().enumerate().skip(split) {
+    for v in &values[split..] {
         let (t, r) = at(*v);
         state = linkage.step(&state, t, r)?;
-        out[idx] = Some(state);
+        upward.push(read(&state));
     }
+    let mut out = Vec::with_capacity(values.len());
     let mut state = linkage.design_state();
-    for idx in (0..split).rev() {
-        let (t, r) = at(values[idx]);
+    for v in values[..split].iter().rev() {
+        let (t, r) = at(*v);
         state = linkage.step(&state, t, r)?;
-        out[idx] = Some(state);
+        out.push(read(&state));
     }
-    Ok(out.into_iter().flatten().collect())
+    out.reverse();
+    out.extend(upward);
+    Ok(out)
 }
 
 impl Linkage {
@@ -385,9 +390,9 @@ impl Linkage {
         // The fields are public: re-check a range built without `new`.
         let range = SweepRange::new(range.min_mm, range.max_mm, range.step_mm)?;
         let values = range.values();
-        let states = walk(self, &values, |t| (t, 0.0))?;
+        let points = walk(self, &values, |t| (t, 0.0), |s| self.bump_point(s))?;
         Ok(BumpSweep {
-            points: states.iter().map(|s| self.bump_point(s)).collect(),
+            points,
             design_point: self.bump_point(&self.design_state()),
         })
     }
@@ -406,7 +411,7 @@ impl Linkage {
         let mut racks: Vec<f64> = grid.iter().flat_map(|r| [*r, -*r]).collect();
         racks.sort_by(f64::total_cmp);
         racks.dedup();
-        let states = walk(self, &racks, |r| (0.0, r)).map_err(|e| match e {
+        let poses = walk(self, &racks, |r| (0.0, r), |s| self.pose(s)).map_err(|e| match e {
             KinematicsError::CannotAssemble {
                 travel_mm,
                 rack_mm,
@@ -424,13 +429,13 @@ impl Linkage {
         })?;
         let find = |r: f64| {
             let idx = racks.partition_point(|v| *v < r);
-            &states[idx]
+            &poses[idx]
         };
         let points = grid
             .iter()
             .map(|r| {
-                let right = self.pose(find(*r));
-                let left = self.pose(find(-*r));
+                let right = find(*r);
+                let left = find(-*r);
                 SteerPoint {
                     rack_mm: *r,
                     toe_right_deg: right.toe_deg(),
