@@ -249,7 +249,7 @@ impl Design {
             ));
         }
         // Pairs that must not coincide (zero-length axes and links).
-        let pairs: [(&str, &str, &str); 7] = [
+        let pairs: [(&str, &str, &str); 5] = [
             (
                 "lower_rear_pivot",
                 "lower_front_pivot",
@@ -275,20 +275,9 @@ impl Design {
                 "wheel_center",
                 "distinct points (the spin axis has zero length)",
             ),
-            (
-                "lower_ball_joint",
-                "lower_front_pivot",
-                "a lower arm of non-zero length",
-            ),
-            (
-                "upper_ball_joint",
-                "upper_front_pivot",
-                "an upper arm of non-zero length",
-            ),
         ];
         for (key, other, expected) in pairs {
-            let (p, q) = (hp.get(key).unwrap_or(&hp.wheel_center), hp.get(other));
-            if let Some(q) = q {
+            if let (Some(p), Some(q)) = (hp.get(key), hp.get(other)) {
                 if (p - q).norm() < COINCIDENT_MM {
                     return Err(invalid(
                         key,
