@@ -7,6 +7,7 @@
 
 pub mod analysis;
 pub mod io;
+pub mod kinematics;
 pub mod plot;
 pub mod progress;
 pub mod road;

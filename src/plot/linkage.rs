@@ -1,0 +1,151 @@
+//! Drawings of the linkage: front view (y-z) and side view (x-z), several
+//! poses overlaid, as [`LineChart`]s with equal axis scales.
+
+// `!(a <= b)` is deliberate: NaN bounds skip the fit.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use nalgebra::Vector3;
+
+use super::{LegendPosition, LineChart, LineStyle, Series};
+use crate::kinematics::{Hardpoints, Pose};
+
+type V3 = Vector3<f64>;
+
+/// Points of the wheel circle (centre H, unit spin axis s, radius r).
+fn wheel_outline(h: &V3, s: &V3, r: f64) -> Vec<V3> {
+    // Two unit vectors spanning the wheel plane.
+    let helper = if s.z.abs() < 0.9 { V3::z() } else { V3::x() };
+    let u = (helper - s * helper.dot(s)).normalize();
+    let w = s.cross(&u);
+    (0..=72)
+        .map(|i| {
+            let a = i as f64 / 72.0 * std::f64::consts::TAU;
+            h + (u * a.cos() + w * a.sin()) * r
+        })
+        .collect()
+}
+
+/// The segments of one pose: arms, upright, tie rod, spin axis, spring
+/// and the wheel outline.
+fn segments(hp: &Hardpoints, p: &Pose, radius: f64) -> Vec<Vec<V3>> {
+    let (b, e, g) = (p.lower_ball_joint, p.upper_ball_joint, p.tie_rod_outer);
+    let mut out = vec![
+        vec![hp.lower_front_pivot, b, hp.lower_rear_pivot],
+        vec![hp.upper_front_pivot, e, hp.upper_rear_pivot],
+        vec![b, e, g, b],
+        vec![p.tie_rod_inner, g],
+        vec![p.spindle_point, p.wheel_center],
+        wheel_outline(&p.wheel_center, &p.spin_axis, radius),
+    ];
+    if let (Some(l), Some(u)) = (p.spring_lower, hp.spring_upper) {
+        out.push(vec![l, u]);
+    }
+    out
+}
+
+/// Axis ranges around all points of `chart` with the same mm per pixel on
+/// both axes, for a panel of `panel_px` pixels (the plot area estimated as
+/// in [`super::write_panels`]: 110 px less each way).
+fn equal_scale_ranges(chart: &mut LineChart, panel_px: (u32, u32)) {
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for (x, y) in chart.series.iter().flat_map(|s| s.points.iter()) {
+        x0 = x0.min(*x);
+        x1 = x1.max(*x);
+        y0 = y0.min(*y);
+        y1 = y1.max(*y);
+    }
+    if !(x0 <= x1 && y0 <= y1) {
+        return;
+    }
+    let pad = 0.05 * (x1 - x0).max(y1 - y0).max(1.0);
+    let (x0, x1, y0, y1) = (x0 - pad, x1 + pad, y0 - pad, y1 + pad);
+    let ratio = (panel_px.0 as f64 - 110.0).max(1.0) / (panel_px.1 as f64 - 110.0).max(1.0);
+    let (xs, ys) = (x1 - x0, y1 - y0);
+    let (xs, ys) = if xs / ys < ratio {
+        (ys * ratio, ys)
+    } else {
+        (xs, xs / ratio)
+    };
+    let (xm, ym) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+    chart.x_range = Some((xm - xs / 2.0, xm + xs / 2.0));
+    chart.y_range = Some((ym - ys / 2.0, ym + ys / 2.0));
+}
+
+/// Front (y-z) and side (x-z) views of `poses` (label, pose), each pose in
+/// its own colour; the first is drawn solid, the others dashed. The views
+/// are scaled equally on both axes for panels of `panel_px` pixels.
+pub fn linkage_views(
+    title: &str,
+    hp: &Hardpoints,
+    radius_mm: f64,
+    poses: &[(&str, Pose)],
+    panel_px: (u32, u32),
+) -> [LineChart; 2] {
+    let mut front = LineChart::new(
+        format!("{title}: front view"),
+        "y (mm, outboard)",
+        "z (mm, up)",
+    );
+    let mut side = LineChart::new(
+        format!("{title}: side view"),
+        "x (mm, rearward)",
+        "z (mm, up)",
+    );
+    for (n, (label, pose)) in poses.iter().enumerate() {
+        let style = if n == 0 {
+            LineStyle::Solid
+        } else {
+            LineStyle::Dashed
+        };
+        for (i, seg) in segments(hp, pose, radius_mm).iter().enumerate() {
+            let name = if i == 0 {
+                label.to_string()
+            } else {
+                String::new()
+            };
+            front.series.push(
+                Series::new(name.clone(), seg.iter().map(|v| (v.y, v.z)).collect())
+                    .color(n)
+                    .style(style),
+            );
+            side.series.push(
+                Series::new(name, seg.iter().map(|v| (v.x, v.z)).collect())
+                    .color(n)
+                    .style(style),
+            );
+        }
+        // The contact point.
+        let k = pose.contact_point;
+        front.series.push(
+            Series::new("", vec![(k.y, k.z)])
+                .color(n)
+                .style(LineStyle::Markers),
+        );
+        side.series.push(
+            Series::new("", vec![(k.x, k.z)])
+                .color(n)
+                .style(LineStyle::Markers),
+        );
+    }
+    for chart in [&mut front, &mut side] {
+        equal_scale_ranges(chart, panel_px);
+        chart.equal_aspect = true;
+        chart.legend = LegendPosition::UpperLeft;
+    }
+    [front, side]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wheel_outline_is_a_circle_in_the_wheel_plane() {
+        let h = V3::new(0.0, 622.0, 0.0);
+        let s = V3::new(0.1, 1.0, -0.05).normalize();
+        for p in wheel_outline(&h, &s, 300.0) {
+            assert!(((p - h).norm() - 300.0).abs() < 1e-9);
+            assert!((p - h).dot(&s).abs() < 1e-9);
+        }
+    }
+}
