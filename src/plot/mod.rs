@@ -233,6 +233,27 @@ fn fitted_range(values: impl Iterator<Item = f64>, log: bool) -> Option<(f64, f6
     Some((lo - pad, hi + pad))
 }
 
+/// An axis tick label: at most six decimals, trailing zeros dropped, no
+/// "-0" (tick positions like -1e-17 are round-off of 0); scientific
+/// notation for other very small or large magnitudes.
+pub fn tick_label(v: f64) -> String {
+    let a = v.abs();
+    if a < 1e-9 {
+        return "0".to_string();
+    }
+    if !(1e-3..1e6).contains(&a) {
+        let s = format!("{v:e}");
+        return s;
+    }
+    let s = format!("{v:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" || s.is_empty() {
+        "0".to_string()
+    } else {
+        s.to_string()
+    }
+}
+
 fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Result<(), String> {
     let x_range = chart
         .x_range
@@ -283,6 +304,8 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
         ($ctx:expr) => {{
             let mut ctx = $ctx;
             ctx.configure_mesh()
+                .x_label_formatter(&|v| tick_label(*v))
+                .y_label_formatter(&|v| tick_label(*v))
                 .x_desc(&chart.x_label)
                 .y_desc(&chart.y_label)
                 .label_style((FONT, label_size))
@@ -398,6 +421,16 @@ mod tests {
         let bytes = std::fs::read(&path).unwrap();
         assert_eq!(&bytes[1..4], b"PNG");
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn tick_labels_are_short_and_never_negative_zero() {
+        assert_eq!(tick_label(-0.0), "0");
+        assert_eq!(tick_label(-1.3e-17), "0");
+        assert_eq!(tick_label(0.30000000000000004), "0.3");
+        assert_eq!(tick_label(-0.0000001), "-1e-7");
+        assert_eq!(tick_label(20.0), "20");
+        assert_eq!(tick_label(0.0025), "0.0025");
     }
 
     #[test]
