@@ -6,5 +6,6 @@
 //! never prints and never exits; the `ridesim` binary does both.
 
 pub mod io;
+pub mod optimize;
 pub mod plot;
 pub mod progress;

@@ -1,0 +1,259 @@
+//! The shared machinery of both methods: the evaluation cache (identical
+//! chromosomes are evaluated once), parallel evaluation with rayon, the
+//! archive of non-dominated designs, the best design and the per-generation
+//! history; and [`optimize`], the entry point.
+
+use std::collections::{HashMap, HashSet};
+
+use rayon::prelude::*;
+
+use super::encoding::{Chromosome, Encoding};
+use super::pareto::ParetoArchive;
+use super::problem::{Evaluation, Problem};
+use super::settings::{Method, Settings};
+use super::{ga, nsga2, OptimizeError};
+use crate::progress::Progress;
+
+/// One evaluated design.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Individual {
+    pub chromosome: Chromosome,
+    /// The decoded variable values (eq. 5).
+    pub x: Vec<f64>,
+    pub evaluation: Evaluation,
+}
+
+/// Statistics of one generation's population.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GenerationStats {
+    /// 1 = the random initial population.
+    pub generation: usize,
+    /// Unique designs evaluated so far (cache misses).
+    pub unique_evaluations: usize,
+    /// Feasible members of this generation.
+    pub feasible: usize,
+    /// Lowest summary objective (see [`RunResult::summary`]) among the
+    /// feasible members; `None` when none is feasible.
+    pub best: Option<f64>,
+    /// Mean summary objective of the feasible members.
+    pub mean: Option<f64>,
+    /// Lowest summary objective of every design evaluated so far.
+    pub best_so_far: Option<f64>,
+}
+
+/// Why a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StopReason {
+    GenerationLimit,
+    /// The GA's fitness-within-tolerance test passed at this generation.
+    Converged {
+        generation: usize,
+    },
+}
+
+/// The outcome of a run.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    pub settings: Settings,
+    pub objective_names: Vec<String>,
+    /// The importance `c_j` of each objective (all 1 unless set).
+    pub importance: Vec<f64>,
+    /// The feasible design with the lowest summary objective of all designs
+    /// evaluated (the first found on ties); `None` if none was feasible.
+    pub best: Option<Individual>,
+    /// The method's front: for NSGA-II the feasible members of rank 1 of
+    /// the final population, for the GA the non-dominated feasible members
+    /// of the final population; without duplicates, sorted by objective 1.
+    pub front: Vec<Individual>,
+    /// Every non-dominated feasible design evaluated, in order of discovery.
+    pub archive: Vec<Individual>,
+    pub final_population: Vec<Individual>,
+    pub history: Vec<GenerationStats>,
+    /// Designs actually evaluated (the cache removes repeats).
+    pub unique_evaluations: usize,
+    /// Designs asked for (population times generations run).
+    pub requested_evaluations: usize,
+    pub stop: StopReason,
+}
+
+/// The summary objective `S = sum_j c_j f_j / sum_j c_j`: the
+/// importance-weighted mean of the (normalized) objectives, the number a
+/// run reports as "the objective" and minimizes in its choice of `best`.
+pub fn summary_objective(importance: &[f64], f: &[f64]) -> f64 {
+    let total: f64 = importance.iter().sum();
+    importance.iter().zip(f).map(|(c, v)| c * v).sum::<f64>() / total
+}
+
+impl RunResult {
+    /// The summary objective of an objective vector (see [`summary_objective`]).
+    pub fn summary(&self, f: &[f64]) -> f64 {
+        summary_objective(&self.importance, f)
+    }
+}
+
+/// Evaluates chromosomes through a cache, in parallel, and keeps the archive
+/// and the best design. Everything order-dependent happens sequentially in
+/// population order, so the result does not depend on the thread count.
+pub(crate) struct Evaluator<'a, P: Problem + ?Sized> {
+    problem: &'a P,
+    pub encoding: &'a Encoding,
+    settings: &'a Settings,
+    names: Vec<String>,
+    objectives: usize,
+    importance: Vec<f64>,
+    cache: HashMap<Chromosome, Evaluation>,
+    archive: ParetoArchive<Individual>,
+    best: Option<(f64, Individual)>,
+    pub requested: usize,
+}
+
+impl<'a, P: Problem + ?Sized> Evaluator<'a, P> {
+    pub fn new(
+        problem: &'a P,
+        encoding: &'a Encoding,
+        settings: &'a Settings,
+        names: Vec<String>,
+    ) -> Self {
+        let importance = settings.importance(names.len());
+        Evaluator {
+            problem,
+            encoding,
+            settings,
+            names,
+            objectives: importance.len(),
+            importance,
+            cache: HashMap::new(),
+            archive: ParetoArchive::new(),
+            best: None,
+            requested: 0,
+        }
+    }
+
+    /// The evaluations of `population`, in order; new designs are evaluated
+    /// in parallel, known ones come from the cache.
+    pub fn evaluate(&mut self, population: &[Chromosome]) -> Vec<Evaluation> {
+        self.requested += population.len();
+        let mut seen = HashSet::new();
+        let fresh: Vec<&Chromosome> = population
+            .iter()
+            .filter(|c| !self.cache.contains_key(*c) && seen.insert(*c))
+            .collect();
+        let (problem, encoding, m) = (self.problem, self.encoding, self.objectives);
+        let results: Vec<(Vec<f64>, Evaluation)> = fresh
+            .par_iter()
+            .map(|c| {
+                let x = encoding.decode(c);
+                let e = problem.evaluate(&x).sanitized(m);
+                (x, e)
+            })
+            .collect();
+        for (c, (x, e)) in fresh.into_iter().zip(results) {
+            if let Evaluation::Feasible(f) = &e {
+                let ind = Individual {
+                    chromosome: c.clone(),
+                    x,
+                    evaluation: e.clone(),
+                };
+                let s = summary_objective(&self.importance, f);
+                if self.best.as_ref().is_none_or(|(b, _)| s < *b) {
+                    self.best = Some((s, ind.clone()));
+                }
+                self.archive.offer(f, ind);
+            }
+            self.cache.insert(c.clone(), e);
+        }
+        population.iter().map(|c| self.cache[c].clone()).collect()
+    }
+
+    pub fn unique(&self) -> usize {
+        self.cache.len()
+    }
+
+    pub fn best_summary(&self) -> Option<f64> {
+        self.best.as_ref().map(|b| b.0)
+    }
+
+    /// Statistics of a population whose evaluations are `evals`.
+    pub fn stats(&self, generation: usize, evals: &[Evaluation]) -> GenerationStats {
+        let s: Vec<f64> = evals
+            .iter()
+            .filter_map(|e| e.objectives())
+            .map(|f| summary_objective(&self.importance, f))
+            .collect();
+        GenerationStats {
+            generation,
+            unique_evaluations: self.unique(),
+            feasible: s.len(),
+            best: s.iter().copied().reduce(f64::min),
+            mean: (!s.is_empty()).then(|| s.iter().sum::<f64>() / s.len() as f64),
+            best_so_far: self.best_summary(),
+        }
+    }
+
+    /// Wraps up: `population` and its evaluations become the final
+    /// population, `front` (indices into it) the method's front.
+    pub fn finish(
+        self,
+        population: Vec<Chromosome>,
+        evals: Vec<Evaluation>,
+        front: &[usize],
+        history: Vec<GenerationStats>,
+        stop: StopReason,
+    ) -> RunResult {
+        let final_population: Vec<Individual> = population
+            .into_iter()
+            .zip(evals)
+            .map(|(chromosome, evaluation)| Individual {
+                x: self.encoding.decode(&chromosome),
+                chromosome,
+                evaluation,
+            })
+            .collect();
+        let mut seen = HashSet::new();
+        let mut front: Vec<Individual> = front
+            .iter()
+            .map(|&i| &final_population[i])
+            .filter(|ind| ind.evaluation.is_feasible() && seen.insert(ind.chromosome.clone()))
+            .cloned()
+            .collect();
+        let key = |ind: &Individual| ind.evaluation.objectives().map_or(f64::INFINITY, |f| f[0]);
+        front.sort_by(|a, b| key(a).total_cmp(&key(b)));
+        RunResult {
+            settings: self.settings.clone(),
+            objective_names: self.names,
+            importance: self.importance.clone(),
+            best: self.best.map(|b| b.1),
+            front,
+            archive: self
+                .archive
+                .into_entries()
+                .into_iter()
+                .map(|e| e.1)
+                .collect(),
+            final_population,
+            history,
+            unique_evaluations: self.cache.len(),
+            requested_evaluations: self.requested,
+            stop,
+        }
+    }
+}
+
+/// Runs the configured method on `problem` over the chromosomes of
+/// `encoding`. Deterministic for a given seed, whatever rayon's thread
+/// count: all random draws happen in the calling thread.
+pub fn optimize<P: Problem + ?Sized>(
+    problem: &P,
+    encoding: &Encoding,
+    settings: &Settings,
+    progress: &dyn Progress,
+) -> Result<RunResult, OptimizeError> {
+    let names = problem.objective_names();
+    settings.validate(names.len())?;
+    let result = match settings.method {
+        Method::Ga => ga::run(problem, encoding, settings, names, progress),
+        Method::Nsga2 => nsga2::run(problem, encoding, settings, names, progress),
+    };
+    progress.finish();
+    Ok(result)
+}

@@ -1,0 +1,228 @@
+//! The paper's GA (section 3.1, Steps 1-7): a random initial population;
+//! each generation draws new objective weights (Step 2), scalarizes the
+//! objectives, selects parents by tournaments of three, recombines pairs with
+//! probability 0.8, flips bits with probability 1 %, and carries the best
+//! member over unchanged (elitism). It stops at the generation limit or when
+//! every member's fitness lies within 4 % of the best's.
+//!
+//! Infeasible designs are penalized, never dropped: any infeasible design
+//! ranks below every feasible one, and of two infeasible designs the smaller
+//! violation ranks higher (Deb's parameter-free penalty, 2000).
+
+use std::cmp::Ordering;
+
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
+
+use super::encoding::{Chromosome, Encoding};
+use super::engine::{Evaluator, GenerationStats, RunResult, StopReason};
+use super::operators::{crossover, mutate, random_chromosome};
+use super::pareto::dominates;
+use super::problem::{Evaluation, Problem};
+use super::settings::{Settings, Weighting};
+use crate::progress::Progress;
+
+/// The penalized fitness of one member: (infeasible?, value), value = the
+/// weighted objective sum if feasible, else the violation. Smaller is better.
+#[derive(Debug, Clone, Copy)]
+struct Fitness {
+    infeasible: bool,
+    value: f64,
+}
+
+impl Fitness {
+    fn of(e: &Evaluation, weights: &[f64]) -> Fitness {
+        match e {
+            Evaluation::Feasible(f) => Fitness {
+                infeasible: false,
+                value: weights.iter().zip(f).map(|(w, v)| w * v).sum(),
+            },
+            Evaluation::Infeasible { violation, .. } => Fitness {
+                infeasible: true,
+                value: *violation,
+            },
+        }
+    }
+
+    fn cmp(&self, other: &Fitness) -> Ordering {
+        self.infeasible
+            .cmp(&other.infeasible)
+            .then(self.value.total_cmp(&other.value))
+    }
+}
+
+/// This generation's scalarization weights (sum 1).
+fn draw_weights(rng: &mut Pcg64, weighting: Weighting, importance: &[f64]) -> Vec<f64> {
+    let raw: Vec<f64> = match weighting {
+        // r in (0, 1]: never all zero.
+        Weighting::Random => importance
+            .iter()
+            .map(|c| c * (1.0 - rng.random::<f64>()))
+            .collect(),
+        Weighting::Fixed => importance.to_vec(),
+    };
+    let total: f64 = raw.iter().sum();
+    raw.into_iter().map(|w| w / total).collect()
+}
+
+/// The paper's stop test: all members feasible and `|F_i - F_best| <= tol |F_best|`.
+fn converged(fitness: &[Fitness], tol: f64) -> bool {
+    if fitness.iter().any(|f| f.infeasible) {
+        return false;
+    }
+    let best = fitness
+        .iter()
+        .map(|f| f.value)
+        .fold(f64::INFINITY, f64::min);
+    fitness
+        .iter()
+        .all(|f| (f.value - best).abs() <= tol * best.abs())
+}
+
+/// Index of the winner of a tournament of `size` members drawn uniformly
+/// with replacement (the first drawn wins ties).
+fn tournament(rng: &mut Pcg64, fitness: &[Fitness], size: usize) -> usize {
+    let mut winner = rng.random_range(0..fitness.len());
+    for _ in 1..size {
+        let c = rng.random_range(0..fitness.len());
+        if fitness[c].cmp(&fitness[winner]) == Ordering::Less {
+            winner = c;
+        }
+    }
+    winner
+}
+
+pub(crate) fn run<P: Problem + ?Sized>(
+    problem: &P,
+    encoding: &Encoding,
+    settings: &Settings,
+    names: Vec<String>,
+    progress: &dyn Progress,
+) -> RunResult {
+    let mut rng = Pcg64::seed_from_u64(settings.seed);
+    let n = settings.population;
+    let importance = settings.importance(names.len());
+    let mut eval = Evaluator::new(problem, encoding, settings, names);
+    progress.start(settings.generations as u64, "GA generations");
+
+    // Step 1: a random initial population.
+    let mut population: Vec<Chromosome> = (0..n)
+        .map(|_| random_chromosome(&mut rng, encoding.total_bits()))
+        .collect();
+    let mut evals = eval.evaluate(&population);
+    let mut history: Vec<GenerationStats> = Vec::with_capacity(settings.generations);
+    let mut stop = StopReason::GenerationLimit;
+
+    for generation in 1..=settings.generations {
+        // Step 2: new weights; Step 3: fitness.
+        let weights = draw_weights(&mut rng, settings.weighting, &importance);
+        let fitness: Vec<Fitness> = evals.iter().map(|e| Fitness::of(e, &weights)).collect();
+        history.push(eval.stats(generation, &evals));
+        progress.advance(1);
+        if let Some(tol) = settings.convergence_tolerance {
+            if converged(&fitness, tol) {
+                stop = StopReason::Converged { generation };
+                break;
+            }
+        }
+        if generation == settings.generations {
+            break;
+        }
+        // Elitism: the best member survives unchanged (first on ties).
+        let elite = (0..n)
+            .reduce(|a, b| {
+                if fitness[b].cmp(&fitness[a]) == Ordering::Less {
+                    b
+                } else {
+                    a
+                }
+            })
+            .unwrap_or(0);
+        let mut next = Vec::with_capacity(n);
+        next.push(population[elite].clone());
+        // Steps 4-6: tournaments, crossover, mutation.
+        while next.len() < n {
+            let mut a =
+                population[tournament(&mut rng, &fitness, settings.tournament_size)].clone();
+            let mut b =
+                population[tournament(&mut rng, &fitness, settings.tournament_size)].clone();
+            if rng.random_bool(settings.crossover_probability) {
+                crossover(&mut rng, settings.crossover, &mut a, &mut b);
+            }
+            mutate(&mut rng, settings.mutation_probability, &mut a);
+            next.push(a);
+            if next.len() < n {
+                mutate(&mut rng, settings.mutation_probability, &mut b);
+                next.push(b);
+            }
+        }
+        population = next;
+        evals = eval.evaluate(&population);
+    }
+
+    // The GA's front: non-dominated feasible members of the final population.
+    let front: Vec<usize> = (0..population.len())
+        .filter(|&i| {
+            evals[i].objectives().is_some_and(|fi| {
+                !evals
+                    .iter()
+                    .any(|e| e.objectives().is_some_and(|fj| dominates(fj, fi)))
+            })
+        })
+        .collect();
+    eval.finish(population, evals, &front, history, stop)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weights_sum_to_one_and_follow_importance_when_fixed() {
+        let mut rng = Pcg64::seed_from_u64(1);
+        let w = draw_weights(&mut rng, Weighting::Fixed, &[1.0, 3.0]);
+        assert_eq!(w, vec![0.25, 0.75]);
+        for _ in 0..100 {
+            let w = draw_weights(&mut rng, Weighting::Random, &[1.0, 1.0, 2.0]);
+            assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+            assert!(w.iter().all(|&x| x > 0.0));
+        }
+    }
+
+    #[test]
+    fn convergence_test_is_relative_to_the_best() {
+        let f = |v: &[f64]| -> Vec<Fitness> {
+            v.iter()
+                .map(|&value| Fitness {
+                    infeasible: false,
+                    value,
+                })
+                .collect()
+        };
+        assert!(converged(&f(&[1.0, 1.04, 1.02]), 0.04));
+        assert!(!converged(&f(&[1.0, 1.041]), 0.04));
+        let mut g = f(&[1.0, 1.0]);
+        g[1].infeasible = true;
+        assert!(
+            !converged(&g, 0.04),
+            "an infeasible member blocks convergence"
+        );
+    }
+
+    #[test]
+    fn tournament_of_the_whole_population_size_prefers_feasible() {
+        let fit = vec![
+            Fitness {
+                infeasible: true,
+                value: 0.0,
+            },
+            Fitness {
+                infeasible: false,
+                value: 5.0,
+            },
+        ];
+        let mut rng = Pcg64::seed_from_u64(2);
+        // With 40 draws the chance of never drawing index 1 is 2^-40.
+        assert_eq!(tournament(&mut rng, &fit, 40), 1);
+    }
+}

@@ -1,0 +1,35 @@
+//! Hardpoint optimization (the paper's sections 3.1-3.2) and beyond.
+//!
+//! A generic engine over an objective callback ([`Problem`]): the binary
+//! encoding of eq. (5) ([`encoding`]), the paper's GA ([`Method::Ga`]) and
+//! NSGA-II ([`Method::Nsga2`]), an evaluation cache, parallel evaluation with
+//! rayon (reproducible for any thread count: every random draw comes from one
+//! `Pcg64` in the calling thread) and an archive of every non-dominated design
+//! found.
+
+pub mod encoding;
+pub mod engine;
+mod ga;
+mod nsga2;
+pub mod operators;
+pub mod pareto;
+pub mod problem;
+pub mod settings;
+
+pub use encoding::{Chromosome, Encoding, Variable};
+pub use engine::{optimize, summary_objective, GenerationStats, Individual, RunResult, StopReason};
+pub use pareto::hypervolume_2d;
+pub use problem::{Evaluation, Problem};
+pub use settings::{Crossover, Method, Settings, Weighting};
+
+/// A bad optimization setting or design variable.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum OptimizeError {
+    /// `key` has the bad `value`; `expected` says what is accepted.
+    #[error("{key} = {value}: expected {expected}")]
+    Setting {
+        key: String,
+        value: String,
+        expected: String,
+    },
+}

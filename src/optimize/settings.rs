@@ -1,0 +1,206 @@
+//! Settings of the optimization engine (GA and NSGA-II), with the paper's
+//! defaults (section 3.1) and validation.
+
+use super::OptimizeError;
+
+/// The search method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// The paper's GA: tournament of three, crossover, bit mutation, elitism,
+    /// objectives scalarized with weights drawn anew each generation.
+    Ga,
+    /// NSGA-II (Deb et al. 2002) on the same binary encoding and operators.
+    Nsga2,
+}
+
+impl Method {
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Ga => "ga",
+            Method::Nsga2 => "nsga2",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Method> {
+        match name {
+            "ga" => Some(Method::Ga),
+            "nsga2" => Some(Method::Nsga2),
+            _ => None,
+        }
+    }
+}
+
+/// How two parent chromosomes are recombined.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Crossover {
+    /// One cut point, uniform over the chromosome's interior bit boundaries;
+    /// the tails are exchanged (the paper's default).
+    SinglePoint,
+    /// Two cut points; the middle part is exchanged.
+    TwoPoint,
+    /// Each bit exchanged with probability 1/2.
+    Uniform,
+}
+
+impl Crossover {
+    pub fn name(self) -> &'static str {
+        match self {
+            Crossover::SinglePoint => "single-point",
+            Crossover::TwoPoint => "two-point",
+            Crossover::Uniform => "uniform",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Crossover> {
+        match name {
+            "single-point" => Some(Crossover::SinglePoint),
+            "two-point" => Some(Crossover::TwoPoint),
+            "uniform" => Some(Crossover::Uniform),
+            _ => None,
+        }
+    }
+}
+
+/// How the GA turns several objectives into one fitness.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Weighting {
+    /// The paper's Step 2: each generation draws `r_j ~ U(0, 1)` per
+    /// objective; the weights are `c_j r_j / sum_k c_k r_k` (`c` = the
+    /// objective weights of [`Settings::objective_weights`]).
+    Random,
+    /// Constant weights `c_j / sum_k c_k`.
+    Fixed,
+}
+
+impl Weighting {
+    pub fn name(self) -> &'static str {
+        match self {
+            Weighting::Random => "random",
+            Weighting::Fixed => "fixed",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Weighting> {
+        match name {
+            "random" => Some(Weighting::Random),
+            "fixed" => Some(Weighting::Fixed),
+            _ => None,
+        }
+    }
+}
+
+/// Engine settings. [`Settings::default`] is the paper's GA.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    pub method: Method,
+    /// Members per generation (>= 2).
+    pub population: usize,
+    /// Generations evaluated, the random initial one included (>= 1): a run
+    /// asks for at most `population * generations` evaluations.
+    pub generations: usize,
+    pub crossover: Crossover,
+    /// Probability that a selected pair is recombined (else copied), 0..=1.
+    pub crossover_probability: f64,
+    /// Probability that each bit of a child flips, 0..=1.
+    pub mutation_probability: f64,
+    /// GA tournament size (the paper: 3). NSGA-II always uses binary tournaments.
+    pub tournament_size: usize,
+    /// GA stop: the run ends after a generation in which every member is
+    /// feasible and every member's fitness `F_i` satisfies
+    /// `|F_i - F_best| <= tol * |F_best|` (the paper's "within 4 %").
+    /// `None` disables it. Not used by NSGA-II.
+    pub convergence_tolerance: Option<f64>,
+    pub weighting: Weighting,
+    /// Importance `c_j > 0` of each objective; empty = all 1.
+    pub objective_weights: Vec<f64>,
+    /// Seed of the run's single `Pcg64` stream.
+    pub seed: u64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            method: Method::Ga,
+            population: 100,
+            generations: 200,
+            crossover: Crossover::SinglePoint,
+            crossover_probability: 0.8,
+            mutation_probability: 0.01,
+            tournament_size: 3,
+            convergence_tolerance: Some(0.04),
+            weighting: Weighting::Random,
+            objective_weights: Vec::new(),
+            seed: 1,
+        }
+    }
+}
+
+fn bad(key: &str, value: impl ToString, expected: &str) -> OptimizeError {
+    OptimizeError::Setting {
+        key: key.to_string(),
+        value: value.to_string(),
+        expected: expected.to_string(),
+    }
+}
+
+impl Settings {
+    /// Checks every setting against `objectives` objectives; the error names
+    /// the setting, its value and what is expected.
+    pub fn validate(&self, objectives: usize) -> Result<(), OptimizeError> {
+        if self.population < 2 {
+            return Err(bad("population", self.population, "an integer >= 2"));
+        }
+        if self.generations < 1 {
+            return Err(bad("generations", self.generations, "an integer >= 1"));
+        }
+        let p = self.crossover_probability;
+        if !(0.0..=1.0).contains(&p) {
+            return Err(bad("crossover_probability", p, "a probability in 0..=1"));
+        }
+        let p = self.mutation_probability;
+        if !(0.0..=1.0).contains(&p) {
+            return Err(bad("mutation_probability", p, "a probability in 0..=1"));
+        }
+        if self.tournament_size < 1 {
+            return Err(bad(
+                "tournament_size",
+                self.tournament_size,
+                "an integer >= 1",
+            ));
+        }
+        if let Some(t) = self.convergence_tolerance {
+            if !(t.is_finite() && t >= 0.0) {
+                return Err(bad("convergence_tolerance", t, "a finite number >= 0"));
+            }
+        }
+        if objectives == 0 {
+            return Err(bad("objectives", "none", "at least one objective"));
+        }
+        if !self.objective_weights.is_empty() {
+            if self.objective_weights.len() != objectives {
+                return Err(bad(
+                    "objective weights",
+                    self.objective_weights.len(),
+                    &format!("one weight per objective ({objectives})"),
+                ));
+            }
+            if let Some(w) = self
+                .objective_weights
+                .iter()
+                .find(|w| !(w.is_finite() && **w > 0.0))
+            {
+                return Err(bad("objective weight", w, "a finite number > 0"));
+            }
+        }
+        Ok(())
+    }
+
+    /// The importance of each of `objectives` objectives (all 1 when unset).
+    pub fn importance(&self, objectives: usize) -> Vec<f64> {
+        if self.objective_weights.is_empty() {
+            vec![1.0; objectives]
+        } else {
+            self.objective_weights.clone()
+        }
+    }
+}
