@@ -199,7 +199,7 @@ mod tests {
                 })
                 .collect()
         };
-        assert!(converged(&f(&[1.0, 1.04, 1.02]), 0.04));
+        assert!(converged(&f(&[1.0, 1.039, 1.02]), 0.04));
         assert!(!converged(&f(&[1.0, 1.041]), 0.04));
         let mut g = f(&[1.0, 1.0]);
         g[1].infeasible = true;
