@@ -4,6 +4,8 @@
 //! Charts are described as data ([`LineChart`], [`Series`]) by the modules
 //! that own the numbers and drawn here. Files are written atomically.
 
+pub mod heatmap;
+
 use std::path::Path;
 use std::sync::Once;
 

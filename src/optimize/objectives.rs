@@ -1,0 +1,178 @@
+//! Suspension objectives and sensitivity responses: a bump-sweep quantity
+//! (CONVENTIONS §1) and a measure of it, the range (max - min over the
+//! sweep, the paper's "variation") or the static value (at the design
+//! position). Named like the bump.csv column with the measure inserted
+//! before the unit: `toe_range_deg`, `camber_static_deg`, `motion_ratio_range`.
+
+use crate::kinematics::{BumpSweep, Quantity};
+
+/// Which number of a quantity's bump curve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Measure {
+    /// max - min over the bump sweep.
+    Range,
+    /// The value at the design position (travel 0).
+    Static,
+}
+
+impl Measure {
+    pub const ALL: [Measure; 2] = [Measure::Range, Measure::Static];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Measure::Range => "range",
+            Measure::Static => "static",
+        }
+    }
+}
+
+/// A quantity and a measure of it: one number per bump sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Response {
+    pub quantity: Quantity,
+    pub measure: Measure,
+}
+
+impl Response {
+    pub const fn new(quantity: Quantity, measure: Measure) -> Response {
+        Response { quantity, measure }
+    }
+
+    /// `toe_deg` + range -> `toe_range_deg`; a name without a unit gets the
+    /// measure appended (`motion_ratio_range`).
+    pub fn name(&self) -> String {
+        let q = self.quantity.name();
+        let m = self.measure.name();
+        for unit in ["_deg", "_mm"] {
+            if let Some(stem) = q.strip_suffix(unit) {
+                return format!("{stem}_{m}{unit}");
+            }
+        }
+        format!("{q}_{m}")
+    }
+
+    /// The response named `name`, if any.
+    pub fn from_name(name: &str) -> Option<Response> {
+        Self::all().into_iter().find(|r| r.name() == name)
+    }
+
+    /// Every response: each bump quantity with each measure.
+    pub fn all() -> Vec<Response> {
+        Quantity::ALL
+            .iter()
+            .flat_map(|&q| Measure::ALL.iter().map(move |&m| Response::new(q, m)))
+            .collect()
+    }
+
+    /// The value over a sweep; `None` where the quantity is not defined
+    /// (spring quantities of a design without a spring).
+    pub fn value(&self, sweep: &BumpSweep) -> Option<f64> {
+        match self.measure {
+            Measure::Range => sweep.range(self.quantity),
+            Measure::Static => sweep.static_value(self.quantity),
+        }
+    }
+
+    /// A short header for tables and plots, e.g. `toe range (deg)`.
+    pub fn label(&self) -> String {
+        let l = self.quantity.label();
+        match l.rsplit_once(" (") {
+            Some((stem, unit)) => format!("{stem} {} ({unit}", self.measure.name()),
+            None => format!("{l} {}", self.measure.name()),
+        }
+    }
+}
+
+/// The default sensitivity responses: ranges and static values of toe,
+/// camber, KPI and caster (the paper's Table 2 columns, as ranges and statics).
+pub fn default_sensitivity_responses() -> Vec<Response> {
+    let q = [Quantity::Toe, Quantity::Camber, Quantity::Kpi, Quantity::Caster];
+    let mut v: Vec<Response> = q.iter().map(|&q| Response::new(q, Measure::Range)).collect();
+    v.extend(q.iter().map(|&q| Response::new(q, Measure::Static)));
+    v
+}
+
+/// The smallest normalizer of an objective, in the quantity's unit (deg or
+/// mm): the paper design's caster range is 0.006 deg, which would otherwise
+/// blow its normalized objective up 170-fold.
+pub const DEFAULT_NORMALIZER_FLOOR: f64 = 0.1;
+
+/// One objective of the optimization: minimize `|response - target|`,
+/// divided by the original design's value of the same (never less than
+/// `normalizer_floor`), times the importance `weight`.
+///
+/// Without a target a range is driven to 0 and a static value is held at
+/// the original design's value (a deviation of `normalizer_floor` then
+/// counts as 1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjectiveSpec {
+    pub response: Response,
+    /// Importance `c_j > 0` in the scalarization (default 1).
+    pub weight: f64,
+    /// The value to reach; `None` = 0 for a range, the original design's
+    /// value for a static value.
+    pub target: Option<f64>,
+    pub normalizer_floor: f64,
+}
+
+impl ObjectiveSpec {
+    pub fn new(response: Response) -> ObjectiveSpec {
+        ObjectiveSpec {
+            response,
+            weight: 1.0,
+            target: None,
+            normalizer_floor: DEFAULT_NORMALIZER_FLOOR,
+        }
+    }
+
+    pub fn name(&self) -> String {
+        self.response.name()
+    }
+
+    /// The target for a design whose original response value is `original`.
+    pub fn target_for(&self, original: f64) -> f64 {
+        self.target.unwrap_or(match self.response.measure {
+            Measure::Range => 0.0,
+            Measure::Static => original,
+        })
+    }
+}
+
+/// The paper's objectives: the ranges of toe and camber over the bump sweep.
+pub fn paper_objectives() -> Vec<ObjectiveSpec> {
+    vec![
+        ObjectiveSpec::new(Response::new(Quantity::Toe, Measure::Range)),
+        ObjectiveSpec::new(Response::new(Quantity::Camber, Measure::Range)),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_insert_the_measure_before_the_unit_and_parse_back() {
+        let r = Response::new(Quantity::Toe, Measure::Range);
+        assert_eq!(r.name(), "toe_range_deg");
+        assert_eq!(Response::new(Quantity::Camber, Measure::Static).name(), "camber_static_deg");
+        assert_eq!(Response::new(Quantity::MotionRatio, Measure::Range).name(), "motion_ratio_range");
+        for r in Response::all() {
+            assert_eq!(Response::from_name(&r.name()), Some(r));
+        }
+        assert_eq!(Response::from_name("toe_deg"), None);
+        assert_eq!(Response::new(Quantity::Kpi, Measure::Range).label(), "KPI range (deg)");
+    }
+
+    #[test]
+    fn default_targets() {
+        let range = ObjectiveSpec::new(Response::new(Quantity::Toe, Measure::Range));
+        assert_eq!(range.target_for(1.2), 0.0);
+        let stat = ObjectiveSpec::new(Response::new(Quantity::Kpi, Measure::Static));
+        assert_eq!(stat.target_for(9.5), 9.5);
+        let set = ObjectiveSpec {
+            target: Some(7.0),
+            ..stat
+        };
+        assert_eq!(set.target_for(9.5), 7.0);
+    }
+}

@@ -1,0 +1,368 @@
+//! The hardpoint optimization problem (the paper's section 3.2): design
+//! variables are hardpoint coordinates, objectives are measures of the bump
+//! curves, each normalized by the original design's value, and a design is
+//! feasible when it assembles over the whole bump sweep and, on a front
+//! axle, the whole steer sweep.
+
+use crate::kinematics::{Axle, BumpSweep, Design, KinematicsError, Linkage};
+use crate::progress::Progress;
+
+use super::config::{StudyConfig, VariableSpec};
+use super::encoding::{Encoding, Variable};
+use super::engine::{optimize, summary_objective, Individual, RunResult};
+use super::objectives::ObjectiveSpec;
+use super::problem::{Evaluation, Problem};
+use super::settings::Method;
+use super::OptimizeError;
+
+/// A study that cannot run on the given design and configuration.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    #[error("{key} = {value}: expected {expected}")]
+    Invalid {
+        key: String,
+        value: String,
+        expected: String,
+    },
+    #[error("design `{design}` cannot be analysed: {source}")]
+    Design {
+        design: String,
+        #[source]
+        source: KinematicsError,
+    },
+    #[error("sensitivity of `{variable}`: the design with {variable} moved by {offset_mm:+} mm cannot be analysed: {source}")]
+    Perturbed {
+        variable: String,
+        offset_mm: f64,
+        #[source]
+        source: KinematicsError,
+    },
+    #[error("response `{response}` is not defined for design `{design}` (a spring quantity of a design without a spring?)")]
+    Undefined { response: String, design: String },
+    #[error(transparent)]
+    Optimize(#[from] OptimizeError),
+    #[error("no feasible design found in {evaluations} evaluations: every candidate failed to assemble over the sweeps; narrow the variable bounds")]
+    NoFeasible { evaluations: usize },
+}
+
+/// Where each variable sits in a design.
+#[derive(Debug, Clone)]
+struct Slot {
+    point: String,
+    axis: usize,
+}
+
+/// The value of `point.axis` in `design`, if the design has that point.
+pub fn coordinate(design: &Design, spec: &VariableSpec) -> Option<f64> {
+    design
+        .hardpoints
+        .get(&spec.point)
+        .map(|p| p[spec.axis.index()])
+}
+
+/// Checks that each variable's point exists in `design` and its bounds are
+/// ordered; the encoding of the variables over their bounds.
+pub fn encoding_for(design: &Design, variables: &[VariableSpec]) -> Result<Encoding, StudyError> {
+    let mut vars = Vec::with_capacity(variables.len());
+    for (i, v) in variables.iter().enumerate() {
+        let value = coordinate(design, v).ok_or_else(|| StudyError::Invalid {
+            key: format!("variables[{i}].name"),
+            value: format!("\"{}\"", v.name()),
+            expected: format!("a hardpoint that design `{}` has (it has no {})", design.name, v.point),
+        })?;
+        let (lo, hi) = v.bounds(value);
+        if !(lo < hi) {
+            return Err(StudyError::Invalid {
+                key: format!("variables[{i}] ({}) bounds", v.name()),
+                value: format!("min {lo} mm, max {hi} mm"),
+                expected: "min < max (a given min_mm or max_mm on the wrong side of the design value?)".into(),
+            });
+        }
+        vars.push(Variable::new(v.name(), lo, hi, v.bits)?);
+    }
+    Ok(Encoding::new(vars)?)
+}
+
+/// `design` with each variable's coordinate set to `x`.
+fn apply(design: &Design, slots: &[Slot], x: &[f64]) -> Design {
+    let mut d = design.clone();
+    for (s, &v) in slots.iter().zip(x) {
+        if let Some(p) = d.hardpoints.get_mut(&s.point) {
+            p[s.axis] = v;
+        }
+    }
+    d
+}
+
+/// How far from feasible a failed design is: 3 when the linkage cannot even
+/// be built, 1..2 when the bump sweep breaks (less the farther it got), 0..1
+/// when only the steer sweep breaks.
+fn violation(e: &KinematicsError, bump_reach: f64, steer_reach: f64, in_steer: bool) -> f64 {
+    match e {
+        KinematicsError::CannotAssemble { travel_mm, rack_mm, .. }
+        | KinematicsError::CannotAssembleLeft { travel_mm, rack_mm, .. } => {
+            let (reached, reach) = if in_steer {
+                (rack_mm.abs(), steer_reach)
+            } else {
+                (travel_mm.abs(), bump_reach)
+            };
+            let missing = if reach > 0.0 { (1.0 - reached / reach).clamp(0.0, 1.0) } else { 1.0 };
+            (if in_steer { 0.0 } else { 1.0 }) + missing.max(1e-3)
+        }
+        _ => 3.0,
+    }
+}
+
+/// The raw (unnormalized) objective values of a bump sweep.
+fn raw_values(objectives: &[ObjectiveSpec], targets: &[f64], sweep: &BumpSweep) -> Option<Vec<f64>> {
+    objectives
+        .iter()
+        .zip(targets)
+        .map(|(o, t)| o.response.value(sweep).map(|v| (v - t).abs()))
+        .collect()
+}
+
+/// The optimization problem over one design.
+#[derive(Debug, Clone)]
+pub struct SuspensionProblem {
+    original: Design,
+    config: StudyConfig,
+    slots: Vec<Slot>,
+    encoding: Encoding,
+    targets: Vec<f64>,
+    normalizers: Vec<f64>,
+    original_raw: Vec<f64>,
+    bump_reach: f64,
+    steer_reach: f64,
+}
+
+impl SuspensionProblem {
+    /// Sets the problem up: the encoding, the original design's responses,
+    /// the targets and normalizers. The original design must itself be
+    /// feasible.
+    pub fn new(design: &Design, config: &StudyConfig) -> Result<SuspensionProblem, StudyError> {
+        let encoding = encoding_for(design, &config.variables)?;
+        let design_err = |source| StudyError::Design {
+            design: design.name.clone(),
+            source,
+        };
+        let linkage = Linkage::new(design).map_err(design_err)?;
+        let sweep = linkage.bump_sweep(&config.bump).map_err(design_err)?;
+        if design.axle == Axle::Front {
+            linkage.steer_sweep(&config.steer).map_err(design_err)?;
+        }
+        let mut targets = Vec::new();
+        for o in &config.objectives {
+            let v = o.response.value(&sweep).ok_or_else(|| StudyError::Undefined {
+                response: o.name(),
+                design: design.name.clone(),
+            })?;
+            targets.push(o.target_for(v));
+        }
+        let original_raw =
+            raw_values(&config.objectives, &targets, &sweep).ok_or_else(|| StudyError::Undefined {
+                response: "objectives".into(),
+                design: design.name.clone(),
+            })?;
+        let normalizers = config
+            .objectives
+            .iter()
+            .zip(&original_raw)
+            .map(|(o, r)| r.abs().max(o.normalizer_floor))
+            .collect();
+        Ok(SuspensionProblem {
+            original: design.clone(),
+            config: config.clone(),
+            slots: config
+                .variables
+                .iter()
+                .map(|v| Slot {
+                    point: v.point.clone(),
+                    axis: v.axis.index(),
+                })
+                .collect(),
+            encoding,
+            targets,
+            normalizers,
+            original_raw,
+            bump_reach: config.bump.min_mm.abs().max(config.bump.max_mm.abs()),
+            steer_reach: config.steer.min_mm.abs().max(config.steer.max_mm.abs()),
+        })
+    }
+
+    pub fn encoding(&self) -> &Encoding {
+        &self.encoding
+    }
+
+    pub fn original(&self) -> &Design {
+        &self.original
+    }
+
+    pub fn config(&self) -> &StudyConfig {
+        &self.config
+    }
+
+    /// The objectives' targets (0 for ranges unless set).
+    pub fn targets(&self) -> &[f64] {
+        &self.targets
+    }
+
+    /// Each objective's divisor: the original design's value, at least the floor.
+    pub fn normalizers(&self) -> &[f64] {
+        &self.normalizers
+    }
+
+    /// The original design's raw objective values.
+    pub fn original_raw(&self) -> &[f64] {
+        &self.original_raw
+    }
+
+    /// The original design with the variables set to `x`.
+    pub fn design_at(&self, x: &[f64]) -> Design {
+        apply(&self.original, &self.slots, x)
+    }
+
+    /// The design's raw objective values (deg or mm), or why it is infeasible.
+    pub fn raw_objectives(&self, design: &Design) -> Result<Vec<f64>, (f64, String)> {
+        let fail = |e: KinematicsError, in_steer| {
+            let v = violation(&e, self.bump_reach, self.steer_reach, in_steer);
+            (v, e.to_string())
+        };
+        let linkage = Linkage::new(design).map_err(|e| fail(e, false))?;
+        let sweep = linkage.bump_sweep(&self.config.bump).map_err(|e| fail(e, false))?;
+        if design.axle == Axle::Front {
+            linkage.steer_sweep(&self.config.steer).map_err(|e| fail(e, true))?;
+        }
+        raw_values(&self.config.objectives, &self.targets, &sweep)
+            .ok_or_else(|| (3.0, "an objective is undefined for this design".to_string()))
+    }
+
+    /// Raw objective values divided by the normalizers.
+    pub fn normalize(&self, raw: &[f64]) -> Vec<f64> {
+        raw.iter().zip(&self.normalizers).map(|(r, n)| r / n).collect()
+    }
+}
+
+impl Problem for SuspensionProblem {
+    fn objective_names(&self) -> Vec<String> {
+        self.config.objectives.iter().map(|o| o.name()).collect()
+    }
+
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        match self.raw_objectives(&self.design_at(x)) {
+            Ok(raw) => Evaluation::Feasible(self.normalize(&raw)),
+            Err((violation, reason)) => Evaluation::Infeasible { violation, reason },
+        }
+    }
+}
+
+/// The outcome of `ridesim optimize`.
+#[derive(Debug, Clone)]
+pub struct Optimized {
+    pub problem: SuspensionProblem,
+    pub run: RunResult,
+    /// The member written as the optimized design.
+    pub chosen: Individual,
+    /// NSGA-II: its index in `run.front`.
+    pub chosen_index: Option<usize>,
+    /// The optimized design (name `<original>-<method>`, description with
+    /// the method, settings and seed).
+    pub design: Design,
+    /// Its raw objective values (deg or mm), recomputed from the design.
+    pub raw_objectives: Vec<f64>,
+}
+
+/// Runs the configured optimization on `design`. The written design is, for
+/// the GA, the feasible design of least summary objective (the
+/// importance-weighted mean of the normalized objectives) among all
+/// evaluated; for NSGA-II the front member `config.pick` (an index into the
+/// front sorted by the first objective) or, by default, the front member of
+/// least summary objective.
+pub fn optimize_design(design: &Design, config: &StudyConfig, progress: &dyn Progress) -> Result<Optimized, StudyError> {
+    let problem = SuspensionProblem::new(design, config)?;
+    let run = optimize(&problem, problem.encoding(), &config.settings, progress)?;
+    let no_feasible = || StudyError::NoFeasible {
+        evaluations: run.unique_evaluations,
+    };
+    let (chosen, chosen_index) = match config.settings.method {
+        Method::Ga => (run.best.clone().ok_or_else(no_feasible)?, None),
+        Method::Nsga2 => {
+            if run.front.is_empty() {
+                return Err(no_feasible());
+            }
+            let index = match config.pick {
+                Some(i) if i >= run.front.len() => {
+                    return Err(StudyError::Invalid {
+                        key: "pick".into(),
+                        value: i.to_string(),
+                        expected: format!("an index into the Pareto front, 0..={}", run.front.len() - 1),
+                    })
+                }
+                Some(i) => i,
+                None => {
+                    let s = |i: &Individual| {
+                        i.evaluation
+                            .objectives()
+                            .map_or(f64::INFINITY, |f| summary_objective(&run.importance, f))
+                    };
+                    (0..run.front.len())
+                        .reduce(|a, b| if s(&run.front[b]) < s(&run.front[a]) { b } else { a })
+                        .unwrap_or(0)
+                }
+            };
+            (run.front[index].clone(), Some(index))
+        }
+    };
+    let mut optimized = problem.design_at(&chosen.x);
+    optimized.name = format!("{}-{}", design.name, config.settings.method.name());
+    optimized.description = describe(design, config, &run, chosen_index);
+    let raw_objectives = problem.raw_objectives(&optimized).map_err(|_| no_feasible())?;
+    Ok(Optimized {
+        problem,
+        run,
+        chosen,
+        chosen_index,
+        design: optimized,
+        raw_objectives,
+    })
+}
+
+fn describe(design: &Design, config: &StudyConfig, run: &RunResult, pick: Option<usize>) -> String {
+    let s = &config.settings;
+    let vars: Vec<String> = config.variables.iter().map(|v| v.name()).collect();
+    let objs: Vec<String> = config
+        .objectives
+        .iter()
+        .map(|o| format!("{} x{}", o.name(), o.weight))
+        .collect();
+    let stop = match run.stop {
+        super::engine::StopReason::GenerationLimit => format!("{} generations", run.history.len()),
+        super::engine::StopReason::Converged { generation } => {
+            format!("converged at generation {generation}")
+        }
+    };
+    let tol = s
+        .convergence_tolerance
+        .map_or("off".to_string(), |t| format!("{t}"));
+    let pick = pick.map_or(String::new(), |i| format!(", Pareto pick {i}"));
+    format!(
+        "ridesim optimize of `{}`: method {}, seed {}, population {}, generations {} ({stop}, {} unique evaluations), \
+         crossover {} p={}, mutation {}, tournament {}, weighting {}, convergence tolerance {tol}; \
+         bump {} mm, steer {} mm; variables {}; objectives {}{pick}",
+        design.name,
+        s.method.name(),
+        s.seed,
+        s.population,
+        s.generations,
+        run.unique_evaluations,
+        s.crossover.name(),
+        s.crossover_probability,
+        s.mutation_probability,
+        s.tournament_size,
+        s.weighting.name(),
+        config.bump,
+        config.steer,
+        vars.join(", "),
+        objs.join(", "),
+    )
+}

@@ -1,0 +1,260 @@
+//! Heat maps: a grid of coloured cells with their numbers written in them,
+//! row and column labels and a colour-scale legend. Signed data get a
+//! diverging blue-white-red scale symmetric about zero; non-negative data a
+//! white-to-red one. Cells without a value are grey and read "n/a".
+
+use std::path::Path;
+
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::{register_font, PlotError, FONT};
+use crate::io::{temp_path_for, IoError};
+
+/// A table of values to draw as a heat map; `values[row][column]`.
+#[derive(Debug, Clone)]
+pub struct HeatMap {
+    pub title: String,
+    pub row_labels: Vec<String>,
+    /// Column headers; a `\n` breaks a header into lines.
+    pub column_labels: Vec<String>,
+    pub values: Vec<Vec<Option<f64>>>,
+    /// The legend's title, with units, e.g. `"effect (%)"`.
+    pub value_label: String,
+    /// Decimals written in the cells.
+    pub decimals: usize,
+    /// A note printed under the grid (e.g. why some cells are n/a).
+    pub note: String,
+}
+
+const BLUE: (f64, f64, f64) = (33.0, 102.0, 172.0);
+const RED: (f64, f64, f64) = (178.0, 24.0, 43.0);
+const NONE_GREY: RGBColor = RGBColor(215, 215, 215);
+
+fn mix(a: (f64, f64, f64), t: f64) -> RGBColor {
+    // Linear blend from white (t = 0) to `a` (t = 1).
+    let c = |x: f64| (255.0 + (x - 255.0) * t).round().clamp(0.0, 255.0) as u8;
+    RGBColor(c(a.0), c(a.1), c(a.2))
+}
+
+/// The colour scale of a data set: diverging about 0 when any value is
+/// negative (limit = max |v|), else white to red over `0..=max`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ColourScale {
+    pub diverging: bool,
+    pub limit: f64,
+}
+
+impl ColourScale {
+    pub fn fit(values: impl Iterator<Item = f64>) -> ColourScale {
+        let (mut limit, mut negative) = (0.0f64, false);
+        for v in values.filter(|v| v.is_finite()) {
+            limit = limit.max(v.abs());
+            negative |= v < 0.0;
+        }
+        ColourScale {
+            diverging: negative,
+            limit: if limit > 0.0 { limit } else { 1.0 },
+        }
+    }
+
+    /// The colour of `v`, and whether text on it should be white.
+    pub fn colour(&self, v: f64) -> (RGBColor, bool) {
+        let t = (v / self.limit).clamp(-1.0, 1.0);
+        let c = if t < 0.0 { mix(BLUE, -t) } else { mix(RED, t) };
+        (c, t.abs() > 0.6)
+    }
+
+    /// The lower end of the scale.
+    pub fn low(&self) -> f64 {
+        if self.diverging {
+            -self.limit
+        } else {
+            0.0
+        }
+    }
+}
+
+fn centred(size: u32, colour: &'static RGBColor) -> TextStyle<'static> {
+    TextStyle::from((FONT, size).into_font())
+        .color(colour)
+        .pos(Pos::new(HPos::Center, VPos::Center))
+}
+
+fn format_value(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
+    // "-0.00" reads as a sign where there is none.
+    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        s.trim_start_matches('-').to_string()
+    } else {
+        s
+    }
+}
+
+/// Draws `map` to a PNG at `path` (atomically); the image size follows the
+/// table's shape.
+pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
+    register_font();
+    let name = path.display().to_string();
+    let rows = map.row_labels.len();
+    let cols = map.column_labels.len();
+    if rows == 0 || cols == 0 || map.values.len() != rows || map.values.iter().any(|r| r.len() != cols) {
+        return Err(PlotError::Empty {
+            path: name,
+            what: format!("a {rows} x {cols} heat map needs {rows} rows of {cols} values"),
+        });
+    }
+    let scale = ColourScale::fit(map.values.iter().flatten().filter_map(|v| *v));
+    let (cell_w, cell_h) = (118i32, 40i32);
+    let label_font = 17;
+    let longest_row = map.row_labels.iter().map(|l| l.chars().count()).max().unwrap_or(1) as i32;
+    let left = 24 + longest_row * 10;
+    let header_lines = map
+        .column_labels
+        .iter()
+        .map(|l| l.lines().count())
+        .max()
+        .unwrap_or(1) as i32;
+    let top = 64 + header_lines * 22;
+    let legend_w = 170;
+    let note_h = if map.note.is_empty() { 16 } else { 48 };
+    let width = (left + cols as i32 * cell_w + legend_w) as u32;
+    let height = (top + (rows as i32 * cell_h).max(260) + note_h) as u32;
+
+    let tmp = temp_path_for(path)?;
+    let draw_err = |e: &dyn std::fmt::Display| PlotError::Draw {
+        path: name.clone(),
+        message: e.to_string(),
+    };
+    {
+        let root = BitMapBackend::new(&tmp, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| draw_err(&e))?;
+        let title = centred(24, &BLACK);
+        root.draw_text(&map.title, &title, (width as i32 / 2, 24))
+            .map_err(|e| draw_err(&e))?;
+        // Column headers.
+        for (j, label) in map.column_labels.iter().enumerate() {
+            let lines: Vec<&str> = label.lines().collect();
+            let x = left + j as i32 * cell_w + cell_w / 2;
+            for (k, line) in lines.iter().enumerate() {
+                let y = top - 12 - (lines.len() as i32 - 1 - k as i32) * 22;
+                root.draw_text(line, &centred(label_font, &BLACK), (x, y))
+                    .map_err(|e| draw_err(&e))?;
+            }
+        }
+        // Rows: label, then cells.
+        let right_aligned = TextStyle::from((FONT, label_font).into_font()).pos(Pos::new(HPos::Right, VPos::Center));
+        for (i, label) in map.row_labels.iter().enumerate() {
+            let y0 = top + i as i32 * cell_h;
+            root.draw_text(label, &right_aligned, (left - 10, y0 + cell_h / 2))
+                .map_err(|e| draw_err(&e))?;
+            for j in 0..cols {
+                let x0 = left + j as i32 * cell_w;
+                let (fill, text, white) = match map.values[i][j] {
+                    Some(v) => {
+                        let (c, white) = scale.colour(v);
+                        (c, format_value(v, map.decimals), white)
+                    }
+                    None => (NONE_GREY, "n/a".to_string(), false),
+                };
+                root.draw(&Rectangle::new([(x0, y0), (x0 + cell_w, y0 + cell_h)], fill.filled()))
+                    .map_err(|e| draw_err(&e))?;
+                root.draw(&Rectangle::new(
+                    [(x0, y0), (x0 + cell_w, y0 + cell_h)],
+                    RGBColor(255, 255, 255).stroke_width(1),
+                ))
+                .map_err(|e| draw_err(&e))?;
+                let colour: &'static RGBColor = if white { &WHITE } else { &BLACK };
+                root.draw_text(&text, &centred(16, colour), (x0 + cell_w / 2, y0 + cell_h / 2))
+                    .map_err(|e| draw_err(&e))?;
+            }
+        }
+        // Colour-scale legend: a vertical bar with ticks.
+        let bar_x = left + cols as i32 * cell_w + 36;
+        let (bar_top, bar_h, bar_w) = (top + 20, 220, 24);
+        root.draw_text(&map.value_label, &centred(label_font, &BLACK), (bar_x + 50, top - 12))
+            .map_err(|e| draw_err(&e))?;
+        let steps = 110;
+        for k in 0..steps {
+            let frac = k as f64 / (steps - 1) as f64;
+            let v = scale.limit - frac * (scale.limit - scale.low());
+            let (c, _) = scale.colour(v);
+            let y = bar_top + (frac * (bar_h - 2) as f64) as i32;
+            root.draw(&Rectangle::new([(bar_x, y), (bar_x + bar_w, y + 3)], c.filled()))
+                .map_err(|e| draw_err(&e))?;
+        }
+        root.draw(&Rectangle::new(
+            [(bar_x, bar_top), (bar_x + bar_w, bar_top + bar_h)],
+            RGBColor(120, 120, 120).stroke_width(1),
+        ))
+        .map_err(|e| draw_err(&e))?;
+        let tick_style = TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+        for k in 0..=4 {
+            let frac = k as f64 / 4.0;
+            let v = scale.limit - frac * (scale.limit - scale.low());
+            let y = bar_top + (frac * bar_h as f64) as i32;
+            root.draw(&PathElement::new(
+                vec![(bar_x + bar_w, y), (bar_x + bar_w + 6, y)],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(|e| draw_err(&e))?;
+            let digits = if scale.limit >= 10.0 { 1 } else { map.decimals.max(2) };
+            root.draw_text(&format_value(v, digits), &tick_style, (bar_x + bar_w + 10, y))
+                .map_err(|e| draw_err(&e))?;
+        }
+        if !map.note.is_empty() {
+            let note = TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+            let y = height as i32 - note_h / 2;
+            root.draw_text(&map.note, &note, (12, y)).map_err(|e| draw_err(&e))?;
+        }
+        root.present().map_err(|e| draw_err(&e))?;
+    }
+    tmp.persist(path)
+        .map_err(|e| IoError::at(path, e.error))
+        .map_err(PlotError::from)?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn diverging_scale_is_white_at_zero_and_saturated_at_the_limit() {
+        let s = ColourScale::fit([-2.0, 1.0].into_iter());
+        assert!(s.diverging);
+        assert_eq!(s.limit, 2.0);
+        assert_eq!(s.colour(0.0).0, RGBColor(255, 255, 255));
+        assert_eq!(s.colour(-2.0).0, RGBColor(33, 102, 172));
+        assert_eq!(s.colour(5.0).0, RGBColor(178, 24, 43), "clamped beyond the limit");
+        let p = ColourScale::fit([0.5, 3.0].into_iter());
+        assert!(!p.diverging);
+        assert_eq!(p.low(), 0.0);
+    }
+
+    #[test]
+    fn negative_zero_is_written_without_a_sign() {
+        assert_eq!(format_value(-0.0001, 2), "0.00");
+        assert_eq!(format_value(-0.016, 2), "-0.02");
+    }
+
+    #[test]
+    fn writes_a_png_and_rejects_a_ragged_table() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("h.png");
+        let mut map = HeatMap {
+            title: "t".into(),
+            row_labels: vec!["a".into(), "b".into()],
+            column_labels: vec!["x\n(deg)".into(), "y".into()],
+            values: vec![vec![Some(1.0), None], vec![Some(-3.0), Some(0.0)]],
+            value_label: "effect (%)".into(),
+            decimals: 2,
+            note: "n/a: nominal value 0".into(),
+        };
+        write_heatmap(&map, &path).unwrap();
+        assert_eq!(&std::fs::read(&path).unwrap()[1..4], b"PNG");
+        map.values[1].pop();
+        assert!(write_heatmap(&map, &dir.path().join("bad.png")).is_err());
+        assert!(!dir.path().join("bad.png").exists());
+    }
+}
