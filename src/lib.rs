@@ -6,6 +6,7 @@
 //! never prints and never exits; the `ridesim` binary does both.
 
 pub mod io;
+pub mod kinematics;
 pub mod optimize;
 pub mod plot;
 pub mod progress;

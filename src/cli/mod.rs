@@ -1,6 +1,10 @@
 //! The `ridesim` subcommands: each parses its arguments, calls the library
 //! and writes files. No science lives here.
 
+pub mod kinematics;
+pub mod optimize;
+pub mod sensitivity;
+
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
 

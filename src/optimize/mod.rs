@@ -7,14 +7,18 @@
 //! `Pcg64` in the calling thread) and an archive of every non-dominated design
 //! found.
 
+pub mod config;
 pub mod encoding;
 pub mod engine;
 mod ga;
 mod nsga2;
+pub mod objectives;
 pub mod operators;
 pub mod pareto;
 pub mod problem;
+pub mod sensitivity;
 pub mod settings;
+pub mod suspension;
 
 pub use encoding::{Chromosome, Encoding, Variable};
 pub use engine::{optimize, summary_objective, GenerationStats, Individual, RunResult, StopReason};

@@ -5,6 +5,7 @@
 //! that own the numbers and drawn here. Files are written atomically.
 
 pub mod heatmap;
+pub mod linkage;
 
 use std::path::Path;
 use std::sync::Once;
