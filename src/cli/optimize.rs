@@ -220,16 +220,15 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
     };
     let mut conv = LineChart::new(
         format!(
-            "{} convergence: mean of normalized objectives ({}), original = 1",
-            method.name().to_uppercase(),
-            config.objectives.iter().map(|x| x.name()).collect::<Vec<_>>().join(" + ")
+            "{} convergence: mean of the normalized objectives (original design = 1)",
+            method.name().to_uppercase()
         ),
         "generation (-)",
         "objective (-)",
     )
-    .with_series(Series::new("generation best", pts(&|h| h.best)))
-    .with_series(Series::new("generation mean", pts(&|h| h.mean)).style(LineStyle::Dashed))
-    .with_series(Series::new("best so far", pts(&|h| h.best_so_far)).color(3));
+    .with_series(Series::new("best so far", pts(&|h| h.best_so_far)).color(3).width(5))
+    .with_series(Series::new("generation best", pts(&|h| h.best)).color(0))
+    .with_series(Series::new("generation mean", pts(&|h| h.mean)).style(LineStyle::Dashed).color(1));
     conv.legend = LegendPosition::UpperRight;
     write_line_chart(&conv, &out.join("convergence.png"))?;
 
@@ -294,7 +293,18 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
                     .push(Series::new(s.label.clone(), vec![(c, t)]).style(LineStyle::Markers).color(colour));
             }
         }
-        chart.legend = LegendPosition::UpperRight;
+        // Both axes from 0, so that the distance to a perfect corner reads true.
+        let top = |f: fn(&(f64, f64)) -> f64| {
+            chart
+                .series
+                .iter()
+                .flat_map(|s| s.points.iter().map(f))
+                .fold(0.0f64, f64::max)
+                * 1.08
+        };
+        chart.x_range = Some((0.0, top(|p| p.0).max(1e-3)));
+        chart.y_range = Some((0.0, top(|p| p.1).max(1e-3)));
+        chart.legend = LegendPosition::LowerRight;
         write_line_chart(&chart, &out.join("pareto.png"))?;
         written.push(out.join("pareto.csv"));
         written.push(out.join("pareto.png"));

@@ -120,6 +120,7 @@ pub fn run(args: SensitivityArgs) -> anyhow::Result<()> {
         value_label: "effect (%)".into(),
         decimals: 2,
         note: note.clone(),
+        log_colour: true,
     };
     let effect_png = out.join("sensitivity.png");
     write_heatmap(&effect, &effect_png).context("drawing the sensitivity heat map")?;
@@ -138,6 +139,7 @@ pub fn run(args: SensitivityArgs) -> anyhow::Result<()> {
         value_label: "deg/mm".into(),
         decimals: 4,
         note: String::new(),
+        log_colour: true,
     };
     let derivative_png = out.join("sensitivity_derivative.png");
     write_heatmap(&derivative, &derivative_png).context("drawing the derivative heat map")?;

@@ -25,6 +25,9 @@ pub struct HeatMap {
     pub decimals: usize,
     /// A note printed under the grid (e.g. why some cells are n/a).
     pub note: String,
+    /// Colour by a signed logarithm (linear below 1 % of the largest |value|),
+    /// so that a few large values do not wash out the others.
+    pub log_colour: bool,
 }
 
 const BLUE: (f64, f64, f64) = (33.0, 102.0, 172.0);
@@ -43,10 +46,13 @@ fn mix(a: (f64, f64, f64), t: f64) -> RGBColor {
 pub struct ColourScale {
     pub diverging: bool,
     pub limit: f64,
+    /// Signed-log mapping `t = sign(v) ln(1 + |v|/v0) / ln(1 + limit/v0)`,
+    /// v0 = limit / 100; else linear `t = v / limit`.
+    pub log: bool,
 }
 
 impl ColourScale {
-    pub fn fit(values: impl Iterator<Item = f64>) -> ColourScale {
+    pub fn fit(values: impl Iterator<Item = f64>, log: bool) -> ColourScale {
         let (mut limit, mut negative) = (0.0f64, false);
         for v in values.filter(|v| v.is_finite()) {
             limit = limit.max(v.abs());
@@ -55,20 +61,44 @@ impl ColourScale {
         ColourScale {
             diverging: negative,
             limit: if limit > 0.0 { limit } else { 1.0 },
+            log,
+        }
+    }
+
+    fn v0(&self) -> f64 {
+        self.limit / 100.0
+    }
+
+    /// The position of `v` on the scale, -1..=1.
+    pub fn position(&self, v: f64) -> f64 {
+        let t = if self.log {
+            v.signum() * (1.0 + v.abs() / self.v0()).ln() / (1.0 + self.limit / self.v0()).ln()
+        } else {
+            v / self.limit
+        };
+        t.clamp(-1.0, 1.0)
+    }
+
+    /// The value at position `t` (the inverse of [`ColourScale::position`]).
+    pub fn value_at(&self, t: f64) -> f64 {
+        if self.log {
+            t.signum() * self.v0() * ((t.abs() * (1.0 + self.limit / self.v0()).ln()).exp() - 1.0)
+        } else {
+            t * self.limit
         }
     }
 
     /// The colour of `v`, and whether text on it should be white.
     pub fn colour(&self, v: f64) -> (RGBColor, bool) {
-        let t = (v / self.limit).clamp(-1.0, 1.0);
+        let t = self.position(v);
         let c = if t < 0.0 { mix(BLUE, -t) } else { mix(RED, t) };
         (c, t.abs() > 0.6)
     }
 
-    /// The lower end of the scale.
+    /// The lower end of the scale's positions (-1 diverging, else 0).
     pub fn low(&self) -> f64 {
         if self.diverging {
-            -self.limit
+            -1.0
         } else {
             0.0
         }
@@ -104,7 +134,7 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
             what: format!("a {rows} x {cols} heat map needs {rows} rows of {cols} values"),
         });
     }
-    let scale = ColourScale::fit(map.values.iter().flatten().filter_map(|v| *v));
+    let scale = ColourScale::fit(map.values.iter().flatten().filter_map(|v| *v), map.log_colour);
     let (cell_w, cell_h) = (118i32, 40i32);
     let label_font = 17;
     let longest_row = map.row_labels.iter().map(|l| l.chars().count()).max().unwrap_or(1) as i32;
@@ -174,10 +204,14 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
         let (bar_top, bar_h, bar_w) = (top + 20, 220, 24);
         root.draw_text(&map.value_label, &centred(label_font, &BLACK), (bar_x + 50, top - 12))
             .map_err(|e| draw_err(&e))?;
+        if map.log_colour {
+            root.draw_text("(signed log scale)", &centred(14, &BLACK), (bar_x + 50, bar_top + bar_h + 24))
+                .map_err(|e| draw_err(&e))?;
+        }
         let steps = 110;
         for k in 0..steps {
             let frac = k as f64 / (steps - 1) as f64;
-            let v = scale.limit - frac * (scale.limit - scale.low());
+            let v = scale.value_at(1.0 - frac * (1.0 - scale.low()));
             let (c, _) = scale.colour(v);
             let y = bar_top + (frac * (bar_h - 2) as f64) as i32;
             root.draw(&Rectangle::new([(bar_x, y), (bar_x + bar_w, y + 3)], c.filled()))
@@ -189,16 +223,16 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
         ))
         .map_err(|e| draw_err(&e))?;
         let tick_style = TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
-        for k in 0..=4 {
-            let frac = k as f64 / 4.0;
-            let v = scale.limit - frac * (scale.limit - scale.low());
+        for k in 0..=6 {
+            let frac = k as f64 / 6.0;
+            let v = scale.value_at(1.0 - frac * (1.0 - scale.low()));
             let y = bar_top + (frac * bar_h as f64) as i32;
             root.draw(&PathElement::new(
                 vec![(bar_x + bar_w, y), (bar_x + bar_w + 6, y)],
                 BLACK.stroke_width(1),
             ))
             .map_err(|e| draw_err(&e))?;
-            let digits = if scale.limit >= 10.0 { 1 } else { map.decimals.max(2) };
+            let digits = if v.abs() >= 10.0 { 0 } else if v.abs() >= 1.0 { 1 } else { map.decimals.max(2) };
             root.draw_text(&format_value(v, digits), &tick_style, (bar_x + bar_w + 10, y))
                 .map_err(|e| draw_err(&e))?;
         }
@@ -221,15 +255,26 @@ mod tests {
 
     #[test]
     fn diverging_scale_is_white_at_zero_and_saturated_at_the_limit() {
-        let s = ColourScale::fit([-2.0, 1.0].into_iter());
+        let s = ColourScale::fit([-2.0, 1.0].into_iter(), false);
         assert!(s.diverging);
         assert_eq!(s.limit, 2.0);
         assert_eq!(s.colour(0.0).0, RGBColor(255, 255, 255));
         assert_eq!(s.colour(-2.0).0, RGBColor(33, 102, 172));
         assert_eq!(s.colour(5.0).0, RGBColor(178, 24, 43), "clamped beyond the limit");
-        let p = ColourScale::fit([0.5, 3.0].into_iter());
+        let p = ColourScale::fit([0.5, 3.0].into_iter(), false);
         assert!(!p.diverging);
         assert_eq!(p.low(), 0.0);
+    }
+
+    #[test]
+    fn log_scale_inverts_and_spreads_small_values() {
+        let s = ColourScale::fit([-200.0, 1.0].into_iter(), true);
+        assert!((s.position(-200.0) + 1.0).abs() < 1e-12);
+        for v in [-150.0, -3.0, 0.0, 0.5, 12.0] {
+            assert!((s.value_at(s.position(v)) - v).abs() < 1e-9 * (1.0 + v.abs()));
+        }
+        // 2 % of the limit sits at ln(3)/ln(101) = 0.238 of the scale, not 0.01.
+        assert!((s.position(4.0) - 3f64.ln() / 101f64.ln()).abs() < 1e-12);
     }
 
     #[test]
@@ -250,6 +295,7 @@ mod tests {
             value_label: "effect (%)".into(),
             decimals: 2,
             note: "n/a: nominal value 0".into(),
+            log_colour: true,
         };
         write_heatmap(&map, &path).unwrap();
         assert_eq!(&std::fs::read(&path).unwrap()[1..4], b"PNG");
