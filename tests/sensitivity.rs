@@ -1,0 +1,165 @@
+//! Hardpoint sensitivity of the paper design: finite-difference
+//! consistency, structural zeros, undefined percentages, and the signs of
+//! the paper's Table 2.
+
+use ridesim::io::design::load_design;
+use ridesim::kinematics::{Design, Linkage, Quantity, SweepRange};
+use ridesim::optimize::config::paper_variables;
+use ridesim::optimize::objectives::{default_sensitivity_responses, Measure, Response};
+use ridesim::optimize::sensitivity::{sensitivity, SensitivityTable};
+use ridesim::progress::NoProgress;
+
+fn paper() -> Design {
+    load_design("scenarios/designs/paper-original.toml").unwrap()
+}
+
+fn table(step: f64) -> SensitivityTable {
+    sensitivity(
+        &paper(),
+        &paper_variables(),
+        &default_sensitivity_responses(),
+        &SweepRange::paper_bump(),
+        step,
+        &NoProgress,
+    )
+    .unwrap()
+}
+
+fn col(t: &SensitivityTable, name: &str) -> usize {
+    t.responses.iter().position(|r| r.name() == name).unwrap()
+}
+
+fn row(t: &SensitivityTable, name: &str) -> usize {
+    t.variables.iter().position(|v| v == name).unwrap()
+}
+
+#[test]
+fn central_difference_agrees_with_a_ten_times_finer_one() {
+    // The responses are smooth in the hardpoints (a range only changes
+    // which sweep points hold the max/min at isolated values), so the
+    // +-0.5 mm central difference, O(h^2) accurate, must match a +-0.05 mm
+    // one to 0.1 % of the derivative or 1e-6 deg/mm, whichever is larger.
+    //
+    // Not the caster range: the paper design's caster barely moves over
+    // travel (range 0.006 deg), its linear part nearly cancels, and a range
+    // |max - min| of a nearly flat curve has a kink where the slope changes
+    // sign, so the two steps straddle different slopes there (checked below).
+    let coarse = table(0.5);
+    let fine = table(0.05);
+    let mut worst: f64 = 0.0;
+    for i in 0..coarse.variables.len() {
+        for j in 0..coarse.responses.len() {
+            if coarse.responses[j].name() == "caster_range_deg" {
+                continue;
+            }
+            let (a, b) = (coarse.derivative_per_mm[i][j], fine.derivative_per_mm[i][j]);
+            let tol = (1e-3 * b.abs()).max(1e-6);
+            worst = worst.max((a - b).abs() / tol);
+            assert!(
+                (a - b).abs() <= tol,
+                "{} / {}: {a} vs {b}",
+                coarse.variables[i],
+                coarse.responses[j].name()
+            );
+        }
+    }
+    eprintln!("worst |coarse - fine| / tolerance: {worst}");
+}
+
+#[test]
+fn the_caster_range_of_the_paper_design_sits_at_a_kink() {
+    // The paper design's caster is nearly constant over travel (range
+    // 0.0056 deg); its slope changes sign when z_A rises by ~0.1 mm, so the
+    // range, |slope| * 60 mm to first order, has a V-shaped kink there: the
+    // forward difference over +0.5 mm is positive and the backward one
+    // negative. The central difference reports their mean; the docs say so.
+    let d0 = paper();
+    let caster_range = |dz: f64| {
+        let mut d = d0.clone();
+        d.hardpoints.lower_front_pivot.z += dz;
+        let s = Linkage::new(&d).unwrap().bump_sweep(&SweepRange::paper_bump()).unwrap();
+        s.range(Quantity::Caster).unwrap()
+    };
+    let (minus, zero, plus) = (caster_range(-0.5), caster_range(0.0), caster_range(0.5));
+    assert!(zero < 0.01, "{zero}");
+    assert!(plus > zero && minus > zero, "a V: {minus} {zero} {plus}");
+    let t = table(0.5);
+    let d = t.derivative_per_mm[row(&t, "lower_front_pivot.z")][col(&t, "caster_range_deg")];
+    assert!((d - (plus - minus) / 1.0).abs() < 1e-12, "the table's entry is the central difference");
+}
+
+#[test]
+fn static_alignment_does_not_depend_on_body_points() {
+    // At the design position (travel 0) the upright sits where the design
+    // file puts it, and the static alignment follows from H, J (toe,
+    // camber) and B, E (KPI, caster) alone. The ten paper variables are
+    // coordinates of A, C, D, F, G, none of which is H, J, B or E, so every
+    // static derivative is 0 (to rounding, 1e-9 deg/mm).
+    let t = table(0.5);
+    for name in ["toe_static_deg", "camber_static_deg", "kpi_static_deg", "caster_static_deg"] {
+        let j = col(&t, name);
+        for i in 0..t.variables.len() {
+            assert!(
+                t.derivative_per_mm[i][j].abs() < 1e-9,
+                "{} / {name}: {}",
+                t.variables[i],
+                t.derivative_per_mm[i][j]
+            );
+        }
+    }
+}
+
+#[test]
+fn zero_nominal_values_give_no_percentage() {
+    // Static toe and camber of the paper design are 0 by construction
+    // (J = (0, 522, 0) on the spin axis through H = (0, 622, 0)).
+    let t = table(0.5);
+    for name in ["toe_static_deg", "camber_static_deg"] {
+        let j = col(&t, name);
+        assert!(t.nominal[j].abs() < 1e-9);
+        assert!(t.effect_pct.iter().all(|r| r[j].is_none()), "{name}");
+    }
+    // Elsewhere effect = 100 * derivative * 1 mm / nominal.
+    let j = col(&t, "camber_range_deg");
+    let i = row(&t, "lower_front_pivot.z");
+    let e = t.effect_pct[i][j].unwrap();
+    assert!((e - 100.0 * t.derivative_per_mm[i][j] / t.nominal[j]).abs() < 1e-12);
+}
+
+#[test]
+fn camber_and_kpi_ranges_follow_the_signs_of_the_papers_table_2() {
+    // Table 2: camber +17.7 (zA), +17.41 (zC), -16.51 (zD), -16.1 (zF);
+    // SAI +13.5, +13.65, -16.84, -17.07: raising the lower arm's pivots
+    // increases the camber and KPI change over travel, raising the upper
+    // arm's decreases it. Our model must agree in sign.
+    let t = table(0.5);
+    for resp in ["camber_range_deg", "kpi_range_deg"] {
+        let j = col(&t, resp);
+        for (var, s) in [
+            ("lower_front_pivot.z", 1.0),
+            ("lower_rear_pivot.z", 1.0),
+            ("upper_front_pivot.z", -1.0),
+            ("upper_rear_pivot.z", -1.0),
+        ] {
+            let d = t.derivative_per_mm[row(&t, var)][j];
+            assert!(d * s > 0.0, "{var} / {resp}: {d}, Table 2 sign {s}");
+        }
+    }
+}
+
+#[test]
+fn a_spring_response_of_a_design_without_spring_is_an_error() {
+    let mut d = paper();
+    d.hardpoints.spring_lower = None;
+    d.hardpoints.spring_upper = None;
+    let r = sensitivity(
+        &d,
+        &paper_variables(),
+        &[Response::new(Quantity::MotionRatio, Measure::Range)],
+        &SweepRange::paper_bump(),
+        0.5,
+        &NoProgress,
+    );
+    let e = r.unwrap_err().to_string();
+    assert!(e.contains("motion_ratio_range"), "{e}");
+}
