@@ -17,8 +17,14 @@ fn paper() -> Design {
 }
 
 fn ranges(d: &Design) -> (f64, f64) {
-    let s = Linkage::new(d).unwrap().bump_sweep(&SweepRange::paper_bump()).unwrap();
-    (s.range(Quantity::Toe).unwrap(), s.range(Quantity::Camber).unwrap())
+    let s = Linkage::new(d)
+        .unwrap()
+        .bump_sweep(&SweepRange::paper_bump())
+        .unwrap();
+    (
+        s.range(Quantity::Toe).unwrap(),
+        s.range(Quantity::Camber).unwrap(),
+    )
 }
 
 fn small(method: Method, seed: u64) -> StudyConfig {
@@ -33,7 +39,12 @@ fn small(method: Method, seed: u64) -> StudyConfig {
 #[test]
 fn the_shipped_config_is_the_paper_default() {
     let mut c = load_study_config("scenarios/optimize-paper.toml").unwrap();
-    assert_eq!(c.reference_designs, vec![std::path::PathBuf::from("scenarios/designs/paper-optimized.toml")]);
+    assert_eq!(
+        c.reference_designs,
+        vec![std::path::PathBuf::from(
+            "scenarios/designs/paper-optimized.toml"
+        )]
+    );
     c.reference_designs = StudyConfig::paper().reference_designs;
     assert_eq!(c, StudyConfig::paper());
 }
@@ -45,7 +56,10 @@ fn the_original_design_scores_one_and_the_caster_normalizer_is_floored() {
     // below the 0.1 deg floor, so it is divided by 0.1 instead.
     let d = paper();
     let mut c = StudyConfig::paper();
-    c.objectives.push(ObjectiveSpec::new(Response::new(Quantity::Caster, Measure::Range)));
+    c.objectives.push(ObjectiveSpec::new(Response::new(
+        Quantity::Caster,
+        Measure::Range,
+    )));
     c.settings.objective_weights = vec![1.0; 3];
     let p = SuspensionProblem::new(&d, &c).unwrap();
     let x: Vec<f64> = c
@@ -77,13 +91,19 @@ fn optimized_design_reloads_to_the_reported_ranges() {
         let f = o.chosen.evaluation.objectives().unwrap();
         let n = o.problem.normalizers();
         assert_eq!(f, &[toe / n[0], camber / n[1]][..]);
-        assert!(o.design.description.contains(&format!("method {}", method.name())));
+        assert!(o
+            .design
+            .description
+            .contains(&format!("method {}", method.name())));
         assert!(o.design.description.contains("seed 4"));
     }
 }
 
 fn run_text(threads: usize, method: Method) -> (String, Vec<Vec<u64>>) {
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
     let o = pool.install(|| optimize_design(&paper(), &small(method, 11), &NoProgress).unwrap());
     let archive = o
         .run
@@ -120,8 +140,14 @@ fn the_paper_scale_ga_beats_the_original_and_the_papers_design() {
     let (toe0, camber0) = ranges(&paper());
     let (toe_p, camber_p) = ranges(&load_design("scenarios/designs/paper-optimized.toml").unwrap());
     let (toe, camber) = ranges(&o.design);
-    assert!(toe < 0.5 * toe0 && camber < 0.5 * camber0, "{toe} {camber} vs {toe0} {camber0}");
-    assert!(toe < toe_p && camber < camber_p, "{toe} {camber} vs paper {toe_p} {camber_p}");
+    assert!(
+        toe < 0.5 * toe0 && camber < 0.5 * camber0,
+        "{toe} {camber} vs {toe0} {camber0}"
+    );
+    assert!(
+        toe < toe_p && camber < camber_p,
+        "{toe} {camber} vs paper {toe_p} {camber_p}"
+    );
     // The history's best-so-far is the chosen design's summary objective.
     let s = o.run.summary(o.chosen.evaluation.objectives().unwrap());
     assert_eq!(o.run.history.last().unwrap().best_so_far, Some(s));
@@ -135,14 +161,27 @@ fn designs_that_cannot_assemble_are_penalized_not_fatal() {
     // 3 mm), so much of the box is infeasible; yet the run completes and
     // returns a feasible design.
     let mut c = small(Method::Ga, 2);
-    for v in c.variables.iter_mut().filter(|v| v.point.starts_with("upper") && v.axis == Axis::Y) {
+    for v in c
+        .variables
+        .iter_mut()
+        .filter(|v| v.point.starts_with("upper") && v.axis == Axis::Y)
+    {
         v.min_mm = Some(480.0);
         v.max_mm = Some(552.0);
     }
     let o = optimize_design(&paper(), &c, &NoProgress).unwrap();
     let first = &o.run.history[0];
-    assert!(first.feasible < 30, "some of the first population is infeasible: {}", first.feasible);
-    let infeasible = o.run.final_population.iter().filter(|i| !i.evaluation.is_feasible()).count();
+    assert!(
+        first.feasible < 30,
+        "some of the first population is infeasible: {}",
+        first.feasible
+    );
+    let infeasible = o
+        .run
+        .final_population
+        .iter()
+        .filter(|i| !i.evaluation.is_feasible())
+        .count();
     assert!(infeasible < 30);
     assert!(o.chosen.evaluation.is_feasible());
     assert!(o.raw_objectives.iter().all(|v| v.is_finite()));
@@ -161,8 +200,13 @@ fn study_errors_name_the_problem() {
     // A given bound on the wrong side of the design value.
     let mut c = small(Method::Ga, 1);
     c.variables[0].min_mm = Some(300.0); // y_A = 196.2, so max = 206.2 < 300
-    let e = SuspensionProblem::new(&paper(), &c).unwrap_err().to_string();
-    assert!(e.contains("lower_front_pivot.y") && e.contains("min 300"), "{e}");
+    let e = SuspensionProblem::new(&paper(), &c)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("lower_front_pivot.y") && e.contains("min 300"),
+        "{e}"
+    );
     // An NSGA-II pick beyond the front.
     let mut c = small(Method::Nsga2, 1);
     c.pick = Some(10_000);

@@ -77,7 +77,10 @@ fn the_caster_range_of_the_paper_design_sits_at_a_kink() {
     let caster_range = |dz: f64| {
         let mut d = d0.clone();
         d.hardpoints.lower_front_pivot.z += dz;
-        let s = Linkage::new(&d).unwrap().bump_sweep(&SweepRange::paper_bump()).unwrap();
+        let s = Linkage::new(&d)
+            .unwrap()
+            .bump_sweep(&SweepRange::paper_bump())
+            .unwrap();
         s.range(Quantity::Caster).unwrap()
     };
     let (minus, zero, plus) = (caster_range(-0.5), caster_range(0.0), caster_range(0.5));
@@ -85,7 +88,10 @@ fn the_caster_range_of_the_paper_design_sits_at_a_kink() {
     assert!(plus > zero && minus > zero, "a V: {minus} {zero} {plus}");
     let t = table(0.5);
     let d = t.derivative_per_mm[row(&t, "lower_front_pivot.z")][col(&t, "caster_range_deg")];
-    assert!((d - (plus - minus) / 1.0).abs() < 1e-12, "the table's entry is the central difference");
+    assert!(
+        (d - (plus - minus) / 1.0).abs() < 1e-12,
+        "the table's entry is the central difference"
+    );
 }
 
 #[test]
@@ -96,7 +102,12 @@ fn static_alignment_does_not_depend_on_body_points() {
     // coordinates of A, C, D, F, G, none of which is H, J, B or E, so every
     // static derivative is 0 (to rounding, 1e-9 deg/mm).
     let t = table(0.5);
-    for name in ["toe_static_deg", "camber_static_deg", "kpi_static_deg", "caster_static_deg"] {
+    for name in [
+        "toe_static_deg",
+        "camber_static_deg",
+        "kpi_static_deg",
+        "caster_static_deg",
+    ] {
         let j = col(&t, name);
         for i in 0..t.variables.len() {
             assert!(

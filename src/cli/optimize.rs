@@ -65,11 +65,21 @@ fn bump_of(design: &Design, bump: &SweepRange) -> anyhow::Result<BumpSweep> {
     Ok(sweep)
 }
 
-const SHOWN_RANGES: [Quantity; 4] = [Quantity::Toe, Quantity::Camber, Quantity::Kpi, Quantity::Caster];
+const SHOWN_RANGES: [Quantity; 4] = [
+    Quantity::Toe,
+    Quantity::Camber,
+    Quantity::Kpi,
+    Quantity::Caster,
+];
 
 fn print_ranges(shown: &[Shown], bump: &SweepRange) {
     println!("Ranges (max - min) over bump {bump} mm, deg:");
-    let w0 = shown.iter().map(|s| s.label.len()).max().unwrap_or(8).max(8);
+    let w0 = shown
+        .iter()
+        .map(|s| s.label.len())
+        .max()
+        .unwrap_or(8)
+        .max(8);
     print!("{:<w0$}", "design");
     for q in SHOWN_RANGES {
         print!("  {:>16}", q.name().replace("_deg", "_range_deg"));
@@ -78,7 +88,10 @@ fn print_ranges(shown: &[Shown], bump: &SweepRange) {
     for s in shown {
         print!("{:<w0$}", s.label);
         for q in SHOWN_RANGES {
-            print!("  {:>16}", s.sweep.range(q).map_or("-".into(), |v| format!("{v:.4}")));
+            print!(
+                "  {:>16}",
+                s.sweep.range(q).map_or("-".into(), |v| format!("{v:.4}"))
+            );
         }
         println!();
     }
@@ -152,7 +165,10 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
         if p.exists() {
             references.push(load_design(p)?);
         } else {
-            eprintln!("note: reference design {} not found; not drawn", p.display());
+            eprintln!(
+                "note: reference design {} not found; not drawn",
+                p.display()
+            );
         }
     }
     let out = args
@@ -182,7 +198,10 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
         sweep: bump_of(&o.design, &config.bump)?,
     });
 
-    write_atomic(&out.join("optimized.toml"), design_to_toml(&o.design).as_bytes())?;
+    write_atomic(
+        &out.join("optimized.toml"),
+        design_to_toml(&o.design).as_bytes(),
+    )?;
 
     let conv_rows: Vec<Vec<String>> = o
         .run
@@ -226,9 +245,17 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
         "generation (-)",
         "objective (-)",
     )
-    .with_series(Series::new("best so far", pts(&|h| h.best_so_far)).color(3).width(5))
+    .with_series(
+        Series::new("best so far", pts(&|h| h.best_so_far))
+            .color(3)
+            .width(5),
+    )
     .with_series(Series::new("generation best", pts(&|h| h.best)).color(0))
-    .with_series(Series::new("generation mean", pts(&|h| h.mean)).style(LineStyle::Dashed).color(1));
+    .with_series(
+        Series::new("generation mean", pts(&|h| h.mean))
+            .style(LineStyle::Dashed)
+            .color(1),
+    );
     conv.legend = LegendPosition::UpperRight;
     write_line_chart(&conv, &out.join("convergence.png"))?;
 
@@ -245,8 +272,11 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
                 LineStyle::Dashed
             };
             let colour = if i + 1 == shown.len() { 3 } else { i };
-            c.series
-                .push(Series::new(s.label.clone(), s.sweep.curve(q)).style(style).color(colour));
+            c.series.push(
+                Series::new(s.label.clone(), s.sweep.curve(q))
+                    .style(style)
+                    .color(colour),
+            );
         }
         c.legend = LegendPosition::UpperLeft;
         c
@@ -284,13 +314,20 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
             "camber range (deg)",
             "toe range (deg)",
         )
-        .with_series(Series::new("Pareto front (pareto.csv)", front_pts).style(LineStyle::LineMarkers));
+        .with_series(
+            Series::new("Pareto front (pareto.csv)", front_pts).style(LineStyle::LineMarkers),
+        );
         for (i, s) in shown.iter().enumerate() {
-            if let (Some(c), Some(t)) = (s.sweep.range(Quantity::Camber), s.sweep.range(Quantity::Toe)) {
+            if let (Some(c), Some(t)) = (
+                s.sweep.range(Quantity::Camber),
+                s.sweep.range(Quantity::Toe),
+            ) {
                 let colour = if i + 1 == shown.len() { 3 } else { i + 1 };
-                chart
-                    .series
-                    .push(Series::new(s.label.clone(), vec![(c, t)]).style(LineStyle::Markers).color(colour));
+                chart.series.push(
+                    Series::new(s.label.clone(), vec![(c, t)])
+                        .style(LineStyle::Markers)
+                        .color(colour),
+                );
             }
         }
         // Both axes from 0, so that the distance to a perfect corner reads true.
@@ -330,7 +367,8 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
         "archive: {} non-dominated designs; front: {}{}\n",
         run.archive.len(),
         run.front.len(),
-        o.chosen_index.map_or(String::new(), |i| format!("; picked index {i}"))
+        o.chosen_index
+            .map_or(String::new(), |i| format!("; picked index {i}"))
     );
     print_ranges(&shown, &config.bump);
     let norm = o.problem.normalize(&o.raw_objectives);
@@ -341,9 +379,15 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
         .zip(&o.raw_objectives)
         .zip(norm.iter().zip(o.problem.original_raw()))
     {
-        println!("  {:<24} {raw:.4} (original {orig:.4}) -> {n:.4}", ob.name());
+        println!(
+            "  {:<24} {raw:.4} (original {orig:.4}) -> {n:.4}",
+            ob.name()
+        );
     }
-    println!("  summary objective (weighted mean): {:.4}\n", run.summary(&norm));
+    println!(
+        "  summary objective (weighted mean): {:.4}\n",
+        run.summary(&norm)
+    );
     for w in written {
         println!("wrote {}", w.display());
     }

@@ -41,7 +41,13 @@ fn two_line(label: &str) -> String {
 
 fn print_table(t: &SensitivityTable, title: &str, cell: impl Fn(usize, usize) -> String) {
     println!("{title}");
-    let w0 = t.variables.iter().map(|v| v.len()).max().unwrap_or(8).max(8);
+    let w0 = t
+        .variables
+        .iter()
+        .map(|v| v.len())
+        .max()
+        .unwrap_or(8)
+        .max(8);
     let headers: Vec<String> = t.responses.iter().map(|r| r.name()).collect();
     let widths: Vec<usize> = headers.iter().map(|h| h.len().max(10)).collect();
     print!("{:<w0$}", "variable");
@@ -91,7 +97,11 @@ pub fn run(args: SensitivityArgs) -> anyhow::Result<()> {
         }
     }
     let csv = out.join("sensitivity.csv");
-    write_csv(&csv, &["variable", "response", "derivative_per_mm", "effect_pct"], rows)?;
+    write_csv(
+        &csv,
+        &["variable", "response", "derivative_per_mm", "effect_pct"],
+        rows,
+    )?;
 
     let undefined: Vec<String> = t
         .responses
@@ -153,9 +163,11 @@ pub fn run(args: SensitivityArgs) -> anyhow::Result<()> {
         print!("  {} = {:.4}", r.name(), n);
     }
     println!("\n");
-    print_table(&t, "Effect of +1 mm, % of the nominal value (as the paper's Table 2):", |i, j| {
-        t.effect_pct[i][j].map_or("n/a".to_string(), |v| format!("{v:.2}"))
-    });
+    print_table(
+        &t,
+        "Effect of +1 mm, % of the nominal value (as the paper's Table 2):",
+        |i, j| t.effect_pct[i][j].map_or("n/a".to_string(), |v| format!("{v:.2}")),
+    );
     print_table(&t, "Derivative per mm (deg/mm for angles):", |i, j| {
         format!("{:.5}", t.derivative_per_mm[i][j])
     });

@@ -111,12 +111,20 @@ pub fn load_study_config(path: impl AsRef<Path>) -> Result<StudyConfig, ConfigEr
 }
 
 fn response_names() -> String {
-    Response::all().iter().map(|r| r.name()).collect::<Vec<_>>().join(", ")
+    Response::all()
+        .iter()
+        .map(|r| r.name())
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// Parses a configuration from TOML text; `file` names it in errors and
 /// `base_dir` resolves relative reference-design paths.
-pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<StudyConfig, ConfigError> {
+pub fn parse_study_config(
+    text: &str,
+    file: &str,
+    base_dir: &Path,
+) -> Result<StudyConfig, ConfigError> {
     let raw: RawConfig = toml::from_str(text).map_err(|e| ConfigError::Parse {
         file: file.to_string(),
         message: e.to_string().trim_end().to_string(),
@@ -130,14 +138,23 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
     let mut c = StudyConfig::paper();
 
     if let Some(m) = raw.method {
-        c.settings.method = Method::from_name(&m)
-            .ok_or_else(|| invalid("method".into(), format!("\"{m}\""), "\"ga\" or \"nsga2\"".into()))?;
+        c.settings.method = Method::from_name(&m).ok_or_else(|| {
+            invalid(
+                "method".into(),
+                format!("\"{m}\""),
+                "\"ga\" or \"nsga2\"".into(),
+            )
+        })?;
     }
     if let Some(s) = raw.seed {
-        c.settings.seed = u64::try_from(s).map_err(|_| invalid("seed".into(), s.to_string(), "an integer >= 0".into()))?;
+        c.settings.seed = u64::try_from(s)
+            .map_err(|_| invalid("seed".into(), s.to_string(), "an integer >= 0".into()))?;
     }
     if let Some(p) = raw.pick {
-        c.pick = Some(usize::try_from(p).map_err(|_| invalid("pick".into(), p.to_string(), "an index >= 0".into()))?);
+        c.pick = Some(
+            usize::try_from(p)
+                .map_err(|_| invalid("pick".into(), p.to_string(), "an index >= 0".into()))?,
+        );
     }
     if let Some(refs) = raw.reference_designs {
         c.reference_designs = refs
@@ -153,10 +170,17 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
             .collect();
     }
     if let Some(sw) = raw.sweep {
-        for (key, text, slot) in [("sweep.bump", sw.bump, &mut c.bump), ("sweep.steer", sw.steer, &mut c.steer)] {
+        for (key, text, slot) in [
+            ("sweep.bump", sw.bump, &mut c.bump),
+            ("sweep.steer", sw.steer, &mut c.steer),
+        ] {
             if let Some(t) = text {
                 *slot = t.parse::<SweepRange>().map_err(|e| {
-                    invalid(key.into(), format!("\"{t}\""), format!("MIN:MAX:STEP in mm ({e})"))
+                    invalid(
+                        key.into(),
+                        format!("\"{t}\""),
+                        format!("MIN:MAX:STEP in mm ({e})"),
+                    )
                 })?;
             }
         }
@@ -166,12 +190,20 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
         if let Some(p) = ga.population {
             s.population = usize::try_from(p).unwrap_or(0);
             if p < 2 {
-                return Err(invalid("ga.population".into(), p.to_string(), "an integer >= 2".into()));
+                return Err(invalid(
+                    "ga.population".into(),
+                    p.to_string(),
+                    "an integer >= 2".into(),
+                ));
             }
         }
         if let Some(g) = ga.generations {
             if g < 1 {
-                return Err(invalid("ga.generations".into(), g.to_string(), "an integer >= 1".into()));
+                return Err(invalid(
+                    "ga.generations".into(),
+                    g.to_string(),
+                    "an integer >= 1".into(),
+                ));
             }
             s.generations = g as usize;
         }
@@ -192,7 +224,11 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
         }
         if let Some(t) = ga.tournament_size {
             if t < 1 {
-                return Err(invalid("ga.tournament_size".into(), t.to_string(), "an integer >= 1".into()));
+                return Err(invalid(
+                    "ga.tournament_size".into(),
+                    t.to_string(),
+                    "an integer >= 1".into(),
+                ));
             }
             s.tournament_size = t as usize;
         }
@@ -211,8 +247,13 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
             };
         }
         if let Some(w) = ga.weighting {
-            s.weighting = Weighting::from_name(&w)
-                .ok_or_else(|| invalid("ga.weighting".into(), format!("\"{w}\""), "\"random\" or \"fixed\"".into()))?;
+            s.weighting = Weighting::from_name(&w).ok_or_else(|| {
+                invalid(
+                    "ga.weighting".into(),
+                    format!("\"{w}\""),
+                    "\"random\" or \"fixed\"".into(),
+                )
+            })?;
         }
     }
     let (mut bits, mut half_width) = (DEFAULT_BITS, DEFAULT_HALF_WIDTH_MM);
@@ -221,7 +262,8 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
             bits = check_bits("encoding.bits", b).map_err(|(k, v, x)| invalid(k, v, x))?;
         }
         if let Some(h) = e.half_width_mm {
-            half_width = check_half_width("encoding.half_width_mm", h).map_err(|(k, v, x)| invalid(k, v, x))?;
+            half_width = check_half_width("encoding.half_width_mm", h)
+                .map_err(|(k, v, x)| invalid(k, v, x))?;
         }
     }
     let variables = raw.variables;
@@ -237,7 +279,11 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
             .collect(),
         Some(list) => {
             if list.is_empty() {
-                return Err(invalid("variables".into(), "[]".into(), "at least one variable".into()));
+                return Err(invalid(
+                    "variables".into(),
+                    "[]".into(),
+                    "at least one variable".into(),
+                ));
             }
             let mut out: Vec<VariableSpec> = Vec::with_capacity(list.len());
             for (i, rv) in list.into_iter().enumerate() {
@@ -250,13 +296,18 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
                     None => bits,
                 };
                 v.half_width_mm = match rv.half_width_mm {
-                    Some(h) => check_half_width(&key("half_width_mm"), h).map_err(|(k, v, x)| invalid(k, v, x))?,
+                    Some(h) => check_half_width(&key("half_width_mm"), h)
+                        .map_err(|(k, v, x)| invalid(k, v, x))?,
                     None => half_width,
                 };
                 for (k, val) in [("min_mm", rv.min_mm), ("max_mm", rv.max_mm)] {
                     if let Some(x) = val {
                         if !x.is_finite() {
-                            return Err(invalid(key(k), x.to_string(), "a finite number (mm)".into()));
+                            return Err(invalid(
+                                key(k),
+                                x.to_string(),
+                                "a finite number (mm)".into(),
+                            ));
                         }
                     }
                 }
@@ -285,7 +336,11 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
     };
     if let Some(list) = raw.objectives {
         if list.is_empty() {
-            return Err(invalid("objectives".into(), "[]".into(), "at least one objective".into()));
+            return Err(invalid(
+                "objectives".into(),
+                "[]".into(),
+                "at least one objective".into(),
+            ));
         }
         let mut out: Vec<ObjectiveSpec> = Vec::with_capacity(list.len());
         for (i, ro) in list.into_iter().enumerate() {
@@ -300,19 +355,31 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
             let mut o = ObjectiveSpec::new(response);
             if let Some(w) = ro.weight {
                 if !(w.is_finite() && w > 0.0) {
-                    return Err(invalid(key("weight"), w.to_string(), "a finite number > 0".into()));
+                    return Err(invalid(
+                        key("weight"),
+                        w.to_string(),
+                        "a finite number > 0".into(),
+                    ));
                 }
                 o.weight = w;
             }
             if let Some(t) = ro.target {
                 if !t.is_finite() {
-                    return Err(invalid(key("target"), t.to_string(), "a finite number".into()));
+                    return Err(invalid(
+                        key("target"),
+                        t.to_string(),
+                        "a finite number".into(),
+                    ));
                 }
                 o.target = Some(t);
             }
             if let Some(f) = ro.normalizer_floor {
                 if !(f.is_finite() && f > 0.0) {
-                    return Err(invalid(key("normalizer_floor"), f.to_string(), "a finite number > 0".into()));
+                    return Err(invalid(
+                        key("normalizer_floor"),
+                        f.to_string(),
+                        "a finite number > 0".into(),
+                    ));
                 }
                 o.normalizer_floor = f;
             }
@@ -331,13 +398,21 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
     if let Some(s) = raw.sensitivity {
         if let Some(h) = s.step_mm {
             if !(h.is_finite() && h > 0.0) {
-                return Err(invalid("sensitivity.step_mm".into(), h.to_string(), "a step > 0 mm".into()));
+                return Err(invalid(
+                    "sensitivity.step_mm".into(),
+                    h.to_string(),
+                    "a step > 0 mm".into(),
+                ));
             }
             c.sensitivity_step_mm = h;
         }
         if let Some(list) = s.responses {
             if list.is_empty() {
-                return Err(invalid("sensitivity.responses".into(), "[]".into(), "at least one response".into()));
+                return Err(invalid(
+                    "sensitivity.responses".into(),
+                    "[]".into(),
+                    "at least one response".into(),
+                ));
             }
             c.sensitivity_responses = list
                 .iter()
@@ -355,9 +430,15 @@ pub fn parse_study_config(text: &str, file: &str, base_dir: &Path) -> Result<Stu
         }
     }
     // The engine's own checks (probabilities, ...), under the file's key names.
-    c.settings.validate(c.objectives.len()).map_err(|e| match e {
-        OptimizeError::Setting { key, value, expected } => invalid(format!("ga.{key}"), value, expected),
-    })?;
+    c.settings
+        .validate(c.objectives.len())
+        .map_err(|e| match e {
+            OptimizeError::Setting {
+                key,
+                value,
+                expected,
+            } => invalid(format!("ga.{key}"), value, expected),
+        })?;
     Ok(c)
 }
 
@@ -367,7 +448,11 @@ fn check_bits(key: &str, b: i64) -> Result<u32, KeyError> {
     if (1..=MAX_BITS as i64).contains(&b) {
         Ok(b as u32)
     } else {
-        Err((key.to_string(), b.to_string(), format!("an integer in 1..={MAX_BITS}")))
+        Err((
+            key.to_string(),
+            b.to_string(),
+            format!("an integer in 1..={MAX_BITS}"),
+        ))
     }
 }
 
@@ -435,14 +520,23 @@ responses = ["toe_range_deg"]
         .unwrap();
         assert_eq!(c.settings.method, Method::Nsga2);
         assert_eq!((c.settings.seed, c.pick), (7, Some(3)));
-        assert_eq!(c.reference_designs, vec![PathBuf::from("cfg/designs/x.toml")]);
+        assert_eq!(
+            c.reference_designs,
+            vec![PathBuf::from("cfg/designs/x.toml")]
+        );
         assert_eq!(c.bump.len(), 21);
         assert_eq!((c.settings.population, c.settings.generations), (40, 10));
         assert_eq!(c.settings.crossover, Crossover::Uniform);
         assert_eq!(c.settings.convergence_tolerance, None);
         assert_eq!(c.variables.len(), 2);
-        assert_eq!((c.variables[0].bits, c.variables[0].min_mm), (10, Some(-75.0)));
-        assert_eq!((c.variables[1].bits, c.variables[1].half_width_mm), (4, 3.0));
+        assert_eq!(
+            (c.variables[0].bits, c.variables[0].min_mm),
+            (10, Some(-75.0))
+        );
+        assert_eq!(
+            (c.variables[1].bits, c.variables[1].half_width_mm),
+            (4, 3.0)
+        );
         assert_eq!(c.objectives[0].name(), "kpi_static_deg");
         assert_eq!(c.settings.objective_weights, vec![2.0, 1.0]);
         assert_eq!(c.objectives[1].normalizer_floor, 0.05);
@@ -452,18 +546,38 @@ responses = ["toe_range_deg"]
     #[test]
     fn bad_values_name_the_key_and_value() {
         let cases = [
-            ("[[variables]]\nname = \"lower_front_pivot.w\"", "variables[0].name", "unknown axis `w`"),
-            ("[[variables]]\nname = \"lower_frnt_pivot.y\"", "variables[0].name", "lower_frnt_pivot"),
+            (
+                "[[variables]]\nname = \"lower_front_pivot.w\"",
+                "variables[0].name",
+                "`w` is unknown",
+            ),
+            (
+                "[[variables]]\nname = \"lower_frnt_pivot.y\"",
+                "variables[0].name",
+                "lower_frnt_pivot",
+            ),
             (
                 "[[variables]]\nname = \"tie_rod_outer.y\"\nmin_mm = 5.0\nmax_mm = 5.0",
                 "variables[0].min_mm",
                 "min_mm < max_mm",
             ),
-            ("[[variables]]\nname = \"tie_rod_outer.y\"\nbits = 0", "variables[0].bits", "1..=32"),
+            (
+                "[[variables]]\nname = \"tie_rod_outer.y\"\nbits = 0",
+                "variables[0].bits",
+                "1..=32",
+            ),
             ("[encoding]\nbits = 33", "encoding.bits", "33"),
             ("[ga]\npopulation = 1", "ga.population", ">= 2"),
-            ("[ga]\nmutation_probability = 2.0", "ga.mutation_probability", "0..=1"),
-            ("[[objectives]]\nname = \"toe_sum_deg\"", "objectives[0].name", "toe_range_deg"),
+            (
+                "[ga]\nmutation_probability = 2.0",
+                "ga.mutation_probability",
+                "0..=1",
+            ),
+            (
+                "[[objectives]]\nname = \"toe_sum_deg\"",
+                "objectives[0].name",
+                "toe_range_deg",
+            ),
             ("method = \"pso\"", "method", "nsga2"),
             ("[sweep]\nbump = \"-30:30:0\"", "sweep.bump", "step"),
         ];

@@ -90,17 +90,26 @@ impl VariableSpec {
     }
 
     /// Splits `"key.axis"`, checking that the key is a hardpoint and the axis
-    /// x, y or z; the error says what is wrong.
+    /// x, y or z; the error says what is expected.
     pub fn parse_name(name: &str) -> Result<(String, Axis), String> {
         let Some((point, axis)) = name.rsplit_once('.') else {
             return Err("expected \"hardpoint.axis\", e.g. \"lower_front_pivot.y\"".into());
         };
         if !HARDPOINT_KEYS.contains(&point) && !SPRING_KEYS.contains(&point) {
-            let known: Vec<&str> = HARDPOINT_KEYS.iter().chain(SPRING_KEYS.iter()).copied().collect();
-            return Err(format!("unknown hardpoint `{point}`, expected one of {}", known.join(", ")));
+            let known: Vec<&str> = HARDPOINT_KEYS
+                .iter()
+                .chain(SPRING_KEYS.iter())
+                .copied()
+                .collect();
+            return Err(format!(
+                "a hardpoint key before the dot (`{point}` is unknown): one of {}",
+                known.join(", ")
+            ));
         }
         let Some(axis) = Axis::from_name(axis) else {
-            return Err(format!("unknown axis `{axis}`, expected x, y or z"));
+            return Err(format!(
+                "an axis x, y or z after the dot (`{axis}` is unknown)"
+            ));
         };
         Ok((point.to_string(), axis))
     }
@@ -192,8 +201,12 @@ mod tests {
             VariableSpec::parse_name("tie_rod_outer.z"),
             Ok(("tie_rod_outer".to_string(), Axis::Z))
         );
-        assert!(VariableSpec::parse_name("tie_rod_outr.z").unwrap_err().contains("tie_rod_outr"));
-        assert!(VariableSpec::parse_name("tie_rod_outer.w").unwrap_err().contains("`w`"));
+        assert!(VariableSpec::parse_name("tie_rod_outr.z")
+            .unwrap_err()
+            .contains("tie_rod_outr"));
+        assert!(VariableSpec::parse_name("tie_rod_outer.w")
+            .unwrap_err()
+            .contains("`w`"));
         assert!(VariableSpec::parse_name("tie_rod_outer").is_err());
         let v = VariableSpec::new("tie_rod_outer", Axis::Y);
         assert_eq!(v.bounds(571.2), (561.2, 581.2));

@@ -86,8 +86,16 @@ impl Response {
 /// The default sensitivity responses: ranges and static values of toe,
 /// camber, KPI and caster (the paper's Table 2 columns, as ranges and statics).
 pub fn default_sensitivity_responses() -> Vec<Response> {
-    let q = [Quantity::Toe, Quantity::Camber, Quantity::Kpi, Quantity::Caster];
-    let mut v: Vec<Response> = q.iter().map(|&q| Response::new(q, Measure::Range)).collect();
+    let q = [
+        Quantity::Toe,
+        Quantity::Camber,
+        Quantity::Kpi,
+        Quantity::Caster,
+    ];
+    let mut v: Vec<Response> = q
+        .iter()
+        .map(|&q| Response::new(q, Measure::Range))
+        .collect();
     v.extend(q.iter().map(|&q| Response::new(q, Measure::Static)));
     v
 }
@@ -154,13 +162,22 @@ mod tests {
     fn names_insert_the_measure_before_the_unit_and_parse_back() {
         let r = Response::new(Quantity::Toe, Measure::Range);
         assert_eq!(r.name(), "toe_range_deg");
-        assert_eq!(Response::new(Quantity::Camber, Measure::Static).name(), "camber_static_deg");
-        assert_eq!(Response::new(Quantity::MotionRatio, Measure::Range).name(), "motion_ratio_range");
+        assert_eq!(
+            Response::new(Quantity::Camber, Measure::Static).name(),
+            "camber_static_deg"
+        );
+        assert_eq!(
+            Response::new(Quantity::MotionRatio, Measure::Range).name(),
+            "motion_ratio_range"
+        );
         for r in Response::all() {
             assert_eq!(Response::from_name(&r.name()), Some(r));
         }
         assert_eq!(Response::from_name("toe_deg"), None);
-        assert_eq!(Response::new(Quantity::Kpi, Measure::Range).label(), "KPI range (deg)");
+        assert_eq!(
+            Response::new(Quantity::Kpi, Measure::Range).label(),
+            "KPI range (deg)"
+        );
     }
 
     #[test]

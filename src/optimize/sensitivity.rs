@@ -34,7 +34,10 @@ pub struct SensitivityTable {
     pub step_mm: f64,
 }
 
-fn sweep(design: &Design, bump: &SweepRange) -> Result<BumpSweep, crate::kinematics::KinematicsError> {
+fn sweep(
+    design: &Design,
+    bump: &SweepRange,
+) -> Result<BumpSweep, crate::kinematics::KinematicsError> {
     Linkage::new(design)?.bump_sweep(bump)
 }
 
@@ -80,7 +83,10 @@ pub fn sensitivity(
         let x0 = coordinate(design, v).ok_or_else(|| StudyError::Invalid {
             key: format!("variables[{i}].name"),
             value: format!("\"{}\"", v.name()),
-            expected: format!("a hardpoint that design `{}` has (it has no {})", design.name, v.point),
+            expected: format!(
+                "a hardpoint that design `{}` has (it has no {})",
+                design.name, v.point
+            ),
         })?;
         let at = |offset: f64| -> Result<Vec<f64>, StudyError> {
             let mut d = design.clone();

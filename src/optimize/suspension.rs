@@ -68,14 +68,19 @@ pub fn encoding_for(design: &Design, variables: &[VariableSpec]) -> Result<Encod
         let value = coordinate(design, v).ok_or_else(|| StudyError::Invalid {
             key: format!("variables[{i}].name"),
             value: format!("\"{}\"", v.name()),
-            expected: format!("a hardpoint that design `{}` has (it has no {})", design.name, v.point),
+            expected: format!(
+                "a hardpoint that design `{}` has (it has no {})",
+                design.name, v.point
+            ),
         })?;
         let (lo, hi) = v.bounds(value);
         if !(lo < hi) {
             return Err(StudyError::Invalid {
                 key: format!("variables[{i}] ({}) bounds", v.name()),
                 value: format!("min {lo} mm, max {hi} mm"),
-                expected: "min < max (a given min_mm or max_mm on the wrong side of the design value?)".into(),
+                expected:
+                    "min < max (a given min_mm or max_mm on the wrong side of the design value?)"
+                        .into(),
             });
         }
         vars.push(Variable::new(v.name(), lo, hi, v.bits)?);
@@ -99,14 +104,22 @@ fn apply(design: &Design, slots: &[Slot], x: &[f64]) -> Design {
 /// when only the steer sweep breaks.
 fn violation(e: &KinematicsError, bump_reach: f64, steer_reach: f64, in_steer: bool) -> f64 {
     match e {
-        KinematicsError::CannotAssemble { travel_mm, rack_mm, .. }
-        | KinematicsError::CannotAssembleLeft { travel_mm, rack_mm, .. } => {
+        KinematicsError::CannotAssemble {
+            travel_mm, rack_mm, ..
+        }
+        | KinematicsError::CannotAssembleLeft {
+            travel_mm, rack_mm, ..
+        } => {
             let (reached, reach) = if in_steer {
                 (rack_mm.abs(), steer_reach)
             } else {
                 (travel_mm.abs(), bump_reach)
             };
-            let missing = if reach > 0.0 { (1.0 - reached / reach).clamp(0.0, 1.0) } else { 1.0 };
+            let missing = if reach > 0.0 {
+                (1.0 - reached / reach).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
             (if in_steer { 0.0 } else { 1.0 }) + missing.max(1e-3)
         }
         _ => 3.0,
@@ -114,7 +127,11 @@ fn violation(e: &KinematicsError, bump_reach: f64, steer_reach: f64, in_steer: b
 }
 
 /// The raw (unnormalized) objective values of a bump sweep.
-fn raw_values(objectives: &[ObjectiveSpec], targets: &[f64], sweep: &BumpSweep) -> Option<Vec<f64>> {
+fn raw_values(
+    objectives: &[ObjectiveSpec],
+    targets: &[f64],
+    sweep: &BumpSweep,
+) -> Option<Vec<f64>> {
     objectives
         .iter()
         .zip(targets)
@@ -153,17 +170,21 @@ impl SuspensionProblem {
         }
         let mut targets = Vec::new();
         for o in &config.objectives {
-            let v = o.response.value(&sweep).ok_or_else(|| StudyError::Undefined {
-                response: o.name(),
-                design: design.name.clone(),
-            })?;
+            let v = o
+                .response
+                .value(&sweep)
+                .ok_or_else(|| StudyError::Undefined {
+                    response: o.name(),
+                    design: design.name.clone(),
+                })?;
             targets.push(o.target_for(v));
         }
-        let original_raw =
-            raw_values(&config.objectives, &targets, &sweep).ok_or_else(|| StudyError::Undefined {
+        let original_raw = raw_values(&config.objectives, &targets, &sweep).ok_or_else(|| {
+            StudyError::Undefined {
                 response: "objectives".into(),
                 design: design.name.clone(),
-            })?;
+            }
+        })?;
         let normalizers = config
             .objectives
             .iter()
@@ -229,9 +250,13 @@ impl SuspensionProblem {
             (v, e.to_string())
         };
         let linkage = Linkage::new(design).map_err(|e| fail(e, false))?;
-        let sweep = linkage.bump_sweep(&self.config.bump).map_err(|e| fail(e, false))?;
+        let sweep = linkage
+            .bump_sweep(&self.config.bump)
+            .map_err(|e| fail(e, false))?;
         if design.axle == Axle::Front {
-            linkage.steer_sweep(&self.config.steer).map_err(|e| fail(e, true))?;
+            linkage
+                .steer_sweep(&self.config.steer)
+                .map_err(|e| fail(e, true))?;
         }
         raw_values(&self.config.objectives, &self.targets, &sweep)
             .ok_or_else(|| (3.0, "an objective is undefined for this design".to_string()))
@@ -239,7 +264,10 @@ impl SuspensionProblem {
 
     /// Raw objective values divided by the normalizers.
     pub fn normalize(&self, raw: &[f64]) -> Vec<f64> {
-        raw.iter().zip(&self.normalizers).map(|(r, n)| r / n).collect()
+        raw.iter()
+            .zip(&self.normalizers)
+            .map(|(r, n)| r / n)
+            .collect()
     }
 }
 
@@ -278,7 +306,11 @@ pub struct Optimized {
 /// evaluated; for NSGA-II the front member `config.pick` (an index into the
 /// front sorted by the first objective) or, by default, the front member of
 /// least summary objective.
-pub fn optimize_design(design: &Design, config: &StudyConfig, progress: &dyn Progress) -> Result<Optimized, StudyError> {
+pub fn optimize_design(
+    design: &Design,
+    config: &StudyConfig,
+    progress: &dyn Progress,
+) -> Result<Optimized, StudyError> {
     let problem = SuspensionProblem::new(design, config)?;
     let run = optimize(&problem, problem.encoding(), &config.settings, progress)?;
     let no_feasible = || StudyError::NoFeasible {
@@ -295,7 +327,10 @@ pub fn optimize_design(design: &Design, config: &StudyConfig, progress: &dyn Pro
                     return Err(StudyError::Invalid {
                         key: "pick".into(),
                         value: i.to_string(),
-                        expected: format!("an index into the Pareto front, 0..={}", run.front.len() - 1),
+                        expected: format!(
+                            "an index into the Pareto front, 0..={}",
+                            run.front.len() - 1
+                        ),
                     })
                 }
                 Some(i) => i,
@@ -306,7 +341,13 @@ pub fn optimize_design(design: &Design, config: &StudyConfig, progress: &dyn Pro
                             .map_or(f64::INFINITY, |f| summary_objective(&run.importance, f))
                     };
                     (0..run.front.len())
-                        .reduce(|a, b| if s(&run.front[b]) < s(&run.front[a]) { b } else { a })
+                        .reduce(|a, b| {
+                            if s(&run.front[b]) < s(&run.front[a]) {
+                                b
+                            } else {
+                                a
+                            }
+                        })
                         .unwrap_or(0)
                 }
             };
@@ -316,7 +357,9 @@ pub fn optimize_design(design: &Design, config: &StudyConfig, progress: &dyn Pro
     let mut optimized = problem.design_at(&chosen.x);
     optimized.name = format!("{}-{}", design.name, config.settings.method.name());
     optimized.description = describe(design, config, &run, chosen_index);
-    let raw_objectives = problem.raw_objectives(&optimized).map_err(|_| no_feasible())?;
+    let raw_objectives = problem
+        .raw_objectives(&optimized)
+        .map_err(|_| no_feasible())?;
     Ok(Optimized {
         problem,
         run,

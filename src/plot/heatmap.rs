@@ -114,7 +114,10 @@ fn centred(size: u32, colour: &'static RGBColor) -> TextStyle<'static> {
 fn format_value(v: f64, decimals: usize) -> String {
     let s = format!("{v:.decimals$}");
     // "-0.00" reads as a sign where there is none.
-    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         s.trim_start_matches('-').to_string()
     } else {
         s
@@ -128,16 +131,28 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
     let name = path.display().to_string();
     let rows = map.row_labels.len();
     let cols = map.column_labels.len();
-    if rows == 0 || cols == 0 || map.values.len() != rows || map.values.iter().any(|r| r.len() != cols) {
+    if rows == 0
+        || cols == 0
+        || map.values.len() != rows
+        || map.values.iter().any(|r| r.len() != cols)
+    {
         return Err(PlotError::Empty {
             path: name,
             what: format!("a {rows} x {cols} heat map needs {rows} rows of {cols} values"),
         });
     }
-    let scale = ColourScale::fit(map.values.iter().flatten().filter_map(|v| *v), map.log_colour);
+    let scale = ColourScale::fit(
+        map.values.iter().flatten().filter_map(|v| *v),
+        map.log_colour,
+    );
     let (cell_w, cell_h) = (118i32, 40i32);
     let label_font = 17;
-    let longest_row = map.row_labels.iter().map(|l| l.chars().count()).max().unwrap_or(1) as i32;
+    let longest_row = map
+        .row_labels
+        .iter()
+        .map(|l| l.chars().count())
+        .max()
+        .unwrap_or(1) as i32;
     let left = 24 + longest_row * 10;
     let header_lines = map
         .column_labels
@@ -173,7 +188,8 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
             }
         }
         // Rows: label, then cells.
-        let right_aligned = TextStyle::from((FONT, label_font).into_font()).pos(Pos::new(HPos::Right, VPos::Center));
+        let right_aligned = TextStyle::from((FONT, label_font).into_font())
+            .pos(Pos::new(HPos::Right, VPos::Center));
         for (i, label) in map.row_labels.iter().enumerate() {
             let y0 = top + i as i32 * cell_h;
             root.draw_text(label, &right_aligned, (left - 10, y0 + cell_h / 2))
@@ -187,26 +203,41 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
                     }
                     None => (NONE_GREY, "n/a".to_string(), false),
                 };
-                root.draw(&Rectangle::new([(x0, y0), (x0 + cell_w, y0 + cell_h)], fill.filled()))
-                    .map_err(|e| draw_err(&e))?;
+                root.draw(&Rectangle::new(
+                    [(x0, y0), (x0 + cell_w, y0 + cell_h)],
+                    fill.filled(),
+                ))
+                .map_err(|e| draw_err(&e))?;
                 root.draw(&Rectangle::new(
                     [(x0, y0), (x0 + cell_w, y0 + cell_h)],
                     RGBColor(255, 255, 255).stroke_width(1),
                 ))
                 .map_err(|e| draw_err(&e))?;
                 let colour: &'static RGBColor = if white { &WHITE } else { &BLACK };
-                root.draw_text(&text, &centred(16, colour), (x0 + cell_w / 2, y0 + cell_h / 2))
-                    .map_err(|e| draw_err(&e))?;
+                root.draw_text(
+                    &text,
+                    &centred(16, colour),
+                    (x0 + cell_w / 2, y0 + cell_h / 2),
+                )
+                .map_err(|e| draw_err(&e))?;
             }
         }
         // Colour-scale legend: a vertical bar with ticks.
         let bar_x = left + cols as i32 * cell_w + 36;
         let (bar_top, bar_h, bar_w) = (top + 20, 220, 24);
-        root.draw_text(&map.value_label, &centred(label_font, &BLACK), (bar_x + 50, top - 12))
-            .map_err(|e| draw_err(&e))?;
+        root.draw_text(
+            &map.value_label,
+            &centred(label_font, &BLACK),
+            (bar_x + 50, top - 12),
+        )
+        .map_err(|e| draw_err(&e))?;
         if map.log_colour {
-            root.draw_text("(signed log scale)", &centred(14, &BLACK), (bar_x + 50, bar_top + bar_h + 24))
-                .map_err(|e| draw_err(&e))?;
+            root.draw_text(
+                "(signed log scale)",
+                &centred(14, &BLACK),
+                (bar_x + 50, bar_top + bar_h + 24),
+            )
+            .map_err(|e| draw_err(&e))?;
         }
         let steps = 110;
         for k in 0..steps {
@@ -214,15 +245,19 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
             let v = scale.value_at(1.0 - frac * (1.0 - scale.low()));
             let (c, _) = scale.colour(v);
             let y = bar_top + (frac * (bar_h - 2) as f64) as i32;
-            root.draw(&Rectangle::new([(bar_x, y), (bar_x + bar_w, y + 3)], c.filled()))
-                .map_err(|e| draw_err(&e))?;
+            root.draw(&Rectangle::new(
+                [(bar_x, y), (bar_x + bar_w, y + 3)],
+                c.filled(),
+            ))
+            .map_err(|e| draw_err(&e))?;
         }
         root.draw(&Rectangle::new(
             [(bar_x, bar_top), (bar_x + bar_w, bar_top + bar_h)],
             RGBColor(120, 120, 120).stroke_width(1),
         ))
         .map_err(|e| draw_err(&e))?;
-        let tick_style = TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+        let tick_style =
+            TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
         for k in 0..=6 {
             let frac = k as f64 / 6.0;
             let v = scale.value_at(1.0 - frac * (1.0 - scale.low()));
@@ -232,14 +267,26 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
                 BLACK.stroke_width(1),
             ))
             .map_err(|e| draw_err(&e))?;
-            let digits = if v.abs() >= 10.0 { 0 } else if v.abs() >= 1.0 { 1 } else { map.decimals.max(2) };
-            root.draw_text(&format_value(v, digits), &tick_style, (bar_x + bar_w + 10, y))
-                .map_err(|e| draw_err(&e))?;
+            let digits = if v.abs() >= 10.0 {
+                0
+            } else if v.abs() >= 1.0 {
+                1
+            } else {
+                map.decimals.max(2)
+            };
+            root.draw_text(
+                &format_value(v, digits),
+                &tick_style,
+                (bar_x + bar_w + 10, y),
+            )
+            .map_err(|e| draw_err(&e))?;
         }
         if !map.note.is_empty() {
-            let note = TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+            let note =
+                TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
             let y = height as i32 - note_h / 2;
-            root.draw_text(&map.note, &note, (12, y)).map_err(|e| draw_err(&e))?;
+            root.draw_text(&map.note, &note, (12, y))
+                .map_err(|e| draw_err(&e))?;
         }
         root.present().map_err(|e| draw_err(&e))?;
     }
@@ -260,7 +307,11 @@ mod tests {
         assert_eq!(s.limit, 2.0);
         assert_eq!(s.colour(0.0).0, RGBColor(255, 255, 255));
         assert_eq!(s.colour(-2.0).0, RGBColor(33, 102, 172));
-        assert_eq!(s.colour(5.0).0, RGBColor(178, 24, 43), "clamped beyond the limit");
+        assert_eq!(
+            s.colour(5.0).0,
+            RGBColor(178, 24, 43),
+            "clamped beyond the limit"
+        );
         let p = ColourScale::fit([0.5, 3.0].into_iter(), false);
         assert!(!p.diverging);
         assert_eq!(p.low(), 0.0);

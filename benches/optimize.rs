@@ -1,0 +1,43 @@
+//! Speed of the hardpoint optimization (issue 4): one design evaluation
+//! (decode, bump sweep of 61 points, steer sweep, objectives), one GA
+//! generation of 100 designs, and the paper-scale run (population 100 x 200
+//! generations, target <= 2 s wall on 2 cores).
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use ridesim::io::design::load_design;
+use ridesim::optimize::config::StudyConfig;
+use ridesim::optimize::suspension::{optimize_design, SuspensionProblem};
+use ridesim::optimize::{optimize, Problem};
+use ridesim::progress::NoProgress;
+
+fn benches(c: &mut Criterion) {
+    let design = load_design("scenarios/designs/paper-original.toml").expect("paper design");
+    let config = StudyConfig::paper();
+    let problem = SuspensionProblem::new(&design, &config).expect("problem");
+    let x: Vec<f64> = problem
+        .encoding()
+        .variables()
+        .iter()
+        .map(|v| 0.5 * (v.min + v.max) + 0.3)
+        .collect();
+    c.bench_function(
+        "one design evaluation (bump 61 + steer 25 points, 2 objectives)",
+        |b| b.iter(|| black_box(problem.evaluate(black_box(&x)))),
+    );
+
+    let mut one = config.settings.clone();
+    one.generations = 1;
+    c.bench_function("one GA generation: 100 new designs (parallel)", |b| {
+        b.iter(|| black_box(optimize(&problem, problem.encoding(), &one, &NoProgress).unwrap()))
+    });
+
+    let mut group = c.benchmark_group("paper-scale");
+    group.sample_size(10);
+    group.bench_function("GA population 100 x 200 generations", |b| {
+        b.iter(|| black_box(optimize_design(&design, &config, &NoProgress).unwrap()))
+    });
+    group.finish();
+}
+
+criterion_group!(optimize_benches, benches);
+criterion_main!(optimize_benches);
