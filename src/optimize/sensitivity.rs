@@ -73,7 +73,7 @@ pub fn sensitivity(
     }
     let nominal_sweep = sweep(design, bump).map_err(|source| StudyError::Design {
         design: design.name.clone(),
-        source,
+        source: Box::new(source),
     })?;
     let nominal = values(&nominal_sweep, responses, design)?;
     progress.start(variables.len() as u64, "sensitivity");
@@ -96,7 +96,7 @@ pub fn sensitivity(
             let s = sweep(&d, bump).map_err(|source| StudyError::Perturbed {
                 variable: v.name(),
                 offset_mm: offset,
-                source,
+                source: Box::new(source),
             })?;
             values(&s, responses, &d)
         };

@@ -28,14 +28,14 @@ pub enum StudyError {
     Design {
         design: String,
         #[source]
-        source: KinematicsError,
+        source: Box<KinematicsError>,
     },
     #[error("sensitivity of `{variable}`: the design with {variable} moved by {offset_mm:+} mm cannot be analysed: {source}")]
     Perturbed {
         variable: String,
         offset_mm: f64,
         #[source]
-        source: KinematicsError,
+        source: Box<KinematicsError>,
     },
     #[error("response `{response}` is not defined for design `{design}` (a spring quantity of a design without a spring?)")]
     Undefined { response: String, design: String },
@@ -74,7 +74,7 @@ pub fn encoding_for(design: &Design, variables: &[VariableSpec]) -> Result<Encod
             ),
         })?;
         let (lo, hi) = v.bounds(value);
-        if !(lo < hi) {
+        if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
             return Err(StudyError::Invalid {
                 key: format!("variables[{i}] ({}) bounds", v.name()),
                 value: format!("min {lo} mm, max {hi} mm"),
@@ -161,7 +161,7 @@ impl SuspensionProblem {
         let encoding = encoding_for(design, &config.variables)?;
         let design_err = |source| StudyError::Design {
             design: design.name.clone(),
-            source,
+            source: Box::new(source),
         };
         let linkage = Linkage::new(design).map_err(design_err)?;
         let sweep = linkage.bump_sweep(&config.bump).map_err(design_err)?;
