@@ -213,7 +213,11 @@ impl Pose {
 /// Convergence tolerance on the contact point's height, mm.
 const TRAVEL_TOL_MM: f64 = 1e-11;
 const MAX_NEWTON_ITERATIONS: usize = 40;
-const MAX_SUBSTEP_DEPTH: u32 = 10;
+/// Substep levels (the step split in halves) before a point is declared
+/// unreachable: locates the failure within 1/64 of a grid step.
+const MAX_SUBSTEP_DEPTH: u32 = 6;
+const MAX_STEP_HALVINGS: usize = 16;
+const MAX_SLOW_STEPS: usize = 4;
 
 /// A prepared solver for one design: every constant length, axis and
 /// local coordinate is computed once, so that a solved point costs well
@@ -498,55 +502,60 @@ impl Linkage {
             Err(_) => self.eval(from.ev.theta, rack_mm)?,
         };
         let mut f = ev.k.z - target;
+        let done = |ev: Eval| SolverState {
+            travel_mm,
+            rack_mm,
+            ev,
+        };
+        // Iterations in a row that did not halve |f|: Newton converges
+        // quadratically on a reachable target, so a run of slow steps
+        // means the target lies beyond a fold of K_z(theta) (lock-up).
+        let mut slow = 0;
         for _ in 0..MAX_NEWTON_ITERATIONS {
             if f.abs() < TRAVEL_TOL_MM {
-                return Ok(SolverState {
-                    travel_mm,
-                    rack_mm,
-                    ev,
-                });
+                return Ok(done(ev));
             }
             let slope = ev.k_rate.z;
             if !(slope.abs() > 1e-6) {
                 return Err(AssemblyFailure::LockUp);
             }
             let mut step = (-f / slope).clamp(-0.2, 0.2);
-            let mut accepted = false;
+            let mut next_ev = None;
             let mut last_err = AssemblyFailure::LockUp;
-            for _ in 0..30 {
+            for _ in 0..MAX_STEP_HALVINGS {
                 match self.eval(ev.theta + step, rack_mm) {
-                    Ok(next) => {
-                        let fn_ = next.k.z - target;
-                        if fn_.abs() < f.abs() || fn_.abs() < TRAVEL_TOL_MM {
-                            ev = next;
-                            f = fn_;
-                            accepted = true;
-                            break;
-                        }
+                    Ok(next) if (next.k.z - target).abs() < f.abs() => {
+                        next_ev = Some(next);
+                        break;
                     }
+                    Ok(_) => {}
                     Err(err) => last_err = err,
                 }
                 step *= 0.5;
             }
-            if !accepted {
-                return Err(if f.abs() < 1e-7 {
-                    // Converged as far as rounding allows.
-                    return Ok(SolverState {
-                        travel_mm,
-                        rack_mm,
-                        ev,
-                    });
+            let Some(next) = next_ev else {
+                // No step reduces |f|: converged as far as rounding allows,
+                // or stuck against an assembly limit.
+                return if f.abs() < 1e-7 {
+                    Ok(done(ev))
                 } else {
-                    last_err
-                });
+                    Err(last_err)
+                };
+            };
+            let f_next = next.k.z - target;
+            slow = if f_next.abs() > 0.5 * f.abs() {
+                slow + 1
+            } else {
+                0
+            };
+            ev = next;
+            f = f_next;
+            if slow >= MAX_SLOW_STEPS && f.abs() > 1e-7 {
+                return Err(last_err);
             }
         }
         if f.abs() < 1e-7 {
-            Ok(SolverState {
-                travel_mm,
-                rack_mm,
-                ev,
-            })
+            Ok(done(ev))
         } else {
             Err(AssemblyFailure::LockUp)
         }
@@ -688,5 +697,52 @@ impl Linkage {
             spring_travel_mm: spring_travel,
             motion_ratio,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn circle_sphere_solutions_lie_on_both() {
+        // Circle: centre 0, radius 2 in the x-y plane (u = x, w = y);
+        // sphere: centre (3, 0, 1), radius 2. |p - c|^2 = 4 + 10 - 12 cos phi
+        // = 4 gives cos phi = 10/12 -> phi = +-33.557 deg.
+        let c = V3::new(3.0, 0.0, 1.0);
+        let (p, q, s) = (
+            2.0 * 2.0 * (-c).dot(&V3::x()),
+            2.0 * 2.0 * (-c).dot(&V3::y()),
+            4.0 - c.norm_squared() - 4.0,
+        );
+        let mut sines = Vec::new();
+        for sign in [1.0, -1.0] {
+            let (cp, sp) = circle_sphere(p, q, s, sign).unwrap();
+            assert!((cp - 10.0 / 12.0).abs() < 1e-15);
+            assert!((sp.abs() - (1.0 - (10.0f64 / 12.0).powi(2)).sqrt()).abs() < 1e-15);
+            sines.push(sp);
+            let pt = V3::new(2.0 * cp, 2.0 * sp, 0.0);
+            assert!(((pt - c).norm() - 2.0).abs() < 1e-14);
+        }
+        // The two branches are the two distinct intersections.
+        assert!((sines[0] + sines[1]).abs() < 1e-15 && sines[0] != 0.0);
+        // A sphere of radius 0.5 there misses the circle; a degenerate
+        // circle (P = Q = 0) has no solution either.
+        assert!(circle_sphere(p, q, 0.25 - c.norm_squared() - 4.0, 1.0).is_none());
+        assert!(circle_sphere(0.0, 0.0, 1.0, 1.0).is_none());
+        assert!(circle_sphere(f64::NAN, 1.0, 1.0, 1.0).is_none());
+    }
+
+    #[test]
+    fn circle_of_a_point_about_an_axis() {
+        let c = Circle::of(
+            &V3::new(1.0, 5.0, 0.0),
+            &V3::new(0.0, 0.0, 0.0),
+            &V3::new(2.0, 0.0, 0.0),
+        );
+        assert_eq!(c.center, V3::new(1.0, 0.0, 0.0));
+        assert_eq!(c.radius, 5.0);
+        // Quarter turn about +x takes +y to +z.
+        assert!((c.at(0.0, 1.0) - V3::new(1.0, 0.0, 5.0)).norm() < 1e-15);
     }
 }

@@ -223,11 +223,11 @@ impl Quantity {
     pub fn label(self) -> &'static str {
         match self {
             Quantity::WheelCenterTravel => "wheel-centre travel (mm)",
-            Quantity::Camber => "camber (deg)",
-            Quantity::Toe => "toe (deg)",
-            Quantity::Caster => "caster (deg)",
-            Quantity::Kpi => "KPI (deg)",
-            Quantity::ScrubRadius => "scrub radius (mm)",
+            Quantity::Camber => "camber (deg, + top out)",
+            Quantity::Toe => "toe (deg, + toe-in)",
+            Quantity::Caster => "caster (deg, + top rearward)",
+            Quantity::Kpi => "KPI (deg, + top inboard)",
+            Quantity::ScrubRadius => "scrub radius (mm, + axis inboard of K)",
             Quantity::CasterOffset => "caster offset (mm)",
             Quantity::MechanicalTrail => "mechanical trail (mm)",
             Quantity::HalfTrackChange => "half-track change (mm)",
@@ -237,6 +237,12 @@ impl Quantity {
             Quantity::SpringTravel => "spring travel (mm)",
             Quantity::MotionRatio => "motion ratio (-)",
         }
+    }
+
+    /// The label's name part, without unit and sign note (chart titles).
+    pub fn title(self) -> &'static str {
+        let l = self.label();
+        l.split(" (").next().unwrap_or(l)
     }
 
     /// The value at one point (`None`: spring quantities without a spring).
@@ -376,6 +382,8 @@ fn walk(
 impl Linkage {
     /// The bump sweep over `range`, rack at 0.
     pub fn bump_sweep(&self, range: &SweepRange) -> Result<BumpSweep, KinematicsError> {
+        // The fields are public: re-check a range built without `new`.
+        let range = SweepRange::new(range.min_mm, range.max_mm, range.step_mm)?;
         let values = range.values();
         let states = walk(self, &values, |t| (t, 0.0))?;
         Ok(BumpSweep {
@@ -393,6 +401,7 @@ impl Linkage {
         if self.axle() == Axle::Rear {
             return Err(KinematicsError::NotSteered);
         }
+        let range = SweepRange::new(range.min_mm, range.max_mm, range.step_mm)?;
         let grid = range.values();
         let mut racks: Vec<f64> = grid.iter().flat_map(|r| [*r, -*r]).collect();
         racks.sort_by(f64::total_cmp);
