@@ -73,13 +73,20 @@ impl Response {
         }
     }
 
-    /// A short header for tables and plots, e.g. `toe range (deg)`.
+    /// A short header for tables and plots, e.g. `toe range (deg)`: the
+    /// quantity's label without its sign note, the measure, the unit.
     pub fn label(&self) -> String {
         let l = self.quantity.label();
-        match l.rsplit_once(" (") {
-            Some((stem, unit)) => format!("{stem} {} ({unit}", self.measure.name()),
-            None => format!("{l} {}", self.measure.name()),
-        }
+        let stem = l.split(" (").next().unwrap_or(l);
+        let q = self.quantity.name();
+        let unit = if q.ends_with("_deg") {
+            "deg"
+        } else if q.ends_with("_mm") {
+            "mm"
+        } else {
+            "-"
+        };
+        format!("{stem} {} ({unit})", self.measure.name())
     }
 }
 
