@@ -98,6 +98,56 @@ fn print_ranges(shown: &[Shown], bump: &SweepRange) {
     println!();
 }
 
+/// The method as written in titles and legends.
+fn method_label(m: Method) -> &'static str {
+    match m {
+        Method::Ga => "GA",
+        Method::Nsga2 => "NSGA-II",
+    }
+}
+
+/// The chart corner whose box (40 % of the width, 35 % of the height of the
+/// data's extent) holds the fewest data points: where the legend hides least.
+fn least_crowded_corner(chart: &LineChart) -> LegendPosition {
+    let pts: Vec<(f64, f64)> = chart
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().copied())
+        .collect();
+    let (x0, x1) = chart.x_range.unwrap_or_else(|| {
+        pts.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                (a.min(p.0), b.max(p.0))
+            })
+    });
+    let (y0, y1) = chart.y_range.unwrap_or_else(|| {
+        pts.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                (a.min(p.1), b.max(p.1))
+            })
+    });
+    let (w, h) = ((x1 - x0).max(1e-12), (y1 - y0).max(1e-12));
+    let count = |left: bool, upper: bool| {
+        pts.iter()
+            .filter(|p| {
+                let fx = (p.0 - x0) / w;
+                let fy = (p.1 - y0) / h;
+                (if left { fx < 0.4 } else { fx > 0.6 })
+                    && (if upper { fy > 0.65 } else { fy < 0.35 })
+            })
+            .count()
+    };
+    [
+        (LegendPosition::UpperLeft, count(true, true)),
+        (LegendPosition::UpperRight, count(false, true)),
+        (LegendPosition::LowerLeft, count(true, false)),
+        (LegendPosition::LowerRight, count(false, false)),
+    ]
+    .into_iter()
+    .min_by_key(|c| c.1)
+    .map_or(LegendPosition::UpperRight, |c| c.0)
+}
+
 /// Rows of archive.csv / pareto.csv: index, variables, raw objectives,
 /// normalized objectives, summary objective.
 fn design_rows(o: &Optimized, members: &[Individual]) -> (Vec<String>, Vec<Vec<String>>) {
@@ -194,7 +244,7 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
         });
     }
     shown.push(Shown {
-        label: format!("{} ({})", o.design.name, method.name().to_uppercase()),
+        label: format!("{} ({})", o.design.name, method_label(method)),
         sweep: bump_of(&o.design, &config.bump)?,
     });
 
@@ -240,7 +290,7 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
     let mut conv = LineChart::new(
         format!(
             "{} convergence: mean of the normalized objectives (original design = 1)",
-            method.name().to_uppercase()
+            method_label(method)
         ),
         "generation (-)",
         "objective (-)",
@@ -256,7 +306,7 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
             .style(LineStyle::Dashed)
             .color(1),
     );
-    conv.legend = LegendPosition::UpperRight;
+    conv.legend = least_crowded_corner(&conv);
     write_line_chart(&conv, &out.join("convergence.png"))?;
 
     let (header, rows) = design_rows(&o, &o.run.archive);
@@ -278,7 +328,7 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
                     .color(colour),
             );
         }
-        c.legend = LegendPosition::UpperLeft;
+        c.legend = least_crowded_corner(&c);
         c
     };
     let compare_png = out.join("compare.png");
@@ -341,7 +391,7 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
         };
         chart.x_range = Some((0.0, top(|p| p.0).max(1e-3)));
         chart.y_range = Some((0.0, top(|p| p.1).max(1e-3)));
-        chart.legend = LegendPosition::LowerRight;
+        chart.legend = least_crowded_corner(&chart);
         write_line_chart(&chart, &out.join("pareto.png"))?;
         written.push(out.join("pareto.csv"));
         written.push(out.join("pareto.png"));
@@ -350,7 +400,7 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
     let run = &o.run;
     println!(
         "{} on `{}`: seed {}, population {}, {} generations{}, {} unique evaluations of {} requested, {:.2} s",
-        method.name().to_uppercase(),
+        method_label(method),
         design.name,
         config.settings.seed,
         config.settings.population,
