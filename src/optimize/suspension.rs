@@ -409,3 +409,33 @@ fn describe(design: &Design, config: &StudyConfig, run: &RunResult, pick: Option
         objs.join(", "),
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::AssemblyFailure;
+
+    fn fail(travel_mm: f64, rack_mm: f64) -> KinematicsError {
+        KinematicsError::CannotAssemble {
+            travel_mm,
+            rack_mm,
+            last_travel_mm: None,
+            last_rack_mm: None,
+            reason: AssemblyFailure::LockUp,
+        }
+    }
+
+    #[test]
+    fn violation_grades_how_far_a_design_assembles() {
+        // Bump sweep to +-30 mm, steer to +-30 mm: a bump failure at 24 mm
+        // misses 20 % of the reach (1.2), one at 6 mm misses 80 % (1.8);
+        // a steer-only failure at 15 mm is 0.5; an unbuildable design 3.
+        let v = |e: &KinematicsError, steer| violation(e, 30.0, 30.0, steer);
+        assert!((v(&fail(24.0, 0.0), false) - 1.2).abs() < 1e-12);
+        assert!((v(&fail(-6.0, 0.0), false) - 1.8).abs() < 1e-12);
+        assert!((v(&fail(0.0, 15.0), true) - 0.5).abs() < 1e-12);
+        assert_eq!(v(&KinematicsError::NotSteered, false), 3.0);
+        // Never 0: an infeasible design is never mistaken for a feasible one.
+        assert!(v(&fail(0.0, 30.0), true) > 0.0);
+    }
+}
