@@ -334,12 +334,24 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
     let compare_png = out.join("compare.png");
     write_panels(
         &[
-            curve_chart(Quantity::Camber, "Camber vs wheel travel (paper Fig. 9)"),
-            curve_chart(Quantity::Toe, "Toe vs wheel travel (paper Fig. 10)"),
+            curve_chart(Quantity::Toe, "Toe vs wheel travel (paper Fig. 9)"),
+            curve_chart(Quantity::Camber, "Camber vs wheel travel (paper Fig. 10)"),
         ],
         2,
         (1800, 700),
         &compare_png,
+    )?;
+
+    // The same designs through `ridesim compare`: compare.csv with every
+    // quantity's static value, min, max and range, and its own plots.
+    let mut compared = vec![(args.design.display().to_string(), design.clone())];
+    compared.extend(references.iter().map(|r| (r.name.clone(), r.clone())));
+    compared.push(("optimized.toml".to_string(), o.design.clone()));
+    super::kinematics::compare_designs(
+        &compared,
+        &config.bump,
+        &out.join("compare"),
+        &ridesim::progress::NoProgress,
     )?;
 
     let mut written = vec![
@@ -348,6 +360,7 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
         out.join("convergence.png"),
         out.join("archive.csv"),
         compare_png,
+        out.join("compare/compare.csv"),
     ];
     if method == Method::Nsga2 {
         let (header, rows) = design_rows(&o, &o.run.front);
