@@ -8,6 +8,7 @@
 pub mod analysis;
 pub mod io;
 pub mod kinematics;
+pub mod optimize;
 pub mod plot;
 pub mod progress;
 pub mod road;

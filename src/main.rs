@@ -22,6 +22,10 @@ enum Command {
     Kinematics(cli::kinematics::KinematicsArgs),
     /// Compare designs' bump curves (camber and toe, as the paper's Figs. 9-10).
     Compare(cli::kinematics::CompareArgs),
+    /// Hardpoint sensitivity (the paper's Table 2): sensitivity.csv, table, heat maps.
+    Sensitivity(cli::sensitivity::SensitivityArgs),
+    /// Optimize hardpoints with the paper's GA or NSGA-II.
+    Optimize(cli::optimize::OptimizeArgs),
 }
 
 fn main() -> ExitCode {
@@ -29,6 +33,8 @@ fn main() -> ExitCode {
     let result: anyhow::Result<()> = match cli.command {
         Command::Kinematics(a) => cli::kinematics::run(a),
         Command::Compare(a) => cli::kinematics::run_compare(a),
+        Command::Sensitivity(a) => cli::sensitivity::run(a),
+        Command::Optimize(a) => cli::optimize::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -2,6 +2,8 @@
 //! and writes files. No science lives here.
 
 pub mod kinematics;
+pub mod optimize;
+pub mod sensitivity;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;

@@ -5,6 +5,7 @@
 //! half-written file behind.
 
 pub mod design;
+pub mod optimize_config;
 
 use std::fmt::Display;
 use std::io::Write;

@@ -4,6 +4,7 @@
 //! Charts are described as data ([`LineChart`], [`Series`]) by the modules
 //! that own the numbers and drawn here. Files are written atomically.
 
+pub mod heatmap;
 pub mod linkage;
 
 use std::path::Path;
