@@ -28,7 +28,22 @@ enum Command {
     Optimize(cli::optimize::OptimizeArgs),
 }
 
+/// Restores the default SIGPIPE action, so that `ridesim ... | head` ends
+/// quietly like any Unix tool instead of panicking in `println!`.
+#[cfg(unix)]
+fn default_sigpipe() {
+    // SAFETY: setting a signal's disposition to SIG_DFL at start-up, before
+    // any thread exists, has no preconditions.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
+#[cfg(not(unix))]
+fn default_sigpipe() {}
+
 fn main() -> ExitCode {
+    default_sigpipe();
     let cli = Cli::parse();
     let result: anyhow::Result<()> = match cli.command {
         Command::Kinematics(a) => cli::kinematics::run(a),
