@@ -8,3 +8,5 @@
 pub mod io;
 pub mod plot;
 pub mod progress;
+pub mod simulate;
+pub mod vehicle;

@@ -1,0 +1,453 @@
+//! Linear ride models about static equilibrium (CONVENTIONS §4): the
+//! quarter car (2 DOF) and the pitch-plane half car (4 DOF: heave, pitch,
+//! front and rear wheel hop), with Table 4 of the seed paper as the
+//! scenario defaults.
+//!
+//! Each model is assembled as a second-order system
+//! `M q'' + C q' + K q = F u` (u = road displacements under the tyres) and a
+//! set of named outputs that are linear in q, q', q'' and u
+//! ([`LinearModel`]). From it follow the analytic frequency response with
+//! the rear input delayed by tau = (a+b)/v ([`frf`]), the natural
+//! frequencies and modes ([`modes`]) and the first-order state-space form
+//! used for exact stepping ([`state_space`]).
+
+pub mod frf;
+pub mod modes;
+pub mod state_space;
+
+use nalgebra::DMatrix;
+
+pub use frf::{frequency_response, FrequencyResponse};
+pub use modes::{natural_modes, NaturalMode};
+pub use state_space::StateSpace;
+
+/// Standard gravity (m/s^2), for the static axle loads.
+pub const GRAVITY_M_S2: f64 = 9.806_65;
+
+/// An invalid vehicle parameter: which one, its value and what is expected.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{key} = {value}: expected {expected}")]
+pub struct VehicleError {
+    /// The parameter's scenario key, e.g. `front.spring_rate_n_per_m`.
+    pub key: String,
+    pub value: f64,
+    pub expected: &'static str,
+}
+
+fn positive(key: &str, value: f64) -> Result<(), VehicleError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(VehicleError {
+            key: key.to_string(),
+            value,
+            expected: "a positive finite number",
+        })
+    }
+}
+
+/// What one axle (one corner of a quarter car) contributes: its unsprung
+/// mass, and the spring, damper and tyre as wheel rates (Table 4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxleParams {
+    pub unsprung_mass_kg: f64,
+    /// Suspension spring, as a wheel rate.
+    pub spring_rate_n_per_m: f64,
+    /// Suspension damper, as a wheel rate (linear).
+    pub damping_n_s_per_m: f64,
+    /// Tyre vertical stiffness (no tyre damping).
+    pub tyre_rate_n_per_m: f64,
+}
+
+impl AxleParams {
+    /// Table 4 of the seed paper: m_u 36 kg, k_s 16000 N/m, c_s 1400 N s/m,
+    /// k_t 160000 N/m.
+    pub fn paper() -> Self {
+        AxleParams {
+            unsprung_mass_kg: 36.0,
+            spring_rate_n_per_m: 16_000.0,
+            damping_n_s_per_m: 1_400.0,
+            tyre_rate_n_per_m: 160_000.0,
+        }
+    }
+
+    /// Checks every value is positive; `prefix` names the axle in errors
+    /// (e.g. `"front."`).
+    pub fn validate(&self, prefix: &str) -> Result<(), VehicleError> {
+        positive(&format!("{prefix}unsprung_mass_kg"), self.unsprung_mass_kg)?;
+        positive(
+            &format!("{prefix}spring_rate_n_per_m"),
+            self.spring_rate_n_per_m,
+        )?;
+        positive(
+            &format!("{prefix}damping_n_s_per_m"),
+            self.damping_n_s_per_m,
+        )?;
+        positive(
+            &format!("{prefix}tyre_rate_n_per_m"),
+            self.tyre_rate_n_per_m,
+        )
+    }
+}
+
+/// The 2-DOF quarter car: coordinates [z_s, z_u] (+ up).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuarterCar {
+    /// The corner's sprung mass (Table 4: 240 kg).
+    pub sprung_mass_kg: f64,
+    pub axle: AxleParams,
+}
+
+impl QuarterCar {
+    /// Table 4 of the seed paper.
+    pub fn paper() -> Self {
+        QuarterCar {
+            sprung_mass_kg: 240.0,
+            axle: AxleParams::paper(),
+        }
+    }
+
+    pub fn validate(&self) -> Result<(), VehicleError> {
+        positive("sprung_mass_kg", self.sprung_mass_kg)?;
+        self.axle.validate("")
+    }
+
+    /// Static tyre load (N): (m_s + m_u) g.
+    pub fn static_tyre_load_n(&self) -> f64 {
+        (self.sprung_mass_kg + self.axle.unsprung_mass_kg) * GRAVITY_M_S2
+    }
+
+    /// `M q'' + C q' + K q = F q_road` with q = [z_s, z_u]; outputs
+    /// body_accel_m_s2 (z_s''), travel_front_m (z_u - z_s, + bump) and
+    /// tyre_force_front_n (dynamic tyre force k_t (q - z_u), + compression).
+    pub fn linear_model(&self) -> LinearModel {
+        let ms = self.sprung_mass_kg;
+        let AxleParams {
+            unsprung_mass_kg: mu,
+            spring_rate_n_per_m: ks,
+            damping_n_s_per_m: cs,
+            tyre_rate_n_per_m: kt,
+        } = self.axle;
+        let mass = DMatrix::from_row_slice(2, 2, &[ms, 0.0, 0.0, mu]);
+        let damping = DMatrix::from_row_slice(2, 2, &[cs, -cs, -cs, cs]);
+        let stiffness = DMatrix::from_row_slice(2, 2, &[ks, -ks, -ks, ks + kt]);
+        let forcing = DMatrix::from_row_slice(2, 1, &[0.0, kt]);
+        let mut outputs = OutputMap::zeros(3, 2, 1);
+        outputs.acceleration[(0, 0)] = 1.0;
+        outputs.displacement[(1, 0)] = -1.0;
+        outputs.displacement[(1, 1)] = 1.0;
+        outputs.displacement[(2, 1)] = -kt;
+        outputs.input[(2, 0)] = kt;
+        LinearModel {
+            coordinate_names: vec!["z_s_m", "z_u_m"],
+            input_names: vec!["road_front_m"],
+            output_names: vec!["body_accel_m_s2", "travel_front_m", "tyre_force_front_n"],
+            mass,
+            damping,
+            stiffness,
+            forcing,
+            outputs,
+        }
+    }
+}
+
+/// The 4-DOF pitch-plane half car: coordinates [z, theta, z_uf, z_ur]
+/// (CG heave + up, pitch + nose up, wheel hops + up). Body points
+/// z_f = z + a theta, z_r = z - b theta (CONVENTIONS §4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HalfCar {
+    /// Body mass M (both corners: 2 x 240 kg in the paper).
+    pub sprung_mass_kg: f64,
+    /// I_y; the dynamic index I_y / (M a b) = 1 decouples front and rear.
+    pub pitch_inertia_kg_m2: f64,
+    /// a: CG to front axle.
+    pub cg_to_front_axle_m: f64,
+    /// b: CG to rear axle.
+    pub cg_to_rear_axle_m: f64,
+    pub front: AxleParams,
+    pub rear: AxleParams,
+}
+
+impl HalfCar {
+    /// Table 4 of the seed paper with M = 2 x 240 kg and I_y = M a b.
+    pub fn paper() -> Self {
+        let (m, a, b) = (480.0, 1.2, 1.3);
+        HalfCar {
+            sprung_mass_kg: m,
+            pitch_inertia_kg_m2: m * a * b,
+            cg_to_front_axle_m: a,
+            cg_to_rear_axle_m: b,
+            front: AxleParams::paper(),
+            rear: AxleParams::paper(),
+        }
+    }
+
+    /// The pitch inertia of dynamic index 1: M a b.
+    pub fn unit_dynamic_index_inertia_kg_m2(&self) -> f64 {
+        self.sprung_mass_kg * self.cg_to_front_axle_m * self.cg_to_rear_axle_m
+    }
+
+    /// Wheelbase a + b.
+    pub fn wheelbase_m(&self) -> f64 {
+        self.cg_to_front_axle_m + self.cg_to_rear_axle_m
+    }
+
+    /// The front-to-rear input delay tau = (a + b) / v (paper eq. 7).
+    pub fn delay_s(&self, speed_m_s: f64) -> f64 {
+        self.wheelbase_m() / speed_m_s
+    }
+
+    /// Static tyre loads (N), front and rear, from the mass distribution:
+    /// front (M b/(a+b) + m_uf) g, rear (M a/(a+b) + m_ur) g.
+    pub fn static_tyre_loads_n(&self) -> (f64, f64) {
+        let l = self.wheelbase_m();
+        let m = self.sprung_mass_kg;
+        (
+            (m * self.cg_to_rear_axle_m / l + self.front.unsprung_mass_kg) * GRAVITY_M_S2,
+            (m * self.cg_to_front_axle_m / l + self.rear.unsprung_mass_kg) * GRAVITY_M_S2,
+        )
+    }
+
+    pub fn validate(&self) -> Result<(), VehicleError> {
+        positive("sprung_mass_kg", self.sprung_mass_kg)?;
+        positive("pitch_inertia_kg_m2", self.pitch_inertia_kg_m2)?;
+        positive("cg_to_front_axle_m", self.cg_to_front_axle_m)?;
+        positive("cg_to_rear_axle_m", self.cg_to_rear_axle_m)?;
+        self.front.validate("front.")?;
+        self.rear.validate("rear.")
+    }
+
+    /// `M q'' + C q' + K q = F [q_f, q_r]` with q = [z, theta, z_uf, z_ur].
+    /// Outputs: body_accel_m_s2 (z''), pitch_accel_rad_s2 (theta''),
+    /// travel_front_m (z_uf - z - a theta), travel_rear_m
+    /// (z_ur - z + b theta), tyre_force_front_n, tyre_force_rear_n
+    /// (dynamic, k_t (q - z_u), + compression).
+    pub fn linear_model(&self) -> LinearModel {
+        let (a, b) = (self.cg_to_front_axle_m, self.cg_to_rear_axle_m);
+        let (kf, kr) = (
+            self.front.spring_rate_n_per_m,
+            self.rear.spring_rate_n_per_m,
+        );
+        let (cf, cr) = (self.front.damping_n_s_per_m, self.rear.damping_n_s_per_m);
+        let (ktf, ktr) = (self.front.tyre_rate_n_per_m, self.rear.tyre_rate_n_per_m);
+        let mass = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
+            self.sprung_mass_kg,
+            self.pitch_inertia_kg_m2,
+            self.front.unsprung_mass_kg,
+            self.rear.unsprung_mass_kg,
+        ]));
+        // The suspension of each axle acts on the relative displacement
+        // z_u - (z + x theta), x = +a (front) or -b (rear): its matrix is
+        // k g g^T with g = [-1, -x, 1 (at that wheel)].
+        let suspension = |kf: f64, kr: f64| {
+            let mut m = DMatrix::<f64>::zeros(4, 4);
+            for (k, x, wheel) in [(kf, a, 2usize), (kr, -b, 3usize)] {
+                let mut g = [0.0; 4];
+                g[0] = -1.0;
+                g[1] = -x;
+                g[wheel] = 1.0;
+                for i in 0..4 {
+                    for j in 0..4 {
+                        m[(i, j)] += k * g[i] * g[j];
+                    }
+                }
+            }
+            m
+        };
+        let damping = suspension(cf, cr);
+        let mut stiffness = suspension(kf, kr);
+        stiffness[(2, 2)] += ktf;
+        stiffness[(3, 3)] += ktr;
+        let mut forcing = DMatrix::zeros(4, 2);
+        forcing[(2, 0)] = ktf;
+        forcing[(3, 1)] = ktr;
+        let mut outputs = OutputMap::zeros(6, 4, 2);
+        outputs.acceleration[(0, 0)] = 1.0;
+        outputs.acceleration[(1, 1)] = 1.0;
+        // travel_front = z_uf - z - a theta
+        outputs.displacement[(2, 0)] = -1.0;
+        outputs.displacement[(2, 1)] = -a;
+        outputs.displacement[(2, 2)] = 1.0;
+        // travel_rear = z_ur - z + b theta
+        outputs.displacement[(3, 0)] = -1.0;
+        outputs.displacement[(3, 1)] = b;
+        outputs.displacement[(3, 3)] = 1.0;
+        outputs.displacement[(4, 2)] = -ktf;
+        outputs.input[(4, 0)] = ktf;
+        outputs.displacement[(5, 3)] = -ktr;
+        outputs.input[(5, 1)] = ktr;
+        LinearModel {
+            coordinate_names: vec!["z_m", "theta_rad", "z_uf_m", "z_ur_m"],
+            input_names: vec!["road_front_m", "road_rear_m"],
+            output_names: vec![
+                "body_accel_m_s2",
+                "pitch_accel_rad_s2",
+                "travel_front_m",
+                "travel_rear_m",
+                "tyre_force_front_n",
+                "tyre_force_rear_n",
+            ],
+            mass,
+            damping,
+            stiffness,
+            forcing,
+            outputs,
+        }
+    }
+}
+
+/// Either ride model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Vehicle {
+    Quarter(QuarterCar),
+    Half(HalfCar),
+}
+
+impl Vehicle {
+    pub fn validate(&self) -> Result<(), VehicleError> {
+        match self {
+            Vehicle::Quarter(q) => q.validate(),
+            Vehicle::Half(h) => h.validate(),
+        }
+    }
+
+    pub fn linear_model(&self) -> LinearModel {
+        match self {
+            Vehicle::Quarter(q) => q.linear_model(),
+            Vehicle::Half(h) => h.linear_model(),
+        }
+    }
+
+    /// The rear input delay at `speed_m_s`; `None` for the quarter car.
+    pub fn delay_s(&self, speed_m_s: f64) -> Option<f64> {
+        match self {
+            Vehicle::Quarter(_) => None,
+            Vehicle::Half(h) => Some(h.delay_s(speed_m_s)),
+        }
+    }
+
+    /// Wheelbase; `None` for the quarter car.
+    pub fn wheelbase_m(&self) -> Option<f64> {
+        match self {
+            Vehicle::Quarter(_) => None,
+            Vehicle::Half(h) => Some(h.wheelbase_m()),
+        }
+    }
+
+    /// Static tyre loads (N) per axle: `[front]` or `[front, rear]`.
+    pub fn static_tyre_loads_n(&self) -> Vec<f64> {
+        match self {
+            Vehicle::Quarter(q) => vec![q.static_tyre_load_n()],
+            Vehicle::Half(h) => {
+                let (f, r) = h.static_tyre_loads_n();
+                vec![f, r]
+            }
+        }
+    }
+}
+
+/// Outputs linear in the coordinates, their rates and accelerations and
+/// the road input: `y = Cq q + Cv q' + Ca q'' + Du u`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputMap {
+    pub displacement: DMatrix<f64>,
+    pub velocity: DMatrix<f64>,
+    pub acceleration: DMatrix<f64>,
+    pub input: DMatrix<f64>,
+}
+
+impl OutputMap {
+    /// All-zero maps for `outputs` outputs of `coordinates` coordinates and
+    /// `inputs` inputs.
+    pub fn zeros(outputs: usize, coordinates: usize, inputs: usize) -> Self {
+        OutputMap {
+            displacement: DMatrix::zeros(outputs, coordinates),
+            velocity: DMatrix::zeros(outputs, coordinates),
+            acceleration: DMatrix::zeros(outputs, coordinates),
+            input: DMatrix::zeros(outputs, inputs),
+        }
+    }
+}
+
+/// A linear second-order model `M q'' + C q' + K q = F u` with named
+/// coordinates, inputs (road displacements, m) and outputs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearModel {
+    pub coordinate_names: Vec<&'static str>,
+    /// CSV column names of the inputs, e.g. `road_front_m`.
+    pub input_names: Vec<&'static str>,
+    /// CSV column names of the outputs, e.g. `body_accel_m_s2`.
+    pub output_names: Vec<&'static str>,
+    pub mass: DMatrix<f64>,
+    pub damping: DMatrix<f64>,
+    pub stiffness: DMatrix<f64>,
+    /// Generalized force per unit road displacement, one column per input.
+    pub forcing: DMatrix<f64>,
+    pub outputs: OutputMap,
+}
+
+impl LinearModel {
+    pub fn n_coordinates(&self) -> usize {
+        self.mass.nrows()
+    }
+    pub fn n_inputs(&self) -> usize {
+        self.forcing.ncols()
+    }
+    pub fn n_outputs(&self) -> usize {
+        self.output_names.len()
+    }
+    /// Index of the output named `name`.
+    pub fn output_index(&self, name: &str) -> Option<usize> {
+        self.output_names.iter().position(|n| *n == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn half_car_matrices_are_symmetric_and_match_hand_expansion() {
+        let h = HalfCar::paper();
+        let m = h.linear_model();
+        assert_eq!(m.stiffness, m.stiffness.transpose());
+        assert_eq!(m.damping, m.damping.transpose());
+        let (a, b, k, kt) = (1.2, 1.3, 16000.0, 160000.0);
+        // Row z: [kf + kr, a kf - b kr, -kf, -kr]; row theta:
+        // [a kf - b kr, a^2 kf + b^2 kr, -a kf, b kr] (by hand from the
+        // suspension forces k (z_u - z - x theta)).
+        let expect = [
+            [2.0 * k, (a - b) * k, -k, -k],
+            [(a - b) * k, (a * a + b * b) * k, -a * k, b * k],
+            [-k, -a * k, k + kt, 0.0],
+            [-k, b * k, 0.0, k + kt],
+        ];
+        for (i, row) in expect.iter().enumerate() {
+            for (j, v) in row.iter().enumerate() {
+                assert!((m.stiffness[(i, j)] - v).abs() < 1e-9, "K[{i}][{j}]");
+            }
+        }
+    }
+
+    #[test]
+    fn static_loads_split_by_lever_arms() {
+        // front: 480 * 1.3 / 2.5 + 36 = 285.6 kg; rear 480 * 1.2/2.5 + 36 = 266.4 kg.
+        let (f, r) = HalfCar::paper().static_tyre_loads_n();
+        assert!((f - 285.6 * GRAVITY_M_S2).abs() < 1e-9);
+        assert!((r - 266.4 * GRAVITY_M_S2).abs() < 1e-9);
+        assert!((HalfCar::paper().delay_s(40.0 / 3.6) - 0.225).abs() < 1e-12);
+        assert!((HalfCar::paper().delay_s(80.0 / 3.6) - 0.1125).abs() < 1e-12);
+    }
+
+    #[test]
+    fn validation_names_the_key() {
+        let mut h = HalfCar::paper();
+        h.rear.spring_rate_n_per_m = -1.0;
+        let e = h.validate().unwrap_err();
+        assert_eq!(e.key, "rear.spring_rate_n_per_m");
+        assert_eq!(e.value, -1.0);
+        let mut q = QuarterCar::paper();
+        q.sprung_mass_kg = 0.0;
+        assert_eq!(q.validate().unwrap_err().key, "sprung_mass_kg");
+    }
+}
