@@ -18,11 +18,15 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     // Each subcommand: a variant here, its arguments and `run` in src/cli/<name>.rs.
+    /// Simulate a ride scenario (quarter or half car, with the front-to-rear delay) at each of its speeds.
+    Run(cli::run::RunArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result: anyhow::Result<()> = match cli.command {};
+    let result: anyhow::Result<()> = match cli.command {
+        Command::Run(a) => cli::run::run(a),
+    };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

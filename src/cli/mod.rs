@@ -1,6 +1,8 @@
 //! The `ridesim` subcommands: each parses its arguments, calls the library
 //! and writes files. No science lives here.
 
+pub mod run;
+
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
 

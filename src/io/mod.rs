@@ -4,6 +4,8 @@
 //! folder and renamed into place, so a failed run never leaves a
 //! half-written file behind.
 
+pub mod scenario;
+
 use std::fmt::Display;
 use std::io::Write;
 use std::path::{Path, PathBuf};

@@ -12,11 +12,15 @@
 
 pub mod exact;
 pub mod ode;
+pub mod output;
+pub mod run;
 
 use crate::vehicle::StateSpace;
 
 pub use exact::ExactStepper;
 pub use ode::{OdeMethod, OdeStepper};
+pub use output::{run_scenario, ScenarioOutcome};
+pub use run::{run_speed, run_speed_with, RunError, SpeedResult};
 
 /// A simulation failure.
 #[derive(Debug, thiserror::Error)]

@@ -1,0 +1,42 @@
+//! Exact stepping speed: one half-car step (8 states, 2 inputs) must take
+//! <= 40 ns (issue 3).
+
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use nalgebra::SVector;
+use ridesim::simulate::ExactStepper;
+use ridesim::vehicle::{HalfCar, QuarterCar, StateSpace};
+
+fn bench_steps(c: &mut Criterion) {
+    let ss = StateSpace::from_model(&HalfCar::paper().linear_model()).unwrap();
+    let mut half = ExactStepper::<8, 2, 6>::new(&ss, 0.001).unwrap();
+    let mut k = 0u32;
+    c.bench_function("half_car_exact_step", |b| {
+        b.iter(|| {
+            k = k.wrapping_add(1);
+            let q = (k & 1023) as f64 * 1e-5;
+            half.step_fixed(black_box(&SVector::<f64, 2>::new(q, -q)));
+        })
+    });
+    c.bench_function("half_car_exact_step_and_outputs", |b| {
+        b.iter(|| {
+            k = k.wrapping_add(1);
+            let q = (k & 1023) as f64 * 1e-5;
+            half.step_fixed(black_box(&SVector::<f64, 2>::new(q, -q)));
+            black_box(half.outputs_fixed())
+        })
+    });
+    let ss = StateSpace::from_model(&QuarterCar::paper().linear_model()).unwrap();
+    let mut quarter = ExactStepper::<4, 1, 3>::new(&ss, 0.001).unwrap();
+    c.bench_function("quarter_car_exact_step", |b| {
+        b.iter(|| {
+            k = k.wrapping_add(1);
+            let q = (k & 1023) as f64 * 1e-5;
+            quarter.step_fixed(black_box(&SVector::<f64, 1>::new(q)));
+        })
+    });
+}
+
+criterion_group!(benches, bench_steps);
+criterion_main!(benches);

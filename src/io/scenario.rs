@@ -1,0 +1,832 @@
+//! Ride scenario files (TOML, SI units): loading and validation.
+//!
+//! Every error names the file, the key (with its table, e.g.
+//! `vehicle.front.spring_rate_n_per_m`), the value found and what is
+//! expected. A scenario that loads is runnable: the step is checked
+//! against the model's fastest mode, the duration against the FRF segment,
+//! the road against its kind, and the road generator is built once per
+//! speed to prove it can be.
+//!
+//! ```toml
+//! name = "paper"
+//! model = "half-car"              # "half-car" | "quarter-car"
+//! speeds_kmh = [40.0, 80.0]
+//! duration_s = 120.0
+//! step_s = 0.001
+//! output_step_s = 0.005           # time-history CSV decimation
+//! seed = 1
+//! [vehicle]
+//! sprung_mass_kg = 480.0          # quarter car: the corner's 240
+//! pitch_inertia_kg_m2 = 748.8     # optional; default M*a*b
+//! cg_to_front_axle_m = 1.2
+//! cg_to_rear_axle_m = 1.3
+//! unsprung_mass_kg = 36.0         # each axle
+//! spring_rate_n_per_m = 16000.0   # wheel rate
+//! damping_n_s_per_m = 1400.0
+//! tyre_rate_n_per_m = 160000.0
+//! # [vehicle.front] / [vehicle.rear] may override the last four per axle
+//! [road]
+//! kind = "iso8608"
+//! class = "C"                     # or gd_n0_m3 = 256e-6
+//! [frf]
+//! segment_s = 20.0
+//! max_frequency_hz = 30.0
+//! ```
+
+use std::path::{Path, PathBuf};
+
+use crate::road::{RoadError, RoadSpec};
+use crate::simulate;
+use crate::vehicle::{AxleParams, HalfCar, QuarterCar, StateSpace, Vehicle};
+
+/// A scenario that cannot be used, with where and why.
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    #[error("{file}: cannot read the scenario file: {source}")]
+    Read {
+        file: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{file}: not valid TOML{message}")]
+    Syntax { file: String, message: String },
+    #[error("{file}: missing key `{key}`: expected {expected}")]
+    Missing {
+        file: String,
+        key: String,
+        expected: String,
+    },
+    #[error("{file}: unknown key `{key}`: expected one of {expected}")]
+    Unknown {
+        file: String,
+        key: String,
+        expected: String,
+    },
+    #[error("{file}: {key} = {value}: expected {expected}")]
+    Invalid {
+        file: String,
+        key: String,
+        value: String,
+        expected: String,
+    },
+}
+
+/// Which ride model a scenario runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModelKind {
+    HalfCar,
+    QuarterCar,
+}
+
+impl ModelKind {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            ModelKind::HalfCar => "half-car",
+            ModelKind::QuarterCar => "quarter-car",
+        }
+    }
+}
+
+/// The Welch FRF estimate's settings (`[frf]`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrfSettings {
+    /// Welch segment length (s); the frequency resolution is 1 / segment_s.
+    pub segment_s: f64,
+    /// Highest frequency written to frf.csv and plotted.
+    pub max_frequency_hz: f64,
+}
+
+/// A validated ride scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    /// The file it was read from (for messages).
+    pub source: PathBuf,
+    /// Folder-safe name: letters, digits, `-`, `_`, `.`.
+    pub name: String,
+    pub model: ModelKind,
+    pub vehicle: Vehicle,
+    /// Speeds (km/h), each > 0, distinct folder names.
+    pub speeds_kmh: Vec<f64>,
+    pub duration_s: f64,
+    pub step_s: f64,
+    /// Time-history CSV row interval: a whole multiple of `step_s`.
+    pub output_step_s: f64,
+    pub seed: u64,
+    pub road: RoadSpec,
+    /// Road profile grid spacing (m), `[road] spacing_m`, default 0.01.
+    pub road_spacing_m: f64,
+    pub frf: FrfSettings,
+}
+
+/// Default road grid spacing (m) when `[road] spacing_m` is not given.
+pub const DEFAULT_ROAD_SPACING_M: f64 = 0.01;
+
+impl Scenario {
+    /// Number of simulation steps: duration_s / step_s.
+    pub fn steps(&self) -> usize {
+        (self.duration_s / self.step_s).round() as usize
+    }
+
+    /// Steps per time-history row: output_step_s / step_s.
+    pub fn output_every(&self) -> usize {
+        ((self.output_step_s / self.step_s).round() as usize).max(1)
+    }
+
+    /// Welch segment length in samples of step_s.
+    pub fn segment_len(&self) -> usize {
+        (self.frf.segment_s / self.step_s).round() as usize
+    }
+
+    /// A human-readable road description, e.g. `ISO 8608 class C`.
+    pub fn road_description(&self) -> String {
+        match &self.road {
+            RoadSpec::Iso8608 {
+                class: Some(c),
+                gd_n0_m3: _,
+            } => format!("ISO 8608 class {c}"),
+            RoadSpec::Iso8608 {
+                class: None,
+                gd_n0_m3: Some(g),
+            } => format!("ISO 8608 G_d(n0) = {g} m^3"),
+            RoadSpec::Iso8608 { .. } => "ISO 8608".to_string(),
+            RoadSpec::BandLimitedWhiteNoise {
+                noise_power_m3,
+                sample_time_s,
+            } => format!("band-limited white noise P = {noise_power_m3}, Te = {sample_time_s} s"),
+            RoadSpec::Bump {
+                height_m, length_m, ..
+            } => format!("half-sine bump {height_m} m x {length_m} m"),
+            RoadSpec::Step { height_m, .. } => format!("step {height_m} m"),
+            RoadSpec::Sine {
+                amplitude_m,
+                wavelength_m,
+            } => format!("sine {amplitude_m} m, wavelength {wavelength_m} m"),
+        }
+    }
+
+    /// Reads and validates the scenario at `path`.
+    pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+            file: file.clone(),
+            source,
+        })?;
+        Scenario::parse(&text, path)
+    }
+
+    /// Parses and validates scenario text; `path` is used in messages.
+    pub fn parse(text: &str, path: &Path) -> Result<Scenario, ScenarioError> {
+        let file = path.display().to_string();
+        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+            let at = e
+                .span()
+                .map(|span| {
+                    let before = &text[..span.start.min(text.len())];
+                    let line = before.matches('\n').count() + 1;
+                    let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+                    let source = text.lines().nth(line - 1).unwrap_or("").trim();
+                    format!(" at line {line}, column {column} (`{source}`)")
+                })
+                .unwrap_or_default();
+            ScenarioError::Syntax {
+                file: file.clone(),
+                message: format!("{at}: {}", e.message().trim().replace('\n', "; ")),
+            }
+        })?;
+        let root = Reader::new(&file, "", &table);
+        root.allow(&[
+            "name",
+            "model",
+            "speeds_kmh",
+            "duration_s",
+            "step_s",
+            "output_step_s",
+            "seed",
+            "vehicle",
+            "road",
+            "frf",
+        ])?;
+        let name = root.string("name", "a scenario name (letters, digits, -, _, .)")?;
+        if name.is_empty()
+            || name.starts_with('.')
+            || !name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
+        {
+            return Err(root.invalid(
+                "name",
+                format!("{name:?}"),
+                "a folder-safe name: letters, digits, '-', '_', '.' (not starting with '.')",
+            ));
+        }
+        let model_str = root.string("model", "\"half-car\" or \"quarter-car\"")?;
+        let model = match model_str.as_str() {
+            "half-car" => ModelKind::HalfCar,
+            "quarter-car" => ModelKind::QuarterCar,
+            other => {
+                return Err(root.invalid(
+                    "model",
+                    format!("{other:?}"),
+                    "\"half-car\" or \"quarter-car\"",
+                ))
+            }
+        };
+        let speeds_kmh = root.positive_list(
+            "speeds_kmh",
+            "a list of speeds > 0 in km/h, e.g. [40.0, 80.0]",
+        )?;
+        let mut folders: Vec<String> = Vec::new();
+        for &v in &speeds_kmh {
+            let f = speed_folder_name(v);
+            if folders.contains(&f) {
+                return Err(root.invalid(
+                    "speeds_kmh",
+                    format!("{speeds_kmh:?}"),
+                    &format!("distinct speeds (two give the output folder name '{f}')"),
+                ));
+            }
+            folders.push(f);
+        }
+        let duration_s = root.positive("duration_s", "a duration > 0 in s")?;
+        let step_s = root.positive("step_s", "a time step > 0 in s, e.g. 0.001")?;
+        let output_step_s =
+            root.positive("output_step_s", "a time-history row interval > 0 in s")?;
+        let seed = root.seed("seed")?;
+        let vehicle = read_vehicle(&root, model)?;
+        vehicle.validate().map_err(|e| ScenarioError::Invalid {
+            file: file.clone(),
+            key: format!("vehicle.{}", e.key),
+            value: e.value.to_string(),
+            expected: e.expected.to_string(),
+        })?;
+        let ss = StateSpace::from_model(&vehicle.linear_model()).ok_or_else(|| {
+            root.invalid(
+                "vehicle",
+                "(singular mass matrix)".into(),
+                "positive masses",
+            )
+        })?;
+        simulate::check_step(&ss, step_s).map_err(|e| match e {
+            simulate::SimError::StepTooLarge {
+                max_step_s,
+                fastest_hz,
+                ..
+            } => root.invalid(
+                "step_s",
+                step_s.to_string(),
+                &format!(
+                    "<= {max_step_s:.6} s: at least {} steps per period of the model's fastest mode ({fastest_hz:.2} Hz)",
+                    simulate::STEPS_PER_FASTEST_PERIOD
+                ),
+            ),
+            other => root.invalid("step_s", step_s.to_string(), &other.to_string()),
+        })?;
+
+        if !is_multiple(duration_s, step_s) {
+            return Err(root.invalid(
+                "duration_s",
+                duration_s.to_string(),
+                &format!("a whole multiple of step_s = {step_s}"),
+            ));
+        }
+        if !is_multiple(output_step_s, step_s) {
+            return Err(root.invalid(
+                "output_step_s",
+                output_step_s.to_string(),
+                &format!("a whole multiple of step_s = {step_s} (>= step_s)"),
+            ));
+        }
+
+        let (road, road_spacing_m) = read_road(&root)?;
+        for &v in &speeds_kmh {
+            road.generator(v / 3.6, road_spacing_m, seed)
+                .map_err(|e| ScenarioError::Invalid {
+                    file: file.clone(),
+                    key: "road".into(),
+                    value: road.kind().into(),
+                    expected: format!("a usable road at {v} km/h: {e}"),
+                })?;
+        }
+
+        let frf_table = root.table("frf", "a [frf] table with segment_s and max_frequency_hz")?;
+        frf_table.allow(&["segment_s", "max_frequency_hz"])?;
+        let segment_s =
+            frf_table.positive("segment_s", "a Welch segment length > 0 in s, e.g. 20.0")?;
+        let max_frequency_hz =
+            frf_table.positive("max_frequency_hz", "a frequency > 0 in Hz, e.g. 30.0")?;
+        let nyquist = 0.5 / step_s;
+        if max_frequency_hz > nyquist {
+            return Err(frf_table.invalid(
+                "max_frequency_hz",
+                max_frequency_hz.to_string(),
+                &format!("<= {nyquist} Hz (half the sample rate 1/step_s)"),
+            ));
+        }
+        if segment_s * max_frequency_hz < 2.0 {
+            return Err(frf_table.invalid(
+                "segment_s",
+                segment_s.to_string(),
+                &format!(
+                    ">= {} s: at least 2 frequency bins up to max_frequency_hz",
+                    2.0 / max_frequency_hz
+                ),
+            ));
+        }
+        if (segment_s / step_s).round() < 16.0 {
+            return Err(frf_table.invalid(
+                "segment_s",
+                segment_s.to_string(),
+                &format!(">= {} s (16 steps of step_s)", 16.0 * step_s),
+            ));
+        }
+        if duration_s + 0.5 * step_s < segment_s {
+            return Err(root.invalid(
+                "duration_s",
+                duration_s.to_string(),
+                &format!(
+                    ">= frf.segment_s = {segment_s} s (one Welch segment for the FRF estimate)"
+                ),
+            ));
+        }
+        Ok(Scenario {
+            source: path.to_path_buf(),
+            name,
+            model,
+            vehicle,
+            speeds_kmh,
+            duration_s,
+            step_s,
+            output_step_s,
+            seed,
+            road,
+            road_spacing_m,
+            frf: FrfSettings {
+                segment_s,
+                max_frequency_hz,
+            },
+        })
+    }
+}
+
+/// The output folder name of a speed: `40kmh`, `42.5kmh`.
+pub fn speed_folder_name(speed_kmh: f64) -> String {
+    if (speed_kmh - speed_kmh.round()).abs() < 1e-9 {
+        format!("{}kmh", speed_kmh.round() as i64)
+    } else {
+        format!("{speed_kmh}kmh")
+    }
+}
+
+/// `value` is a whole multiple (>= 1) of `step` within rounding.
+fn is_multiple(value: f64, step: f64) -> bool {
+    let n = (value / step).round();
+    n >= 1.0 && (n * step - value).abs() <= 1e-9 * value.max(step)
+}
+
+const AXLE_KEYS: [&str; 4] = [
+    "unsprung_mass_kg",
+    "spring_rate_n_per_m",
+    "damping_n_s_per_m",
+    "tyre_rate_n_per_m",
+];
+
+fn axle_expected(key: &str) -> &'static str {
+    match key {
+        "unsprung_mass_kg" => "the unsprung mass per axle, > 0 in kg",
+        "spring_rate_n_per_m" => "the spring wheel rate, > 0 in N/m",
+        "damping_n_s_per_m" => "the damper wheel rate, > 0 in N s/m",
+        _ => "the tyre vertical rate, > 0 in N/m",
+    }
+}
+
+fn read_vehicle(root: &Reader, model: ModelKind) -> Result<Vehicle, ScenarioError> {
+    let v = root.table("vehicle", "a [vehicle] table")?;
+    match model {
+        ModelKind::QuarterCar => {
+            let mut keys = vec!["sprung_mass_kg"];
+            keys.extend(AXLE_KEYS);
+            v.allow(&keys)?;
+            let sprung_mass_kg = v.positive(
+                "sprung_mass_kg",
+                "the corner's sprung mass in kg (e.g. 240)",
+            )?;
+            let get = |k: &str| v.positive(k, axle_expected(k));
+            Ok(Vehicle::Quarter(QuarterCar {
+                sprung_mass_kg,
+                axle: AxleParams {
+                    unsprung_mass_kg: get("unsprung_mass_kg")?,
+                    spring_rate_n_per_m: get("spring_rate_n_per_m")?,
+                    damping_n_s_per_m: get("damping_n_s_per_m")?,
+                    tyre_rate_n_per_m: get("tyre_rate_n_per_m")?,
+                },
+            }))
+        }
+        ModelKind::HalfCar => {
+            let mut keys = vec![
+                "sprung_mass_kg",
+                "pitch_inertia_kg_m2",
+                "cg_to_front_axle_m",
+                "cg_to_rear_axle_m",
+                "front",
+                "rear",
+            ];
+            keys.extend(AXLE_KEYS);
+            v.allow(&keys)?;
+            let m = v.positive("sprung_mass_kg", "the body mass in kg (e.g. 480)")?;
+            let a = v.positive("cg_to_front_axle_m", "the CG to front axle distance a in m")?;
+            let b = v.positive("cg_to_rear_axle_m", "the CG to rear axle distance b in m")?;
+            let inertia = if v.table.contains_key("pitch_inertia_kg_m2") {
+                v.positive("pitch_inertia_kg_m2", "the pitch inertia > 0 in kg m^2")?
+            } else {
+                m * a * b
+            };
+            let front = v.optional_table("front")?;
+            let rear = v.optional_table("rear")?;
+            let axle = |t: &Option<Reader>| -> Result<AxleParams, ScenarioError> {
+                if let Some(t) = t {
+                    t.allow(&AXLE_KEYS)?;
+                }
+                let get = |k: &str| -> Result<f64, ScenarioError> {
+                    if let Some(t) = t {
+                        if t.table.contains_key(k) {
+                            return t.positive(k, axle_expected(k));
+                        }
+                    }
+                    v.positive(
+                        k,
+                        &format!(
+                            "{} (in [vehicle], or in both [vehicle.front] and [vehicle.rear])",
+                            axle_expected(k)
+                        ),
+                    )
+                };
+                Ok(AxleParams {
+                    unsprung_mass_kg: get("unsprung_mass_kg")?,
+                    spring_rate_n_per_m: get("spring_rate_n_per_m")?,
+                    damping_n_s_per_m: get("damping_n_s_per_m")?,
+                    tyre_rate_n_per_m: get("tyre_rate_n_per_m")?,
+                })
+            };
+            Ok(Vehicle::Half(HalfCar {
+                sprung_mass_kg: m,
+                pitch_inertia_kg_m2: inertia,
+                cg_to_front_axle_m: a,
+                cg_to_rear_axle_m: b,
+                front: axle(&front)?,
+                rear: axle(&rear)?,
+            }))
+        }
+    }
+}
+
+const ROAD_KINDS: &str = "\"iso8608\", \"band-limited-white-noise\", \"bump\", \"sine\", \"step\"";
+
+fn read_road(root: &Reader) -> Result<(RoadSpec, f64), ScenarioError> {
+    let r = root.table("road", "a [road] table with kind = ...")?;
+    let kind = r.string("kind", ROAD_KINDS)?;
+    let spacing = |r: &Reader| -> Result<f64, ScenarioError> {
+        Ok(
+            r.optional_number("spacing_m", "the road grid spacing > 0 in m, e.g. 0.01")?
+                .unwrap_or(DEFAULT_ROAD_SPACING_M),
+        )
+    };
+    let spec = match kind.as_str() {
+        "iso8608" => {
+            r.allow(&["kind", "class", "gd_n0_m3", "spacing_m"])?;
+            RoadSpec::Iso8608 {
+                class: r.optional_string("class", "an ISO 8608 class letter \"A\"..\"H\"")?,
+                gd_n0_m3: r.optional_number("gd_n0_m3", "G_d(n0) > 0 in m^3, e.g. 256e-6")?,
+            }
+        }
+        "band-limited-white-noise" => {
+            r.allow(&["kind", "noise_power_m3", "sample_time_s", "spacing_m"])?;
+            RoadSpec::BandLimitedWhiteNoise {
+                noise_power_m3: r
+                    .number("noise_power_m3", "the noise power P in m^3, e.g. 256e-6")?,
+                sample_time_s: r
+                    .optional_number("sample_time_s", "the hold time Te > 0 in s, e.g. 0.01")?
+                    .unwrap_or(0.01),
+            }
+        }
+        "bump" => {
+            r.allow(&["kind", "height_m", "length_m", "start_m", "spacing_m"])?;
+            RoadSpec::Bump {
+                height_m: r.number("height_m", "the bump height in m")?,
+                length_m: r.number("length_m", "the bump length > 0 in m")?,
+                start_m: r.number("start_m", "where the bump starts, in m along the road")?,
+            }
+        }
+        "step" => {
+            r.allow(&["kind", "height_m", "start_m", "spacing_m"])?;
+            RoadSpec::Step {
+                height_m: r.number("height_m", "the step height in m")?,
+                start_m: r.number("start_m", "where the step is, in m along the road")?,
+            }
+        }
+        "sine" => {
+            r.allow(&["kind", "amplitude_m", "wavelength_m", "spacing_m"])?;
+            RoadSpec::Sine {
+                amplitude_m: r.number("amplitude_m", "the amplitude in m")?,
+                wavelength_m: r.number("wavelength_m", "the wavelength > 0 in m")?,
+            }
+        }
+        other => return Err(r.invalid("kind", format!("{other:?}"), ROAD_KINDS)),
+    };
+    let spacing_m = spacing(&r)?;
+    if !(spacing_m.is_finite() && spacing_m > 0.0) {
+        return Err(r.invalid("spacing_m", spacing_m.to_string(), "a spacing > 0 in m"));
+    }
+    if let RoadSpec::Iso8608 { class, gd_n0_m3 } = &spec {
+        match (class, gd_n0_m3) {
+            (Some(_), Some(g)) => {
+                return Err(r.invalid(
+                    "gd_n0_m3",
+                    g.to_string(),
+                    "either class or gd_n0_m3, not both",
+                ))
+            }
+            (None, None) => {
+                return Err(r.missing(
+                    "class",
+                    "an ISO 8608 class \"A\"..\"H\" (or gd_n0_m3 in m^3, e.g. 256e-6)",
+                ))
+            }
+            _ => {}
+        }
+    }
+    spec.validate().map_err(|e| {
+        let (key, value, expected) = match e {
+            RoadError::NotPositive { key, value } => (
+                key.to_string(),
+                value.to_string(),
+                "a finite number > 0".to_string(),
+            ),
+            RoadError::NotFinite { key, value } => (
+                key.to_string(),
+                value.to_string(),
+                "a finite number".to_string(),
+            ),
+            RoadError::Negative { key, value } => (
+                key.to_string(),
+                value.to_string(),
+                "a finite number >= 0".to_string(),
+            ),
+            RoadError::UnknownClass(c) => (
+                "class".to_string(),
+                format!("{c:?}"),
+                "an ISO 8608 class: one of A, B, C, D, E, F, G, H".to_string(),
+            ),
+            other => ("kind".to_string(), format!("{kind:?}"), other.to_string()),
+        };
+        r.invalid(&key, value, &expected)
+    })?;
+    Ok((spec, spacing_m))
+}
+
+/// Typed access to one TOML table, with keys named in full in errors.
+struct Reader<'a> {
+    file: &'a str,
+    prefix: String,
+    table: &'a toml::Table,
+}
+
+impl<'a> Reader<'a> {
+    fn new(file: &'a str, prefix: &str, table: &'a toml::Table) -> Self {
+        Reader {
+            file,
+            prefix: prefix.to_string(),
+            table,
+        }
+    }
+
+    fn key(&self, k: &str) -> String {
+        format!("{}{k}", self.prefix)
+    }
+
+    fn invalid(&self, k: &str, value: String, expected: &str) -> ScenarioError {
+        ScenarioError::Invalid {
+            file: self.file.to_string(),
+            key: self.key(k),
+            value,
+            expected: expected.to_string(),
+        }
+    }
+
+    fn missing(&self, k: &str, expected: &str) -> ScenarioError {
+        ScenarioError::Missing {
+            file: self.file.to_string(),
+            key: self.key(k),
+            expected: expected.to_string(),
+        }
+    }
+
+    /// Rejects any key not in `allowed`.
+    fn allow(&self, allowed: &[&str]) -> Result<(), ScenarioError> {
+        for k in self.table.keys() {
+            if !allowed.contains(&k.as_str()) {
+                return Err(ScenarioError::Unknown {
+                    file: self.file.to_string(),
+                    key: self.key(k),
+                    expected: allowed.join(", "),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn optional_number(&self, k: &str, expected: &str) -> Result<Option<f64>, ScenarioError> {
+        match self.table.get(k) {
+            None => Ok(None),
+            Some(toml::Value::Float(x)) => Ok(Some(*x)),
+            Some(toml::Value::Integer(i)) => Ok(Some(*i as f64)),
+            Some(other) => {
+                Err(self.invalid(k, other.to_string(), &format!("a number: {expected}")))
+            }
+        }
+    }
+
+    fn number(&self, k: &str, expected: &str) -> Result<f64, ScenarioError> {
+        self.optional_number(k, expected)?
+            .ok_or_else(|| self.missing(k, expected))
+    }
+
+    fn positive(&self, k: &str, expected: &str) -> Result<f64, ScenarioError> {
+        let x = self.number(k, expected)?;
+        if x.is_finite() && x > 0.0 {
+            Ok(x)
+        } else {
+            Err(self.invalid(k, x.to_string(), expected))
+        }
+    }
+
+    fn positive_list(&self, k: &str, expected: &str) -> Result<Vec<f64>, ScenarioError> {
+        let v = self.table.get(k).ok_or_else(|| self.missing(k, expected))?;
+        let arr = v
+            .as_array()
+            .filter(|a| !a.is_empty())
+            .ok_or_else(|| self.invalid(k, v.to_string(), expected))?;
+        arr.iter()
+            .map(|x| {
+                let n = match x {
+                    toml::Value::Float(f) => Some(*f),
+                    toml::Value::Integer(i) => Some(*i as f64),
+                    _ => None,
+                };
+                match n {
+                    Some(n) if n.is_finite() && n > 0.0 => Ok(n),
+                    _ => Err(self.invalid(k, v.to_string(), expected)),
+                }
+            })
+            .collect()
+    }
+
+    fn optional_string(&self, k: &str, expected: &str) -> Result<Option<String>, ScenarioError> {
+        match self.table.get(k) {
+            None => Ok(None),
+            Some(toml::Value::String(s)) => Ok(Some(s.clone())),
+            Some(other) => {
+                Err(self.invalid(k, other.to_string(), &format!("a string: {expected}")))
+            }
+        }
+    }
+
+    fn string(&self, k: &str, expected: &str) -> Result<String, ScenarioError> {
+        self.optional_string(k, expected)?
+            .ok_or_else(|| self.missing(k, expected))
+    }
+
+    fn seed(&self, k: &str) -> Result<u64, ScenarioError> {
+        let expected = "a whole number >= 0 (the random road's seed)";
+        match self.table.get(k) {
+            None => Err(self.missing(k, expected)),
+            Some(toml::Value::Integer(i)) if *i >= 0 => Ok(*i as u64),
+            Some(other) => Err(self.invalid(k, other.to_string(), expected)),
+        }
+    }
+
+    fn optional_table(&self, k: &str) -> Result<Option<Reader<'a>>, ScenarioError> {
+        match self.table.get(k) {
+            None => Ok(None),
+            Some(toml::Value::Table(t)) => Ok(Some(Reader::new(
+                self.file,
+                &format!("{}{k}.", self.prefix),
+                t,
+            ))),
+            Some(other) => {
+                Err(self.invalid(k, other.to_string(), &format!("a table [{}]", self.key(k))))
+            }
+        }
+    }
+
+    fn table(&self, k: &str, expected: &str) -> Result<Reader<'a>, ScenarioError> {
+        self.optional_table(k)?
+            .ok_or_else(|| self.missing(k, expected))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const PAPER: &str = r#"
+name = "paper"
+model = "half-car"
+speeds_kmh = [40.0, 80.0]
+duration_s = 120.0
+step_s = 0.001
+output_step_s = 0.005
+seed = 1
+[vehicle]
+sprung_mass_kg = 480.0
+cg_to_front_axle_m = 1.2
+cg_to_rear_axle_m = 1.3
+unsprung_mass_kg = 36.0
+spring_rate_n_per_m = 16000.0
+damping_n_s_per_m = 1400.0
+tyre_rate_n_per_m = 160000.0
+[road]
+kind = "iso8608"
+class = "C"
+[frf]
+segment_s = 20.0
+max_frequency_hz = 30.0
+"#;
+
+    fn parse(text: &str) -> Result<Scenario, ScenarioError> {
+        Scenario::parse(text, Path::new("test.toml"))
+    }
+
+    #[test]
+    fn paper_scenario_parses_with_default_inertia() {
+        let s = parse(PAPER).unwrap();
+        assert_eq!(s.vehicle, Vehicle::Half(HalfCar::paper()));
+        assert_eq!(s.steps(), 120_000);
+        assert_eq!(s.output_every(), 5);
+        assert_eq!(s.segment_len(), 20_000);
+        assert_eq!(s.road_spacing_m, 0.01);
+    }
+
+    #[test]
+    fn per_axle_override_applies_to_one_axle() {
+        let t = PAPER.replace(
+            "[road]",
+            "[vehicle.rear]\nspring_rate_n_per_m = 20000.0\n[road]",
+        );
+        let Vehicle::Half(h) = parse(&t).unwrap().vehicle else {
+            panic!("half car expected")
+        };
+        assert_eq!(h.rear.spring_rate_n_per_m, 20000.0);
+        assert_eq!(h.front.spring_rate_n_per_m, 16000.0);
+    }
+
+    fn message(text: &str) -> String {
+        parse(text).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn errors_name_file_key_value_and_expectation() {
+        let m = message(&PAPER.replace("damping_n_s_per_m = 1400.0", "damping_n_s_per_m = -5.0"));
+        assert!(
+            m.starts_with("test.toml: vehicle.damping_n_s_per_m = -5: expected"),
+            "{m}"
+        );
+        let m = message(&PAPER.replace("speeds_kmh = [40.0, 80.0]", "speeds_kmh = [40.0, 0.0]"));
+        assert!(
+            m.contains("speeds_kmh = [40.0, 0.0]") && m.contains("> 0"),
+            "{m}"
+        );
+        let m = message(&PAPER.replace("step_s = 0.001", "step_s = 0.01"));
+        assert!(m.contains("step_s = 0.01: expected <= 0.00916"), "{m}");
+        let m = message(&PAPER.replace("duration_s = 120.0", "duration_s = 10.0"));
+        assert!(
+            m.contains("duration_s = 10: expected >= frf.segment_s = 20"),
+            "{m}"
+        );
+        let m = message(&PAPER.replace("class = \"C\"", "class = \"Q\""));
+        assert!(
+            m.contains("road.class = \"Q\": expected an ISO 8608 class"),
+            "{m}"
+        );
+        let m = message(&PAPER.replace("kind = \"iso8608\"", "kind = \"gravel\""));
+        assert!(
+            m.contains("road.kind = \"gravel\": expected \"iso8608\""),
+            "{m}"
+        );
+        let m = message(&PAPER.replace("seed = 1\n", ""));
+        assert!(m.contains("missing key `seed`"), "{m}");
+        let m = message(&PAPER.replace("seed = 1\n", "seed = 1\nsed = 2\n"));
+        assert!(m.contains("unknown key `sed`"), "{m}");
+        let m = message(&PAPER.replace("[vehicle]\n", "[vehicle]\nsprung_mas_kg = 3.0\n"));
+        assert!(m.contains("unknown key `vehicle.sprung_mas_kg`"), "{m}");
+        let m = message(&PAPER.replace("output_step_s = 0.005", "output_step_s = 0.0025"));
+        assert!(
+            m.contains("output_step_s = 0.0025: expected a whole multiple"),
+            "{m}"
+        );
+        let m = message("name = ");
+        assert!(
+            m.starts_with("test.toml: not valid TOML at line 1, column 8 (`name =`)"),
+            "{m}"
+        );
+    }
+}

@@ -1,0 +1,468 @@
+//! A scenario's files: per speed `DIR/<v>kmh/` with time_history.csv,
+//! frf.csv, body_accel.png, frf_body_accel.png, frf_travel.png; in `DIR`
+//! the speeds overlaid (body_accel.png, frf_body_accel.png,
+//! frf_travel.png: the seed paper's Figures 6-8) and summary.csv.
+//!
+//! Speeds run in parallel (rayon), each from the scenario's seed, so every
+//! speed sees the same road in space and the files are byte-identical
+//! whatever the thread count. Every file is written to a temporary file and
+//! renamed into place; the time histories are renamed only once every
+//! speed has finished.
+
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use rayon::prelude::*;
+
+use crate::io::scenario::{speed_folder_name, ModelKind, Scenario};
+use crate::io::{ensure_dir, write_csv, IoError};
+use crate::plot::{write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series};
+use crate::progress::Progress;
+
+use super::run::{run_speed, HistorySink, RunError, SpeedResult, PLOT_WINDOW_S};
+
+/// Writes CSV rows `t_s, inputs..., outputs...` to a writer.
+pub struct CsvHistory<W: Write> {
+    out: W,
+    time_decimals: usize,
+    line: String,
+}
+
+impl<W: Write> CsvHistory<W> {
+    /// A sink writing `header` first; times printed with enough decimals
+    /// for `step_s`.
+    pub fn new(mut out: W, header: &[&str], step_s: f64) -> std::io::Result<Self> {
+        writeln!(out, "{}", header.join(","))?;
+        Ok(CsvHistory {
+            out,
+            time_decimals: decimals_of(step_s),
+            line: String::with_capacity(256),
+        })
+    }
+
+    pub fn into_inner(self) -> W {
+        self.out
+    }
+}
+
+/// A number for CSV: shortest round-trip form, plain for magnitudes in
+/// [1e-3, 1e7) and zero, scientific (`1.5e-5`) otherwise; empty if not
+/// finite.
+pub fn csv_field(v: f64) -> String {
+    let mut s = String::new();
+    push_field(&mut s, v);
+    s
+}
+
+fn push_field(s: &mut String, v: f64) {
+    use std::fmt::Write as _;
+    let a = v.abs();
+    if !v.is_finite() {
+    } else if v == 0.0 {
+        s.push('0');
+    } else if (1e-3..1e7).contains(&a) {
+        let _ = write!(s, "{v}");
+    } else {
+        let _ = write!(s, "{v:e}");
+    }
+}
+
+/// The fewest decimals (<= 12) that print `step` exactly as a decimal.
+fn decimals_of(step: f64) -> usize {
+    (0..=12)
+        .find(|&p| {
+            let s = step * 10f64.powi(p as i32);
+            (s - s.round()).abs() < 1e-6
+        })
+        .unwrap_or(12)
+}
+
+impl<W: Write> HistorySink for CsvHistory<W> {
+    fn row(&mut self, t_s: f64, inputs: &[f64], outputs: &[f64]) -> std::io::Result<()> {
+        use std::fmt::Write as _;
+        self.line.clear();
+        let _ = write!(self.line, "{t_s:.*}", self.time_decimals);
+        for v in inputs.iter().chain(outputs) {
+            self.line.push(',');
+            push_field(&mut self.line, *v);
+        }
+        self.line.push('\n');
+        self.out.write_all(self.line.as_bytes())
+    }
+}
+
+/// Everything a run produced, for the summary table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScenarioOutcome {
+    pub out_dir: PathBuf,
+    pub speeds: Vec<SpeedResult>,
+    /// The files written, in order.
+    pub files: Vec<PathBuf>,
+}
+
+/// Column names of summary.csv for a model.
+pub fn summary_header(model: ModelKind) -> Vec<&'static str> {
+    match model {
+        ModelKind::HalfCar => vec![
+            "speed_kmh",
+            "tau_s",
+            "rms_body_accel_m_s2",
+            "rms_pitch_accel_rad_s2",
+            "rms_travel_front_m",
+            "rms_travel_rear_m",
+            "rms_tyre_load_over_static_front",
+            "rms_tyre_load_over_static_rear",
+            "wk_rms_body_accel_m_s2",
+            "vdv_body_accel_m_s1_75",
+            "comfort",
+        ],
+        ModelKind::QuarterCar => vec![
+            "speed_kmh",
+            "rms_body_accel_m_s2",
+            "rms_travel_front_m",
+            "rms_tyre_load_over_static_front",
+            "wk_rms_body_accel_m_s2",
+            "vdv_body_accel_m_s1_75",
+            "comfort",
+        ],
+    }
+}
+
+/// summary.csv fields of one speed, in [`summary_header`] order.
+pub fn summary_row(model: ModelKind, r: &SpeedResult) -> Vec<String> {
+    let num = |v: Option<f64>| v.map(csv_field).unwrap_or_default();
+    let o = |n: &str| num(r.output_rms_of(n));
+    let mut row = vec![csv_field(r.speed_kmh)];
+    match model {
+        ModelKind::HalfCar => {
+            row.push(num(r.delay_s));
+            row.push(o("body_accel_m_s2"));
+            row.push(o("pitch_accel_rad_s2"));
+            row.push(o("travel_front_m"));
+            row.push(o("travel_rear_m"));
+            row.push(num(r.tyre_load_ratio.first().copied()));
+            row.push(num(r.tyre_load_ratio.get(1).copied()));
+        }
+        ModelKind::QuarterCar => {
+            row.push(o("body_accel_m_s2"));
+            row.push(o("travel_front_m"));
+            row.push(num(r.tyre_load_ratio.first().copied()));
+        }
+    }
+    row.push(num(r.wk_rms_m_s2));
+    row.push(num(r.vdv_m_s1_75));
+    row.push(r.comfort.to_string());
+    row
+}
+
+/// Header of frf.csv.
+pub const FRF_HEADER: [&str; 6] = [
+    "frequency_hz",
+    "body_accel_gain",
+    "body_accel_gain_analytic",
+    "travel_front_gain",
+    "travel_front_gain_analytic",
+    "coherence",
+];
+
+struct SpeedFiles {
+    dir: PathBuf,
+    history: tempfile::NamedTempFile,
+}
+
+/// Runs every speed of `scenario` and writes its files below `out_dir`.
+pub fn run_scenario(
+    scenario: &Scenario,
+    out_dir: &Path,
+    progress: &dyn Progress,
+) -> Result<ScenarioOutcome, RunError> {
+    let total = (scenario.steps() * scenario.speeds_kmh.len()) as u64;
+    progress.start(total, &format!("{}: simulating", scenario.name));
+    let model = scenario.vehicle.linear_model();
+    let mut header = vec!["t_s"];
+    header.extend(model.input_names.iter());
+    header.extend(model.output_names.iter());
+
+    // Temporary time-history files, one per speed folder.
+    let mut slots = Vec::new();
+    for &v in &scenario.speeds_kmh {
+        let dir = out_dir.join(speed_folder_name(v));
+        ensure_dir(&dir)?;
+        let history = tempfile::Builder::new()
+            .prefix(".ridesim-")
+            .suffix(".csv")
+            .tempfile_in(&dir)
+            .map_err(|e| IoError::at(&dir, e))?;
+        slots.push((v, SpeedFiles { dir, history }));
+    }
+
+    let results: Vec<(SpeedResult, SpeedFiles)> = slots
+        .into_par_iter()
+        .map(|(v, files)| -> Result<_, RunError> {
+            let path = files.dir.join("time_history.csv");
+            let w = BufWriter::with_capacity(1 << 16, files.history.as_file());
+            let mut sink =
+                CsvHistory::new(w, &header, scenario.step_s).map_err(|e| IoError::at(&path, e))?;
+            let result = run_speed(scenario, v, &mut sink, progress)?;
+            sink.into_inner()
+                .flush()
+                .map_err(|e| IoError::at(&path, e))?;
+            Ok((result, files))
+        })
+        .collect::<Result<_, _>>()?;
+    progress.finish();
+
+    // Per-speed frf.csv and charts, then the overlays and the summary.
+    let mut jobs: Vec<(PathBuf, Job)> = Vec::new();
+    for (r, files) in &results {
+        jobs.push((files.dir.join("frf.csv"), Job::FrfCsv(r)));
+        jobs.push((
+            files.dir.join("body_accel.png"),
+            Job::Chart(time_chart(scenario, &[r])),
+        ));
+        jobs.push((
+            files.dir.join("frf_body_accel.png"),
+            Job::Chart(frf_chart(scenario, &[r], FrfKind::BodyAccel)),
+        ));
+        jobs.push((
+            files.dir.join("frf_travel.png"),
+            Job::Chart(frf_chart(scenario, &[r], FrfKind::Travel)),
+        ));
+    }
+    let all: Vec<&SpeedResult> = results.iter().map(|(r, _)| r).collect();
+    if all.len() <= MAX_OVERLAID_SPEEDS {
+        jobs.push((
+            out_dir.join("body_accel.png"),
+            Job::Chart(time_chart(scenario, &all)),
+        ));
+        jobs.push((
+            out_dir.join("frf_body_accel.png"),
+            Job::Chart(frf_chart(scenario, &all, FrfKind::BodyAccel)),
+        ));
+        jobs.push((
+            out_dir.join("frf_travel.png"),
+            Job::Chart(frf_chart(scenario, &all, FrfKind::Travel)),
+        ));
+    } else {
+        // Too many speeds to overlay legibly: one panel per speed.
+        let panels =
+            |f: &dyn Fn(&SpeedResult) -> LineChart| Job::Panels(all.iter().map(|r| f(r)).collect());
+        jobs.push((
+            out_dir.join("body_accel.png"),
+            panels(&|r| time_chart(scenario, &[r])),
+        ));
+        jobs.push((
+            out_dir.join("frf_body_accel.png"),
+            panels(&|r| frf_chart(scenario, &[r], FrfKind::BodyAccel)),
+        ));
+        jobs.push((
+            out_dir.join("frf_travel.png"),
+            panels(&|r| frf_chart(scenario, &[r], FrfKind::Travel)),
+        ));
+    }
+    jobs.push((out_dir.join("summary.csv"), Job::Summary(all.clone())));
+    jobs.par_iter()
+        .map(|(path, job)| job.write(scenario, path))
+        .collect::<Result<Vec<()>, RunError>>()?;
+
+    let job_paths: Vec<PathBuf> = jobs.into_iter().map(|(p, _)| p).collect();
+    let mut files: Vec<PathBuf> = Vec::new();
+    let mut speeds = Vec::new();
+    for (r, f) in results {
+        let path = f.dir.join("time_history.csv");
+        f.history
+            .persist(&path)
+            .map_err(|e| IoError::at(&path, e.error))?;
+        files.push(path);
+        speeds.push(r);
+    }
+    files.extend(job_paths);
+    Ok(ScenarioOutcome {
+        out_dir: out_dir.to_path_buf(),
+        speeds,
+        files,
+    })
+}
+
+/// Up to this many speeds are overlaid in one chart; more get a panel each.
+pub const MAX_OVERLAID_SPEEDS: usize = 4;
+
+/// Columns and panel size of the per-speed panel grids.
+const PANEL_COLUMNS: usize = 3;
+const PANEL_SIZE: (u32, u32) = (800, 520);
+
+enum Job<'a> {
+    FrfCsv(&'a SpeedResult),
+    Chart(LineChart),
+    Panels(Vec<LineChart>),
+    Summary(Vec<&'a SpeedResult>),
+}
+
+impl Job<'_> {
+    fn write(&self, scenario: &Scenario, path: &Path) -> Result<(), RunError> {
+        match self {
+            Job::FrfCsv(r) => {
+                let rows = r.frf.iter().map(|f| {
+                    vec![
+                        f.frequency_hz,
+                        f.body_accel_gain,
+                        f.body_accel_gain_analytic,
+                        f.travel_front_gain,
+                        f.travel_front_gain_analytic,
+                        f.coherence,
+                    ]
+                    .into_iter()
+                    .map(csv_field)
+                    .collect::<Vec<_>>()
+                });
+                write_csv(path, &FRF_HEADER, rows)?;
+            }
+            Job::Chart(c) => write_line_chart(c, path)?,
+            Job::Panels(charts) => {
+                let rows = charts.len().div_ceil(PANEL_COLUMNS) as u32;
+                let size = (PANEL_SIZE.0 * PANEL_COLUMNS as u32, PANEL_SIZE.1 * rows);
+                write_panels(charts, PANEL_COLUMNS, size, path)?
+            }
+            Job::Summary(all) => {
+                let rows = all.iter().map(|r| summary_row(scenario.model, r));
+                write_csv(path, &summary_header(scenario.model), rows)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+fn speed_label(r: &SpeedResult) -> String {
+    match r.delay_s {
+        Some(tau) => format!("{} km/h (tau = {:.4} s)", r.speed_kmh, tau),
+        None => format!("{} km/h", r.speed_kmh),
+    }
+}
+
+/// The body-acceleration time history over the first seconds (Figure 6).
+fn time_chart(scenario: &Scenario, results: &[&SpeedResult]) -> LineChart {
+    let window = PLOT_WINDOW_S.min(scenario.duration_s);
+    let what = match scenario.model {
+        ModelKind::HalfCar => "CG body acceleration",
+        ModelKind::QuarterCar => "Body acceleration",
+    };
+    let title = if results.len() == 1 {
+        format!(
+            "{what}, {}: first {window} s of {} s ({})",
+            speed_label(results[0]),
+            scenario.duration_s,
+            scenario.road_description()
+        )
+    } else {
+        format!(
+            "{what}: first {window} s of {} s ({})",
+            scenario.duration_s,
+            scenario.road_description()
+        )
+    };
+    let mut chart = LineChart::new(title, "time (s)", "body acceleration (m/s²)");
+    chart.x_range = Some((0.0, window));
+    chart.legend = LegendPosition::UpperRight;
+    for (i, r) in results.iter().enumerate() {
+        chart.series.push(
+            Series::new(speed_label(r), r.body_accel_window.clone())
+                .color(i)
+                .width(1),
+        );
+    }
+    chart
+}
+
+#[derive(Clone, Copy)]
+enum FrfKind {
+    BodyAccel,
+    Travel,
+}
+
+/// FRF estimate (solid) and analytic (dashed) on a log frequency axis.
+fn frf_chart(scenario: &Scenario, results: &[&SpeedResult], kind: FrfKind) -> LineChart {
+    let (what, y_label) = match kind {
+        FrfKind::BodyAccel => (
+            "Body acceleration / front road input",
+            "gain |z'' / q_f| (1/s²)",
+        ),
+        FrfKind::Travel => (
+            "Front suspension travel / front road input",
+            "gain |travel / q_f| (m/m)",
+        ),
+    };
+    let title = if results.len() == 1 {
+        format!("{what}, {}", speed_label(results[0]))
+    } else {
+        format!("{what} (solid: Welch H1, dashed: analytic)")
+    };
+    let mut chart = LineChart::new(title, "frequency (Hz)", y_label);
+    chart.log_x = true;
+    chart.log_y = true;
+    let f_lo = (2.0 / scenario.frf.segment_s).max(0.1);
+    chart.x_range = Some((f_lo, scenario.frf.max_frequency_hz));
+    chart.legend = LegendPosition::LowerRight;
+    let pick = |r: &SpeedResult, analytic: bool| -> Vec<(f64, f64)> {
+        r.frf
+            .iter()
+            .filter(|f| f.frequency_hz >= f_lo * 0.999)
+            .map(|f| {
+                let g = match (kind, analytic) {
+                    (FrfKind::BodyAccel, false) => f.body_accel_gain,
+                    (FrfKind::BodyAccel, true) => f.body_accel_gain_analytic,
+                    (FrfKind::Travel, false) => f.travel_front_gain,
+                    (FrfKind::Travel, true) => f.travel_front_gain_analytic,
+                };
+                (f.frequency_hz, g)
+            })
+            .collect()
+    };
+    for (i, r) in results.iter().enumerate() {
+        let (est_label, ana_label) = if results.len() == 1 {
+            (
+                "Welch H1 estimate".to_string(),
+                "analytic (with delay)".to_string(),
+            )
+        } else {
+            (format!("{} km/h", r.speed_kmh), String::new())
+        };
+        chart
+            .series
+            .push(Series::new(est_label, pick(r, false)).color(i).width(2));
+        chart.series.push(
+            Series::new(ana_label, pick(r, true))
+                .color(if results.len() == 1 { 1 } else { i })
+                .style(LineStyle::Dashed)
+                .width(2),
+        );
+    }
+    chart
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_fields_round_trip_and_stay_short() {
+        for v in [0.0255, -7.77e-16, 1.5e-5, 123456.789, 3.0e9, -0.001, 0.5] {
+            let s = csv_field(v);
+            assert_eq!(s.parse::<f64>().unwrap(), v, "{s}");
+            assert!(s.len() <= 24, "{s}");
+        }
+        assert_eq!(csv_field(0.0), "0");
+        assert_eq!(csv_field(f64::NAN), "");
+        assert_eq!(csv_field(-7.77e-16), "-7.77e-16");
+    }
+
+    #[test]
+    fn history_rows_print_exact_times() {
+        assert_eq!(decimals_of(0.001), 3);
+        assert_eq!(decimals_of(0.0005), 4);
+        assert_eq!(decimals_of(0.01), 2);
+        let mut sink = CsvHistory::new(Vec::new(), &["t_s", "a", "b"], 0.001).unwrap();
+        sink.row(0.005 * 3.0, &[1.0], &[2.5e-6]).unwrap();
+        let text = String::from_utf8(sink.into_inner()).unwrap();
+        assert_eq!(text, "t_s,a,b\n0.015,1,2.5e-6\n");
+    }
+}

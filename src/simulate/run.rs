@@ -1,0 +1,302 @@
+//! The streaming run of one speed: the road is read through the axle
+//! delay line at x = v t, the model is stepped, every sample feeds the
+//! running statistics, the ISO 2631-1 Wk filter and VDV, and the Welch FRF
+//! estimator, and every `output_step_s` a time-history row goes straight to
+//! a sink (the CSV writer). Memory is bounded by the road's ring buffer,
+//! one Welch segment and the plotted window: a 1-hour run does not hold
+//! the hour.
+
+use crate::analysis::{comfort_label, AnalysisError, RunningStats, Vdv, WelchFrf, WkFilter};
+use crate::io::scenario::Scenario;
+use crate::progress::Progress;
+use crate::road::{AxleInputs, RoadError};
+use crate::vehicle::{frf::frequency_response, LinearModel, StateSpace, Vehicle};
+
+use super::{ExactStepper, SimError, Stepper};
+
+/// A failure during a run.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    #[error(transparent)]
+    Road(#[from] RoadError),
+    #[error(transparent)]
+    Analysis(#[from] AnalysisError),
+    #[error(transparent)]
+    Io(#[from] crate::io::IoError),
+    #[error(transparent)]
+    Plot(#[from] crate::plot::PlotError),
+    #[error("writing the time history: {0}")]
+    History(#[source] std::io::Error),
+    #[error("{0}")]
+    Model(String),
+    #[error("the simulation at {speed_kmh} km/h produced a non-finite {what}")]
+    NonFinite { speed_kmh: f64, what: String },
+}
+
+/// Receives the decimated time history, one row at a time.
+pub trait HistorySink {
+    /// One row: time (s), road inputs (m), outputs (SI).
+    fn row(&mut self, t_s: f64, inputs: &[f64], outputs: &[f64]) -> std::io::Result<()>;
+}
+
+/// Discards the time history.
+pub struct NoHistory;
+
+impl HistorySink for NoHistory {
+    fn row(&mut self, _: f64, _: &[f64], _: &[f64]) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+/// Collects the time history in memory (tests, short runs).
+#[derive(Debug, Default)]
+pub struct MemoryHistory {
+    pub rows: Vec<(f64, Vec<f64>, Vec<f64>)>,
+}
+
+impl HistorySink for MemoryHistory {
+    fn row(&mut self, t_s: f64, inputs: &[f64], outputs: &[f64]) -> std::io::Result<()> {
+        self.rows.push((t_s, inputs.to_vec(), outputs.to_vec()));
+        Ok(())
+    }
+}
+
+/// One row of frf.csv: gains |output / q_f| (SI), Welch H1 estimate and
+/// analytic, and the coherence of the body acceleration with q_f.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrfRow {
+    pub frequency_hz: f64,
+    pub body_accel_gain: f64,
+    pub body_accel_gain_analytic: f64,
+    pub travel_front_gain: f64,
+    pub travel_front_gain_analytic: f64,
+    /// Body-acceleration coherence with q_f.
+    pub coherence: f64,
+    /// Front-travel coherence with q_f (not written to frf.csv).
+    pub travel_front_coherence: f64,
+}
+
+/// What one speed's run produced (all bounded in size).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpeedResult {
+    pub speed_kmh: f64,
+    /// tau = (a+b)/v; `None` for the quarter car.
+    pub delay_s: Option<f64>,
+    pub input_names: Vec<&'static str>,
+    pub output_names: Vec<&'static str>,
+    /// rms of each input (m).
+    pub input_rms: Vec<f64>,
+    /// rms of each output (SI), about zero (static equilibrium).
+    pub output_rms: Vec<f64>,
+    /// rms dynamic tyre force over the static tyre load, per axle.
+    pub tyre_load_ratio: Vec<f64>,
+    /// ISO 2631-1 Wk-weighted rms of the body (CG) acceleration (m/s^2);
+    /// `None` when 1/step_s <= 200 Hz (the filter's band reaches 100 Hz).
+    pub wk_rms_m_s2: Option<f64>,
+    /// VDV of the Wk-weighted body acceleration (m/s^1.75).
+    pub vdv_m_s1_75: Option<f64>,
+    /// ISO 2631-1 comfort wording of the Wk rms.
+    pub comfort: &'static str,
+    /// Welch segments averaged.
+    pub frf_segments: usize,
+    /// frf.csv rows up to `frf.max_frequency_hz`.
+    pub frf: Vec<FrfRow>,
+    /// Body acceleration (t_s, m/s^2) over the plotted window at the
+    /// time-history rate.
+    pub body_accel_window: Vec<(f64, f64)>,
+}
+
+impl SpeedResult {
+    /// rms of the output named `name`.
+    pub fn output_rms_of(&self, name: &str) -> Option<f64> {
+        self.output_names
+            .iter()
+            .position(|n| *n == name)
+            .map(|i| self.output_rms[i])
+    }
+}
+
+/// Length of the body-acceleration window kept for the time-history plot.
+pub const PLOT_WINDOW_S: f64 = 10.0;
+
+/// Runs `scenario` at `speed_kmh` with the exact stepper, streaming rows
+/// to `history`; `progress.advance` is called with steps done.
+pub fn run_speed(
+    scenario: &Scenario,
+    speed_kmh: f64,
+    history: &mut dyn HistorySink,
+    progress: &dyn Progress,
+) -> Result<SpeedResult, RunError> {
+    let model = scenario.vehicle.linear_model();
+    let ss = StateSpace::from_model(&model)
+        .ok_or_else(|| RunError::Model("the mass matrix is singular".into()))?;
+    match scenario.vehicle {
+        Vehicle::Half(_) => {
+            let stepper = ExactStepper::<8, 2, 6>::new(&ss, scenario.step_s)?;
+            run_speed_with(scenario, speed_kmh, stepper, &model, &ss, history, progress)
+        }
+        Vehicle::Quarter(_) => {
+            let stepper = ExactStepper::<4, 1, 3>::new(&ss, scenario.step_s)?;
+            run_speed_with(scenario, speed_kmh, stepper, &model, &ss, history, progress)
+        }
+    }
+}
+
+/// [`run_speed`] with any stepper of the model (exact, Rk4, Dopri5).
+pub fn run_speed_with<S: Stepper>(
+    scenario: &Scenario,
+    speed_kmh: f64,
+    mut stepper: S,
+    model: &LinearModel,
+    ss: &StateSpace,
+    history: &mut dyn HistorySink,
+    progress: &dyn Progress,
+) -> Result<SpeedResult, RunError> {
+    let n_in = stepper.n_inputs();
+    let n_out = stepper.n_outputs();
+    if n_in != model.n_inputs() || n_out != model.n_outputs() || !(1..=2).contains(&n_in) {
+        return Err(SimError::Dimension {
+            what: "inputs/outputs",
+            got: n_in,
+            expected: model.n_inputs(),
+        }
+        .into());
+    }
+    let idx = |name: &str| {
+        model
+            .output_index(name)
+            .ok_or_else(|| RunError::Model(format!("the model has no output {name}")))
+    };
+    let body = idx("body_accel_m_s2")?;
+    let travel = idx("travel_front_m")?;
+    let tyre: Vec<usize> = ["tyre_force_front_n", "tyre_force_rear_n"]
+        .iter()
+        .filter_map(|n| model.output_index(n))
+        .collect();
+
+    let speed_m_s = speed_kmh / 3.6;
+    let h = scenario.step_s;
+    let fs = 1.0 / h;
+    let steps = scenario.steps();
+    let every = scenario.output_every();
+    let delay_s = scenario.vehicle.delay_s(speed_m_s);
+    let generator = scenario
+        .road
+        .generator(speed_m_s, scenario.road_spacing_m, scenario.seed)?;
+    let mut axles = AxleInputs::new(generator, scenario.vehicle.wheelbase_m().unwrap_or(0.0))?;
+
+    let mut u = [0.0f64; 2];
+    let read = |axles: &mut AxleInputs, x_m: f64, u: &mut [f64; 2]| -> Result<(), RunError> {
+        let (f, r) = axles.try_at(x_m)?;
+        u[0] = f;
+        u[1] = r;
+        Ok(())
+    };
+    read(&mut axles, 0.0, &mut u)?;
+    // Start at the equilibrium under the initial road heights, at rest.
+    let x0 = ss
+        .steady_state(&u[..n_in])
+        .ok_or_else(|| RunError::Model("no static equilibrium (singular A)".into()))?;
+    stepper.reset(x0.as_slice(), &u[..n_in]);
+
+    let mut welch = WelchFrf::new(fs, scenario.segment_len(), 2)?;
+    let mut wk = if fs > 200.0 {
+        Some(WkFilter::new(fs)?)
+    } else {
+        None
+    };
+    let mut wk_stats = RunningStats::new();
+    let mut vdv = Vdv::new(fs)?;
+    let mut in_stats = vec![RunningStats::new(); n_in];
+    let mut out_stats = vec![RunningStats::new(); n_out];
+    let mut window = Vec::new();
+    let window_rows = (PLOT_WINDOW_S / scenario.output_step_s).round() as usize;
+    let mut y = vec![0.0; n_out];
+    let chunk = 8192;
+
+    for k in 0..=steps {
+        if k > 0 {
+            read(&mut axles, speed_m_s * h * k as f64, &mut u)?;
+            stepper.step(&u[..n_in])?;
+            if k % chunk == 0 {
+                progress.advance(chunk as u64);
+            }
+        }
+        stepper.outputs(&mut y);
+        for (s, v) in in_stats.iter_mut().zip(&u[..n_in]) {
+            s.push(*v);
+        }
+        for (s, v) in out_stats.iter_mut().zip(&y) {
+            s.push(*v);
+        }
+        welch.push(u[0], &[y[body], y[travel]]);
+        if let Some(wk) = wk.as_mut() {
+            let aw = wk.process(y[body]);
+            wk_stats.push(aw);
+            vdv.push(aw);
+        }
+        if k % every == 0 {
+            let t = k as f64 * h;
+            history.row(t, &u[..n_in], &y).map_err(RunError::History)?;
+            if k / every <= window_rows {
+                window.push((t, y[body]));
+            }
+        }
+    }
+    progress.advance((steps % chunk) as u64);
+
+    let output_rms: Vec<f64> = out_stats.iter().map(|s| s.rms()).collect();
+    for (name, v) in model.output_names.iter().zip(&output_rms) {
+        if !v.is_finite() {
+            return Err(RunError::NonFinite {
+                speed_kmh,
+                what: name.to_string(),
+            });
+        }
+    }
+    let static_loads = scenario.vehicle.static_tyre_loads_n();
+    let tyre_load_ratio = tyre
+        .iter()
+        .zip(&static_loads)
+        .map(|(&i, l)| output_rms[i] / l)
+        .collect();
+    let wk_rms = wk.as_ref().map(|_| wk_stats.rms());
+    let estimates = welch.finish()?;
+    let tau = delay_s.unwrap_or(0.0);
+    let (eb, et) = (&estimates[0], &estimates[1]);
+    let mut frf = Vec::new();
+    for i in 0..eb.frequency_hz.len() {
+        let f = eb.frequency_hz[i];
+        if f > scenario.frf.max_frequency_hz + 1e-9 {
+            break;
+        }
+        let r = frequency_response(model, f, tau)
+            .ok_or_else(|| RunError::Model(format!("singular dynamic stiffness at {f} Hz")))?;
+        frf.push(FrfRow {
+            frequency_hz: f,
+            body_accel_gain: eb.gain[i],
+            body_accel_gain_analytic: r.gain(body),
+            travel_front_gain: et.gain[i],
+            travel_front_gain_analytic: r.gain(travel),
+            coherence: eb.coherence[i],
+            travel_front_coherence: et.coherence[i],
+        });
+    }
+    Ok(SpeedResult {
+        speed_kmh,
+        delay_s,
+        input_names: model.input_names.clone(),
+        output_names: model.output_names.clone(),
+        input_rms: in_stats.iter().map(|s| s.rms()).collect(),
+        output_rms,
+        tyre_load_ratio,
+        wk_rms_m_s2: wk_rms,
+        vdv_m_s1_75: wk.as_ref().map(|_| vdv.value()),
+        comfort: wk_rms.map(comfort_label).unwrap_or("undefined"),
+        frf_segments: eb.segments,
+        frf,
+        body_accel_window: window,
+    })
+}

@@ -1,0 +1,259 @@
+//! Simulated runs against physics: the Welch FRF against the analytic
+//! one, rms responses against CHECK-VALUES.md, the rear input as the
+//! delayed front one, exact against ODE stepping.
+
+mod ride_support;
+
+use ride_support::Case;
+use ridesim::progress::NoProgress;
+use ridesim::simulate::run::{run_speed, run_speed_with, MemoryHistory, NoHistory};
+use ridesim::simulate::{OdeMethod, OdeStepper};
+use ridesim::vehicle::StateSpace;
+
+fn db(a: f64, b: f64) -> f64 {
+    20.0 * (a / b).log10()
+}
+
+/// Checks both gains of every frf row in 0.3-20 Hz whose coherence is
+/// above 0.95 lie within 1 dB of the analytic model; returns how many
+/// rows were checked.
+fn check_frf_within_1_db(case: &Case, speed_kmh: f64) -> usize {
+    let s = case.scenario();
+    let r = run_speed(&s, speed_kmh, &mut NoHistory, &NoProgress).unwrap();
+    let mut checked = 0;
+    let mut in_band = 0;
+    for row in r
+        .frf
+        .iter()
+        .filter(|f| (0.3..=20.0).contains(&f.frequency_hz))
+    {
+        in_band += 1;
+        if row.coherence > 0.95 {
+            let e = db(row.body_accel_gain, row.body_accel_gain_analytic);
+            assert!(
+                e.abs() < 1.0,
+                "{speed_kmh} km/h {} Hz: body accel off by {e:.2} dB",
+                row.frequency_hz
+            );
+            checked += 1;
+        }
+        if row.travel_front_coherence > 0.95 {
+            let e = db(row.travel_front_gain, row.travel_front_gain_analytic);
+            assert!(
+                e.abs() < 1.0,
+                "{speed_kmh} km/h {} Hz: travel off by {e:.2} dB",
+                row.frequency_hz
+            );
+            checked += 1;
+        }
+    }
+    // Most of the band is coherent (the body-accel nulls are not).
+    assert!(
+        checked > in_band,
+        "{speed_kmh} km/h: only {checked} checks of {in_band} rows"
+    );
+    checked
+}
+
+#[test]
+fn welch_frf_matches_analytic_within_1_db_for_the_paper_half_car() {
+    // The issue's target: |estimate / analytic| within 1 dB at 0.3-20 Hz
+    // wherever coherence > 0.95, at 40 and 80 km/h (tau 0.225, 0.1125 s).
+    let case = Case::half_car();
+    for v in [40.0, 80.0] {
+        check_frf_within_1_db(&case, v);
+    }
+}
+
+#[test]
+fn welch_frf_matches_analytic_for_other_vehicles_and_speeds() {
+    // A half car with dynamic index 0.8 (front and rear coupled), unequal
+    // axles, at 63 km/h; and the quarter car at 57 km/h.
+    let vehicle = r#"sprung_mass_kg = 610.0
+pitch_inertia_kg_m2 = 815.0
+cg_to_front_axle_m = 1.05
+cg_to_rear_axle_m = 1.6
+unsprung_mass_kg = 40.0
+spring_rate_n_per_m = 21000.0
+damping_n_s_per_m = 1700.0
+tyre_rate_n_per_m = 190000.0
+[vehicle.rear]
+unsprung_mass_kg = 45.0
+spring_rate_n_per_m = 26000.0
+damping_n_s_per_m = 1900.0"#;
+    let case = Case {
+        vehicle,
+        speeds_kmh: "[63.0]",
+        seed: 7,
+        ..Case::half_car()
+    };
+    check_frf_within_1_db(&case, 63.0);
+    let case = Case {
+        speeds_kmh: "[57.0]",
+        seed: 3,
+        ..Case::quarter_car()
+    };
+    check_frf_within_1_db(&case, 57.0);
+}
+
+#[test]
+fn quarter_car_on_class_c_has_the_check_value_rms() {
+    // CHECK-VALUES.md (integral of |H|^2 times the class C PSD): rms body
+    // accel 1.155 / 1.628 m/s^2, Wk-weighted 1.007 / 1.423 m/s^2, travel
+    // 7.41 / 10.36 mm, tyre force ~490 / 692 N at 40 / 80 km/h. Over
+    // 2000 s the rms estimates scatter by about 1 % (travel 1.5 %), so
+    // 3 % (travel 4 %) is a > 2 sigma tolerance.
+    let case = Case {
+        duration_s: 2000.0,
+        ..Case::quarter_car()
+    };
+    let s = case.scenario();
+    for (v, acc, wk, travel, tyre) in [
+        (40.0, 1.155, 1.007, 7.41e-3, 490.0),
+        (80.0, 1.628, 1.423, 10.36e-3, 692.0),
+    ] {
+        let r = run_speed(&s, v, &mut NoHistory, &NoProgress).unwrap();
+        let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+        let got_acc = r.output_rms_of("body_accel_m_s2").unwrap();
+        let got_travel = r.output_rms_of("travel_front_m").unwrap();
+        let got_tyre = r.output_rms_of("tyre_force_front_n").unwrap();
+        let got_wk = r.wk_rms_m_s2.unwrap();
+        assert!(rel(got_acc, acc) < 0.03, "{v}: accel {got_acc}");
+        assert!(rel(got_wk, wk) < 0.03, "{v}: Wk {got_wk}");
+        assert!(rel(got_travel, travel) < 0.04, "{v}: travel {got_travel}");
+        assert!(rel(got_tyre, tyre) < 0.03, "{v}: tyre {got_tyre}");
+        // The load ratio is the rms dynamic force over (m_s + m_u) g.
+        let ratio = got_tyre / (276.0 * 9.80665);
+        assert!((r.tyre_load_ratio[0] - ratio).abs() < 1e-12);
+        // VDV^4 ~ integral a_w^4 dt: for a Gaussian a_w, E[a^4] = 3 sigma^4,
+        // so VDV ~ (3 T)^(1/4) sigma (within 5 %: the fourth moment
+        // scatters more than the second).
+        let vdv_gauss = (3.0 * 2000.0f64).powf(0.25) * got_wk;
+        assert!(
+            rel(r.vdv_m_s1_75.unwrap(), vdv_gauss) < 0.05,
+            "{v}: VDV {:?}",
+            r.vdv_m_s1_75
+        );
+    }
+}
+
+#[test]
+fn long_class_c_road_has_19_1_mm_rms() {
+    // CONVENTIONS §5: stationary rms sqrt(pi n0^2 G_d / (2 n00)) = 19.12 mm
+    // at any speed. 1800 s at 140 km/h is 70 km of road (the profile's
+    // correlation length is 1/(2 pi n00) = 14.5 m): within 5 %.
+    let case = Case {
+        duration_s: 1800.0,
+        speeds_kmh: "[140.0]",
+        ..Case::quarter_car()
+    };
+    let r = run_speed(&case.scenario(), 140.0, &mut NoHistory, &NoProgress).unwrap();
+    assert!(
+        (r.input_rms[0] / 19.12e-3 - 1.0).abs() < 0.05,
+        "{}",
+        r.input_rms[0]
+    );
+}
+
+#[test]
+fn rear_input_is_the_front_input_delayed_by_tau() {
+    // tau = 2.5 m / v: 0.225 s at 40 km/h (45 rows of 5 ms), 0.25 s at
+    // 36 km/h (50 rows): road_rear(t) = road_front(t - tau) from t = tau,
+    // and the rear is fed (non-zero, stationary) from t = 0.
+    let case = Case {
+        duration_s: 30.0,
+        speeds_kmh: "[40.0, 36.0]",
+        segment_s: 10.0,
+        ..Case::half_car()
+    };
+    let s = case.scenario();
+    for (v, lag) in [(40.0, 45usize), (36.0, 50usize)] {
+        let mut h = MemoryHistory::default();
+        let r = run_speed(&s, v, &mut h, &NoProgress).unwrap();
+        assert!((r.delay_s.unwrap() - 2.5 / (v / 3.6)).abs() < 1e-12);
+        let rows = &h.rows;
+        assert_eq!(rows.len(), 6001);
+        for k in lag..rows.len() {
+            let (front, rear) = (rows[k - lag].1[0], rows[k].1[1]);
+            assert!(
+                (front - rear).abs() < 1e-9,
+                "{v} km/h row {k}: {front} vs {rear}"
+            );
+        }
+        assert!(rows[..lag].iter().all(|r| r.1[1] != 0.0));
+    }
+}
+
+#[test]
+fn the_road_is_the_same_in_space_at_every_speed() {
+    // Row k at 80 km/h and row 2k at 40 km/h are at the same x.
+    let case = Case {
+        duration_s: 20.0,
+        segment_s: 10.0,
+        ..Case::half_car()
+    };
+    let s = case.scenario();
+    let mut slow = MemoryHistory::default();
+    let mut fast = MemoryHistory::default();
+    run_speed(&s, 40.0, &mut slow, &NoProgress).unwrap();
+    run_speed(&s, 80.0, &mut fast, &NoProgress).unwrap();
+    for k in 0..2000 {
+        let (a, b) = (&fast.rows[k].1, &slow.rows[2 * k].1);
+        assert!(
+            (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9,
+            "row {k}"
+        );
+    }
+}
+
+#[test]
+fn exact_rk4_and_dopri5_runs_agree_on_a_random_road() {
+    // The same run through the ODE path (one interface): Rk4 at 1 ms has
+    // a relative local error ~ (h |lambda|)^5 / 120 ~ 1e-8; Dopri5 is run
+    // at rtol 1e-9. All rms values agree to 1e-5.
+    let case = Case {
+        duration_s: 20.0,
+        segment_s: 10.0,
+        speeds_kmh: "[60.0]",
+        ..Case::half_car()
+    };
+    let s = case.scenario();
+    let model = s.vehicle.linear_model();
+    let ss = StateSpace::from_model(&model).unwrap();
+    let exact = run_speed(&s, 60.0, &mut NoHistory, &NoProgress).unwrap();
+    for method in [
+        OdeMethod::Rk4 { substeps: 1 },
+        OdeMethod::Dopri5 {
+            rtol: 1e-9,
+            atol: 1e-12,
+        },
+    ] {
+        let stepper = OdeStepper::new(ss.clone(), method, s.step_s).unwrap();
+        let ode =
+            run_speed_with(&s, 60.0, stepper, &model, &ss, &mut NoHistory, &NoProgress).unwrap();
+        for (name, (a, b)) in model
+            .output_names
+            .iter()
+            .zip(exact.output_rms.iter().zip(&ode.output_rms))
+        {
+            assert!((a / b - 1.0).abs() < 1e-5, "{method:?} {name}: {a} vs {b}");
+        }
+    }
+}
+
+#[test]
+fn an_hour_long_run_keeps_only_bounded_results() {
+    // 3.6 million steps: the result holds the plotted window (10 s at the
+    // 5 ms row rate: 2001 points) and the FRF rows up to 30 Hz (600), not
+    // the hour.
+    let case = Case {
+        duration_s: 3600.0,
+        speeds_kmh: "[60.0]",
+        ..Case::quarter_car()
+    };
+    let r = run_speed(&case.scenario(), 60.0, &mut NoHistory, &NoProgress).unwrap();
+    assert_eq!(r.body_accel_window.len(), 2001);
+    assert_eq!(r.frf.len(), 600);
+    // 3600 s in 20 s segments at 50 % overlap: 359 segments.
+    assert_eq!(r.frf_segments, 359);
+}
