@@ -245,8 +245,11 @@ pub fn run_scenario(
         ));
     } else {
         // Too many speeds to overlay legibly: one panel per speed.
-        let panels =
-            |f: &dyn Fn(&SpeedResult) -> LineChart| Job::Panels(all.iter().map(|r| f(r)).collect());
+        let panels = |f: &dyn Fn(&SpeedResult) -> LineChart| {
+            let mut charts: Vec<LineChart> = all.iter().map(|r| f(r)).collect();
+            share_y_range(&mut charts);
+            Job::Panels(charts)
+        };
         jobs.push((
             out_dir.join("body_accel.png"),
             panels(&|r| time_chart(scenario, &[r])),
@@ -329,6 +332,39 @@ impl Job<'_> {
             }
         }
         Ok(())
+    }
+}
+
+/// Gives every chart the y range spanning all of them (panels of one
+/// figure compare at a glance), padded by 5 % (in decades on a log axis).
+fn share_y_range(charts: &mut [LineChart]) {
+    let log = charts.iter().any(|c| c.log_y);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for c in charts.iter() {
+        let x_range = c.x_range;
+        for s in &c.series {
+            for &(x, y) in &s.points {
+                let in_x = x_range.is_none_or(|(a, b)| x >= a && x <= b);
+                if in_x && y.is_finite() && (!log || y > 0.0) {
+                    lo = lo.min(y);
+                    hi = hi.max(y);
+                }
+            }
+        }
+    }
+    if !(lo.is_finite() && hi.is_finite() && hi > lo) {
+        return;
+    }
+    let range = if log {
+        let (l, h) = (lo.log10(), hi.log10());
+        let pad = (h - l) * 0.05;
+        (10f64.powf(l - pad), 10f64.powf(h + pad))
+    } else {
+        let pad = (hi - lo) * 0.05;
+        (lo - pad, hi + pad)
+    };
+    for c in charts.iter_mut() {
+        c.y_range = Some(range);
     }
 }
 
