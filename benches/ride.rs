@@ -38,5 +38,26 @@ fn bench_steps(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_steps);
+/// The whole streaming loop per step (road, delay line, step, outputs,
+/// statistics, Wk, Welch), without file output: 10 s of the paper car at
+/// 80 km/h.
+fn bench_run(c: &mut Criterion) {
+    use ridesim::io::scenario::Scenario;
+    use ridesim::progress::NoProgress;
+    use ridesim::simulate::run::{run_speed, NoHistory};
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper.toml");
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("duration_s = 120.0", "duration_s = 10.0")
+        .replace("segment_s = 20.0", "segment_s = 5.0");
+    let scenario = Scenario::parse(&text, &path).unwrap();
+    let mut group = c.benchmark_group("paper_run");
+    group.sample_size(10);
+    group.bench_function("half_car_80kmh_10s_10000_steps", |b| {
+        b.iter(|| run_speed(&scenario, 80.0, &mut NoHistory, &NoProgress).unwrap())
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_steps, bench_run);
 criterion_main!(benches);

@@ -257,3 +257,29 @@ fn an_hour_long_run_keeps_only_bounded_results() {
     // 3600 s in 20 s segments at 50 % overlap: 359 segments.
     assert_eq!(r.frf_segments, 359);
 }
+
+#[test]
+fn progress_counts_every_step_of_every_speed() {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    struct Count(AtomicU64, AtomicU64);
+    impl ridesim::progress::Progress for Count {
+        fn start(&self, total: u64, _: &str) {
+            self.0.store(total, Ordering::SeqCst);
+        }
+        fn advance(&self, n: u64) {
+            self.1.fetch_add(n, Ordering::SeqCst);
+        }
+    }
+    // 2 speeds x 25 s / 1 ms = 50 000 steps.
+    let case = Case {
+        duration_s: 25.0,
+        segment_s: 10.0,
+        ..Case::half_car()
+    };
+    let out = tempfile::tempdir().unwrap();
+    let p = Count(AtomicU64::new(0), AtomicU64::new(0));
+    let o = ridesim::simulate::run_scenario(&case.scenario(), out.path(), &p).unwrap();
+    assert_eq!(p.0.load(Ordering::SeqCst), 50_000);
+    assert_eq!(p.1.load(Ordering::SeqCst), 50_000);
+    assert_eq!(o.files.len(), 14);
+}
