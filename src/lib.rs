@@ -5,8 +5,10 @@
 //! Axes, signs and names are those of `docs/CONVENTIONS.md`. The library
 //! never prints and never exits; the `ridesim` binary does both.
 
+pub mod analysis;
 pub mod io;
 pub mod plot;
 pub mod progress;
+pub mod road;
 pub mod simulate;
 pub mod vehicle;
