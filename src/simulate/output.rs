@@ -18,6 +18,7 @@ use crate::io::scenario::{speed_folder_name, ModelKind, Scenario};
 use crate::io::{ensure_dir, write_csv, IoError};
 use crate::plot::{write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series};
 use crate::progress::Progress;
+use crate::road::RoadSpec;
 
 use super::run::{run_speed, HistorySink, RunError, SpeedResult, PLOT_WINDOW_S};
 
@@ -432,11 +433,24 @@ fn frf_chart(scenario: &Scenario, results: &[&SpeedResult], kind: FrfKind) -> Li
     } else {
         format!("{what} (solid: Welch H1, dashed: analytic)")
     };
+    // Welch H1 assumes a stationary broadband input; say so on the legend
+    // when the road is a bump, step or sine.
+    let note = if matches!(
+        scenario.road,
+        RoadSpec::Bump { .. } | RoadSpec::Step { .. } | RoadSpec::Sine { .. }
+    ) {
+        " (deterministic road: indicative)"
+    } else {
+        ""
+    };
     let mut chart = LineChart::new(title, "frequency (Hz)", y_label);
     chart.log_x = true;
     chart.log_y = true;
+    // From the second Welch bin (the first is all leakage), on an axis
+    // starting at a decade so the log ticks stay legible.
     let f_lo = (2.0 / scenario.frf.segment_s).max(0.1);
-    chart.x_range = Some((f_lo, scenario.frf.max_frequency_hz));
+    let axis_lo = 10f64.powf(f_lo.log10().floor());
+    chart.x_range = Some((axis_lo, scenario.frf.max_frequency_hz));
     chart.legend = LegendPosition::LowerRight;
     let pick = |r: &SpeedResult, analytic: bool| -> Vec<(f64, f64)> {
         r.frf
@@ -456,11 +470,11 @@ fn frf_chart(scenario: &Scenario, results: &[&SpeedResult], kind: FrfKind) -> Li
     for (i, r) in results.iter().enumerate() {
         let (est_label, ana_label) = if results.len() == 1 {
             (
-                "Welch H1 estimate".to_string(),
+                format!("Welch H1 estimate{note}"),
                 "analytic (with delay)".to_string(),
             )
         } else {
-            (format!("{} km/h", r.speed_kmh), String::new())
+            (format!("{} km/h{note}", r.speed_kmh), String::new())
         };
         chart
             .series
