@@ -93,7 +93,15 @@ impl<const S: usize, const P: usize, const O: usize> ExactStepper<S, P, O> {
     /// One step to the input `u_next` (fixed-size, no checks).
     #[inline]
     pub fn step_fixed(&mut self, u_next: &SVector<f64, P>) {
-        self.x = self.phi * self.x + self.gamma0 * self.u + self.gamma1 * u_next;
+        // Column sweeps (axpy) vectorize better than row dot products.
+        let mut next = self.gamma1 * u_next;
+        for j in 0..P {
+            next.axpy(self.u[j], &self.gamma0.column(j), 1.0);
+        }
+        for j in 0..S {
+            next.axpy(self.x[j], &self.phi.column(j), 1.0);
+        }
+        self.x = next;
         self.u = *u_next;
     }
 
