@@ -289,6 +289,13 @@ impl Scenario {
                 &format!("a whole multiple of step_s = {step_s}"),
             ));
         }
+        if output_step_s > duration_s {
+            return Err(root.invalid(
+                "output_step_s",
+                output_step_s.to_string(),
+                &format!("<= duration_s = {duration_s} s"),
+            ));
+        }
         if !is_multiple(output_step_s, step_s) {
             return Err(root.invalid(
                 "output_step_s",
@@ -821,6 +828,30 @@ max_frequency_hz = 30.0
         let m = message(&PAPER.replace("output_step_s = 0.005", "output_step_s = 0.0025"));
         assert!(
             m.contains("output_step_s = 0.0025: expected a whole multiple"),
+            "{m}"
+        );
+        let m = message(&PAPER.replace("output_step_s = 0.005", "output_step_s = 200.0"));
+        assert!(
+            m.contains("output_step_s = 200: expected <= duration_s = 120 s"),
+            "{m}"
+        );
+        let quarter = PAPER
+            .replace("\"half-car\"", "\"quarter-car\"")
+            .replace("cg_to_front_axle_m = 1.2\ncg_to_rear_axle_m = 1.3\n", "");
+        assert!(parse(&quarter).is_ok());
+        let m = message(&quarter.replace(
+            "[road]",
+            "[vehicle.front]\nspring_rate_n_per_m = 1.0\n[road]",
+        ));
+        assert!(m.contains("unknown key `vehicle.front`"), "{m}");
+        let m = message(&PAPER.replace("[vehicle]\n", "[vehicle]\npitch_inertia_kg_m2 = -1.0\n"));
+        assert!(
+            m.contains("vehicle.pitch_inertia_kg_m2 = -1: expected"),
+            "{m}"
+        );
+        let m = message(&PAPER.replace("class = \"C\"", "class = \"C\"\ngd_n0_m3 = 1e-6"));
+        assert!(
+            m.contains("road.gd_n0_m3 = 0.000001: expected either class or gd_n0_m3"),
             "{m}"
         );
         let m = message("name = ");
