@@ -12,3 +12,5 @@ pub mod optimize;
 pub mod plot;
 pub mod progress;
 pub mod road;
+pub mod simulate;
+pub mod vehicle;

@@ -26,6 +26,8 @@ enum Command {
     Sensitivity(cli::sensitivity::SensitivityArgs),
     /// Optimize hardpoints with the paper's GA or NSGA-II.
     Optimize(cli::optimize::OptimizeArgs),
+    /// Simulate a ride scenario (quarter or half car, with the front-to-rear delay) at each of its speeds.
+    Run(cli::run::RunArgs),
 }
 
 /// Restores the default SIGPIPE action, so that `ridesim ... | head` ends
@@ -50,6 +52,7 @@ fn main() -> ExitCode {
         Command::Compare(a) => cli::kinematics::run_compare(a),
         Command::Sensitivity(a) => cli::sensitivity::run(a),
         Command::Optimize(a) => cli::optimize::run(a),
+        Command::Run(a) => cli::run::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

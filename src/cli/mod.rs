@@ -3,6 +3,7 @@
 
 pub mod kinematics;
 pub mod optimize;
+pub mod run;
 pub mod sensitivity;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};

@@ -6,6 +6,7 @@
 
 pub mod design;
 pub mod optimize_config;
+pub mod scenario;
 
 use std::fmt::Display;
 use std::io::Write;
