@@ -85,6 +85,7 @@ fn default_run_writes_the_paper_outputs_with_the_issue_columns() {
         .collect();
     let mut expect = vec![
         "body_accel.png".to_string(),
+        "comfort.png".into(),
         "frf_body_accel.png".into(),
         "frf_travel.png".into(),
         "summary.csv".into(),
@@ -148,7 +149,8 @@ fn same_seed_gives_byte_identical_outputs_with_any_thread_count() {
     }
     let files = tree(a.path());
     assert_eq!(files, tree(b.path()));
-    assert_eq!(files.len(), 14);
+    // 5 per speed, the 3 overlays, comfort.png and summary.csv.
+    assert_eq!(files.len(), 15);
     for f in files {
         let x = std::fs::read(a.path().join(&f)).unwrap();
         let y = std::fs::read(b.path().join(&f)).unwrap();

@@ -247,13 +247,21 @@ pub fn vdv(weighted_signal: &[f64], sample_rate_hz: f64) -> Result<f64, Analysis
 /// at 0.315, 0.63, 1.0, 1.6 and 2.5 m/s^2 (the lower label is kept
 /// throughout an overlap).
 pub fn comfort_label(a_w_rms_m_s2: f64) -> &'static str {
-    match a_w_rms_m_s2 {
-        a if a.is_nan() => "undefined",
-        a if a < 0.315 => "not uncomfortable",
-        a if a < 0.63 => "a little uncomfortable",
-        a if a < 1.0 => "fairly uncomfortable",
-        a if a < 1.6 => "uncomfortable",
-        a if a < 2.5 => "very uncomfortable",
-        _ => "extremely uncomfortable",
+    if a_w_rms_m_s2.is_nan() {
+        return "undefined";
     }
+    COMFORT_BANDS
+        .iter()
+        .find(|(upper, _)| a_w_rms_m_s2 < *upper)
+        .map_or("extremely uncomfortable", |(_, label)| label)
 }
+
+/// The comfort scale of [`comfort_label`]: each label with the weighted rms
+/// (m/s^2) below which it applies; above the last, "extremely uncomfortable".
+pub const COMFORT_BANDS: [(f64, &str); 5] = [
+    (0.315, "not uncomfortable"),
+    (0.63, "a little uncomfortable"),
+    (1.0, "fairly uncomfortable"),
+    (1.6, "uncomfortable"),
+    (2.5, "very uncomfortable"),
+];

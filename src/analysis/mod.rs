@@ -6,7 +6,7 @@ mod welch;
 
 pub use iso2631::{
     comfort_label, vdv, weighted_rms, weighted_rms_from_psd, wk_magnitude, wk_response, Vdv,
-    WkFilter,
+    WkFilter, COMFORT_BANDS,
 };
 pub use rustfft::num_complex::Complex;
 pub use welch::{welch_psd, FrfEstimate, PsdEstimate, WelchFrf};

@@ -264,6 +264,12 @@ pub fn run_scenario(
             panels(&|r| frf_chart(scenario, &[r], FrfKind::Travel)),
         ));
     }
+    if all.len() >= 2 {
+        jobs.push((
+            out_dir.join("comfort.png"),
+            Job::Panels3(speed_report_charts(scenario, &all)),
+        ));
+    }
     jobs.push((out_dir.join("summary.csv"), Job::Summary(all.clone())));
     jobs.par_iter()
         .map(|(path, job)| job.write(scenario, path))
@@ -299,6 +305,8 @@ enum Job<'a> {
     FrfCsv(&'a SpeedResult),
     Chart(LineChart),
     Panels(Vec<LineChart>),
+    /// Three panels side by side (the ride-comfort report against speed).
+    Panels3(Vec<LineChart>),
     Summary(Vec<&'a SpeedResult>),
 }
 
@@ -327,6 +335,7 @@ impl Job<'_> {
                 let size = (PANEL_SIZE.0 * PANEL_COLUMNS as u32, PANEL_SIZE.1 * rows);
                 write_panels(charts, PANEL_COLUMNS, size, path)?
             }
+            Job::Panels3(charts) => write_panels(charts, 3, SPEED_REPORT_SIZE, path)?,
             Job::Summary(all) => {
                 let rows = all.iter().map(|r| summary_row(scenario.model, r));
                 write_csv(path, &summary_header(scenario.model), rows)?;
@@ -367,6 +376,128 @@ fn share_y_range(charts: &mut [LineChart]) {
     for c in charts.iter_mut() {
         c.y_range = Some(range);
     }
+}
+
+/// Size of the three-panel ride-comfort report (comfort.png).
+const SPEED_REPORT_SIZE: (u32, u32) = (2100, 650);
+
+/// The ride-comfort report against speed (comfort.png, two or more
+/// speeds): rms and ISO 2631-1 Wk-weighted rms body acceleration with the
+/// standard's comfort bands, rms suspension travel, and rms dynamic tyre
+/// load over static load (road holding), per axle.
+fn speed_report_charts(scenario: &Scenario, results: &[&SpeedResult]) -> Vec<LineChart> {
+    let points = |f: &dyn Fn(&SpeedResult) -> Option<f64>, scale: f64| -> Vec<(f64, f64)> {
+        results
+            .iter()
+            .filter_map(|r| f(r).map(|v| (r.speed_kmh, v * scale)))
+            .collect()
+    };
+    let what = match scenario.model {
+        ModelKind::HalfCar => "CG body acceleration",
+        ModelKind::QuarterCar => "Body acceleration",
+    };
+    let mut accel = LineChart::new(
+        format!(
+            "{}: {what} ({})",
+            scenario.name,
+            scenario.road_description()
+        ),
+        "speed (km/h)",
+        "acceleration (m/s², rms)",
+    );
+    accel.legend = LegendPosition::LowerRight;
+    accel.series.push(
+        Series::new("rms", points(&|r| r.output_rms_of("body_accel_m_s2"), 1.0))
+            .style(LineStyle::LineMarkers)
+            .color(0),
+    );
+    let weighted = points(&|r| r.wk_rms_m_s2, 1.0);
+    if !weighted.is_empty() {
+        accel.series.push(
+            Series::new("ISO 2631-1 Wk-weighted rms", weighted)
+                .style(LineStyle::LineMarkers)
+                .color(1),
+        );
+    }
+    // The comfort bands as horizontal lines, up to the first band above the data.
+    let top = accel
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .fold(0.0_f64, f64::max);
+    let (v0, v1) = results
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
+            (a.min(r.speed_kmh), b.max(r.speed_kmh))
+        });
+    let mut below = 0.0_f64;
+    let mut limits = Vec::new();
+    for (limit, _) in crate::analysis::COMFORT_BANDS {
+        if below > top {
+            break;
+        }
+        limits.push(limit);
+        below = limit;
+    }
+    let legend = format!(
+        "ISO 2631-1 comfort limits ({} m/s²)",
+        limits
+            .iter()
+            .map(|l| l.to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    for (i, limit) in limits.iter().enumerate() {
+        let label = if i == 0 {
+            legend.clone()
+        } else {
+            String::new()
+        };
+        accel.series.push(
+            Series::new(label, vec![(v0, *limit), (v1, *limit)])
+                .style(LineStyle::Dashed)
+                .color(7)
+                .width(1),
+        );
+    }
+    accel.y_range = Some((0.0, top.max(below) * 1.08));
+
+    let mut travel = LineChart::new("Suspension travel", "speed (km/h)", "travel (mm rms)");
+    travel.legend = LegendPosition::UpperLeft;
+    let mut tyre = LineChart::new(
+        "Road holding: dynamic tyre load",
+        "speed (km/h)",
+        "rms dynamic tyre load / static load (-)",
+    );
+    tyre.legend = LegendPosition::UpperLeft;
+    let axles: &[(&str, &str, usize)] = match scenario.model {
+        ModelKind::HalfCar => &[("front", "travel_front_m", 0), ("rear", "travel_rear_m", 1)],
+        ModelKind::QuarterCar => &[("corner", "travel_front_m", 0)],
+    };
+    for (i, &(axle, travel_name, tyre_index)) in axles.iter().enumerate() {
+        travel.series.push(
+            Series::new(axle, points(&|r| r.output_rms_of(travel_name), 1e3))
+                .style(LineStyle::LineMarkers)
+                .color(i + 2),
+        );
+        tyre.series.push(
+            Series::new(
+                axle,
+                points(&|r| r.tyre_load_ratio.get(tyre_index).copied(), 1.0),
+            )
+            .style(LineStyle::LineMarkers)
+            .color(i + 2),
+        );
+    }
+    for c in [&mut travel, &mut tyre] {
+        let top = c
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .fold(0.0_f64, f64::max);
+        c.y_range = Some((0.0, top * 1.1));
+    }
+    vec![accel, travel, tyre]
 }
 
 fn speed_label(r: &SpeedResult) -> String {
