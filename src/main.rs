@@ -11,8 +11,9 @@ mod cli;
 #[derive(Parser)]
 #[command(name = "ridesim", version, about)]
 struct Cli {
+    /// Without a subcommand, ridesim runs the whole paper study (`ridesim study`).
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Subcommand)]
@@ -26,6 +27,8 @@ enum Command {
     Sensitivity(cli::sensitivity::SensitivityArgs),
     /// Optimize hardpoints with the paper's GA or NSGA-II.
     Optimize(cli::optimize::OptimizeArgs),
+    /// The seed paper's whole study: kinematics, comparison, sensitivity, GA, ride (the default).
+    Study(cli::study::StudyArgs),
     /// Simulate a ride scenario (quarter or half car, with the front-to-rear delay) at each of its speeds.
     Run(cli::run::RunArgs),
 }
@@ -44,10 +47,17 @@ fn default_sigpipe() {
 #[cfg(not(unix))]
 fn default_sigpipe() {}
 
+impl Default for Command {
+    fn default() -> Self {
+        Command::Study(cli::study::StudyArgs::default())
+    }
+}
+
 fn main() -> ExitCode {
     default_sigpipe();
     let cli = Cli::parse();
-    let result: anyhow::Result<()> = match cli.command {
+    let result: anyhow::Result<()> = match cli.command.unwrap_or_default() {
+        Command::Study(a) => cli::study::run(a),
         Command::Kinematics(a) => cli::kinematics::run(a),
         Command::Compare(a) => cli::kinematics::run_compare(a),
         Command::Sensitivity(a) => cli::sensitivity::run(a),

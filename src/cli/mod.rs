@@ -5,6 +5,7 @@ pub mod kinematics;
 pub mod optimize;
 pub mod run;
 pub mod sensitivity;
+pub mod study;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
