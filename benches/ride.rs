@@ -1,5 +1,5 @@
-//! Exact stepping speed: one half-car step (8 states, 2 inputs) must take
-//! <= 40 ns (issue 3).
+//! Ride speed targets (issue 3): one exact half-car step (8 states, 2
+//! inputs) <= 40 ns; the whole `scenarios/paper.toml` run <= 3 s wall.
 
 use std::hint::black_box;
 
@@ -59,5 +59,23 @@ fn bench_run(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_steps, bench_run);
+/// The issue's wall-time target (<= 3 s): `ridesim run scenarios/paper.toml`
+/// as the command does it, two speeds of 120 s at 1 ms with every CSV,
+/// FRF and PNG written (to a temporary folder).
+fn bench_paper_scenario(c: &mut Criterion) {
+    use ridesim::io::scenario::Scenario;
+    use ridesim::progress::NoProgress;
+    use ridesim::simulate::run_scenario;
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper.toml");
+    let scenario = Scenario::load(&path).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let mut group = c.benchmark_group("paper_scenario");
+    group.sample_size(10);
+    group.bench_function("run_scenarios_paper_toml_all_outputs", |b| {
+        b.iter(|| run_scenario(&scenario, out.path(), &NoProgress).unwrap())
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_steps, bench_run, bench_paper_scenario);
 criterion_main!(benches);
