@@ -281,5 +281,6 @@ fn progress_counts_every_step_of_every_speed() {
     let o = ridesim::simulate::run_scenario(&case.scenario(), out.path(), &p).unwrap();
     assert_eq!(p.0.load(Ordering::SeqCst), 50_000);
     assert_eq!(p.1.load(Ordering::SeqCst), 50_000);
-    assert_eq!(o.files.len(), 14);
+    // 5 files per speed, 3 overlays, comfort.png and summary.csv.
+    assert_eq!(o.files.len(), 15);
 }

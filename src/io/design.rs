@@ -8,46 +8,11 @@ use serde::Deserialize;
 
 use crate::kinematics::{Axle, Design, Hardpoints, SpringArm, Wheel, HARDPOINT_KEYS};
 
+use super::InputError;
+
 /// A design file that cannot be used, naming the file, the key or value,
 /// and what is expected.
-#[derive(Debug, thiserror::Error)]
-pub enum DesignError {
-    #[error("{path}: cannot read design file: {message}")]
-    Read { path: String, message: String },
-    #[error("{file}: {message}")]
-    Parse { file: String, message: String },
-    #[error("{file}: key `{key}` = {value}: expected {expected}")]
-    Invalid {
-        file: String,
-        key: String,
-        value: String,
-        expected: String,
-    },
-}
-
-impl DesignError {
-    /// The same error attributed to `source` (e.g. a file name).
-    fn with_source(self, new_source: &str) -> DesignError {
-        match self {
-            DesignError::Invalid {
-                key,
-                value,
-                expected,
-                ..
-            } => DesignError::Invalid {
-                file: new_source.to_string(),
-                key,
-                value,
-                expected,
-            },
-            DesignError::Parse { message, .. } => DesignError::Parse {
-                file: new_source.to_string(),
-                message,
-            },
-            other => other,
-        }
-    }
-}
+pub type DesignError = InputError;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -232,6 +197,7 @@ pub fn parse_design(text: &str, source_name: &str) -> Result<Design, DesignError
 pub fn load_design(path: impl AsRef<Path>) -> Result<Design, DesignError> {
     let path = path.as_ref();
     let text = std::fs::read_to_string(path).map_err(|e| DesignError::Read {
+        kind: "design",
         path: path.display().to_string(),
         message: e.to_string(),
     })?;

@@ -32,6 +32,52 @@ impl IoError {
     }
 }
 
+/// An input file (a design, a study configuration) that cannot be used,
+/// naming the file, the key or value, and what is expected.
+#[derive(Debug, thiserror::Error)]
+pub enum InputError {
+    #[error("{path}: cannot read {kind} file: {message}")]
+    Read {
+        /// What the file is ("design", "configuration").
+        kind: &'static str,
+        path: String,
+        message: String,
+    },
+    #[error("{file}: {message}")]
+    Parse { file: String, message: String },
+    #[error("{file}: key `{key}` = {value}: expected {expected}")]
+    Invalid {
+        file: String,
+        key: String,
+        value: String,
+        expected: String,
+    },
+}
+
+impl InputError {
+    /// The same error attributed to `source` (e.g. a file name).
+    pub(crate) fn with_source(self, new_source: &str) -> InputError {
+        match self {
+            InputError::Invalid {
+                key,
+                value,
+                expected,
+                ..
+            } => InputError::Invalid {
+                file: new_source.to_string(),
+                key,
+                value,
+                expected,
+            },
+            InputError::Parse { message, .. } => InputError::Parse {
+                file: new_source.to_string(),
+                message,
+            },
+            other => other,
+        }
+    }
+}
+
 /// Creates `dir` and its parents if needed.
 pub fn ensure_dir(dir: &Path) -> Result<(), IoError> {
     std::fs::create_dir_all(dir).map_err(|e| IoError::at(dir, e))

@@ -14,21 +14,11 @@ use crate::optimize::objectives::{ObjectiveSpec, Response};
 use crate::optimize::settings::{Crossover, Method, Weighting};
 use crate::optimize::OptimizeError;
 
-/// A configuration file that cannot be used.
-#[derive(Debug, thiserror::Error)]
-pub enum ConfigError {
-    #[error("{path}: cannot read configuration file: {message}")]
-    Read { path: String, message: String },
-    #[error("{file}: {message}")]
-    Parse { file: String, message: String },
-    #[error("{file}: key `{key}` = {value}: expected {expected}")]
-    Invalid {
-        file: String,
-        key: String,
-        value: String,
-        expected: String,
-    },
-}
+use super::InputError;
+
+/// A configuration file that cannot be used, naming the file, the key or
+/// value, and what is expected.
+pub type ConfigError = InputError;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -103,6 +93,7 @@ struct RawSensitivity {
 pub fn load_study_config(path: impl AsRef<Path>) -> Result<StudyConfig, ConfigError> {
     let path = path.as_ref();
     let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Read {
+        kind: "configuration",
         path: path.display().to_string(),
         message: e.to_string(),
     })?;

@@ -13,7 +13,7 @@ use crate::progress::Progress;
 
 use super::config::VariableSpec;
 use super::objectives::Response;
-use super::suspension::{coordinate, StudyError};
+use super::suspension::{variable_value, StudyError};
 
 /// Nominal values smaller than this (deg or mm) get no percentage.
 pub const NEAR_ZERO: f64 = 1e-3;
@@ -80,14 +80,7 @@ pub fn sensitivity(
     let mut derivative_per_mm = Vec::with_capacity(variables.len());
     let mut effect_pct = Vec::with_capacity(variables.len());
     for (i, v) in variables.iter().enumerate() {
-        let x0 = coordinate(design, v).ok_or_else(|| StudyError::Invalid {
-            key: format!("variables[{i}].name"),
-            value: format!("\"{}\"", v.name()),
-            expected: format!(
-                "a hardpoint that design `{}` has (it has no {})",
-                design.name, v.point
-            ),
-        })?;
+        let x0 = variable_value(design, v, i)?;
         let at = |offset: f64| -> Result<Vec<f64>, StudyError> {
             let mut d = design.clone();
             if let Some(p) = d.hardpoints.get_mut(&v.point) {

@@ -60,19 +60,29 @@ pub fn coordinate(design: &Design, spec: &VariableSpec) -> Option<f64> {
         .map(|p| p[spec.axis.index()])
 }
 
+/// The value of variable `index` (`spec`) in `design`, or an error naming
+/// the configuration key when the design lacks that point.
+pub(crate) fn variable_value(
+    design: &Design,
+    spec: &VariableSpec,
+    index: usize,
+) -> Result<f64, StudyError> {
+    coordinate(design, spec).ok_or_else(|| StudyError::Invalid {
+        key: format!("variables[{index}].name"),
+        value: format!("\"{}\"", spec.name()),
+        expected: format!(
+            "a hardpoint that design `{}` has (it has no {})",
+            design.name, spec.point
+        ),
+    })
+}
+
 /// Checks that each variable's point exists in `design` and its bounds are
 /// ordered; the encoding of the variables over their bounds.
 pub fn encoding_for(design: &Design, variables: &[VariableSpec]) -> Result<Encoding, StudyError> {
     let mut vars = Vec::with_capacity(variables.len());
     for (i, v) in variables.iter().enumerate() {
-        let value = coordinate(design, v).ok_or_else(|| StudyError::Invalid {
-            key: format!("variables[{i}].name"),
-            value: format!("\"{}\"", v.name()),
-            expected: format!(
-                "a hardpoint that design `{}` has (it has no {})",
-                design.name, v.point
-            ),
-        })?;
+        let value = variable_value(design, v, i)?;
         let (lo, hi) = v.bounds(value);
         if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
             return Err(StudyError::Invalid {
