@@ -15,19 +15,17 @@ use std::path::{Path, PathBuf};
 /// An I/O failure, with the path it concerns.
 #[derive(Debug, thiserror::Error)]
 pub enum IoError {
-    #[error("{path}: {source}")]
-    Io {
-        path: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
+    /// The message already includes the OS error, so it is not also
+    /// chained as a source (which would print it twice).
+    #[error("{}: {error}", path.display())]
+    Io { path: PathBuf, error: std::io::Error },
 }
 
 impl IoError {
-    pub fn at(path: &Path, source: std::io::Error) -> Self {
+    pub fn at(path: &Path, error: std::io::Error) -> Self {
         IoError::Io {
             path: path.to_path_buf(),
-            source,
+            error,
         }
     }
 }
