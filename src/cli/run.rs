@@ -1,13 +1,16 @@
-//! `ridesim run [SCENARIO] [--out DIR] [--quiet]`: simulates a ride
-//! scenario at each of its speeds and writes time histories, FRFs, PNGs and
-//! a summary (docs/ride.md).
+//! `ridesim run [SCENARIO] [--front-design FILE] [--rear-design FILE]
+//! [--out DIR] [--quiet]`: simulates a ride scenario at each of its speeds
+//! and writes time histories, FRFs, PNGs and a summary (docs/ride.md). The
+//! design options replace the design of a design-coupled axle, so one
+//! scenario compares designs.
 
 use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::Args;
-use ridesim::io::scenario::{ModelKind, Scenario};
+use ridesim::io::scenario::{AxleDesign, DesignOverrides, ModelKind, Scenario};
 use ridesim::simulate::{run_scenario, ScenarioOutcome};
+use ridesim::vehicle::Vehicle;
 
 use super::TerminalProgress;
 
@@ -17,6 +20,14 @@ pub struct RunArgs {
     /// Scenario file (TOML).
     #[arg(default_value = "scenarios/paper.toml")]
     pub scenario: PathBuf,
+    /// Design file for the front axle (the quarter car's axle), replacing
+    /// the scenario's `design`; only for a design-coupled axle.
+    #[arg(long, value_name = "FILE")]
+    pub front_design: Option<PathBuf>,
+    /// Design file for the rear axle, replacing the scenario's `design`;
+    /// only for a design-coupled axle.
+    #[arg(long, value_name = "FILE")]
+    pub rear_design: Option<PathBuf>,
     /// Output folder [default: results/<scenario name>].
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -26,7 +37,11 @@ pub struct RunArgs {
 }
 
 pub fn run(args: RunArgs) -> anyhow::Result<()> {
-    let scenario = Scenario::load(&args.scenario)?;
+    let overrides = DesignOverrides {
+        front: args.front_design.clone(),
+        rear: args.rear_design.clone(),
+    };
+    let scenario = Scenario::load_with(&args.scenario, &overrides)?;
     let out = args
         .out
         .clone()
@@ -50,6 +65,7 @@ fn table(s: &Scenario, o: &ScenarioOutcome) -> String {
         s.step_s,
         o.out_dir.display()
     );
+    t.push_str(&design_lines(s));
     let num = |v: Option<f64>, scale: f64, prec: usize| match v {
         Some(x) => format!("{:.*}", prec, x * scale),
         None => "-".to_string(),
@@ -98,4 +114,49 @@ fn table(s: &Scenario, o: &ScenarioOutcome) -> String {
         t.push_str(&line(cols.each_ref().map(|c| c.as_str())));
     }
     t
+}
+
+/// One line per axle when a design gives an axle's wheel rates: the design,
+/// its motion ratio, the coil-over's rates and the wheel rates they give
+/// (direct axles show their wheel rates). Empty when no axle is coupled.
+fn design_lines(s: &Scenario) -> String {
+    if s.front_design.is_none() && s.rear_design.is_none() {
+        return String::new();
+    }
+    let line = |axle: &str, d: &Option<AxleDesign>, k: f64, c: f64| {
+        match d {
+        Some(d) => format!(
+            "  {axle}: design {} ({}), motion ratio {:.4}: coil {:.1} N/m, damper {:.1} N s/m -> wheel rate {:.1} N/m, damping {:.1} N s/m\n",
+            d.design_file.display(),
+            d.design_name,
+            d.rates.motion_ratio,
+            d.coil.coil_spring_rate_n_per_m,
+            d.coil.damper_rate_n_s_per_m,
+            d.rates.wheel_rate_n_per_m,
+            d.rates.wheel_damping_n_s_per_m
+        ),
+        None => format!("  {axle}: wheel rate {k:.1} N/m, damping {c:.1} N s/m (given)\n"),
+    }
+    };
+    match &s.vehicle {
+        Vehicle::Half(h) => {
+            line(
+                "front",
+                &s.front_design,
+                h.front.spring_rate_n_per_m,
+                h.front.damping_n_s_per_m,
+            ) + &line(
+                "rear",
+                &s.rear_design,
+                h.rear.spring_rate_n_per_m,
+                h.rear.damping_n_s_per_m,
+            )
+        }
+        Vehicle::Quarter(q) => line(
+            "axle",
+            &s.front_design,
+            q.axle.spring_rate_n_per_m,
+            q.axle.damping_n_s_per_m,
+        ),
+    }
 }

@@ -25,6 +25,12 @@
 //! damping_n_s_per_m = 1400.0
 //! tyre_rate_n_per_m = 160000.0
 //! # [vehicle.front] / [vehicle.rear] may override the last four per axle
+//! # An axle may give, instead of the two wheel rates, a design coupling:
+//! # design = "designs/paper-original.toml"  # relative to this file's folder
+//! # coil_spring_rate_n_per_m = 28819.7      # the coil-over's own rates,
+//! # damper_rate_n_s_per_m = 2521.7          # along its axis
+//! # giving wheel rates k_coil MR^2, c_damper MR^2 (MR: the design's motion
+//! # ratio at the design position; crate::vehicle::coupling).
 //! [road]
 //! kind = "iso8608"
 //! class = "C"                     # or gd_n0_m3 = 256e-6
@@ -35,8 +41,12 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::io::design::{load_design, DesignError};
 use crate::road::{RoadError, RoadSpec};
 use crate::simulate;
+use crate::vehicle::coupling::{
+    coil_over_wheel_rates, CoilOver, CoilOverWheelRates, CouplingError,
+};
 use crate::vehicle::{AxleParams, HalfCar, QuarterCar, StateSpace, Vehicle};
 
 /// A scenario that cannot be used, with where and why.
@@ -68,6 +78,16 @@ pub enum ScenarioError {
         key: String,
         value: String,
         expected: String,
+    },
+    /// The design file an axle names cannot be used; `source` names the
+    /// design file, the key and the value.
+    #[error("{file}: {key} = {value}: {source}")]
+    Design {
+        file: String,
+        key: String,
+        value: String,
+        #[source]
+        source: DesignError,
     },
 }
 
@@ -116,6 +136,11 @@ pub struct Scenario {
     /// Road profile grid spacing (m), `[road] spacing_m`, default 0.01.
     pub road_spacing_m: f64,
     pub frf: FrfSettings,
+    /// The front axle's design when its wheel rates come from one (the
+    /// quarter car's one axle is the "front").
+    pub front_design: Option<AxleDesign>,
+    /// The rear axle's design when its wheel rates come from one.
+    pub rear_design: Option<AxleDesign>,
 }
 
 /// Default road grid spacing (m) when `[road] spacing_m` is not given.
@@ -166,16 +191,33 @@ impl Scenario {
 
     /// Reads and validates the scenario at `path`.
     pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
+        Scenario::load_with(path, &DesignOverrides::default())
+    }
+
+    /// Reads and validates the scenario at `path`, with the designs of
+    /// design-coupled axles replaced by `overrides`.
+    pub fn load_with(path: &Path, overrides: &DesignOverrides) -> Result<Scenario, ScenarioError> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
             file: file.clone(),
             source,
         })?;
-        Scenario::parse(&text, path)
+        Scenario::parse_with(&text, path, overrides)
     }
 
-    /// Parses and validates scenario text; `path` is used in messages.
+    /// Parses and validates scenario text; `path` is used in messages and
+    /// its folder resolves `design` keys.
     pub fn parse(text: &str, path: &Path) -> Result<Scenario, ScenarioError> {
+        Scenario::parse_with(text, path, &DesignOverrides::default())
+    }
+
+    /// [`Scenario::parse`] with the designs of design-coupled axles
+    /// replaced by `overrides`.
+    pub fn parse_with(
+        text: &str,
+        path: &Path,
+        overrides: &DesignOverrides,
+    ) -> Result<Scenario, ScenarioError> {
         let file = path.display().to_string();
         let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
             let at = e
@@ -252,7 +294,9 @@ impl Scenario {
         let output_step_s =
             root.positive("output_step_s", "a time-history row interval > 0 in s")?;
         let seed = root.seed("seed")?;
-        let vehicle = read_vehicle(&root, model)?;
+        let scenario_dir = path.parent().unwrap_or(Path::new(""));
+        let (vehicle, front_design, rear_design) =
+            read_vehicle(&root, model, overrides, scenario_dir)?;
         vehicle.validate().map_err(|e| ScenarioError::Invalid {
             file: file.clone(),
             key: format!("vehicle.{}", e.key),
@@ -371,6 +415,8 @@ impl Scenario {
                 segment_s,
                 max_frequency_hz,
             },
+            front_design,
+            rear_design,
         })
     }
 }
@@ -390,11 +436,27 @@ fn is_multiple(value: f64, step: f64) -> bool {
     n >= 1.0 && (n * step - value).abs() <= 1e-9 * value.max(step)
 }
 
-const AXLE_KEYS: [&str; 4] = [
+/// Keys an axle may give: its masses and tyre, and either the wheel rates
+/// ([`WHEEL_RATE_KEYS`]) or a design with its coil-over ([`DESIGN_KEYS`]).
+const AXLE_KEYS: [&str; 7] = [
     "unsprung_mass_kg",
     "spring_rate_n_per_m",
     "damping_n_s_per_m",
     "tyre_rate_n_per_m",
+    "design",
+    "coil_spring_rate_n_per_m",
+    "damper_rate_n_s_per_m",
+];
+
+/// The spring and damper given directly as wheel rates.
+pub const WHEEL_RATE_KEYS: [&str; 2] = ["spring_rate_n_per_m", "damping_n_s_per_m"];
+
+/// The spring and damper given as a design (kinematics file, relative to
+/// the scenario's folder) and the coil-over's own rates along its axis.
+pub const DESIGN_KEYS: [&str; 3] = [
+    "design",
+    "coil_spring_rate_n_per_m",
+    "damper_rate_n_s_per_m",
 ];
 
 fn axle_expected(key: &str) -> &'static str {
@@ -402,31 +464,261 @@ fn axle_expected(key: &str) -> &'static str {
         "unsprung_mass_kg" => "the unsprung mass per axle, > 0 in kg",
         "spring_rate_n_per_m" => "the spring wheel rate, > 0 in N/m",
         "damping_n_s_per_m" => "the damper wheel rate, > 0 in N s/m",
+        "coil_spring_rate_n_per_m" => {
+            "the coil spring's own rate along the spring axis, > 0 in N/m"
+        }
+        "damper_rate_n_s_per_m" => "the damper's own rate along the spring axis, > 0 in N s/m",
+        "design" => "a design file of `ridesim kinematics`, relative to the scenario's folder",
         _ => "the tyre vertical rate, > 0 in N/m",
     }
 }
 
-fn read_vehicle(root: &Reader, model: ModelKind) -> Result<Vehicle, ScenarioError> {
+/// `--front-design` / `--rear-design`: a design file replacing the one a
+/// design-coupled axle names (paths as given, relative to the working
+/// directory).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct DesignOverrides {
+    pub front: Option<PathBuf>,
+    pub rear: Option<PathBuf>,
+}
+
+/// An axle whose wheel rates come from a design's kinematics: the
+/// coupling of the ride model to the kinematic module.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AxleDesign {
+    /// The design file as read (scenario folder joined with `design`, or
+    /// the `--front-design` / `--rear-design` path).
+    pub design_file: PathBuf,
+    /// The design's `name`.
+    pub design_name: String,
+    /// The coil-over's own rates.
+    pub coil: CoilOver,
+    /// Motion ratio and the wheel rates k_coil MR^2, c_damper MR^2.
+    pub rates: CoilOverWheelRates,
+}
+
+/// How an axle's spring and damper are given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum RateKind {
+    Wheel,
+    Design,
+}
+
+/// The kind of rate keys `t` gives, if any; both kinds in one table is an
+/// error.
+fn rate_kind(t: &Reader) -> Result<Option<RateKind>, ScenarioError> {
+    let wheel = WHEEL_RATE_KEYS.iter().find(|k| t.table.contains_key(**k));
+    let design = DESIGN_KEYS.iter().find(|k| t.table.contains_key(**k));
+    match (wheel, design) {
+        (Some(w), Some(d)) => Err(t.invalid(
+            d,
+            t.table[*d].to_string(),
+            &format!(
+                "either the wheel rates ({}) or a design ({}), not both: {} is also given",
+                WHEEL_RATE_KEYS.join(", "),
+                DESIGN_KEYS.join(", "),
+                t.key(w)
+            ),
+        )),
+        (Some(_), None) => Ok(Some(RateKind::Wheel)),
+        (None, Some(_)) => Ok(Some(RateKind::Design)),
+        (None, None) => Ok(None),
+    }
+}
+
+/// Reads one axle: `own` is its table ([vehicle.front] / [vehicle.rear];
+/// `None` for the quarter car), `v` the [vehicle] table whose keys it
+/// inherits. `axle` is "front" or "rear"; `check_axle` requires a design
+/// of that axle (the half car). `override_design` replaces the design of
+/// a design-coupled axle.
+fn read_axle(
+    v: &Reader,
+    own: Option<&Reader>,
+    axle: &str,
+    check_axle: bool,
+    override_design: Option<&Path>,
+    scenario_dir: &Path,
+) -> Result<(AxleParams, Option<AxleDesign>), ScenarioError> {
+    if let Some(t) = own {
+        t.allow(&AXLE_KEYS)?;
+        rate_kind(t)?;
+    }
+    // The axle table's keys first, then [vehicle]'s.
+    let holder = |k: &str| -> Option<&Reader> {
+        own.filter(|t| t.table.contains_key(k))
+            .or(Some(v).filter(|t| t.table.contains_key(k)))
+    };
+    // Where a missing key is reported: the axle table if it chose the
+    // kind of rates, else [vehicle].
+    let own_kind = match own {
+        Some(t) => rate_kind(t)?,
+        None => None,
+    };
+    let kind = match own_kind {
+        Some(k) => Some(k),
+        None => rate_kind(v)?,
+    };
+    let report = if own_kind.is_some() {
+        own.unwrap_or(v)
+    } else {
+        v
+    };
+    let where_ = match own {
+        _ if !check_axle => String::new(),
+        Some(t) if own_kind.is_some() => {
+            format!(" (in [{}] or [vehicle])", t.prefix.trim_end_matches('.'))
+        }
+        _ => " (in [vehicle], or in both [vehicle.front] and [vehicle.rear])".to_string(),
+    };
+    let get = |k: &str, missing_at: &Reader| -> Result<f64, ScenarioError> {
+        match holder(k) {
+            Some(t) => t.positive(k, axle_expected(k)),
+            None => Err(missing_at.missing(k, &format!("{}{where_}", axle_expected(k)))),
+        }
+    };
+    let unsprung = get("unsprung_mass_kg", v)?;
+    let tyre = get("tyre_rate_n_per_m", v)?;
+    let kind = match kind {
+        Some(k) => k,
+        None => {
+            return Err(v.missing(
+                "spring_rate_n_per_m",
+                &format!(
+                    "{}{where_}, or a design: design, coil_spring_rate_n_per_m and damper_rate_n_s_per_m",
+                    axle_expected("spring_rate_n_per_m")
+                ),
+            ))
+        }
+    };
+    if kind == RateKind::Wheel {
+        if let Some(path) = override_design {
+            return Err(v.invalid(
+                &format!("--{axle}-design"),
+                format!("{:?}", path.display().to_string()),
+                &format!(
+                    "a scenario whose {axle} axle is design-coupled (design, coil_spring_rate_n_per_m, damper_rate_n_s_per_m); this one gives the wheel rates {} directly",
+                    WHEEL_RATE_KEYS.join(", ")
+                ),
+            ));
+        }
+        let params = AxleParams {
+            unsprung_mass_kg: unsprung,
+            spring_rate_n_per_m: get("spring_rate_n_per_m", report)?,
+            damping_n_s_per_m: get("damping_n_s_per_m", report)?,
+            tyre_rate_n_per_m: tyre,
+        };
+        return Ok((params, None));
+    }
+    let coil = CoilOver {
+        coil_spring_rate_n_per_m: get("coil_spring_rate_n_per_m", report)?,
+        damper_rate_n_s_per_m: get("damper_rate_n_s_per_m", report)?,
+    };
+    // The design: the override, else the `design` key (relative to the
+    // scenario's folder).
+    let (design_file, key, value, file) = match override_design {
+        Some(p) => (
+            p.to_path_buf(),
+            format!("--{axle}-design"),
+            format!("{:?}", p.display().to_string()),
+            v.file.to_string(),
+        ),
+        None => {
+            let t = holder("design").ok_or_else(|| {
+                report.missing("design", &format!("{}{where_}", axle_expected("design")))
+            })?;
+            let rel = t.string("design", axle_expected("design"))?;
+            (
+                scenario_dir.join(&rel),
+                t.key("design"),
+                format!("{rel:?}"),
+                t.file.to_string(),
+            )
+        }
+    };
+    let shown = design_file.display().to_string();
+    let invalid = |expected: String| ScenarioError::Invalid {
+        file: file.clone(),
+        key: key.clone(),
+        value: value.clone(),
+        expected,
+    };
+    let design = load_design(&design_file).map_err(|source| ScenarioError::Design {
+        file: file.clone(),
+        key: key.clone(),
+        value: value.clone(),
+        source,
+    })?;
+    if check_axle && design.axle.name() != axle {
+        return Err(invalid(format!(
+            "a {axle}-axle design: {shown} has axle = {:?}",
+            design.axle.name()
+        )));
+    }
+    let rates = coil_over_wheel_rates(&design, coil).map_err(|e| match e {
+        CouplingError::NoSpring => invalid(format!(
+            "a design with the coil-over's end points spring_lower and spring_upper: {shown} has no spring"
+        )),
+        other => invalid(format!("a design usable at its design position: {shown}: {other}")),
+    })?;
+    let params = AxleParams {
+        unsprung_mass_kg: unsprung,
+        spring_rate_n_per_m: rates.wheel_rate_n_per_m,
+        damping_n_s_per_m: rates.wheel_damping_n_s_per_m,
+        tyre_rate_n_per_m: tyre,
+    };
+    Ok((
+        params,
+        Some(AxleDesign {
+            design_file,
+            design_name: design.name.clone(),
+            coil,
+            rates,
+        }),
+    ))
+}
+
+/// The vehicle and its design-coupled axles (front, rear).
+type VehicleRead = (Vehicle, Option<AxleDesign>, Option<AxleDesign>);
+
+fn read_vehicle(
+    root: &Reader,
+    model: ModelKind,
+    overrides: &DesignOverrides,
+    scenario_dir: &Path,
+) -> Result<VehicleRead, ScenarioError> {
     let v = root.table("vehicle", "a [vehicle] table")?;
     match model {
         ModelKind::QuarterCar => {
             let mut keys = vec!["sprung_mass_kg"];
             keys.extend(AXLE_KEYS);
             v.allow(&keys)?;
+            if let Some(p) = &overrides.rear {
+                return Err(v.invalid(
+                    "--rear-design",
+                    format!("{:?}", p.display().to_string()),
+                    "no rear design: a quarter car has one axle, set with --front-design",
+                ));
+            }
             let sprung_mass_kg = v.positive(
                 "sprung_mass_kg",
                 "the corner's sprung mass in kg (e.g. 240)",
             )?;
-            let get = |k: &str| v.positive(k, axle_expected(k));
-            Ok(Vehicle::Quarter(QuarterCar {
-                sprung_mass_kg,
-                axle: AxleParams {
-                    unsprung_mass_kg: get("unsprung_mass_kg")?,
-                    spring_rate_n_per_m: get("spring_rate_n_per_m")?,
-                    damping_n_s_per_m: get("damping_n_s_per_m")?,
-                    tyre_rate_n_per_m: get("tyre_rate_n_per_m")?,
-                },
-            }))
+            let (axle, design) = read_axle(
+                &v,
+                None,
+                "front",
+                false,
+                overrides.front.as_deref(),
+                scenario_dir,
+            )?;
+            Ok((
+                Vehicle::Quarter(QuarterCar {
+                    sprung_mass_kg,
+                    axle,
+                }),
+                design,
+                None,
+            ))
         }
         ModelKind::HalfCar => {
             let mut keys = vec![
@@ -439,6 +731,7 @@ fn read_vehicle(root: &Reader, model: ModelKind) -> Result<Vehicle, ScenarioErro
             ];
             keys.extend(AXLE_KEYS);
             v.allow(&keys)?;
+            rate_kind(&v)?;
             let m = v.positive("sprung_mass_kg", "the body mass in kg (e.g. 480)")?;
             let a = v.positive("cg_to_front_axle_m", "the CG to front axle distance a in m")?;
             let b = v.positive("cg_to_rear_axle_m", "the CG to rear axle distance b in m")?;
@@ -449,39 +742,34 @@ fn read_vehicle(root: &Reader, model: ModelKind) -> Result<Vehicle, ScenarioErro
             };
             let front = v.optional_table("front")?;
             let rear = v.optional_table("rear")?;
-            let axle = |t: &Option<Reader>| -> Result<AxleParams, ScenarioError> {
-                if let Some(t) = t {
-                    t.allow(&AXLE_KEYS)?;
-                }
-                let get = |k: &str| -> Result<f64, ScenarioError> {
-                    if let Some(t) = t {
-                        if t.table.contains_key(k) {
-                            return t.positive(k, axle_expected(k));
-                        }
-                    }
-                    v.positive(
-                        k,
-                        &format!(
-                            "{} (in [vehicle], or in both [vehicle.front] and [vehicle.rear])",
-                            axle_expected(k)
-                        ),
-                    )
-                };
-                Ok(AxleParams {
-                    unsprung_mass_kg: get("unsprung_mass_kg")?,
-                    spring_rate_n_per_m: get("spring_rate_n_per_m")?,
-                    damping_n_s_per_m: get("damping_n_s_per_m")?,
-                    tyre_rate_n_per_m: get("tyre_rate_n_per_m")?,
-                })
-            };
-            Ok(Vehicle::Half(HalfCar {
-                sprung_mass_kg: m,
-                pitch_inertia_kg_m2: inertia,
-                cg_to_front_axle_m: a,
-                cg_to_rear_axle_m: b,
-                front: axle(&front)?,
-                rear: axle(&rear)?,
-            }))
+            let (front_axle, front_design) = read_axle(
+                &v,
+                front.as_ref(),
+                "front",
+                true,
+                overrides.front.as_deref(),
+                scenario_dir,
+            )?;
+            let (rear_axle, rear_design) = read_axle(
+                &v,
+                rear.as_ref(),
+                "rear",
+                true,
+                overrides.rear.as_deref(),
+                scenario_dir,
+            )?;
+            Ok((
+                Vehicle::Half(HalfCar {
+                    sprung_mass_kg: m,
+                    pitch_inertia_kg_m2: inertia,
+                    cg_to_front_axle_m: a,
+                    cg_to_rear_axle_m: b,
+                    front: front_axle,
+                    rear: rear_axle,
+                }),
+                front_design,
+                rear_design,
+            ))
         }
     }
 }

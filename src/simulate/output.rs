@@ -14,11 +14,12 @@ use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 
-use crate::io::scenario::{speed_folder_name, ModelKind, Scenario};
+use crate::io::scenario::{speed_folder_name, AxleDesign, ModelKind, Scenario};
 use crate::io::{ensure_dir, write_csv, IoError};
 use crate::plot::{write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series};
 use crate::progress::Progress;
 use crate::road::RoadSpec;
+use crate::vehicle::{AxleParams, Vehicle};
 
 use super::run::{run_speed, HistorySink, RunError, SpeedResult, PLOT_WINDOW_S};
 
@@ -154,6 +155,55 @@ pub fn summary_row(model: ModelKind, r: &SpeedResult) -> Vec<String> {
     row.push(num(r.vdv_m_s1_75));
     row.push(r.comfort.to_string());
     row
+}
+
+/// Columns appended to summary.csv when a design gives an axle's wheel
+/// rates: per axle (half car: front then rear; quarter car: front) the
+/// design file (empty when the axle gives its wheel rates directly), the
+/// wheel rate and the wheel damping used. None when no axle is coupled.
+pub fn design_columns(scenario: &Scenario) -> Vec<&'static str> {
+    if scenario.front_design.is_none() && scenario.rear_design.is_none() {
+        return Vec::new();
+    }
+    let mut cols = vec![
+        "front_design",
+        "front_wheel_rate_n_per_m",
+        "front_wheel_damping_n_s_per_m",
+    ];
+    if scenario.model == ModelKind::HalfCar {
+        cols.extend([
+            "rear_design",
+            "rear_wheel_rate_n_per_m",
+            "rear_wheel_damping_n_s_per_m",
+        ]);
+    }
+    cols
+}
+
+/// The [`design_columns`] fields (the same on every row).
+pub fn design_fields(scenario: &Scenario) -> Vec<String> {
+    if design_columns(scenario).is_empty() {
+        return Vec::new();
+    }
+    let axles: Vec<(&AxleParams, &Option<AxleDesign>)> = match &scenario.vehicle {
+        Vehicle::Half(h) => vec![
+            (&h.front, &scenario.front_design),
+            (&h.rear, &scenario.rear_design),
+        ],
+        Vehicle::Quarter(q) => vec![(&q.axle, &scenario.front_design)],
+    };
+    let mut fields = Vec::new();
+    for (axle, design) in axles {
+        fields.push(
+            design
+                .as_ref()
+                .map(|d| d.design_file.display().to_string())
+                .unwrap_or_default(),
+        );
+        fields.push(csv_field(axle.spring_rate_n_per_m));
+        fields.push(csv_field(axle.damping_n_s_per_m));
+    }
+    fields
 }
 
 /// Header of frf.csv.
@@ -328,8 +378,14 @@ impl Job<'_> {
                 write_panels(charts, PANEL_COLUMNS, size, path)?
             }
             Job::Summary(all) => {
-                let rows = all.iter().map(|r| summary_row(scenario.model, r));
-                write_csv(path, &summary_header(scenario.model), rows)?;
+                let mut header = summary_header(scenario.model);
+                header.extend(design_columns(scenario));
+                let rows = all.iter().map(|r| {
+                    let mut row = summary_row(scenario.model, r);
+                    row.extend(design_fields(scenario));
+                    row
+                });
+                write_csv(path, &header, rows)?;
             }
         }
         Ok(())

@@ -11,6 +11,7 @@
 //! frequencies and modes ([`modes`]) and the first-order state-space form
 //! used for exact stepping ([`state_space`]).
 
+pub mod coupling;
 pub mod frf;
 pub mod modes;
 pub mod state_space;
