@@ -81,13 +81,12 @@ pub enum ScenarioError {
     },
     /// The design file an axle names cannot be used; `source` names the
     /// design file, the key and the value.
-    #[error("{file}: {key} = {value}: {source}")]
+    #[error("{file}: {key} = {value}: {design_error}")]
     Design {
         file: String,
         key: String,
         value: String,
-        #[source]
-        source: DesignError,
+        design_error: DesignError,
     },
 }
 
@@ -592,9 +591,10 @@ fn read_axle(
     };
     if kind == RateKind::Wheel {
         if let Some(path) = override_design {
-            return Err(v.invalid(
+            return Err(override_error(
+                v,
                 &format!("--{axle}-design"),
-                format!("{:?}", path.display().to_string()),
+                path,
                 &format!(
                     "a scenario whose {axle} axle is design-coupled (design, coil_spring_rate_n_per_m, damper_rate_n_s_per_m); this one gives the wheel rates {} directly",
                     WHEEL_RATE_KEYS.join(", ")
@@ -642,11 +642,11 @@ fn read_axle(
         value: value.clone(),
         expected,
     };
-    let design = load_design(&design_file).map_err(|source| ScenarioError::Design {
+    let design = load_design(&design_file).map_err(|design_error| ScenarioError::Design {
         file: file.clone(),
         key: key.clone(),
         value: value.clone(),
-        source,
+        design_error,
     })?;
     if check_axle && design.axle.name() != axle {
         return Err(invalid(format!(
@@ -677,6 +677,16 @@ fn read_axle(
     ))
 }
 
+/// A design option (`--front-design`) that this scenario cannot take.
+fn override_error(v: &Reader, option: &str, path: &Path, expected: &str) -> ScenarioError {
+    ScenarioError::Invalid {
+        file: v.file.to_string(),
+        key: option.to_string(),
+        value: format!("{:?}", path.display().to_string()),
+        expected: expected.to_string(),
+    }
+}
+
 /// The vehicle and its design-coupled axles (front, rear).
 type VehicleRead = (Vehicle, Option<AxleDesign>, Option<AxleDesign>);
 
@@ -693,9 +703,10 @@ fn read_vehicle(
             keys.extend(AXLE_KEYS);
             v.allow(&keys)?;
             if let Some(p) = &overrides.rear {
-                return Err(v.invalid(
+                return Err(override_error(
+                    &v,
                     "--rear-design",
-                    format!("{:?}", p.display().to_string()),
+                    p,
                     "no rear design: a quarter car has one axle, set with --front-design",
                 ));
             }
@@ -1145,6 +1156,73 @@ max_frequency_hz = 30.0
         let m = message("name = ");
         assert!(
             m.starts_with("test.toml: not valid TOML at line 1, column 8 (`name =`)"),
+            "{m}"
+        );
+    }
+
+    /// Parsed as if the file were in scenarios/, so `design` keys resolve
+    /// to scenarios/designs/ (tests run in the crate root).
+    fn parse_in_scenarios(text: &str) -> Result<Scenario, ScenarioError> {
+        Scenario::parse(text, Path::new("scenarios/test.toml"))
+    }
+
+    const COUPLED: &str = "design = \"designs/paper-original.toml\"\ncoil_spring_rate_n_per_m = 30000.0\ndamper_rate_n_s_per_m = 2500.0\n";
+
+    #[test]
+    fn quarter_car_axle_can_be_design_coupled() {
+        // MR0 = 0.7451011958993807 (paper-original, bump.csv at travel 0):
+        // k_w = 30000 MR0^2 = 16655.27 N/m, c_w = 2500 MR0^2 = 1387.94 N s/m.
+        let quarter = PAPER
+            .replace("\"half-car\"", "\"quarter-car\"")
+            .replace("cg_to_front_axle_m = 1.2\ncg_to_rear_axle_m = 1.3\n", "")
+            .replace(
+                "spring_rate_n_per_m = 16000.0\ndamping_n_s_per_m = 1400.0\n",
+                COUPLED,
+            );
+        let s = parse_in_scenarios(&quarter).unwrap();
+        let Vehicle::Quarter(q) = s.vehicle else {
+            panic!("quarter car expected")
+        };
+        let mr2 = 0.7451011958993807f64.powi(2);
+        assert!((q.axle.spring_rate_n_per_m / (30000.0 * mr2) - 1.0).abs() < 1e-9);
+        assert!((q.axle.damping_n_s_per_m / (2500.0 * mr2) - 1.0).abs() < 1e-9);
+        let d = s.front_design.unwrap();
+        assert_eq!(
+            d.design_file,
+            Path::new("scenarios/designs/paper-original.toml")
+        );
+        assert_eq!(d.design_name, "paper-original");
+    }
+
+    #[test]
+    fn design_keys_follow_the_axle_tables() {
+        // [vehicle] gives the design: the rear axle inherits it, and a
+        // front design on the rear axle is an error naming where the key is.
+        let t = PAPER.replace(
+            "spring_rate_n_per_m = 16000.0\ndamping_n_s_per_m = 1400.0\n",
+            COUPLED,
+        );
+        let m = parse_in_scenarios(&t).unwrap_err().to_string();
+        assert!(
+            m.contains(
+                "vehicle.design = \"designs/paper-original.toml\": expected a rear-axle design"
+            ),
+            "{m}"
+        );
+        // ... unless the rear axle gives its own wheel rates.
+        let t = t.replace(
+            "[road]",
+            "[vehicle.rear]\nspring_rate_n_per_m = 16000.0\ndamping_n_s_per_m = 1400.0\n[road]",
+        );
+        let s = parse_in_scenarios(&t).unwrap();
+        assert!(s.front_design.is_some() && s.rear_design.is_none());
+        // Both kinds in [vehicle] is an error even when the axles override.
+        let t = t.replace("[vehicle]\n", "[vehicle]\nspring_rate_n_per_m = 1.0\n");
+        let m = parse_in_scenarios(&t).unwrap_err().to_string();
+        assert!(
+            m.contains(
+                "vehicle.design = \"designs/paper-original.toml\": expected either the wheel rates"
+            ),
             "{m}"
         );
     }

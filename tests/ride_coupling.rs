@@ -1,0 +1,326 @@
+//! The ride model coupled to the kinematics: an axle's wheel rates from a
+//! design's motion ratio and its coil-over's own rates (k_w = k_coil MR^2,
+//! c_w = c_damper MR^2), `ridesim run --front-design`, scenarios/paper-coil.toml
+//! reproducing scenarios/paper.toml, and broken couplings failing clearly
+//! with nothing written.
+
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+use ridesim::io::design::load_design;
+use ridesim::io::scenario::{DesignOverrides, Scenario};
+use ridesim::kinematics::Linkage;
+use ridesim::vehicle::Vehicle;
+
+fn manifest() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn ridesim() -> Command {
+    let mut c = Command::cargo_bin("ridesim").unwrap();
+    c.current_dir(manifest());
+    c
+}
+
+const ORIGINAL: &str = "scenarios/designs/paper-original.toml";
+const OPTIMIZED: &str = "scenarios/designs/paper-optimized.toml";
+const COIL: &str = "scenarios/paper-coil.toml";
+
+/// The paper-coil scenario with the front design replaced by `design`.
+fn coil_scenario(design: Option<&str>) -> Scenario {
+    let overrides = DesignOverrides {
+        front: design.map(|d| manifest().join(d)),
+        rear: None,
+    };
+    Scenario::load_with(&manifest().join(COIL), &overrides).unwrap()
+}
+
+fn front_rates(s: &Scenario) -> (f64, f64) {
+    let Vehicle::Half(h) = &s.vehicle else {
+        panic!("half car expected")
+    };
+    (h.front.spring_rate_n_per_m, h.front.damping_n_s_per_m)
+}
+
+/// dL/d(travel) at the design position by a central difference of the
+/// spring length over +-0.01 mm of travel (error O(h^2), far below 1e-7).
+fn spring_length_rate(design_file: &str) -> f64 {
+    let design = load_design(manifest().join(design_file)).unwrap();
+    let linkage = Linkage::new(&design).unwrap();
+    let h = 0.01;
+    let length = |t: f64| {
+        let s = linkage.solve(t, 0.0).unwrap();
+        linkage.bump_point(&s).spring_travel_mm.unwrap()
+    };
+    (length(h) - length(-h)) / (2.0 * h)
+}
+
+/// summary.csv as (header, rows of fields).
+fn summary(dir: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let text = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
+    let mut lines = text.lines();
+    let split = |l: &str| l.split(',').map(str::to_string).collect::<Vec<_>>();
+    let header = split(lines.next().unwrap());
+    (header, lines.map(split).collect())
+}
+
+fn column(header: &[String], rows: &[Vec<String>], name: &str) -> Vec<String> {
+    let i = header.iter().position(|h| h == name).unwrap();
+    rows.iter().map(|r| r[i].clone()).collect()
+}
+
+/// Virtual work: a spring force F_s = k_coil (L0 - L) and the wheel force
+/// F_w do the same work, F_w dt = F_s (-dL), so k_w = dF_w/dt at t = 0 =
+/// k_coil (dL/dt)^2 (the same for the damper with velocities). The
+/// scenario's wheel rates must equal that, for both shipped designs.
+#[test]
+fn wheel_rates_equal_finite_difference_virtual_work() {
+    let s = coil_scenario(None);
+    let coil = s.front_design.as_ref().unwrap().coil;
+    for design in [ORIGINAL, OPTIMIZED] {
+        let s = coil_scenario(Some(design));
+        let (k, c) = front_rates(&s);
+        let dl = spring_length_rate(design);
+        let k_fd = coil.coil_spring_rate_n_per_m * dl * dl;
+        let c_fd = coil.damper_rate_n_s_per_m * dl * dl;
+        assert!((k / k_fd - 1.0).abs() < 1e-7, "{design}: k {k} vs {k_fd}");
+        assert!((c / c_fd - 1.0).abs() < 1e-7, "{design}: c {c} vs {c_fd}");
+        let d = s.front_design.as_ref().unwrap();
+        assert!((d.rates.motion_ratio + dl).abs() < 1e-7, "MR = -dL/dt");
+    }
+}
+
+/// paper-coil.toml's coil-over rates are 16000 / MR0^2 and 1400 / MR0^2:
+/// with the original design they give Table 4's wheel rates, and the rear
+/// axle keeps its direct 16000 N/m, 1400 N s/m.
+#[test]
+fn paper_coil_with_the_original_design_gives_table_4_wheel_rates() {
+    let s = coil_scenario(None);
+    let (k, c) = front_rates(&s);
+    assert!((k / 16000.0 - 1.0).abs() < 1e-6, "{k}");
+    assert!((c / 1400.0 - 1.0).abs() < 1e-6, "{c}");
+    let mr0 = s.front_design.as_ref().unwrap().rates.motion_ratio;
+    assert!((mr0 - 0.7451).abs() < 5e-5, "{mr0}");
+    assert!(s.rear_design.is_none());
+    let Vehicle::Half(h) = &s.vehicle else {
+        panic!()
+    };
+    assert_eq!(h.rear.spring_rate_n_per_m, 16000.0);
+    assert_eq!(h.rear.damping_n_s_per_m, 1400.0);
+    let paper = Scenario::load(&manifest().join("scenarios/paper.toml")).unwrap();
+    let Vehicle::Half(p) = &paper.vehicle else {
+        panic!()
+    };
+    assert_eq!(p.rear, h.rear);
+    assert_eq!(p.sprung_mass_kg, h.sprung_mass_kg);
+    assert_eq!(p.pitch_inertia_kg_m2, h.pitch_inertia_kg_m2);
+}
+
+/// Same seed, same wheel rates: every numeric summary.csv column of
+/// paper-coil.toml equals paper.toml's to 1e-9 relative; the design
+/// columns are appended after the existing ones.
+#[test]
+fn paper_coil_run_reproduces_paper_run() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (a, b) = (tmp.path().join("paper"), tmp.path().join("coil"));
+    ridesim()
+        .args(["run", "scenarios/paper.toml", "--quiet", "--out"])
+        .arg(&a)
+        .assert()
+        .success();
+    let out = ridesim()
+        .args(["run", COIL, "--quiet", "--out"])
+        .arg(&b)
+        .assert()
+        .success();
+    let stdout = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    assert!(
+        stdout.contains(&format!("front: design {ORIGINAL} (paper-original)"))
+            && stdout.contains("wheel rate 16000.0 N/m, damping 1400.0 N s/m"),
+        "{stdout}"
+    );
+    let (ha, ra) = summary(&a);
+    let (hb, rb) = summary(&b);
+    assert_eq!(hb[..ha.len()], ha[..], "existing columns first, in order");
+    assert_eq!(
+        hb[ha.len()..],
+        [
+            "front_design",
+            "front_wheel_rate_n_per_m",
+            "front_wheel_damping_n_s_per_m",
+            "rear_design",
+            "rear_wheel_rate_n_per_m",
+            "rear_wheel_damping_n_s_per_m"
+        ]
+    );
+    assert_eq!(ra.len(), 2);
+    for (x, y) in ra.iter().zip(&rb) {
+        for (i, name) in ha.iter().enumerate() {
+            match (x[i].parse::<f64>(), y[i].parse::<f64>()) {
+                (Ok(u), Ok(v)) => assert!(
+                    (u - v).abs() <= 1e-9 * u.abs().max(v.abs()),
+                    "{name}: {u} vs {v}"
+                ),
+                _ => assert_eq!(x[i], y[i], "{name}"),
+            }
+        }
+    }
+    assert_eq!(column(&hb, &rb, "front_design"), [ORIGINAL, ORIGINAL]);
+    assert_eq!(column(&hb, &rb, "rear_design"), ["", ""]);
+    for name in ["front_wheel_rate_n_per_m", "rear_wheel_rate_n_per_m"] {
+        for v in column(&hb, &rb, name) {
+            assert!((v.parse::<f64>().unwrap() / 16000.0 - 1.0).abs() < 1e-6);
+        }
+    }
+}
+
+/// `--front-design paper-optimized`: the same coil-over, so the front wheel
+/// rate and damping scale by (MR_opt / MR0)^2 (both MR = -dL/dt from the
+/// finite difference); with I = M a b (dynamic index 1) the rear axle is
+/// decoupled from the front, so the rear travel stays the same.
+#[test]
+fn front_design_option_scales_the_wheel_rate_by_the_motion_ratio_squared() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (a, b) = (tmp.path().join("orig"), tmp.path().join("opt"));
+    ridesim()
+        .args(["run", COIL, "--quiet", "--out"])
+        .arg(&a)
+        .assert()
+        .success();
+    let out = ridesim()
+        .args(["run", COIL, "--quiet", "--front-design", OPTIMIZED, "--out"])
+        .arg(&b)
+        .assert()
+        .success();
+    let stdout = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    assert!(
+        stdout.contains(&format!("front: design {OPTIMIZED} (paper-optimized)")),
+        "{stdout}"
+    );
+    let ratio = (spring_length_rate(OPTIMIZED) / spring_length_rate(ORIGINAL)).powi(2);
+    let (ha, ra) = summary(&a);
+    let (hb, rb) = summary(&b);
+    assert_eq!(ha, hb);
+    assert_eq!(column(&hb, &rb, "front_design"), [OPTIMIZED, OPTIMIZED]);
+    let num = |h: &[String], r: &[Vec<String>], n: &str| -> Vec<f64> {
+        column(h, r, n).iter().map(|v| v.parse().unwrap()).collect()
+    };
+    for name in ["front_wheel_rate_n_per_m", "front_wheel_damping_n_s_per_m"] {
+        for (x, y) in num(&ha, &ra, name).iter().zip(num(&hb, &rb, name)) {
+            assert!((y / x / ratio - 1.0).abs() < 1e-7, "{name}: {y} / {x}");
+        }
+    }
+    // A softer front (MR 0.7315 < 0.7451): a different ride, an unchanged rear.
+    assert!(ratio < 0.97 && ratio > 0.95, "{ratio}");
+    let (fa, fb) = (
+        num(&ha, &ra, "rms_travel_front_m"),
+        num(&hb, &rb, "rms_travel_front_m"),
+    );
+    assert!(fb[0] > fa[0] * 1.01, "softer front travels more");
+    let (ta, tb) = (
+        num(&ha, &ra, "rms_travel_rear_m"),
+        num(&hb, &rb, "rms_travel_rear_m"),
+    );
+    for (x, y) in ta.iter().zip(&tb) {
+        assert!((x - y).abs() <= 1e-9 * x, "rear travel {x} vs {y}");
+    }
+}
+
+/// A broken coupling exits non-zero with the file, the key, the value and
+/// what is expected, and writes nothing.
+fn fails(args: &[&str], expect: &[&str]) {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let assert = ridesim()
+        .args(["run", "--quiet"])
+        .args(args)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .failure()
+        .code(1);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    for e in expect {
+        assert!(stderr.contains(e), "{args:?}: expected {e:?} in\n{stderr}");
+    }
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(!out.exists(), "{args:?}: nothing may be written");
+}
+
+#[test]
+fn broken_couplings_fail_with_file_key_value_and_write_nothing() {
+    let data = "tests/data/scenarios/";
+    fails(
+        &[&format!("{data}coupled_both_rate_kinds.toml")],
+        &[
+            "coupled_both_rate_kinds.toml: vehicle.front.design = \"../../../scenarios/designs/paper-original.toml\"",
+            "either the wheel rates",
+            "not both: vehicle.front.spring_rate_n_per_m is also given",
+        ],
+    );
+    fails(
+        &[&format!("{data}coupled_missing_coil_rate.toml")],
+        &[
+            "coupled_missing_coil_rate.toml: missing key `vehicle.front.coil_spring_rate_n_per_m`",
+            "coil spring's own rate",
+        ],
+    );
+    fails(
+        &[&format!("{data}coupled_no_spring.toml")],
+        &[
+            "coupled_no_spring.toml: vehicle.front.design = \"../designs/no_spring.toml\"",
+            "expected a design with the coil-over's end points spring_lower and spring_upper",
+            "designs/no_spring.toml has no spring",
+        ],
+    );
+    fails(
+        &[&format!("{data}coupled_rear_design_on_front.toml")],
+        &[
+            "vehicle.front.design = \"../designs/rear.toml\"",
+            "expected a front-axle design",
+            "designs/rear.toml has axle = \"rear\"",
+        ],
+    );
+    // Design-file errors come through with the design file's name.
+    fails(
+        &[&format!("{data}coupled_bad_design.toml")],
+        &[
+            "vehicle.front.design = \"../designs/nan_point.toml\"",
+            "designs/nan_point.toml: key `hardpoints.upper_ball_joint`",
+        ],
+    );
+    fails(
+        &[&format!("{data}coupled_missing_design_file.toml")],
+        &["designs/does_not_exist.toml: cannot read design file"],
+    );
+    // Overrides: only for a design-coupled axle, of the right axle.
+    fails(
+        &["scenarios/paper.toml", "--front-design", OPTIMIZED],
+        &[
+            "scenarios/paper.toml: --front-design = \"scenarios/designs/paper-optimized.toml\"",
+            "expected a scenario whose front axle is design-coupled",
+        ],
+    );
+    fails(
+        &[COIL, "--rear-design", OPTIMIZED],
+        &[
+            "--rear-design = \"scenarios/designs/paper-optimized.toml\"",
+            "rear axle is design-coupled",
+        ],
+    );
+    fails(
+        &[COIL, "--front-design", "tests/data/designs/rear.toml"],
+        &[
+            "paper-coil.toml: --front-design = \"tests/data/designs/rear.toml\"",
+            "expected a front-axle design: tests/data/designs/rear.toml has axle = \"rear\"",
+        ],
+    );
+    fails(
+        &[COIL, "--front-design", "tests/data/designs/no_spring.toml"],
+        &["tests/data/designs/no_spring.toml has no spring"],
+    );
+    fails(
+        &["scenarios/paper-quarter.toml", "--rear-design", OPTIMIZED],
+        &["--rear-design", "a quarter car has one axle"],
+    );
+}
