@@ -86,7 +86,7 @@ pub enum ScenarioError {
         file: String,
         key: String,
         value: String,
-        design_error: DesignError,
+        design_error: Box<DesignError>,
     },
 }
 
@@ -646,7 +646,7 @@ fn read_axle(
         file: file.clone(),
         key: key.clone(),
         value: value.clone(),
-        design_error,
+        design_error: Box::new(design_error),
     })?;
     if check_axle && design.axle.name() != axle {
         return Err(invalid(format!(
