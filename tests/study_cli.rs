@@ -39,7 +39,7 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
         .assert()
         .success();
     let stdout = String::from_utf8_lossy(&assert.get_output().stdout).to_string();
-    for step in 1..=6 {
+    for step in 1..=7 {
         assert!(stdout.contains(&format!("=== {step}. ")), "{stdout}");
     }
     for f in [
@@ -56,6 +56,8 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
         "paper/frf_body_accel.png",
         "speed-sweep/comfort.png",
         "speed-sweep/140kmh/time_history.csv",
+        "ride-designs/paper-original-ga/summary.csv",
+        "ride-designs/compare.png",
     ] {
         assert!(out.path().join(f).is_file(), "{f} missing");
     }
@@ -72,6 +74,25 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
         let best_paper = get("paper-original", q).min(get("paper-optimized", q));
         assert!(ga < 0.5 * best_paper, "{q}: GA {ga} vs {best_paper}");
     }
+    // The coupled ride: paper-original's coil-over reproduces Table 4's
+    // wheel rates, so its ride equals paper.toml's, to the printed digit.
+    let paper = std::fs::read_to_string(out.path().join("paper/summary.csv")).unwrap();
+    let compare = std::fs::read_to_string(out.path().join("ride-designs/compare.csv")).unwrap();
+    let rows: Vec<&str> = compare.lines().collect();
+    assert_eq!(
+        rows[0],
+        "design,speed_kmh,rms_body_accel_m_s2,wk_rms_body_accel_m_s2,rms_travel_front_m,rms_tyre_load_over_static_front,comfort"
+    );
+    assert_eq!(rows.len(), 1 + 3 * 2, "3 designs x 2 speeds");
+    let paper_40: Vec<&str> = paper.lines().nth(1).unwrap().split(',').collect();
+    let original_40: Vec<&str> = rows[1].split(',').collect();
+    assert_eq!(original_40[0], "paper-original");
+    let close = |a: &str, b: &str| {
+        let (a, b): (f64, f64) = (a.parse().unwrap(), b.parse().unwrap());
+        (a - b).abs() <= 1e-9 * b.abs()
+    };
+    assert!(close(original_40[2], paper_40[2]), "body accel rms");
+    assert!(close(original_40[4], paper_40[4]), "front travel rms");
 }
 
 #[test]

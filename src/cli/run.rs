@@ -37,6 +37,12 @@ pub struct RunArgs {
 }
 
 pub fn run(args: RunArgs) -> anyhow::Result<()> {
+    run_and_report(args).map(|_| ())
+}
+
+/// Runs and prints like [`run`], returning the scenario and its outcome
+/// (for commands that compare runs).
+pub fn run_and_report(args: RunArgs) -> anyhow::Result<(Scenario, ScenarioOutcome)> {
     let overrides = DesignOverrides {
         front: args.front_design.clone(),
         rear: args.rear_design.clone(),
@@ -50,7 +56,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     let outcome = run_scenario(&scenario, &out, &progress)
         .with_context(|| format!("running {}", args.scenario.display()))?;
     print!("{}", table(&scenario, &outcome));
-    Ok(())
+    Ok((scenario, outcome))
 }
 
 /// The printed summary: per speed tau, rms body acceleration, rms travels,

@@ -3,8 +3,9 @@
 //! the paper-optimized designs and their comparison (Figures 9-10), the
 //! hardpoint sensitivity (Table 2), the GA optimization (sections 3.1-3.2)
 //! and the kinematics of its result, and the half-car ride at 40 and
-//! 80 km/h with the front-to-rear delay (section 3.3, Figures 6-8) plus a
-//! speed sweep.
+//! 80 km/h with the front-to-rear delay (section 3.3, Figures 6-8), a
+//! speed sweep, and the ride of the three designs through the kinematic
+//! coupling of their coil-over (scenarios/paper-coil.toml).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -13,6 +14,7 @@ use anyhow::Context;
 use clap::Args;
 use ridesim::io::design::load_design;
 use ridesim::kinematics::SweepRange;
+use ridesim::simulate::{write_design_comparison, ScenarioOutcome};
 
 use super::kinematics::{CompareArgs, KinematicsArgs};
 use super::optimize::OptimizeArgs;
@@ -66,6 +68,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         &optimize_config,
         &s.join("paper.toml"),
         &s.join("speed-sweep.toml"),
+        &s.join("paper-coil.toml"),
     ] {
         anyhow::ensure!(
             needed.is_file(),
@@ -133,6 +136,8 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         super::run::run(
             RunArgs {
                 scenario: s.join(scenario),
+                front_design: None,
+                rear_design: None,
                 out: None,
                 quiet: args.quiet,
             }
@@ -144,12 +149,69 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     heading(6, "Ride-comfort report against speed, 20-140 km/h");
     ride("speed-sweep.toml")?;
 
+    heading(
+        7,
+        "Ride of the original, paper-optimized and GA designs (front coil-over of paper-coil.toml)",
+    );
+    let designs_out = args.out.join("ride-designs");
+    let mut runs = Vec::new();
+    for design in [&original, &paper_optimized, &ga_design] {
+        let name = design_name(design)?;
+        let (_, outcome) = super::run::run_and_report(RunArgs {
+            scenario: s.join("paper-coil.toml"),
+            front_design: Some(design.clone()),
+            rear_design: None,
+            out: Some(designs_out.join(&name)),
+            quiet: args.quiet,
+        })?;
+        runs.push((name, outcome));
+        println!();
+    }
+    let labelled: Vec<(String, &ScenarioOutcome)> =
+        runs.iter().map(|(n, o)| (n.clone(), o)).collect();
+    let files = write_design_comparison(&designs_out, &labelled)?;
+    print!("{}", design_comparison_table(&labelled));
+    for f in files {
+        println!("wrote {}", f.display());
+    }
+
     println!(
         "\nstudy done in {:.1} s: outputs below {}",
         started.elapsed().as_secs_f64(),
         args.out.display()
     );
     Ok(())
+}
+
+/// The designs' ride side by side: per design and speed, the Wk-weighted
+/// and plain rms body acceleration, front travel and front tyre load.
+fn design_comparison_table(runs: &[(String, &ScenarioOutcome)]) -> String {
+    let mut t = format!(
+        "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}  {}\n",
+        "design", "km/h", "body acc", "Wk acc", "travel f", "tyre f", "comfort"
+    );
+    t.push_str(&format!(
+        "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}\n",
+        "", "", "m/s^2 rms", "m/s^2", "mm rms", "rms/stat"
+    ));
+    let f = |v: Option<f64>, scale: f64, prec: usize| {
+        v.map_or("-".to_string(), |x| format!("{:.*}", prec, x * scale))
+    };
+    for (name, o) in runs {
+        for r in &o.speeds {
+            t.push_str(&format!(
+                "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}  {}\n",
+                name,
+                r.speed_kmh,
+                f(r.output_rms_of("body_accel_m_s2"), 1.0, 3),
+                f(r.wk_rms_m_s2, 1.0, 3),
+                f(r.output_rms_of("travel_front_m"), 1e3, 2),
+                f(r.tyre_load_ratio.first().copied(), 1.0, 3),
+                r.comfort
+            ));
+        }
+    }
+    t
 }
 
 impl RunArgs {

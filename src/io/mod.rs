@@ -18,7 +18,10 @@ pub enum IoError {
     /// The message already includes the OS error, so it is not also
     /// chained as a source (which would print it twice).
     #[error("{}: {error}", path.display())]
-    Io { path: PathBuf, error: std::io::Error },
+    Io {
+        path: PathBuf,
+        error: std::io::Error,
+    },
 }
 
 impl IoError {

@@ -52,12 +52,10 @@ use crate::vehicle::{AxleParams, HalfCar, QuarterCar, StateSpace, Vehicle};
 /// A scenario that cannot be used, with where and why.
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
-    #[error("{file}: cannot read the scenario file: {source}")]
-    Read {
-        file: String,
-        #[source]
-        source: std::io::Error,
-    },
+    /// The OS error is part of the message, not chained as a source
+    /// (which would print it twice).
+    #[error("{file}: cannot read the scenario file: {error}")]
+    Read { file: String, error: std::io::Error },
     #[error("{file}: not valid TOML{message}")]
     Syntax { file: String, message: String },
     #[error("{file}: missing key `{key}`: expected {expected}")]
@@ -197,9 +195,9 @@ impl Scenario {
     /// design-coupled axles replaced by `overrides`.
     pub fn load_with(path: &Path, overrides: &DesignOverrides) -> Result<Scenario, ScenarioError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+        let text = std::fs::read_to_string(path).map_err(|error| ScenarioError::Read {
             file: file.clone(),
-            source,
+            error,
         })?;
         Scenario::parse_with(&text, path, overrides)
     }

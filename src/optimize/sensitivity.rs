@@ -71,9 +71,9 @@ pub fn sensitivity(
             expected: "a step > 0 mm".into(),
         });
     }
-    let nominal_sweep = sweep(design, bump).map_err(|source| StudyError::Design {
+    let nominal_sweep = sweep(design, bump).map_err(|error| StudyError::Design {
         design: design.name.clone(),
-        source: Box::new(source),
+        error: Box::new(error),
     })?;
     let nominal = values(&nominal_sweep, responses, design)?;
     progress.start(variables.len() as u64, "sensitivity");
@@ -86,10 +86,10 @@ pub fn sensitivity(
             if let Some(p) = d.hardpoints.get_mut(&v.point) {
                 p[v.axis.index()] = x0 + offset;
             }
-            let s = sweep(&d, bump).map_err(|source| StudyError::Perturbed {
+            let s = sweep(&d, bump).map_err(|error| StudyError::Perturbed {
                 variable: v.name(),
                 offset_mm: offset,
-                source: Box::new(source),
+                error: Box::new(error),
             })?;
             values(&s, responses, &d)
         };

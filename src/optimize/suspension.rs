@@ -24,18 +24,18 @@ pub enum StudyError {
         value: String,
         expected: String,
     },
-    #[error("design `{design}` cannot be analysed: {source}")]
+    // The kinematics error is part of the message, not chained as a
+    // source (which would print it twice).
+    #[error("design `{design}` cannot be analysed: {error}")]
     Design {
         design: String,
-        #[source]
-        source: Box<KinematicsError>,
+        error: Box<KinematicsError>,
     },
-    #[error("sensitivity of `{variable}`: the design with {variable} moved by {offset_mm:+} mm cannot be analysed: {source}")]
+    #[error("sensitivity of `{variable}`: the design with {variable} moved by {offset_mm:+} mm cannot be analysed: {error}")]
     Perturbed {
         variable: String,
         offset_mm: f64,
-        #[source]
-        source: Box<KinematicsError>,
+        error: Box<KinematicsError>,
     },
     #[error("response `{response}` is not defined for design `{design}` (a spring quantity of a design without a spring?)")]
     Undefined { response: String, design: String },
@@ -169,9 +169,9 @@ impl SuspensionProblem {
     /// feasible.
     pub fn new(design: &Design, config: &StudyConfig) -> Result<SuspensionProblem, StudyError> {
         let encoding = encoding_for(design, &config.variables)?;
-        let design_err = |source| StudyError::Design {
+        let design_err = |error| StudyError::Design {
             design: design.name.clone(),
-            source: Box::new(source),
+            error: Box::new(error),
         };
         let linkage = Linkage::new(design).map_err(design_err)?;
         let sweep = linkage.bump_sweep(&config.bump).map_err(design_err)?;

@@ -19,7 +19,7 @@ use crate::vehicle::StateSpace;
 
 pub use exact::ExactStepper;
 pub use ode::{OdeMethod, OdeStepper};
-pub use output::{run_scenario, ScenarioOutcome};
+pub use output::{run_scenario, write_design_comparison, ScenarioOutcome};
 pub use run::{run_speed, run_speed_with, RunError, SpeedResult};
 
 /// A simulation failure.

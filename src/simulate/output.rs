@@ -434,6 +434,81 @@ fn share_y_range(charts: &mut [LineChart]) {
     }
 }
 
+/// Column names of the design comparison (`compare.csv` of
+/// [`write_design_comparison`]).
+pub const DESIGN_COMPARISON_HEADER: [&str; 7] = [
+    "design",
+    "speed_kmh",
+    "rms_body_accel_m_s2",
+    "wk_rms_body_accel_m_s2",
+    "rms_travel_front_m",
+    "rms_tyre_load_over_static_front",
+    "comfort",
+];
+
+/// Compares runs of one scenario with different designs (e.g. the front
+/// design of a design-coupled axle): `compare.csv`
+/// ([`DESIGN_COMPARISON_HEADER`], one row per design and speed) and
+/// `compare.png` (Wk-weighted body acceleration, front travel and front
+/// dynamic tyre load against speed, one curve per design) in `out_dir`.
+pub fn write_design_comparison(
+    out_dir: &Path,
+    runs: &[(String, &ScenarioOutcome)],
+) -> Result<Vec<PathBuf>, RunError> {
+    let csv_path = out_dir.join("compare.csv");
+    let png_path = out_dir.join("compare.png");
+    let num = |v: Option<f64>| v.map(csv_field).unwrap_or_default();
+    let rows = runs.iter().flat_map(|(label, o)| {
+        o.speeds.iter().map(move |r| {
+            vec![
+                label.clone(),
+                csv_field(r.speed_kmh),
+                num(r.output_rms_of("body_accel_m_s2")),
+                num(r.wk_rms_m_s2),
+                num(r.output_rms_of("travel_front_m")),
+                num(r.tyre_load_ratio.first().copied()),
+                r.comfort.to_string(),
+            ]
+        })
+    });
+    write_csv(&csv_path, &DESIGN_COMPARISON_HEADER, rows)?;
+
+    let panel = |title: &str, y_label: &str, value: &dyn Fn(&SpeedResult) -> Option<f64>| {
+        let mut c = LineChart::new(title, "speed (km/h)", y_label);
+        c.legend = LegendPosition::UpperLeft;
+        for (i, (label, o)) in runs.iter().enumerate() {
+            let pts = o
+                .speeds
+                .iter()
+                .filter_map(|r| value(r).map(|v| (r.speed_kmh, v)))
+                .collect();
+            c.series.push(
+                Series::new(label.clone(), pts)
+                    .style(LineStyle::LineMarkers)
+                    .color(i),
+            );
+        }
+        c
+    };
+    let charts = vec![
+        panel(
+            "ISO 2631-1 Wk-weighted body acceleration",
+            "acceleration (m/s², Wk rms)",
+            &|r| r.wk_rms_m_s2,
+        ),
+        panel("Front suspension travel", "travel (mm rms)", &|r| {
+            r.output_rms_of("travel_front_m").map(|v| v * 1e3)
+        }),
+        panel(
+            "Front dynamic tyre load",
+            "rms dynamic tyre load / static load (-)",
+            &|r| r.tyre_load_ratio.first().copied(),
+        ),
+    ];
+    write_panels(&charts, 3, SPEED_REPORT_SIZE, &png_path)?;
+    Ok(vec![csv_path, png_path])
+}
+
 /// Size of the three-panel ride-comfort report (comfort.png).
 const SPEED_REPORT_SIZE: (u32, u32) = (2100, 650);
 

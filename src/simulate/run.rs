@@ -28,7 +28,7 @@ pub enum RunError {
     #[error(transparent)]
     Plot(#[from] crate::plot::PlotError),
     #[error("writing the time history: {0}")]
-    History(#[source] std::io::Error),
+    History(std::io::Error),
     #[error("{0}")]
     Model(String),
     #[error("the simulation at {speed_kmh} km/h produced a non-finite {what}")]
