@@ -284,3 +284,44 @@ fn progress_counts_every_step_of_every_speed() {
     // 5 files per speed, 3 overlays, comfort.png and summary.csv.
     assert_eq!(o.files.len(), 15);
 }
+
+/// Standard normal lower tail P(Z < -x), x >= 0 (Abramowitz & Stegun
+/// 26.2.17, absolute error < 7.5e-8).
+fn normal_tail(x: f64) -> f64 {
+    let t = 1.0 / (1.0 + 0.2316419 * x);
+    let poly = t
+        * (0.319381530
+            + t * (-0.356563782 + t * (1.781477937 + t * (-1.821255978 + t * 1.330274429))));
+    (-x * x / 2.0).exp() / (2.0 * std::f64::consts::PI).sqrt() * poly
+}
+
+#[test]
+fn tyre_lift_off_fraction_is_the_gaussian_tail_of_the_dynamic_tyre_force() {
+    // A linear model on a Gaussian road has a Gaussian dynamic tyre force F
+    // of rms sigma, so P(F < -F_static) = Phi(-1 / (sigma / F_static)).
+    // Class E (16 x class C's G_d, 4 x its rms) at 40 km/h gives
+    // sigma / F_static ~ 0.7 for the quarter car: about 8 % lift-off.
+    let case = Case {
+        speeds_kmh: "[40.0]",
+        duration_s: 600.0,
+        road: "kind = \"iso8608\"\nclass = \"E\"",
+        ..Case::quarter_car()
+    };
+    let r = run_speed(&case.scenario(), 40.0, &mut NoHistory, &NoProgress).unwrap();
+    let ratio = r.tyre_load_ratio[0];
+    let expected = normal_tail(1.0 / ratio);
+    let got = r.tyre_lift_off_fraction[0];
+    println!("class E: rms ratio {ratio:.4}, lift-off {got:.4}, Gaussian tail {expected:.4}");
+    assert!((0.5..1.0).contains(&ratio), "ratio {ratio}");
+    assert!(
+        (got - expected).abs() < 0.1 * expected,
+        "lift-off {got} vs {expected}"
+    );
+    // Class C at 40 km/h: ratio ~0.18, tail ~1e-8: the tyre never lifts.
+    let case = Case {
+        speeds_kmh: "[40.0]",
+        ..Case::quarter_car()
+    };
+    let r = run_speed(&case.scenario(), 40.0, &mut NoHistory, &NoProgress).unwrap();
+    assert_eq!(r.tyre_lift_off_fraction, vec![0.0]);
+}

@@ -119,6 +119,18 @@ fn table(s: &Scenario, o: &ScenarioOutcome) -> String {
         ];
         t.push_str(&line(cols.each_ref().map(|c| c.as_str())));
     }
+    let axles: &[&str] = if half { &["front", "rear"] } else { &["the"] };
+    for r in &o.speeds {
+        for (axle, fraction) in axles.iter().zip(&r.tyre_lift_off_fraction) {
+            if *fraction > 0.0 {
+                t.push_str(&format!(
+                    "warning: at {} km/h {axle} tyre load falls below zero {:.2} % of the time: a real tyre would leave the road, the linear model does not hold there\n",
+                    r.speed_kmh,
+                    100.0 * fraction
+                ));
+            }
+        }
+    }
     t
 }
 

@@ -117,6 +117,8 @@ pub fn summary_header(model: ModelKind) -> Vec<&'static str> {
             "wk_rms_body_accel_m_s2",
             "vdv_body_accel_m_s1_75",
             "comfort",
+            "tyre_lift_off_fraction_front",
+            "tyre_lift_off_fraction_rear",
         ],
         ModelKind::QuarterCar => vec![
             "speed_kmh",
@@ -126,6 +128,7 @@ pub fn summary_header(model: ModelKind) -> Vec<&'static str> {
             "wk_rms_body_accel_m_s2",
             "vdv_body_accel_m_s1_75",
             "comfort",
+            "tyre_lift_off_fraction_front",
         ],
     }
 }
@@ -154,6 +157,7 @@ pub fn summary_row(model: ModelKind, r: &SpeedResult) -> Vec<String> {
     row.push(num(r.wk_rms_m_s2));
     row.push(num(r.vdv_m_s1_75));
     row.push(r.comfort.to_string());
+    row.extend(r.tyre_lift_off_fraction.iter().map(|f| csv_field(*f)));
     row
 }
 

@@ -92,6 +92,11 @@ pub struct SpeedResult {
     pub output_rms: Vec<f64>,
     /// rms dynamic tyre force over the static tyre load, per axle.
     pub tyre_load_ratio: Vec<f64>,
+    /// Per axle, the fraction of time steps at which the dynamic tyre force
+    /// pulls harder than the static load holds (k_t (q - z_u) < -F_static):
+    /// a real tyre would leave the road there, where the linear model (a
+    /// tyre spring that can pull) no longer holds. 0 for a valid run.
+    pub tyre_lift_off_fraction: Vec<f64>,
     /// ISO 2631-1 Wk-weighted rms of the body (CG) acceleration (m/s^2);
     /// `None` when 1/step_s <= 200 Hz (the filter's band reaches 100 Hz).
     pub wk_rms_m_s2: Option<f64>,
@@ -215,6 +220,8 @@ pub fn run_speed_with<S: Stepper>(
     let window_rows = (PLOT_WINDOW_S / scenario.output_step_s).round() as usize;
     let mut y = vec![0.0; n_out];
     let chunk = 8192;
+    let static_loads = scenario.vehicle.static_tyre_loads_n();
+    let mut lift_off_steps = vec![0u64; tyre.len()];
 
     for k in 0..=steps {
         if k > 0 {
@@ -230,6 +237,11 @@ pub fn run_speed_with<S: Stepper>(
         }
         for (s, v) in out_stats.iter_mut().zip(&y) {
             s.push(*v);
+        }
+        for ((count, &i), load) in lift_off_steps.iter_mut().zip(&tyre).zip(&static_loads) {
+            if y[i] < -load {
+                *count += 1;
+            }
         }
         welch.push(u[0], &[y[body], y[travel]]);
         if let Some(wk) = wk.as_mut() {
@@ -256,7 +268,6 @@ pub fn run_speed_with<S: Stepper>(
             });
         }
     }
-    let static_loads = scenario.vehicle.static_tyre_loads_n();
     let tyre_load_ratio = tyre
         .iter()
         .zip(&static_loads)
@@ -292,6 +303,10 @@ pub fn run_speed_with<S: Stepper>(
         input_rms: in_stats.iter().map(|s| s.rms()).collect(),
         output_rms,
         tyre_load_ratio,
+        tyre_lift_off_fraction: lift_off_steps
+            .iter()
+            .map(|&n| n as f64 / (steps + 1) as f64)
+            .collect(),
         wk_rms_m_s2: wk_rms,
         vdv_m_s1_75: wk.as_ref().map(|_| vdv.value()),
         comfort: wk_rms.map(comfort_label).unwrap_or("undefined"),
