@@ -92,6 +92,21 @@ fn parent_dir(path: &Path) -> PathBuf {
     }
 }
 
+/// A hidden temporary file in `dir`, to be renamed onto its final name.
+/// It is created readable by everyone the umask allows (0666 & !umask, as
+/// any file a tool writes), not tempfile's private 0600, since it becomes
+/// an output file.
+pub fn temp_file_in(dir: &Path, suffix: &str) -> Result<tempfile::NamedTempFile, IoError> {
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".ridesim-").suffix(suffix);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    builder.tempfile_in(dir).map_err(|e| IoError::at(dir, e))
+}
+
 /// Writes a file atomically: `fill` writes into a temporary file next to
 /// `path`, which is renamed onto `path` only if `fill` succeeds.
 pub fn write_atomic_with<F>(path: &Path, fill: F) -> Result<(), IoError>
@@ -100,11 +115,7 @@ where
 {
     let dir = parent_dir(path);
     ensure_dir(&dir)?;
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".ridesim-")
-        .suffix(".tmp")
-        .tempfile_in(&dir)
-        .map_err(|e| IoError::at(&dir, e))?;
+    let mut tmp = temp_file_in(&dir, ".tmp")?;
     {
         let mut buffered = std::io::BufWriter::new(tmp.as_file_mut());
         fill(&mut buffered).map_err(|e| IoError::at(path, e))?;
@@ -129,12 +140,7 @@ pub fn temp_path_for(path: &Path) -> Result<tempfile::TempPath, IoError> {
         .extension()
         .map(|e| format!(".{}", e.to_string_lossy()))
         .unwrap_or_default();
-    let tmp = tempfile::Builder::new()
-        .prefix(".ridesim-")
-        .suffix(&suffix)
-        .tempfile_in(&dir)
-        .map_err(|e| IoError::at(&dir, e))?;
-    Ok(tmp.into_temp_path())
+    Ok(temp_file_in(&dir, &suffix)?.into_temp_path())
 }
 
 /// Formats one CSV field: numbers with enough digits to round-trip,
@@ -175,6 +181,24 @@ mod tests {
         assert_eq!(std::fs::read_to_string(&path).unwrap(), "a,b\n1,2.5\n3,4\n");
         let entries = std::fs::read_dir(path.parent().unwrap()).unwrap().count();
         assert_eq!(entries, 1, "only the output file remains");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn outputs_are_not_private_to_the_owner() {
+        // tempfile's default would be 0600; outputs get 0666 & !umask.
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("out.csv");
+        write_atomic(&path, b"x").unwrap();
+        let mode = std::fs::metadata(&path).unwrap().permissions().mode();
+        let umask = {
+            // Probe the process umask with a plain file.
+            let probe = dir.path().join("probe");
+            std::fs::write(&probe, b"").unwrap();
+            0o666 & !std::fs::metadata(&probe).unwrap().permissions().mode()
+        };
+        assert_eq!(mode & 0o777, 0o666 & !umask, "mode {mode:o}");
     }
 
     #[test]

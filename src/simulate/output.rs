@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use rayon::prelude::*;
 
 use crate::io::scenario::{speed_folder_name, AxleDesign, ModelKind, Scenario};
-use crate::io::{ensure_dir, write_csv, IoError};
+use crate::io::{ensure_dir, temp_file_in, write_csv, IoError};
 use crate::plot::{write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series};
 use crate::progress::Progress;
 use crate::road::RoadSpec;
@@ -243,11 +243,7 @@ pub fn run_scenario(
     for &v in &scenario.speeds_kmh {
         let dir = out_dir.join(speed_folder_name(v));
         ensure_dir(&dir)?;
-        let history = tempfile::Builder::new()
-            .prefix(".ridesim-")
-            .suffix(".csv")
-            .tempfile_in(&dir)
-            .map_err(|e| IoError::at(&dir, e))?;
+        let history = temp_file_in(&dir, ".csv")?;
         slots.push((v, SpeedFiles { dir, history }));
     }
 
