@@ -140,6 +140,104 @@ pub struct Scenario {
     pub rear_design: Option<AxleDesign>,
 }
 
+/// The fastest speed a scenario may run (km/h).
+pub const MAX_SPEED_KMH: f64 = 1000.0;
+/// Limits that keep a run's time, memory and files bounded: simulation
+/// steps per speed, time-history rows per speed (about 200 bytes each),
+/// samples in a Welch segment, and samples in the axle delay line (the road
+/// between the wheels, or the band-limited road's held values behind the
+/// rear wheel at start-up).
+pub const MAX_STEPS_PER_SPEED: f64 = 1e9;
+pub const MAX_HISTORY_ROWS_PER_SPEED: f64 = 2e7;
+pub const MAX_SEGMENT_SAMPLES: f64 = 16_777_216.0;
+pub const MAX_DELAY_SAMPLES: f64 = 1e7;
+
+/// A number with 4 significant digits, in scientific notation when very
+/// small or large (for limits in messages).
+fn significant(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && !(1e-3..1e6).contains(&a) {
+        format!("{x:.3e}")
+    } else {
+        let s = format!("{x:.4}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
+/// Rejects a scenario whose run would not end in reasonable time or would
+/// fill the disk or memory (see the `MAX_*` limits), naming the key to change.
+fn check_run_size(
+    root: &Reader,
+    vehicle: &Vehicle,
+    speeds_kmh: &[f64],
+    (duration_s, step_s, output_step_s, segment_s): (f64, f64, f64, f64),
+    road: &RoadSpec,
+    spacing_m: f64,
+) -> Result<(), ScenarioError> {
+    let steps = duration_s / step_s;
+    if steps > MAX_STEPS_PER_SPEED {
+        return Err(root.invalid(
+            "duration_s",
+            duration_s.to_string(),
+            &format!(
+                "at most {MAX_STEPS_PER_SPEED:e} steps of step_s = {step_s} s per speed ({} asked)",
+                significant(steps)
+            ),
+        ));
+    }
+    let rows = duration_s / output_step_s;
+    if rows > MAX_HISTORY_ROWS_PER_SPEED {
+        return Err(root.invalid(
+            "output_step_s",
+            output_step_s.to_string(),
+            &format!(
+                ">= {} s: at most {MAX_HISTORY_ROWS_PER_SPEED:e} time-history rows per speed (about 4 GB); {} asked",
+                significant(duration_s / MAX_HISTORY_ROWS_PER_SPEED),
+                significant(rows)
+            ),
+        ));
+    }
+    let segment = segment_s / step_s;
+    if segment > MAX_SEGMENT_SAMPLES {
+        return Err(root.invalid(
+            "frf.segment_s",
+            segment_s.to_string(),
+            &format!(
+                "<= {} s: at most {MAX_SEGMENT_SAMPLES} samples of step_s per Welch segment",
+                significant(MAX_SEGMENT_SAMPLES * step_s)
+            ),
+        ));
+    }
+    let wheelbase_m = vehicle.wheelbase_m().unwrap_or(0.0);
+    if wheelbase_m / spacing_m > MAX_DELAY_SAMPLES {
+        return Err(root.invalid(
+            "road.spacing_m",
+            spacing_m.to_string(),
+            &format!(
+                ">= {} m: at most {MAX_DELAY_SAMPLES:e} road samples between the axles ({wheelbase_m} m)",
+                significant(wheelbase_m / MAX_DELAY_SAMPLES)
+            ),
+        ));
+    }
+    if let RoadSpec::BandLimitedWhiteNoise { sample_time_s, .. } = road {
+        for &v in speeds_kmh {
+            let held = wheelbase_m / (v / 3.6) / sample_time_s;
+            if held > MAX_DELAY_SAMPLES {
+                return Err(root.invalid(
+                    "speeds_kmh",
+                    format!("{speeds_kmh:?}"),
+                    &format!(
+                        "speeds of at least {} km/h on the band-limited road: tau / sample_time_s = {} held values behind the rear wheel, at most {MAX_DELAY_SAMPLES:e}",
+                        significant(3.6 * wheelbase_m / (MAX_DELAY_SAMPLES * sample_time_s)),
+                        significant(held)
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Default road grid spacing (m) when `[road] spacing_m` is not given.
 pub const DEFAULT_ROAD_SPACING_M: f64 = 0.01;
 
@@ -274,6 +372,13 @@ impl Scenario {
             "speeds_kmh",
             "a list of speeds > 0 in km/h, e.g. [40.0, 80.0]",
         )?;
+        if let Some(&v) = speeds_kmh.iter().find(|&&v| v > MAX_SPEED_KMH) {
+            return Err(root.invalid(
+                "speeds_kmh",
+                format!("{speeds_kmh:?}"),
+                &format!("speeds up to {MAX_SPEED_KMH} km/h ({v} is not)"),
+            ));
+        }
         let mut folders: Vec<String> = Vec::new();
         for &v in &speeds_kmh {
             let f = speed_folder_name(v);
@@ -316,8 +421,10 @@ impl Scenario {
                 "step_s",
                 step_s.to_string(),
                 &format!(
-                    "<= {max_step_s:.6} s: at least {} steps per period of the model's fastest mode ({fastest_hz:.2} Hz)",
-                    simulate::STEPS_PER_FASTEST_PERIOD
+                    "<= {} s: at least {} steps per period of the model's fastest mode ({} Hz)",
+                    significant(max_step_s),
+                    simulate::STEPS_PER_FASTEST_PERIOD,
+                    significant(fastest_hz)
                 ),
             ),
             other => root.invalid("step_s", step_s.to_string(), &other.to_string()),
@@ -396,6 +503,14 @@ impl Scenario {
                 ),
             ));
         }
+        check_run_size(
+            &root,
+            &vehicle,
+            &speeds_kmh,
+            (duration_s, step_s, output_step_s, segment_s),
+            &road,
+            road_spacing_m,
+        )?;
         Ok(Scenario {
             source: path.to_path_buf(),
             name,

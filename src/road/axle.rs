@@ -51,9 +51,10 @@ impl AxleInputs {
         super::require_positive("spacing_m", spacing_m)?;
         let delay_samples = (wheelbase_m / spacing_m).ceil();
         if delay_samples > 1e8 {
-            return Err(RoadError::NotPositive {
+            return Err(RoadError::TooFine {
                 key: "spacing_m",
                 value: spacing_m,
+                samples: delay_samples,
             });
         }
         let delay_samples = delay_samples as usize;

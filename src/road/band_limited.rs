@@ -158,7 +158,8 @@ impl ProfileGenerator for BandLimitedWhiteNoiseRoad {
             // (q_n at its start, u_n), generated backward from q(0).
             let earliest = ((first_index as f64 * dt) / te).floor() as i64;
             let count = earliest.unsigned_abs() as usize;
-            let mut intervals = Vec::with_capacity(count);
+            // Reserve modestly: `count` follows from user values (tau / Te).
+            let mut intervals = Vec::with_capacity(count.min(1 << 20));
             let mut q_next = q0;
             for _ in 0..count {
                 let n: f64 = backward.sample(StandardNormal);
@@ -167,7 +168,7 @@ impl ProfileGenerator for BandLimitedWhiteNoiseRoad {
                 q_next = q_start;
             }
             let behind = first_index.unsigned_abs() as usize;
-            self.pending_m.reserve_exact(behind);
+            self.pending_m.reserve_exact(behind.min(1 << 24));
             // pending holds index -1 first ... first_index last (popped first).
             for i in (first_index..0).rev() {
                 let t = i as f64 * dt;

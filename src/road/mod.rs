@@ -30,6 +30,13 @@ pub enum RoadError {
     /// A value that must be finite and strictly positive is not.
     #[error("road.{key} = {value}: expected a finite number > 0")]
     NotPositive { key: &'static str, value: f64 },
+    /// A grid so fine that the axle delay line would need too many samples.
+    #[error("road.{key} = {value}: expected a coarser grid: {samples} samples between the axles, at most 1e8")]
+    TooFine {
+        key: &'static str,
+        value: f64,
+        samples: f64,
+    },
     /// A value that must be finite is NaN or infinite.
     #[error("road.{key} = {value}: expected a finite number")]
     NotFinite { key: &'static str, value: f64 },

@@ -226,7 +226,37 @@ struct SpeedFiles {
 }
 
 /// Runs every speed of `scenario` and writes its files below `out_dir`.
+/// On failure nothing is left: temporary files are removed, and so are the
+/// folders this run created (when they are empty).
 pub fn run_scenario(
+    scenario: &Scenario,
+    out_dir: &Path,
+    progress: &dyn Progress,
+) -> Result<ScenarioOutcome, RunError> {
+    // The folders that do not exist yet, deepest last.
+    let mut new_dirs: Vec<PathBuf> = out_dir
+        .ancestors()
+        .take_while(|d| !d.as_os_str().is_empty() && !d.exists())
+        .map(Path::to_path_buf)
+        .collect();
+    new_dirs.reverse();
+    for &v in &scenario.speeds_kmh {
+        let dir = out_dir.join(speed_folder_name(v));
+        if !dir.exists() {
+            new_dirs.push(dir);
+        }
+    }
+    let result = run_scenario_into(scenario, out_dir, progress);
+    if result.is_err() {
+        for dir in new_dirs.iter().rev() {
+            // Only empty folders go: remove_dir refuses anything else.
+            let _ = std::fs::remove_dir(dir);
+        }
+    }
+    result
+}
+
+fn run_scenario_into(
     scenario: &Scenario,
     out_dir: &Path,
     progress: &dyn Progress,

@@ -35,14 +35,21 @@ pub struct VehicleError {
     pub expected: &'static str,
 }
 
+/// The range every vehicle parameter (SI: kg, kg m^2, m, N/m, N s/m) must
+/// lie in: wide enough for any road vehicle or test rig, narrow enough that
+/// the model's matrices stay well conditioned (a 1e300 kg body would stall
+/// the eigenvalue solve of the step check).
+pub const PARAMETER_RANGE_SI: (f64, f64) = (1e-6, 1e12);
+
 fn positive(key: &str, value: f64) -> Result<(), VehicleError> {
-    if value.is_finite() && value > 0.0 {
+    let (lo, hi) = PARAMETER_RANGE_SI;
+    if value.is_finite() && (lo..=hi).contains(&value) {
         Ok(())
     } else {
         Err(VehicleError {
             key: key.to_string(),
             value,
-            expected: "a positive finite number",
+            expected: "a positive finite number from 1e-6 to 1e12 (SI units)",
         })
     }
 }
