@@ -55,6 +55,7 @@ impl Default for Command {
 
 fn main() -> ExitCode {
     default_sigpipe();
+    cli::install_interrupt_handler();
     let cli = Cli::parse();
     let result: anyhow::Result<()> = match cli.command.unwrap_or_default() {
         Command::Study(a) => cli::study::run(a),
@@ -68,7 +69,11 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
-            ExitCode::FAILURE
+            if cli::interrupted() {
+                ExitCode::from(130)
+            } else {
+                ExitCode::FAILURE
+            }
         }
     }
 }

@@ -12,6 +12,12 @@ pub trait Progress: Sync {
     fn advance(&self, done: u64);
     /// The computation has finished.
     fn finish(&self) {}
+    /// Whether the user asked to stop (Ctrl-C): long loops poll this and
+    /// return an "interrupted" error, so that their temporary files are
+    /// removed instead of left behind.
+    fn cancelled(&self) -> bool {
+        false
+    }
 }
 
 /// Discards all progress.

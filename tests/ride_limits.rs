@@ -92,3 +92,41 @@ fn a_run_that_fails_part_way_leaves_no_folder() {
     assert!(stderr.contains("non-finite"), "{stderr}");
     assert!(!out_exists, "the created folders are removed: {stderr}");
 }
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_run_removes_its_temporary_files_and_folders() {
+    // A 1-hour run, stopped by SIGTERM (as Ctrl-C's SIGINT) once it is
+    // writing: exit code 130, "interrupted", and nothing left behind.
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("scenarios/paper.toml"))
+        .unwrap()
+        .replace("duration_s = 120.0", "duration_s = 3600.0");
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("s.toml");
+    std::fs::write(&file, text).unwrap();
+    let out = dir.path().join("out");
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("ridesim"))
+        .args(["run", "--quiet", "--out"])
+        .arg(&out)
+        .arg(&file)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until the speed folders (with their temporary files) exist.
+    let started = std::time::Instant::now();
+    while !out.join("80kmh").exists() && started.elapsed().as_secs() < 20 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    assert!(out.join("80kmh").exists(), "the run started writing");
+    std::thread::sleep(std::time::Duration::from_millis(200));
+    // SAFETY: sending a signal to our own child process.
+    unsafe {
+        libc::kill(child.id() as libc::pid_t, libc::SIGTERM);
+    }
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr).to_string();
+    assert_eq!(o.status.code(), Some(130), "{stderr}");
+    assert!(stderr.contains("interrupted"), "{stderr}");
+    assert!(!out.exists(), "no folder or temporary file left: {stderr}");
+}

@@ -9,6 +9,29 @@ pub mod study;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Set by the first Ctrl-C / SIGTERM; long library loops see it through
+/// [`TerminalProgress`] and stop with an "interrupted" error.
+pub static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+/// Installs the Ctrl-C / SIGTERM handler: the first signal asks the running
+/// computation to stop cleanly (its temporary files are removed), a second
+/// one exits at once (code 130).
+pub fn install_interrupt_handler() {
+    // Failing to install it (e.g. a handler already set) only loses the
+    // clean stop; the default action remains.
+    let _ = ctrlc::set_handler(|| {
+        if INTERRUPTED.swap(true, Ordering::SeqCst) {
+            std::process::exit(130);
+        }
+    });
+}
+
+/// Whether the user interrupted the run.
+pub fn interrupted() -> bool {
+    INTERRUPTED.load(Ordering::SeqCst)
+}
 
 /// A terminal progress bar behind the library's [`ridesim::progress::Progress`];
 /// hidden when stderr is not a terminal or `--quiet` is given.
@@ -43,5 +66,8 @@ impl ridesim::progress::Progress for TerminalProgress {
     }
     fn finish(&self) {
         self.bar.finish_and_clear();
+    }
+    fn cancelled(&self) -> bool {
+        interrupted()
     }
 }

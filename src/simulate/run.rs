@@ -31,6 +31,8 @@ pub enum RunError {
     History(std::io::Error),
     #[error("{0}")]
     Model(String),
+    #[error("interrupted")]
+    Interrupted,
     #[error("the simulation at {speed_kmh} km/h produced a non-finite {what}")]
     NonFinite { speed_kmh: f64, what: String },
 }
@@ -229,6 +231,9 @@ pub fn run_speed_with<S: Stepper>(
             stepper.step(&u[..n_in])?;
             if k % chunk == 0 {
                 progress.advance(chunk as u64);
+                if progress.cancelled() {
+                    return Err(RunError::Interrupted);
+                }
             }
         }
         stepper.outputs(&mut y);
