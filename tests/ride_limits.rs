@@ -106,7 +106,7 @@ fn an_interrupted_run_removes_its_temporary_files_and_folders() {
     let file = dir.path().join("s.toml");
     std::fs::write(&file, text).unwrap();
     let out = dir.path().join("out");
-    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("ridesim"))
+    let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("ridesim"))
         .args(["run", "--quiet", "--out"])
         .arg(&out)
         .arg(&file)
