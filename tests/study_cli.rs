@@ -108,3 +108,46 @@ fn no_subcommand_runs_the_study_and_says_what_is_missing_elsewhere() {
     );
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
 }
+
+#[test]
+fn a_bad_file_late_in_the_study_is_found_before_anything_is_written() {
+    // speed-sweep.toml is step 6; its error must come before step 1 writes.
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let dir = tempfile::tempdir().unwrap();
+    let scenarios = dir.path().join("scenarios");
+    std::fs::create_dir_all(scenarios.join("designs")).unwrap();
+    for f in [
+        "designs/paper-original.toml",
+        "designs/paper-optimized.toml",
+        "optimize-paper.toml",
+        "paper.toml",
+        "paper-coil.toml",
+        "speed-sweep.toml",
+    ] {
+        std::fs::copy(root.join(f), scenarios.join(f)).unwrap();
+    }
+    let sweep = scenarios.join("speed-sweep.toml");
+    let text = std::fs::read_to_string(&sweep).unwrap();
+    assert!(text.contains("duration_s = 60.0"));
+    std::fs::write(
+        &sweep,
+        text.replace("duration_s = 60.0", "duration_s = 60.0005"),
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let assert = ridesim()
+        .args(["study", "--quiet", "--scenarios"])
+        .arg(&scenarios)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(1);
+    let stderr = String::from_utf8_lossy(&assert.get_output().stderr).to_string();
+    assert!(
+        stderr.contains(
+            "speed-sweep.toml: duration_s = 60.0005: expected a whole multiple of step_s"
+        ),
+        "{stderr}"
+    );
+    assert!(!out.exists(), "nothing written");
+}

@@ -76,6 +76,21 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             needed.display()
         );
     }
+    // Check every input before writing anything, so that a bad file late
+    // in the study does not leave the earlier steps' outputs half done.
+    use ridesim::io::scenario::{DesignOverrides, Scenario};
+    load_design(&paper_optimized)?;
+    ridesim::io::optimize_config::load_study_config(&optimize_config)?;
+    for scenario in ["paper.toml", "speed-sweep.toml", "paper-coil.toml"] {
+        Scenario::load(&s.join(scenario))?;
+    }
+    Scenario::load_with(
+        &s.join("paper-coil.toml"),
+        &DesignOverrides {
+            front: Some(paper_optimized.clone()),
+            rear: None,
+        },
+    )?;
     let original_name = design_name(&original)?;
     let kinematics = |design: &Path, name: &str| -> anyhow::Result<()> {
         super::kinematics::run(KinematicsArgs {
