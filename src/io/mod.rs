@@ -22,6 +22,11 @@ pub enum IoError {
         path: PathBuf,
         error: std::io::Error,
     },
+    #[error("{}: cannot create the output folder: {error}", path.display())]
+    Folder {
+        path: PathBuf,
+        error: std::io::Error,
+    },
 }
 
 impl IoError {
@@ -81,7 +86,10 @@ impl InputError {
 
 /// Creates `dir` and its parents if needed.
 pub fn ensure_dir(dir: &Path) -> Result<(), IoError> {
-    std::fs::create_dir_all(dir).map_err(|e| IoError::at(dir, e))
+    std::fs::create_dir_all(dir).map_err(|error| IoError::Folder {
+        path: dir.to_path_buf(),
+        error,
+    })
 }
 
 /// The folder a file at `path` lives in (`.` for a bare file name).

@@ -566,7 +566,7 @@ fn speed_report_charts(scenario: &Scenario, results: &[&SpeedResult]) -> Vec<Lin
         "speed (km/h)",
         "acceleration (m/s², rms)",
     );
-    accel.legend = LegendPosition::LowerRight;
+    accel.legend = LegendPosition::UpperLeft;
     accel.series.push(
         Series::new("rms", points(&|r| r.output_rms_of("body_accel_m_s2"), 1.0))
             .style(LineStyle::LineMarkers)
