@@ -304,3 +304,49 @@ fn compare_writes_csv_overlays_and_ranges() {
         .assert()
         .failure();
 }
+
+#[test]
+fn compare_labels_designs_of_the_same_name_by_their_file() {
+    // Two files holding designs both named `paper-original`: each is
+    // labelled "name (path)" in compare.csv and the table, so 2 x 14 rows
+    // under 2 distinct labels.
+    let dir = tempfile::tempdir().unwrap();
+    let original = "scenarios/designs/paper-original.toml";
+    let copy = dir.path().join("copy.toml");
+    std::fs::copy(original, &copy).unwrap();
+    let out = dir.path().join("out");
+    let res = ridesim()
+        .args(["compare", original])
+        .arg(&copy)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .success();
+    let stdout = String::from_utf8(res.get_output().stdout.clone()).unwrap();
+    let first = format!("paper-original ({original})");
+    let second = format!("paper-original ({})", copy.display());
+    assert!(
+        stdout.contains(&first) && stdout.contains(&second),
+        "{stdout}"
+    );
+    let (_, rows) = read_csv(&out.join("compare.csv"));
+    assert_eq!(rows.len(), 2 * 14);
+    assert_eq!(rows.iter().filter(|r| r[0] == first).count(), 14);
+    assert_eq!(rows.iter().filter(|r| r[0] == second).count(), 14);
+    // Distinct names keep their plain names.
+    let plain = dir.path().join("plain");
+    ridesim()
+        .args([
+            "compare",
+            original,
+            "scenarios/designs/paper-optimized.toml",
+        ])
+        .arg("--out")
+        .arg(&plain)
+        .assert()
+        .success();
+    let (_, rows) = read_csv(&plain.join("compare.csv"));
+    assert!(rows
+        .iter()
+        .all(|r| r[0] == "paper-original" || r[0] == "paper-optimized"));
+}

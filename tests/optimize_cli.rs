@@ -305,3 +305,248 @@ fn sensitivity_writes_the_table_and_heat_maps() {
         "{stdout}"
     );
 }
+
+/// Runs `ridesim <command> PAPER --config <text in a file> ARGS` expecting
+/// failure: the one-line error (returned) names the file; nothing is written.
+fn fails_with_config(command: &str, config: &str, args: &[&str]) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("study.toml");
+    std::fs::write(&file, config).unwrap();
+    let out_dir = dir.path().join("out");
+    let out = ridesim()
+        .args([command, PAPER, "--quiet", "--config"])
+        .arg(&file)
+        .args(args)
+        .arg("--out")
+        .arg(&out_dir)
+        .output()
+        .unwrap();
+    let err = stderr_of(&out);
+    assert!(!out.status.success(), "{config:?}: must fail");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(!out_dir.exists(), "{config:?}: nothing written");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+    assert!(
+        err.starts_with(&format!("error: {}: ", file.display())),
+        "names the file: {err}"
+    );
+    err
+}
+
+#[test]
+fn huge_run_sizes_are_refused_before_any_allocation() {
+    // Before the fix, --generations 1e9 aborted with "memory allocation of
+    // 72 GB failed"; now each count and their product have a limit.
+    for (args, needle) in [
+        (
+            vec!["--generations", "1000000000"],
+            "generations = 1000000000: expected an integer in 1..=1000000",
+        ),
+        (
+            vec!["--population", "200000"],
+            "population = 200000: expected an integer in 2..=100000",
+        ),
+        (
+            vec!["--population", "1000", "--generations", "1000000"],
+            "1000000000 evaluations requested",
+        ),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = ridesim()
+            .args(["optimize", PAPER, "--quiet", "--out"])
+            .arg(dir.path().join("o"))
+            .args(&args)
+            .output()
+            .unwrap();
+        let err = stderr_of(&out);
+        assert!(!out.status.success(), "{args:?}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!dir.path().join("o").exists());
+    }
+    let err = fails_with_config("optimize", "[ga]\ngenerations = 1000000000\n", &[]);
+    assert!(
+        err.contains("`ga.generations` = 1000000000: expected an integer in 1..=1000000"),
+        "{err}"
+    );
+    let err = fails_with_config(
+        "optimize",
+        "[ga]\npopulation = 100000\ngenerations = 1001\n",
+        &[],
+    );
+    assert!(
+        err.contains("ga.population x ga.generations")
+            && err.contains("100100000 evaluations requested"),
+        "{err}"
+    );
+}
+
+#[test]
+fn sweep_errors_name_the_config_key_and_value() {
+    // 60 / 0.0001 + 1 = 600001 bump points per evaluation: refused for an
+    // optimization (limit 10000), named as [sweep] bump.
+    let err = fails_with_config("optimize", "[sweep]\nbump = \"-30:30:0.0001\"\n", &[]);
+    assert!(
+        err.contains("[sweep] bump = \"-30:30:0.0001\" (600001 points")
+            && err.contains("at most 10000"),
+        "{err}"
+    );
+    // The linkage locks up before +500 mm of travel.
+    let lock = "[sweep]\nbump = \"-500:500:1\"\n";
+    for command in ["optimize", "sensitivity"] {
+        let err = fails_with_config(command, lock, &[]);
+        assert!(
+            err.contains(
+                "[sweep] bump = \"-500:500:1\": design `paper-original` cannot be analysed over it: "
+            ),
+            "{command}: {err}"
+        );
+    }
+    let err = fails_with_config("optimize", "[sweep]\nsteer = \"-500:500:1\"\n", &[]);
+    assert!(
+        err.contains(
+            "[sweep] steer = \"-500:500:1\": design `paper-original` cannot be analysed over it: "
+        ),
+        "{err}"
+    );
+    let err = fails_with_config("sensitivity", "[sensitivity]\nstep_mm = 1e6\n", &[]);
+    assert!(err.contains("[sensitivity] step_mm = 1000000: "), "{err}");
+}
+
+#[test]
+fn default_sweep_is_named_when_no_config_is_given() {
+    // short_tie_rod.toml loses its tie rod at 18 mm of bump, inside the
+    // paper's -30:30:1.
+    for command in ["optimize", "sensitivity"] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = ridesim()
+            .args([
+                command,
+                "tests/data/designs/short_tie_rod.toml",
+                "--quiet",
+                "--out",
+            ])
+            .arg(dir.path().join("o"))
+            .output()
+            .unwrap();
+        let err = stderr_of(&out);
+        assert!(!out.status.success());
+        assert!(
+            err.contains("the default sweep -30:30:1 ([sweep] bump): design `short-tie-rod` cannot be analysed over it"),
+            "{command}: {err}"
+        );
+        assert!(!dir.path().join("o").exists());
+    }
+}
+
+#[test]
+fn config_syntax_errors_are_one_line() {
+    for (text, needle) in [
+        (
+            "seed = 1.5\n",
+            "not valid TOML at line 1, column 8 (`seed = 1.5`): ",
+        ),
+        (
+            "[ga]\npopulaton = 5\n",
+            "line 2, column 1 (`populaton = 5`): unknown field `populaton`",
+        ),
+        ("[sweep]\nbump = 5\n", "line 2, column 8 (`bump = 5`): "),
+    ] {
+        let err = fails_with_config("optimize", text, &[]);
+        assert!(err.contains(needle), "{text:?}: {err}");
+    }
+    let err = fails_with_config(
+        "optimize",
+        "[[variables]]\nname = \"lower_front_pivot\"\n",
+        &[],
+    );
+    assert!(
+        err.contains("expected \"hardpoint.axis\"") && !err.contains("expected expected"),
+        "{err}"
+    );
+    let err = fails_with_config(
+        "optimize",
+        "[[variables]]\nname = \"lower_front_pivot.y\"\nmin_mm = 190.0\nmax_mm = 200.0\nhalf_width_mm = 5.0\n",
+        &[],
+    );
+    assert!(
+        err.contains("variables[0].half_width_mm") && err.contains("lower_front_pivot.y"),
+        "{err}"
+    );
+}
+
+#[test]
+fn warnings_for_a_design_no_better_and_bounds_without_the_design() {
+    // Seed 1, 2 members, 1 generation: the best random design has summary
+    // objective 1.026 > 1 (worse than the original): a warning.
+    let dir = tempfile::tempdir().unwrap();
+    let o = ridesim()
+        .args([
+            "optimize",
+            PAPER,
+            "--quiet",
+            "--population",
+            "2",
+            "--generations",
+            "1",
+            "--seed",
+            "1",
+            "--out",
+        ])
+        .arg(dir.path().join("w"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr_of(&o));
+    let err = stderr_of(&o);
+    assert!(
+        err.contains("warning: the written design's summary objective 1.0260 is not better than the original's"),
+        "{err}"
+    );
+    // Bounds 5000..6000 mm leave out the design's lower_front_pivot.y = 196.2 mm.
+    let file = dir.path().join("b.toml");
+    std::fs::write(
+        &file,
+        "[[variables]]\nname = \"lower_front_pivot.y\"\nmin_mm = 5000.0\nmax_mm = 6000.0\n",
+    )
+    .unwrap();
+    let o = ridesim()
+        .args([
+            "optimize",
+            PAPER,
+            "--quiet",
+            "--population",
+            "4",
+            "--generations",
+            "2",
+            "--config",
+        ])
+        .arg(&file)
+        .arg("--out")
+        .arg(dir.path().join("b"))
+        .output()
+        .unwrap();
+    let err = stderr_of(&o);
+    assert!(
+        err.contains("variables[0] (lower_front_pivot.y): bounds 5000..6000 mm do not contain the design's value 196.2 mm"),
+        "{err}"
+    );
+    // A good run (the paper-sized test above reaches < 1) has no warning:
+    // population 24 x 12 generations, seed 3.
+    let o = ridesim()
+        .args([
+            "optimize",
+            PAPER,
+            "--quiet",
+            "--population",
+            "24",
+            "--generations",
+            "12",
+            "--seed",
+            "3",
+            "--out",
+        ])
+        .arg(dir.path().join("g"))
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    assert!(!stderr_of(&o).contains("warning"), "{}", stderr_of(&o));
+}

@@ -431,21 +431,43 @@ pub fn compare_designs(
     write_comparison(&solved, bump, out)
 }
 
+/// Each design's label in the legends, the table and compare.csv: its
+/// name, or, where two designs share a name, "name (origin)" (the file path).
+fn compare_labels(solved: &[Solved]) -> Vec<String> {
+    solved
+        .iter()
+        .map(|s| {
+            let shared = solved
+                .iter()
+                .filter(|o| o.design.name == s.design.name)
+                .count()
+                > 1;
+            if shared {
+                format!("{} ({})", s.design.name, s.origin)
+            } else {
+                s.design.name.clone()
+            }
+        })
+        .collect()
+}
+
 fn write_comparison(solved: &[Solved], bump: &SweepRange, out: &Path) -> anyhow::Result<String> {
+    let labels = compare_labels(solved);
     let overlay = |q: Quantity, fig: &str| {
         let curves: Vec<(String, Vec<(f64, f64)>)> = solved
             .iter()
-            .map(|s| (s.design.name.clone(), s.bump.curve(q)))
+            .zip(&labels)
+            .map(|(s, l)| (l.clone(), s.bump.curve(q)))
             .collect();
         curve_chart(&format!("{} vs bump travel ({fig})", q.title()), q, &curves)
     };
     let camber = overlay(Quantity::Camber, "cf. paper Fig. 10");
     let toe = overlay(Quantity::Toe, "cf. paper Fig. 9");
     let mut rows = Vec::new();
-    for s in solved {
+    for (s, label) in solved.iter().zip(&labels) {
         for q in Quantity::ALL {
             rows.push(vec![
-                s.design.name.clone(),
+                label.clone(),
                 q.name().to_string(),
                 csv_number(s.bump.static_value(q)),
                 csv_number(s.bump.min(q)),
@@ -465,15 +487,10 @@ fn write_comparison(solved: &[Solved], bump: &SweepRange, out: &Path) -> anyhow:
 
     let mut t = String::new();
     outln!(t, "range (max - min) over bump {} mm:", bump);
-    let width = solved
-        .iter()
-        .map(|s| s.design.name.len())
-        .max()
-        .unwrap_or(0)
-        .max(11);
+    let width = labels.iter().map(String::len).max().unwrap_or(0).max(11);
     out!(t, "{:<30}", "quantity");
-    for s in solved {
-        out!(t, " {:>width$}", s.design.name);
+    for label in &labels {
+        out!(t, " {label:>width$}");
     }
     outln!(t);
     for q in Quantity::ALL {
@@ -483,8 +500,8 @@ fn write_comparison(solved: &[Solved], bump: &SweepRange, out: &Path) -> anyhow:
         }
         outln!(t);
     }
-    for s in solved {
-        outln!(t, "  {} = {}", s.design.name, s.origin);
+    for (s, label) in solved.iter().zip(&labels) {
+        outln!(t, "  {label} = {}", s.origin);
     }
     outln!(t, "wrote {}", out.display());
     Ok(t)

@@ -16,7 +16,7 @@ use ridesim::kinematics::{BumpSweep, Design, Linkage, Quantity, SweepRange};
 use ridesim::optimize::config::StudyConfig;
 use ridesim::optimize::engine::Individual;
 use ridesim::optimize::settings::Method;
-use ridesim::optimize::suspension::{optimize_design, Optimized};
+use ridesim::optimize::suspension::{coordinate, optimize_design, Optimized, StudyError};
 use ridesim::plot::{write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series};
 
 use super::TerminalProgress;
@@ -181,6 +181,43 @@ fn write_rows(path: &Path, header: &[String], rows: Vec<Vec<String>>) -> anyhow:
     Ok(())
 }
 
+/// A study error as the user reads it: an error about a configuration key
+/// is prefixed by the configuration file; without a file, a sweep error
+/// names the default sweep.
+pub(crate) fn study_error(config: Option<&Path>, e: StudyError) -> anyhow::Error {
+    match (config, e) {
+        (Some(p), e) if e.is_config_error() => anyhow::anyhow!("{}: {e}", p.display()),
+        (
+            None,
+            StudyError::Sweep {
+                key,
+                range,
+                design,
+                error,
+            },
+        ) => anyhow::anyhow!(
+            "the default sweep {range} ([sweep] {key}): design `{design}` cannot be analysed over it: {error}"
+        ),
+        (_, e) => e.into(),
+    }
+}
+
+/// Notes, on stderr, each variable whose bounds leave out the design's
+/// own value (the original is then not in the search space).
+fn note_bounds_without_the_design(design: &Design, config: &StudyConfig, file: &str) {
+    for (i, v) in config.variables.iter().enumerate() {
+        if let Some(value) = coordinate(design, v) {
+            let (lo, hi) = v.bounds(value);
+            if !(lo..=hi).contains(&value) {
+                eprintln!(
+                    "note: {file}: variables[{i}] ({}): bounds {lo}..{hi} mm do not contain the design's value {value} mm; the original design is outside the search space",
+                    v.name()
+                );
+            }
+        }
+    }
+}
+
 pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
     let design = load_design(&args.design)?;
     let mut config = match &args.config {
@@ -228,7 +265,16 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
 
     let progress = TerminalProgress::new(args.quiet);
     let started = Instant::now();
-    let o = optimize_design(&design, &config, &progress)?;
+    note_bounds_without_the_design(
+        &design,
+        &config,
+        &args
+            .config
+            .as_ref()
+            .map_or("default config".to_string(), |p| p.display().to_string()),
+    );
+    let o = optimize_design(&design, &config, &progress)
+        .map_err(|e| study_error(args.config.as_deref(), e))?;
     let elapsed = started.elapsed().as_secs_f64();
     let method = config.settings.method;
 
@@ -447,10 +493,13 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
             ob.name()
         );
     }
-    println!(
-        "  summary objective (weighted mean): {:.4}\n",
-        run.summary(&norm)
-    );
+    let summary = run.summary(&norm);
+    println!("  summary objective (weighted mean): {summary:.4}\n");
+    if summary >= 1.0 {
+        eprintln!(
+            "warning: the written design's summary objective {summary:.4} is not better than the original's (1): try more generations or a larger population"
+        );
+    }
     for w in written {
         println!("wrote {}", w.display());
     }

@@ -79,7 +79,8 @@ pub fn run(args: SensitivityArgs) -> anyhow::Result<()> {
         &config.bump,
         config.sensitivity_step_mm,
         &progress,
-    )?;
+    )
+    .map_err(|e| super::optimize::study_error(args.config.as_deref(), e))?;
     let out = args
         .out
         .clone()

@@ -118,7 +118,7 @@ pub fn parse_study_config(
 ) -> Result<StudyConfig, ConfigError> {
     let raw: RawConfig = toml::from_str(text).map_err(|e| ConfigError::Parse {
         file: file.to_string(),
-        message: e.to_string().trim_end().to_string(),
+        message: one_line_toml_error(text, &e),
     })?;
     let invalid = |key: String, value: String, expected: String| ConfigError::Invalid {
         file: file.to_string(),
@@ -311,6 +311,17 @@ pub fn parse_study_config(
                         ));
                     }
                 }
+                if rv.half_width_mm.is_some() && (rv.min_mm.is_some() || rv.max_mm.is_some()) {
+                    return Err(invalid(
+                        key("half_width_mm"),
+                        format!(
+                            "{} with min_mm/max_mm for \"{}\"",
+                            rv.half_width_mm.unwrap_or_default(),
+                            rv.name
+                        ),
+                        "either half_width_mm (bounds around the design value) or min_mm/max_mm (absolute bounds), not both".into(),
+                    ));
+                }
                 v.min_mm = rv.min_mm;
                 v.max_mm = rv.max_mm;
                 if out.iter().any(|o| o.name() == v.name()) {
@@ -428,9 +439,41 @@ pub fn parse_study_config(
                 key,
                 value,
                 expected,
-            } => invalid(format!("ga.{key}"), value, expected),
+            } => invalid(
+                key.split(" x ")
+                    .map(|k| format!("ga.{k}"))
+                    .collect::<Vec<_>>()
+                    .join(" x "),
+                value,
+                expected,
+            ),
         })?;
     Ok(c)
+}
+
+/// A TOML error on one line, as the scenario loader writes it: "not valid
+/// TOML at line L, column C (`<the line, trimmed>`): <the message's first
+/// line>" (the toml crate's own text spans several lines with a caret).
+fn one_line_toml_error(text: &str, e: &toml::de::Error) -> String {
+    let at = e
+        .span()
+        .map(|span| {
+            let mut start = span.start.min(text.len());
+            while !text.is_char_boundary(start) {
+                start -= 1;
+            }
+            let before = &text[..start];
+            let line = before.matches('\n').count() + 1;
+            let column = before[before.rfind('\n').map_or(0, |i| i + 1)..]
+                .chars()
+                .count()
+                + 1;
+            let source = text.lines().nth(line - 1).unwrap_or("").trim();
+            format!(" at line {line}, column {column} (`{source}`)")
+        })
+        .unwrap_or_default();
+    let message = e.message().trim().lines().next().unwrap_or("").trim();
+    format!("not valid TOML{at}: {message}")
 }
 
 type KeyError = (String, String, String);
@@ -577,7 +620,52 @@ responses = ["toe_range_deg"]
             assert!(e.starts_with("test.toml: "), "{e}");
             assert!(e.contains(key) && e.contains(hint), "{text:?}: {e}");
         }
+        let e = parse("[ga]\npopulation = 10000\ngenerations = 100000")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("ga.population x ga.generations")
+                && e.contains("1000000000 evaluations requested"),
+            "{e}"
+        );
+        let e = parse("[ga]\ngenerations = 1000000000")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`ga.generations` = 1000000000"), "{e}");
+        let e =
+            parse("[[variables]]\nname = \"tie_rod_outer.y\"\nmin_mm = 1.0\nhalf_width_mm = 3.0")
+                .unwrap_err()
+                .to_string();
+        assert!(
+            e.contains("variables[0].half_width_mm") && e.contains("tie_rod_outer.y"),
+            "{e}"
+        );
+        let e = parse("[[variables]]\nname = \"lower_front_pivot\"")
+            .unwrap_err()
+            .to_string();
+        assert!(!e.contains("expected expected"), "{e}");
+        assert!(e.contains("expected \"hardpoint.axis\""), "{e}");
         let e = parse("[ga]\npopulaton = 5").unwrap_err().to_string();
         assert!(e.contains("populaton"), "unknown keys are named: {e}");
+    }
+
+    #[test]
+    fn toml_errors_are_one_line_with_line_column_and_source() {
+        // Line 2 of each text is the bad one; the column is where the value
+        // (or the unknown key) starts, counted from 1.
+        let cases = [
+            (
+                "method = \"ga\"\nseed = 1.5",
+                "line 2, column 8 (`seed = 1.5`)",
+            ),
+            ("[ga]\npopulaton = 5", "line 2, column 1 (`populaton = 5`)"),
+            ("[sweep]\n  bump = 5", "line 2, column 10 (`bump = 5`)"),
+        ];
+        for (text, at) in cases {
+            let e = parse(text).unwrap_err().to_string();
+            assert!(!e.contains('\n'), "one line: {e:?}");
+            assert!(e.starts_with("test.toml: not valid TOML at "), "{e}");
+            assert!(e.contains(at), "{text:?}: {e}");
+        }
     }
 }

@@ -90,10 +90,11 @@ impl VariableSpec {
     }
 
     /// Splits `"key.axis"`, checking that the key is a hardpoint and the axis
-    /// x, y or z; the error says what is expected.
+    /// x, y or z; the error says what is expected (without the word
+    /// "expected", which the caller's message supplies).
     pub fn parse_name(name: &str) -> Result<(String, Axis), String> {
         let Some((point, axis)) = name.rsplit_once('.') else {
-            return Err("expected \"hardpoint.axis\", e.g. \"lower_front_pivot.y\"".into());
+            return Err("\"hardpoint.axis\", e.g. \"lower_front_pivot.y\"".into());
         };
         if !HARDPOINT_KEYS.contains(&point) && !SPRING_KEYS.contains(&point) {
             let known: Vec<&str> = HARDPOINT_KEYS

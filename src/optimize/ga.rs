@@ -110,7 +110,7 @@ pub(crate) fn run<P: Problem + ?Sized>(
         .map(|_| random_chromosome(&mut rng, encoding.total_bits()))
         .collect();
     let mut evals = eval.evaluate(&population);
-    let mut history: Vec<GenerationStats> = Vec::with_capacity(settings.generations);
+    let mut history: Vec<GenerationStats> = Vec::new();
     let mut stop = StopReason::GenerationLimit;
 
     for generation in 1..=settings.generations {

@@ -61,7 +61,7 @@ pub(crate) fn run<P: Problem + ?Sized>(
         .collect();
     let mut evals = eval.evaluate(&population);
     let (_, mut rank, mut crowd) = rank_and_crowding(&evals);
-    let mut history: Vec<GenerationStats> = Vec::with_capacity(settings.generations);
+    let mut history: Vec<GenerationStats> = Vec::new();
 
     for generation in 1..=settings.generations {
         history.push(eval.stats(generation, &evals));

@@ -71,10 +71,18 @@ pub fn sensitivity(
             expected: "a step > 0 mm".into(),
         });
     }
-    let nominal_sweep = sweep(design, bump).map_err(|error| StudyError::Design {
+    let linkage = Linkage::new(design).map_err(|error| StudyError::Design {
         design: design.name.clone(),
         error: Box::new(error),
     })?;
+    let nominal_sweep = linkage
+        .bump_sweep(bump)
+        .map_err(|error| StudyError::Sweep {
+            key: "bump",
+            range: bump.to_string(),
+            design: design.name.clone(),
+            error: Box::new(error),
+        })?;
     let nominal = values(&nominal_sweep, responses, design)?;
     progress.start(variables.len() as u64, "sensitivity");
     let mut derivative_per_mm = Vec::with_capacity(variables.len());
@@ -88,6 +96,7 @@ pub fn sensitivity(
             }
             let s = sweep(&d, bump).map_err(|error| StudyError::Perturbed {
                 variable: v.name(),
+                step_mm,
                 offset_mm: offset,
                 error: Box::new(error),
             })?;

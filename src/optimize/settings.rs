@@ -135,6 +135,14 @@ impl Default for Settings {
     }
 }
 
+/// The largest population accepted (members per generation).
+pub const MAX_POPULATION: usize = 100_000;
+/// The largest number of generations accepted.
+pub const MAX_GENERATIONS: usize = 1_000_000;
+/// The largest number of evaluations a run may request,
+/// `population * generations`.
+pub const MAX_EVALUATIONS: u128 = 100_000_000;
+
 fn bad(key: &str, value: impl ToString, expected: &str) -> OptimizeError {
     OptimizeError::Setting {
         key: key.to_string(),
@@ -150,8 +158,33 @@ impl Settings {
         if self.population < 2 {
             return Err(bad("population", self.population, "an integer >= 2"));
         }
+        if self.population > MAX_POPULATION {
+            return Err(bad(
+                "population",
+                self.population,
+                &format!("an integer in 2..={MAX_POPULATION}"),
+            ));
+        }
         if self.generations < 1 {
             return Err(bad("generations", self.generations, "an integer >= 1"));
+        }
+        if self.generations > MAX_GENERATIONS {
+            return Err(bad(
+                "generations",
+                self.generations,
+                &format!("an integer in 1..={MAX_GENERATIONS}"),
+            ));
+        }
+        let requested = self.population as u128 * self.generations as u128;
+        if requested > MAX_EVALUATIONS {
+            return Err(bad(
+                "population x generations",
+                format!(
+                    "{} x {} = {requested} evaluations requested",
+                    self.population, self.generations
+                ),
+                &format!("at most {MAX_EVALUATIONS} (1e8) evaluations"),
+            ));
         }
         let p = self.crossover_probability;
         if !(0.0..=1.0).contains(&p) {
@@ -202,5 +235,36 @@ impl Settings {
         } else {
             self.objective_weights.clone()
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn with(population: usize, generations: usize) -> Settings {
+        Settings {
+            population,
+            generations,
+            ..Settings::default()
+        }
+    }
+
+    #[test]
+    fn sizes_have_sane_upper_limits() {
+        // The limits themselves pass: 100000 x 1000 = 1e8 evaluations.
+        assert!(with(MAX_POPULATION, 1000).validate(2).is_ok());
+        assert!(with(100, MAX_GENERATIONS).validate(2).is_ok());
+        let e = with(MAX_POPULATION + 1, 1).validate(2).unwrap_err();
+        assert!(e.to_string().starts_with("population = 100001"), "{e}");
+        let e = with(100, 1_000_000_000).validate(2).unwrap_err();
+        assert!(e.to_string().starts_with("generations = 1000000000"), "{e}");
+        // 1000 x 1000000 = 1e9 evaluations > 1e8, though each count is allowed.
+        let e = with(1000, MAX_GENERATIONS).validate(2).unwrap_err();
+        let msg = e.to_string();
+        assert!(
+            msg.contains("1000000000 evaluations requested") && msg.contains("1e8"),
+            "{msg}"
+        );
     }
 }

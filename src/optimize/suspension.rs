@@ -4,7 +4,7 @@
 //! feasible when it assembles over the whole bump sweep and, on a front
 //! axle, the whole steer sweep.
 
-use crate::kinematics::{Axle, BumpSweep, Design, KinematicsError, Linkage};
+use crate::kinematics::{Axle, BumpSweep, Design, KinematicsError, Linkage, SweepRange};
 use crate::progress::Progress;
 
 use super::config::{StudyConfig, VariableSpec};
@@ -31,9 +31,19 @@ pub enum StudyError {
         design: String,
         error: Box<KinematicsError>,
     },
-    #[error("sensitivity of `{variable}`: the design with {variable} moved by {offset_mm:+} mm cannot be analysed: {error}")]
+    /// The original design fails over the configured `[sweep] bump` or
+    /// `[sweep] steer` range (`key` = "bump" or "steer").
+    #[error("[sweep] {key} = \"{range}\": design `{design}` cannot be analysed over it: {error}")]
+    Sweep {
+        key: &'static str,
+        range: String,
+        design: String,
+        error: Box<KinematicsError>,
+    },
+    #[error("[sensitivity] step_mm = {step_mm}: the design with `{variable}` moved by {offset_mm:+} mm cannot be analysed over the bump sweep (a smaller step?): {error}")]
     Perturbed {
         variable: String,
+        step_mm: f64,
         offset_mm: f64,
         error: Box<KinematicsError>,
     },
@@ -43,6 +53,52 @@ pub enum StudyError {
     Optimize(#[from] OptimizeError),
     #[error("no feasible design found in {evaluations} evaluations: every candidate failed to assemble over the sweeps; narrow the variable bounds")]
     NoFeasible { evaluations: usize },
+}
+
+impl StudyError {
+    /// Whether the error is about a key of the study configuration (a
+    /// variable, an objective, a sweep, the step, the pick) rather than
+    /// about the design file or the run.
+    pub fn is_config_error(&self) -> bool {
+        matches!(
+            self,
+            StudyError::Invalid { .. }
+                | StudyError::Sweep { .. }
+                | StudyError::Perturbed { .. }
+                | StudyError::Undefined { .. }
+        )
+    }
+}
+
+/// The most bump + steer points one design evaluation of an optimization
+/// may take: each of the `population * generations` evaluations sweeps
+/// them all (the paper's 61 + 25 points are far below).
+pub const MAX_OPTIMIZE_SWEEP_POINTS: usize = 10_000;
+
+/// Checks that the sweeps of one evaluation stay within
+/// [`MAX_OPTIMIZE_SWEEP_POINTS`]; the error names the larger sweep's key.
+pub fn check_optimize_sweeps(config: &StudyConfig, axle: Axle) -> Result<(), StudyError> {
+    let bump = config.bump.len();
+    let steer = if axle == Axle::Front {
+        config.steer.len()
+    } else {
+        0
+    };
+    if bump + steer <= MAX_OPTIMIZE_SWEEP_POINTS {
+        return Ok(());
+    }
+    let (key, range, points, other) = if bump >= steer {
+        ("bump", &config.bump, bump, format!("steer {steer}"))
+    } else {
+        ("steer", &config.steer, steer, format!("bump {bump}"))
+    };
+    Err(StudyError::Invalid {
+        key: format!("[sweep] {key}"),
+        value: format!("\"{range}\" ({points} points, {other})"),
+        expected: format!(
+            "at most {MAX_OPTIMIZE_SWEEP_POINTS} bump + steer points per design evaluation of an optimization (a coarser step)"
+        ),
+    })
 }
 
 /// Where each variable sits in a design.
@@ -168,15 +224,29 @@ impl SuspensionProblem {
     /// the targets and normalizers. The original design must itself be
     /// feasible.
     pub fn new(design: &Design, config: &StudyConfig) -> Result<SuspensionProblem, StudyError> {
+        check_optimize_sweeps(config, design.axle)?;
         let encoding = encoding_for(design, &config.variables)?;
-        let design_err = |error| StudyError::Design {
+        let linkage = Linkage::new(design).map_err(|error| StudyError::Design {
             design: design.name.clone(),
             error: Box::new(error),
+        })?;
+        let sweep_err = |key: &'static str, range: &SweepRange| {
+            let design = design.name.clone();
+            let range = range.to_string();
+            move |error| StudyError::Sweep {
+                key,
+                range,
+                design,
+                error: Box::new(error),
+            }
         };
-        let linkage = Linkage::new(design).map_err(design_err)?;
-        let sweep = linkage.bump_sweep(&config.bump).map_err(design_err)?;
+        let sweep = linkage
+            .bump_sweep(&config.bump)
+            .map_err(sweep_err("bump", &config.bump))?;
         if design.axle == Axle::Front {
-            linkage.steer_sweep(&config.steer).map_err(design_err)?;
+            linkage
+                .steer_sweep(&config.steer)
+                .map_err(sweep_err("steer", &config.steer))?;
         }
         let mut targets = Vec::new();
         for o in &config.objectives {
