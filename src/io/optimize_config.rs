@@ -447,6 +447,8 @@ pub fn parse_study_config(
                 value,
                 expected,
             ),
+            // validate() never reports an interruption.
+            OptimizeError::Interrupted => invalid("ga".into(), String::new(), "interrupted".into()),
         })?;
     Ok(c)
 }

@@ -255,5 +255,8 @@ pub fn optimize<P: Problem + ?Sized>(
         Method::Nsga2 => nsga2::run(problem, encoding, settings, names, progress),
     };
     progress.finish();
+    if progress.cancelled() {
+        return Err(OptimizeError::Interrupted);
+    }
     Ok(result)
 }

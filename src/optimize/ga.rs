@@ -119,6 +119,9 @@ pub(crate) fn run<P: Problem + ?Sized>(
         let fitness: Vec<Fitness> = evals.iter().map(|e| Fitness::of(e, &weights)).collect();
         history.push(eval.stats(generation, &evals));
         progress.advance(1);
+        if progress.cancelled() {
+            break; // `optimize` turns this into OptimizeError::Interrupted.
+        }
         if let Some(tol) = settings.convergence_tolerance {
             if converged(&fitness, tol) {
                 stop = StopReason::Converged { generation };

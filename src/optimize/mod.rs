@@ -36,4 +36,7 @@ pub enum OptimizeError {
         value: String,
         expected: String,
     },
+    /// The user asked to stop (Ctrl-C); nothing is written.
+    #[error("interrupted")]
+    Interrupted,
 }

@@ -66,7 +66,7 @@ pub(crate) fn run<P: Problem + ?Sized>(
     for generation in 1..=settings.generations {
         history.push(eval.stats(generation, &evals));
         progress.advance(1);
-        if generation == settings.generations {
+        if progress.cancelled() || generation == settings.generations {
             break;
         }
         let mut children = Vec::with_capacity(n);
