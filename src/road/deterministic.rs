@@ -26,6 +26,26 @@ impl Grid {
     }
 }
 
+/// A deterministic profile is its `height_at(x)` sampled on a [`Grid`].
+macro_rules! sampled_profile {
+    ($($t:ty),+) => {$(
+        impl ProfileGenerator for $t {
+            fn spacing_m(&self) -> f64 {
+                self.grid.spacing_m
+            }
+            fn next_sample(&mut self) -> f64 {
+                let x = self.grid.advance();
+                self.height_at(x)
+            }
+            fn start_at_index(&mut self, first_index: i64) {
+                self.grid.index = first_index;
+            }
+        }
+    )+};
+}
+
+sampled_profile!(HalfSineBump, Step, Sine);
+
 /// Half-sine bump: q = h sin(pi (x - x0) / l) for x0 <= x <= x0 + l, 0 elsewhere.
 #[derive(Debug, Clone)]
 pub struct HalfSineBump {
@@ -65,19 +85,6 @@ impl HalfSineBump {
     }
 }
 
-impl ProfileGenerator for HalfSineBump {
-    fn spacing_m(&self) -> f64 {
-        self.grid.spacing_m
-    }
-    fn next_sample(&mut self) -> f64 {
-        let x = self.grid.advance();
-        self.height_at(x)
-    }
-    fn start_at_index(&mut self, first_index: i64) {
-        self.grid.index = first_index;
-    }
-}
-
 /// Step: q = h for x >= x0, 0 before.
 #[derive(Debug, Clone)]
 pub struct Step {
@@ -108,19 +115,6 @@ impl Step {
     }
 }
 
-impl ProfileGenerator for Step {
-    fn spacing_m(&self) -> f64 {
-        self.grid.spacing_m
-    }
-    fn next_sample(&mut self) -> f64 {
-        let x = self.grid.advance();
-        self.height_at(x)
-    }
-    fn start_at_index(&mut self, first_index: i64) {
-        self.grid.index = first_index;
-    }
-}
-
 /// Sine road: q = A sin(2 pi x / lambda), phase 0 at x = 0. At speed v it
 /// excites the frequency v / lambda.
 #[derive(Debug, Clone)]
@@ -145,18 +139,5 @@ impl Sine {
     /// q(x) (m).
     pub fn height_at(&self, x_m: f64) -> f64 {
         self.amplitude_m * (2.0 * PI * x_m / self.wavelength_m).sin()
-    }
-}
-
-impl ProfileGenerator for Sine {
-    fn spacing_m(&self) -> f64 {
-        self.grid.spacing_m
-    }
-    fn next_sample(&mut self) -> f64 {
-        let x = self.grid.advance();
-        self.height_at(x)
-    }
-    fn start_at_index(&mut self, first_index: i64) {
-        self.grid.index = first_index;
     }
 }
