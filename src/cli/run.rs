@@ -123,10 +123,15 @@ fn table(s: &Scenario, o: &ScenarioOutcome) -> String {
     for r in &o.speeds {
         for (axle, fraction) in axles.iter().zip(&r.tyre_lift_off_fraction) {
             if *fraction > 0.0 {
+                let pct = 100.0 * fraction;
+                let pct = if pct >= 0.1 {
+                    format!("{pct:.1}")
+                } else {
+                    format!("{pct:.1e}")
+                };
                 t.push_str(&format!(
-                    "warning: at {} km/h {axle} tyre load falls below zero {:.2} % of the time: a real tyre would leave the road, the linear model does not hold there\n",
+                    "warning: at {} km/h {axle} tyre load falls below zero {pct} % of the time: a real tyre would leave the road, the linear model does not hold there\n",
                     r.speed_kmh,
-                    100.0 * fraction
                 ));
             }
         }
