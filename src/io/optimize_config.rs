@@ -12,7 +12,6 @@ use crate::optimize::config::{StudyConfig, VariableSpec, DEFAULT_BITS, DEFAULT_H
 use crate::optimize::encoding::MAX_BITS;
 use crate::optimize::objectives::{ObjectiveSpec, Response};
 use crate::optimize::settings::{Crossover, Method, Weighting};
-use crate::optimize::OptimizeError;
 
 use super::InputError;
 
@@ -432,24 +431,17 @@ pub fn parse_study_config(
         }
     }
     // The engine's own checks (probabilities, ...), under the file's key names.
-    c.settings
-        .validate(c.objectives.len())
-        .map_err(|e| match e {
-            OptimizeError::Setting {
-                key,
-                value,
-                expected,
-            } => invalid(
-                key.split(" x ")
-                    .map(|k| format!("ga.{k}"))
-                    .collect::<Vec<_>>()
-                    .join(" x "),
-                value,
-                expected,
-            ),
-            // validate() never reports an interruption.
-            OptimizeError::Interrupted => invalid("ga".into(), String::new(), "interrupted".into()),
-        })?;
+    c.settings.validate(c.objectives.len()).map_err(|e| {
+        invalid(
+            e.key
+                .split(" x ")
+                .map(|k| format!("ga.{k}"))
+                .collect::<Vec<_>>()
+                .join(" x "),
+            e.value,
+            e.expected,
+        )
+    })?;
     Ok(c)
 }
 

@@ -143,8 +143,27 @@ pub const MAX_GENERATIONS: usize = 1_000_000;
 /// `population * generations`.
 pub const MAX_EVALUATIONS: u128 = 100_000_000;
 
-fn bad(key: &str, value: impl ToString, expected: &str) -> OptimizeError {
-    OptimizeError::Setting {
+/// A setting outside its domain: which one, its value, what is accepted.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{key} = {value}: expected {expected}")]
+pub struct SettingError {
+    pub key: String,
+    pub value: String,
+    pub expected: String,
+}
+
+impl From<SettingError> for OptimizeError {
+    fn from(e: SettingError) -> Self {
+        OptimizeError::Setting {
+            key: e.key,
+            value: e.value,
+            expected: e.expected,
+        }
+    }
+}
+
+fn bad(key: &str, value: impl ToString, expected: &str) -> SettingError {
+    SettingError {
         key: key.to_string(),
         value: value.to_string(),
         expected: expected.to_string(),
@@ -154,7 +173,7 @@ fn bad(key: &str, value: impl ToString, expected: &str) -> OptimizeError {
 impl Settings {
     /// Checks every setting against `objectives` objectives; the error names
     /// the setting, its value and what is expected.
-    pub fn validate(&self, objectives: usize) -> Result<(), OptimizeError> {
+    pub fn validate(&self, objectives: usize) -> Result<(), SettingError> {
         if self.population < 2 {
             return Err(bad("population", self.population, "an integer >= 2"));
         }
