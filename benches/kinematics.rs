@@ -2,7 +2,7 @@
 //! outputs <= 1 us, a 61-point bump sweep <= 50 us, one core.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use ridesim::io::design::load_design;
+use ridesim::config::design::load_design;
 use ridesim::kinematics::{Linkage, SweepRange};
 
 fn benches(c: &mut Criterion) {

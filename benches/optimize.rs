@@ -4,7 +4,7 @@
 //! generations, target <= 2 s wall on 2 cores).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use ridesim::io::design::load_design;
+use ridesim::config::design::load_design;
 use ridesim::optimize::config::StudyConfig;
 use ridesim::optimize::suspension::{optimize_design, SuspensionProblem};
 use ridesim::optimize::{optimize, Problem};

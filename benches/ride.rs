@@ -42,7 +42,7 @@ fn bench_steps(c: &mut Criterion) {
 /// statistics, Wk, Welch), without file output: 10 s of the paper car at
 /// 80 km/h.
 fn bench_run(c: &mut Criterion) {
-    use ridesim::io::scenario::Scenario;
+    use ridesim::config::scenario::parse_scenario;
     use ridesim::progress::NoProgress;
     use ridesim::simulate::run::{run_speed, NoHistory};
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper.toml");
@@ -50,7 +50,7 @@ fn bench_run(c: &mut Criterion) {
         .unwrap()
         .replace("duration_s = 120.0", "duration_s = 10.0")
         .replace("segment_s = 20.0", "segment_s = 5.0");
-    let scenario = Scenario::parse(&text, &path).unwrap();
+    let scenario = parse_scenario(&text, &path).unwrap();
     let mut group = c.benchmark_group("paper_run");
     group.sample_size(10);
     group.bench_function("half_car_80kmh_10s_10000_steps", |b| {
@@ -63,11 +63,11 @@ fn bench_run(c: &mut Criterion) {
 /// as the command does it, two speeds of 120 s at 1 ms with every CSV,
 /// FRF and PNG written (to a temporary folder).
 fn bench_paper_scenario(c: &mut Criterion) {
-    use ridesim::io::scenario::Scenario;
+    use ridesim::config::scenario::load_scenario;
     use ridesim::progress::NoProgress;
-    use ridesim::simulate::run_scenario;
+    use ridesim::report::run_scenario;
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper.toml");
-    let scenario = Scenario::load(&path).unwrap();
+    let scenario = load_scenario(&path).unwrap();
     let out = tempfile::tempdir().unwrap();
     let mut group = c.benchmark_group("paper_scenario");
     group.sample_size(10);

@@ -6,11 +6,12 @@
 //! never prints and never exits; the `ridesim` binary does both.
 
 pub mod analysis;
+pub mod config;
 pub mod io;
 pub mod kinematics;
 pub mod optimize;
-pub mod plot;
 pub mod progress;
+pub mod report;
 pub mod road;
 pub mod simulate;
 pub mod vehicle;

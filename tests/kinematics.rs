@@ -3,7 +3,7 @@
 //! closed-form cases.
 
 use nalgebra::{Matrix3, Vector3};
-use ridesim::io::design::load_design;
+use ridesim::config::design::load_design;
 use ridesim::kinematics::newton::NewtonSolver;
 use ridesim::kinematics::*;
 

@@ -3,8 +3,8 @@
 //! reload's, infeasible designs penalized) and its result (better than both
 //! the original and the paper's optimized design).
 
-use ridesim::io::design::{design_to_toml, load_design, parse_design};
-use ridesim::io::optimize_config::load_study_config;
+use ridesim::config::design::{design_to_toml, load_design, parse_design};
+use ridesim::config::optimize::load_study_config;
 use ridesim::kinematics::{Design, Linkage, Quantity, SweepRange};
 use ridesim::optimize::config::{Axis, StudyConfig, VariableSpec};
 use ridesim::optimize::objectives::{Measure, ObjectiveSpec, Response};

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use assert_cmd::Command;
-use ridesim::io::scenario::Scenario;
+use ridesim::config::scenario::load_scenario;
 
 fn manifest() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -52,10 +52,10 @@ fn shipped_scenarios_load() {
         "paper-band-limited",
         "speed-sweep",
     ] {
-        let s = Scenario::load(&manifest().join(format!("scenarios/{name}.toml"))).unwrap();
+        let s = load_scenario(&manifest().join(format!("scenarios/{name}.toml"))).unwrap();
         assert_eq!(s.name, name);
     }
-    let sweep = Scenario::load(&manifest().join("scenarios/speed-sweep.toml")).unwrap();
+    let sweep = load_scenario(&manifest().join("scenarios/speed-sweep.toml")).unwrap();
     let expect: Vec<f64> = (2..=14).map(|k| 10.0 * k as f64).collect();
     assert_eq!(sweep.speeds_kmh, expect);
 }

@@ -4,11 +4,12 @@
 //! reproducing scenarios/paper.toml, and broken couplings failing clearly
 //! with nothing written.
 
+use ridesim::simulate::RideSetup;
 use std::path::{Path, PathBuf};
 
 use assert_cmd::Command;
-use ridesim::io::design::load_design;
-use ridesim::io::scenario::{DesignOverrides, Scenario};
+use ridesim::config::design::load_design;
+use ridesim::config::scenario::{load_scenario, load_scenario_with, DesignOverrides};
 use ridesim::kinematics::Linkage;
 use ridesim::vehicle::Vehicle;
 
@@ -27,15 +28,15 @@ const OPTIMIZED: &str = "scenarios/designs/paper-optimized.toml";
 const COIL: &str = "scenarios/paper-coil.toml";
 
 /// The paper-coil scenario with the front design replaced by `design`.
-fn coil_scenario(design: Option<&str>) -> Scenario {
+fn coil_scenario(design: Option<&str>) -> RideSetup {
     let overrides = DesignOverrides {
         front: design.map(|d| manifest().join(d)),
         rear: None,
     };
-    Scenario::load_with(&manifest().join(COIL), &overrides).unwrap()
+    load_scenario_with(&manifest().join(COIL), &overrides).unwrap()
 }
 
-fn front_rates(s: &Scenario) -> (f64, f64) {
+fn front_rates(s: &RideSetup) -> (f64, f64) {
     let Vehicle::Half(h) = &s.vehicle else {
         panic!("half car expected")
     };
@@ -107,7 +108,7 @@ fn paper_coil_with_the_original_design_gives_table_4_wheel_rates() {
     };
     assert_eq!(h.rear.spring_rate_n_per_m, 16000.0);
     assert_eq!(h.rear.damping_n_s_per_m, 1400.0);
-    let paper = Scenario::load(&manifest().join("scenarios/paper.toml")).unwrap();
+    let paper = load_scenario(&manifest().join("scenarios/paper.toml")).unwrap();
     let Vehicle::Half(p) = &paper.vehicle else {
         panic!()
     };

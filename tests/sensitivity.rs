@@ -2,7 +2,7 @@
 //! consistency, structural zeros, undefined percentages, and the signs of
 //! the paper's Table 2.
 
-use ridesim::io::design::load_design;
+use ridesim::config::design::load_design;
 use ridesim::kinematics::{Design, Linkage, Quantity, SweepRange};
 use ridesim::optimize::config::paper_variables;
 use ridesim::optimize::objectives::{default_sensitivity_responses, Measure, Response};

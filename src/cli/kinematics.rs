@@ -9,15 +9,17 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use clap::Args;
 
-use ridesim::io::design::load_design;
+use ridesim::config::design::load_design;
 use ridesim::io::{csv_number, ensure_dir, write_csv};
 use ridesim::kinematics::{
     Axle, BumpSweep, Design, Linkage, Quantity, SteerSweep, SweepRange, BUMP_CSV_COLUMNS,
     STEER_CSV_COLUMNS,
 };
-use ridesim::plot::linkage::linkage_views;
-use ridesim::plot::{write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series};
 use ridesim::progress::Progress;
+use ridesim::report::chart::linkage::linkage_views;
+use ridesim::report::chart::{
+    write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series,
+};
 
 /// Pixel size of one linkage view.
 const LINKAGE_PANEL_PX: (u32, u32) = (900, 800);

@@ -9,15 +9,17 @@ use std::time::Instant;
 use anyhow::{bail, Context};
 use clap::Args;
 
-use ridesim::io::design::{design_to_toml, load_design};
-use ridesim::io::optimize_config::load_study_config;
+use ridesim::config::design::{design_to_toml, load_design};
+use ridesim::config::optimize::load_study_config;
 use ridesim::io::{csv_number, write_atomic, write_csv};
 use ridesim::kinematics::{BumpSweep, Design, Linkage, Quantity, SweepRange};
 use ridesim::optimize::config::StudyConfig;
 use ridesim::optimize::engine::Individual;
 use ridesim::optimize::settings::Method;
 use ridesim::optimize::suspension::{coordinate, optimize_design, Optimized, StudyError};
-use ridesim::plot::{write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series};
+use ridesim::report::chart::{
+    write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series,
+};
 
 use super::TerminalProgress;
 

@@ -4,12 +4,13 @@
 //! design options replace the design of a design-coupled axle, so one
 //! scenario compares designs.
 
+use ridesim::simulate::RideSetup;
 use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::Args;
-use ridesim::io::scenario::{AxleDesign, DesignOverrides, ModelKind, Scenario};
-use ridesim::simulate::{run_scenario, ScenarioOutcome};
+use ridesim::config::scenario::{load_scenario_with, AxleDesign, DesignOverrides, ModelKind};
+use ridesim::report::{run_scenario, ScenarioOutcome};
 use ridesim::vehicle::Vehicle;
 
 use super::TerminalProgress;
@@ -42,12 +43,12 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
 
 /// Runs and prints like [`run`], returning the scenario and its outcome
 /// (for commands that compare runs).
-pub fn run_and_report(args: RunArgs) -> anyhow::Result<(Scenario, ScenarioOutcome)> {
+pub fn run_and_report(args: RunArgs) -> anyhow::Result<(RideSetup, ScenarioOutcome)> {
     let overrides = DesignOverrides {
         front: args.front_design.clone(),
         rear: args.rear_design.clone(),
     };
-    let scenario = Scenario::load_with(&args.scenario, &overrides)?;
+    let scenario = load_scenario_with(&args.scenario, &overrides)?;
     let out = args
         .out
         .clone()
@@ -61,7 +62,7 @@ pub fn run_and_report(args: RunArgs) -> anyhow::Result<(Scenario, ScenarioOutcom
 
 /// The printed summary: per speed tau, rms body acceleration, rms travels,
 /// rms dynamic tyre load over static, and the ISO 2631-1 comfort measures.
-fn table(s: &Scenario, o: &ScenarioOutcome) -> String {
+fn table(s: &RideSetup, o: &ScenarioOutcome) -> String {
     let mut t = format!(
         "{} ({}, {}, {} s at {} s steps) -> {}\n",
         s.name,
@@ -142,7 +143,7 @@ fn table(s: &Scenario, o: &ScenarioOutcome) -> String {
 /// One line per axle when a design gives an axle's wheel rates: the design,
 /// its motion ratio, the coil-over's rates and the wheel rates they give
 /// (direct axles show their wheel rates). Empty when no axle is coupled.
-fn design_lines(s: &Scenario) -> String {
+fn design_lines(s: &RideSetup) -> String {
     if s.front_design.is_none() && s.rear_design.is_none() {
         return String::new();
     }

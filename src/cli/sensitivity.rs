@@ -6,12 +6,12 @@ use std::path::PathBuf;
 use anyhow::Context;
 use clap::Args;
 
-use ridesim::io::design::load_design;
-use ridesim::io::optimize_config::load_study_config;
+use ridesim::config::design::load_design;
+use ridesim::config::optimize::load_study_config;
 use ridesim::io::{csv_number, write_csv};
 use ridesim::optimize::config::StudyConfig;
 use ridesim::optimize::sensitivity::{sensitivity, SensitivityTable, NEAR_ZERO};
-use ridesim::plot::heatmap::{write_heatmap, HeatMap};
+use ridesim::report::chart::heatmap::{write_heatmap, HeatMap};
 
 use super::TerminalProgress;
 

@@ -12,9 +12,9 @@ use std::time::Instant;
 
 use anyhow::Context;
 use clap::Args;
-use ridesim::io::design::load_design;
+use ridesim::config::design::load_design;
 use ridesim::kinematics::SweepRange;
-use ridesim::simulate::{write_design_comparison, ScenarioOutcome};
+use ridesim::report::{write_design_comparison, ScenarioOutcome};
 
 use super::kinematics::{CompareArgs, KinematicsArgs};
 use super::optimize::OptimizeArgs;
@@ -78,13 +78,13 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     }
     // Check every input before writing anything, so that a bad file late
     // in the study does not leave the earlier steps' outputs half done.
-    use ridesim::io::scenario::{DesignOverrides, Scenario};
+    use ridesim::config::scenario::{load_scenario, load_scenario_with, DesignOverrides};
     load_design(&paper_optimized)?;
-    ridesim::io::optimize_config::load_study_config(&optimize_config)?;
+    ridesim::config::optimize::load_study_config(&optimize_config)?;
     for scenario in ["paper.toml", "speed-sweep.toml", "paper-coil.toml"] {
-        Scenario::load(&s.join(scenario))?;
+        load_scenario(&s.join(scenario))?;
     }
-    Scenario::load_with(
+    load_scenario_with(
         &s.join("paper-coil.toml"),
         &DesignOverrides {
             front: Some(paper_optimized.clone()),
@@ -232,7 +232,7 @@ fn design_comparison_table(runs: &[(String, &ScenarioOutcome)]) -> String {
 impl RunArgs {
     /// The same run with its output in `root/<scenario name>`.
     fn with_out_below(mut self, root: &Path) -> anyhow::Result<RunArgs> {
-        let scenario = ridesim::io::scenario::Scenario::load(&self.scenario)?;
+        let scenario = ridesim::config::scenario::load_scenario(&self.scenario)?;
         self.out = Some(root.join(scenario.name));
         Ok(self)
     }

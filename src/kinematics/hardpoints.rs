@@ -7,7 +7,7 @@
 
 use nalgebra::Vector3;
 
-use crate::io::design::DesignError;
+use crate::config::design::DesignError;
 
 /// The required hardpoints, by design-file key (paper letters A, C, B, D,
 /// F, E, G, I, H, J).

@@ -5,7 +5,7 @@
 //! Typical use, e.g. in an optimizer evaluating many designs:
 //! ```
 //! use ridesim::kinematics::{Linkage, Quantity, SweepRange};
-//! let design = ridesim::io::design::load_design("scenarios/designs/paper-original.toml").unwrap();
+//! let design = ridesim::config::design::load_design("scenarios/designs/paper-original.toml").unwrap();
 //! let linkage = Linkage::new(&design).unwrap();          // precomputes lengths and axes
 //! let bump = linkage.bump_sweep(&SweepRange::paper_bump()).unwrap();
 //! let camber_range = bump.range(Quantity::Camber).unwrap();
@@ -27,7 +27,7 @@ pub use sweep::{
     SweepRange, BUMP_CSV_COLUMNS, MAX_SWEEP_POINTS, STEER_CSV_COLUMNS,
 };
 
-use crate::io::design::DesignError;
+use crate::config::design::DesignError;
 
 fn fmt_last(t: &Option<f64>, r: &Option<f64>) -> String {
     match (t, r) {

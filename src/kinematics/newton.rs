@@ -196,7 +196,7 @@ impl NewtonSolver {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::io::design::parse_design;
+    use crate::config::design::parse_design;
 
     const PAPER: &str = include_str!("../../scenarios/designs/paper-original.toml");
 

@@ -12,15 +12,15 @@
 
 pub mod exact;
 pub mod ode;
-pub mod output;
 pub mod run;
+pub mod setup;
 
 use crate::vehicle::StateSpace;
 
 pub use exact::ExactStepper;
 pub use ode::{OdeMethod, OdeStepper};
-pub use output::{run_scenario, write_design_comparison, ScenarioOutcome};
 pub use run::{run_speed, run_speed_with, RunError, SpeedResult};
+pub use setup::{AxleDesign, FrfSettings, ModelKind, RideSetup};
 
 /// A simulation failure.
 #[derive(Debug, thiserror::Error)]

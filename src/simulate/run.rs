@@ -7,7 +7,8 @@
 //! the hour.
 
 use crate::analysis::{comfort_label, AnalysisError, RunningStats, Vdv, WelchFrf, WkFilter};
-use crate::io::scenario::Scenario;
+use crate::simulate::RideSetup;
+
 use crate::progress::Progress;
 use crate::road::{AxleInputs, RoadError};
 use crate::vehicle::{frf::frequency_response, LinearModel, StateSpace, Vehicle};
@@ -26,7 +27,7 @@ pub enum RunError {
     #[error(transparent)]
     Io(#[from] crate::io::IoError),
     #[error(transparent)]
-    Plot(#[from] crate::plot::PlotError),
+    Plot(#[from] crate::report::chart::PlotError),
     #[error("writing the time history: {0}")]
     History(std::io::Error),
     #[error("{0}")]
@@ -131,7 +132,7 @@ pub const PLOT_WINDOW_S: f64 = 10.0;
 /// Runs `scenario` at `speed_kmh` with the exact stepper, streaming rows
 /// to `history`; `progress.advance` is called with steps done.
 pub fn run_speed(
-    scenario: &Scenario,
+    scenario: &RideSetup,
     speed_kmh: f64,
     history: &mut dyn HistorySink,
     progress: &dyn Progress,
@@ -153,7 +154,7 @@ pub fn run_speed(
 
 /// [`run_speed`] with any stepper of the model (exact, Rk4, Dopri5).
 pub fn run_speed_with<S: Stepper>(
-    scenario: &Scenario,
+    scenario: &RideSetup,
     speed_kmh: f64,
     mut stepper: S,
     model: &LinearModel,

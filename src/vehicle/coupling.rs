@@ -81,7 +81,7 @@ pub fn coil_over_wheel_rates(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::io::design::load_design;
+    use crate::config::design::load_design;
 
     /// The wheel rate from MR^2 equals the virtual-work rate from a central
     /// finite difference of the spring length: with F_s = k (L0 - L),

@@ -1,9 +1,10 @@
 //! Scenario text builders shared by the ride tests.
 #![allow(dead_code)]
 
+use ridesim::simulate::RideSetup;
 use std::path::Path;
 
-use ridesim::io::scenario::Scenario;
+use ridesim::config::scenario::parse_scenario;
 
 /// Scenario settings the tests vary.
 pub struct Case<'a> {
@@ -74,7 +75,7 @@ impl Case<'_> {
         )
     }
 
-    pub fn scenario(&self) -> Scenario {
-        Scenario::parse(&self.toml(), Path::new("test.toml")).expect("valid test scenario")
+    pub fn scenario(&self) -> RideSetup {
+        parse_scenario(&self.toml(), Path::new("test.toml")).expect("valid test scenario")
     }
 }

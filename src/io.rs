@@ -4,10 +4,6 @@
 //! folder and renamed into place, so a failed run never leaves a
 //! half-written file behind.
 
-pub mod design;
-pub mod optimize_config;
-pub mod scenario;
-
 use std::fmt::Display;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -34,52 +30,6 @@ impl IoError {
         IoError::Io {
             path: path.to_path_buf(),
             error,
-        }
-    }
-}
-
-/// An input file (a design, a study configuration) that cannot be used,
-/// naming the file, the key or value, and what is expected.
-#[derive(Debug, thiserror::Error)]
-pub enum InputError {
-    #[error("{path}: cannot read {kind} file: {message}")]
-    Read {
-        /// What the file is ("design", "configuration").
-        kind: &'static str,
-        path: String,
-        message: String,
-    },
-    #[error("{file}: {message}")]
-    Parse { file: String, message: String },
-    #[error("{file}: key `{key}` = {value}: expected {expected}")]
-    Invalid {
-        file: String,
-        key: String,
-        value: String,
-        expected: String,
-    },
-}
-
-impl InputError {
-    /// The same error attributed to `source` (e.g. a file name).
-    pub(crate) fn with_source(self, new_source: &str) -> InputError {
-        match self {
-            InputError::Invalid {
-                key,
-                value,
-                expected,
-                ..
-            } => InputError::Invalid {
-                file: new_source.to_string(),
-                key,
-                value,
-                expected,
-            },
-            InputError::Parse { message, .. } => InputError::Parse {
-                file: new_source.to_string(),
-                message,
-            },
-            other => other,
         }
     }
 }

@@ -41,12 +41,13 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::io::design::{load_design, DesignError};
+use crate::config::design::{load_design, DesignError};
 use crate::road::{RoadError, RoadSpec};
 use crate::simulate;
-use crate::vehicle::coupling::{
-    coil_over_wheel_rates, CoilOver, CoilOverWheelRates, CouplingError,
+pub use crate::simulate::setup::{
+    speed_folder_name, AxleDesign, FrfSettings, ModelKind, RideSetup,
 };
+use crate::vehicle::coupling::{coil_over_wheel_rates, CoilOver, CouplingError};
 use crate::vehicle::{AxleParams, HalfCar, QuarterCar, StateSpace, Vehicle};
 
 /// A scenario that cannot be used, with where and why.
@@ -86,58 +87,6 @@ pub enum ScenarioError {
         value: String,
         design_error: Box<DesignError>,
     },
-}
-
-/// Which ride model a scenario runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ModelKind {
-    HalfCar,
-    QuarterCar,
-}
-
-impl ModelKind {
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            ModelKind::HalfCar => "half-car",
-            ModelKind::QuarterCar => "quarter-car",
-        }
-    }
-}
-
-/// The Welch FRF estimate's settings (`[frf]`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FrfSettings {
-    /// Welch segment length (s); the frequency resolution is 1 / segment_s.
-    pub segment_s: f64,
-    /// Highest frequency written to frf.csv and plotted.
-    pub max_frequency_hz: f64,
-}
-
-/// A validated ride scenario.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Scenario {
-    /// The file it was read from (for messages).
-    pub source: PathBuf,
-    /// Folder-safe name: letters, digits, `-`, `_`, `.`.
-    pub name: String,
-    pub model: ModelKind,
-    pub vehicle: Vehicle,
-    /// Speeds (km/h), each > 0, distinct folder names.
-    pub speeds_kmh: Vec<f64>,
-    pub duration_s: f64,
-    pub step_s: f64,
-    /// Time-history CSV row interval: a whole multiple of `step_s`.
-    pub output_step_s: f64,
-    pub seed: u64,
-    pub road: RoadSpec,
-    /// Road profile grid spacing (m), `[road] spacing_m`, default 0.01.
-    pub road_spacing_m: f64,
-    pub frf: FrfSettings,
-    /// The front axle's design when its wheel rates come from one (the
-    /// quarter car's one axle is the "front").
-    pub front_design: Option<AxleDesign>,
-    /// The rear axle's design when its wheel rates come from one.
-    pub rear_design: Option<AxleDesign>,
 }
 
 /// The fastest speed a scenario may run (km/h).
@@ -248,305 +197,251 @@ fn check_run_size(
 /// Default road grid spacing (m) when `[road] spacing_m` is not given.
 pub const DEFAULT_ROAD_SPACING_M: f64 = 0.01;
 
-impl Scenario {
-    /// Number of simulation steps: duration_s / step_s.
-    pub fn steps(&self) -> usize {
-        (self.duration_s / self.step_s).round() as usize
-    }
+/// Reads and validates the scenario at `path`.
+pub fn load_scenario(path: &Path) -> Result<RideSetup, ScenarioError> {
+    load_scenario_with(path, &DesignOverrides::default())
+}
 
-    /// Steps per time-history row: output_step_s / step_s.
-    pub fn output_every(&self) -> usize {
-        ((self.output_step_s / self.step_s).round() as usize).max(1)
-    }
+/// Reads and validates the scenario at `path`, with the designs of
+/// design-coupled axles replaced by `overrides`.
+pub fn load_scenario_with(
+    path: &Path,
+    overrides: &DesignOverrides,
+) -> Result<RideSetup, ScenarioError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|error| ScenarioError::Read {
+        file: file.clone(),
+        error,
+    })?;
+    parse_scenario_with(&text, path, overrides)
+}
 
-    /// Welch segment length in samples of step_s.
-    pub fn segment_len(&self) -> usize {
-        (self.frf.segment_s / self.step_s).round() as usize
-    }
+/// Parses and validates scenario text; `path` is used in messages and
+/// its folder resolves `design` keys.
+pub fn parse_scenario(text: &str, path: &Path) -> Result<RideSetup, ScenarioError> {
+    parse_scenario_with(text, path, &DesignOverrides::default())
+}
 
-    /// A human-readable road description, e.g. `ISO 8608 class C`.
-    pub fn road_description(&self) -> String {
-        match &self.road {
-            RoadSpec::Iso8608 {
-                class: Some(c),
-                gd_n0_m3: _,
-            } => format!("ISO 8608 class {c}"),
-            RoadSpec::Iso8608 {
-                class: None,
-                gd_n0_m3: Some(g),
-            } => format!("ISO 8608 G_d(n0) = {g} m^3"),
-            RoadSpec::Iso8608 { .. } => "ISO 8608".to_string(),
-            RoadSpec::BandLimitedWhiteNoise {
-                noise_power_m3,
-                sample_time_s,
-            } => format!("band-limited white noise P = {noise_power_m3}, Te = {sample_time_s} s"),
-            RoadSpec::Bump {
-                height_m, length_m, ..
-            } => format!("half-sine bump {height_m} m x {length_m} m"),
-            RoadSpec::Step { height_m, .. } => format!("step {height_m} m"),
-            RoadSpec::Sine {
-                amplitude_m,
-                wavelength_m,
-            } => format!("sine {amplitude_m} m, wavelength {wavelength_m} m"),
-        }
-    }
-
-    /// Reads and validates the scenario at `path`.
-    pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-        Scenario::load_with(path, &DesignOverrides::default())
-    }
-
-    /// Reads and validates the scenario at `path`, with the designs of
-    /// design-coupled axles replaced by `overrides`.
-    pub fn load_with(path: &Path, overrides: &DesignOverrides) -> Result<Scenario, ScenarioError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|error| ScenarioError::Read {
+/// [`parse_scenario`] with the designs of design-coupled axles
+/// replaced by `overrides`.
+pub fn parse_scenario_with(
+    text: &str,
+    path: &Path,
+    overrides: &DesignOverrides,
+) -> Result<RideSetup, ScenarioError> {
+    let file = path.display().to_string();
+    let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+        let at = e
+            .span()
+            .map(|span| {
+                let before = &text[..span.start.min(text.len())];
+                let line = before.matches('\n').count() + 1;
+                let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+                let source = text.lines().nth(line - 1).unwrap_or("").trim();
+                format!(" at line {line}, column {column} (`{source}`)")
+            })
+            .unwrap_or_default();
+        ScenarioError::Syntax {
             file: file.clone(),
-            error,
-        })?;
-        Scenario::parse_with(&text, path, overrides)
-    }
-
-    /// Parses and validates scenario text; `path` is used in messages and
-    /// its folder resolves `design` keys.
-    pub fn parse(text: &str, path: &Path) -> Result<Scenario, ScenarioError> {
-        Scenario::parse_with(text, path, &DesignOverrides::default())
-    }
-
-    /// [`Scenario::parse`] with the designs of design-coupled axles
-    /// replaced by `overrides`.
-    pub fn parse_with(
-        text: &str,
-        path: &Path,
-        overrides: &DesignOverrides,
-    ) -> Result<Scenario, ScenarioError> {
-        let file = path.display().to_string();
-        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
-            let at = e
-                .span()
-                .map(|span| {
-                    let before = &text[..span.start.min(text.len())];
-                    let line = before.matches('\n').count() + 1;
-                    let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-                    let source = text.lines().nth(line - 1).unwrap_or("").trim();
-                    format!(" at line {line}, column {column} (`{source}`)")
-                })
-                .unwrap_or_default();
-            ScenarioError::Syntax {
-                file: file.clone(),
-                message: format!("{at}: {}", e.message().trim().replace('\n', "; ")),
-            }
-        })?;
-        let root = Reader::new(&file, "", &table);
-        root.allow(&[
-            "name",
-            "model",
-            "speeds_kmh",
-            "duration_s",
-            "step_s",
-            "output_step_s",
-            "seed",
-            "vehicle",
-            "road",
-            "frf",
-        ])?;
-        let name = root.string("name", "a scenario name (letters, digits, -, _, .)")?;
-        if name.is_empty()
-            || name.starts_with('.')
-            || !name
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
-        {
-            return Err(root.invalid(
-                "name",
-                format!("{name:?}"),
-                "a folder-safe name: letters, digits, '-', '_', '.' (not starting with '.')",
-            ));
+            message: format!("{at}: {}", e.message().trim().replace('\n', "; ")),
         }
-        let model_str = root.string("model", "\"half-car\" or \"quarter-car\"")?;
-        let model = match model_str.as_str() {
-            "half-car" => ModelKind::HalfCar,
-            "quarter-car" => ModelKind::QuarterCar,
-            other => {
-                return Err(root.invalid(
-                    "model",
-                    format!("{other:?}"),
-                    "\"half-car\" or \"quarter-car\"",
-                ))
-            }
-        };
-        let speeds_kmh = root.positive_list(
+    })?;
+    let root = Reader::new(&file, "", &table);
+    root.allow(&[
+        "name",
+        "model",
+        "speeds_kmh",
+        "duration_s",
+        "step_s",
+        "output_step_s",
+        "seed",
+        "vehicle",
+        "road",
+        "frf",
+    ])?;
+    let name = root.string("name", "a scenario name (letters, digits, -, _, .)")?;
+    if name.is_empty()
+        || name.starts_with('.')
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
+    {
+        return Err(root.invalid(
+            "name",
+            format!("{name:?}"),
+            "a folder-safe name: letters, digits, '-', '_', '.' (not starting with '.')",
+        ));
+    }
+    let model_str = root.string("model", "\"half-car\" or \"quarter-car\"")?;
+    let model = match model_str.as_str() {
+        "half-car" => ModelKind::HalfCar,
+        "quarter-car" => ModelKind::QuarterCar,
+        other => {
+            return Err(root.invalid(
+                "model",
+                format!("{other:?}"),
+                "\"half-car\" or \"quarter-car\"",
+            ))
+        }
+    };
+    let speeds_kmh = root.positive_list(
+        "speeds_kmh",
+        "a list of speeds > 0 in km/h, e.g. [40.0, 80.0]",
+    )?;
+    if let Some(&v) = speeds_kmh.iter().find(|&&v| v > MAX_SPEED_KMH) {
+        return Err(root.invalid(
             "speeds_kmh",
-            "a list of speeds > 0 in km/h, e.g. [40.0, 80.0]",
-        )?;
-        if let Some(&v) = speeds_kmh.iter().find(|&&v| v > MAX_SPEED_KMH) {
+            format!("{speeds_kmh:?}"),
+            &format!("speeds up to {MAX_SPEED_KMH} km/h ({v} is not)"),
+        ));
+    }
+    let mut folders: Vec<String> = Vec::new();
+    for &v in &speeds_kmh {
+        let f = speed_folder_name(v);
+        if folders.contains(&f) {
             return Err(root.invalid(
                 "speeds_kmh",
                 format!("{speeds_kmh:?}"),
-                &format!("speeds up to {MAX_SPEED_KMH} km/h ({v} is not)"),
+                &format!("distinct speeds (two give the output folder name '{f}')"),
             ));
         }
-        let mut folders: Vec<String> = Vec::new();
-        for &v in &speeds_kmh {
-            let f = speed_folder_name(v);
-            if folders.contains(&f) {
-                return Err(root.invalid(
-                    "speeds_kmh",
-                    format!("{speeds_kmh:?}"),
-                    &format!("distinct speeds (two give the output folder name '{f}')"),
-                ));
-            }
-            folders.push(f);
-        }
-        let duration_s = root.positive("duration_s", "a duration > 0 in s")?;
-        let step_s = root.positive("step_s", "a time step > 0 in s, e.g. 0.001")?;
-        let output_step_s =
-            root.positive("output_step_s", "a time-history row interval > 0 in s")?;
-        let seed = root.seed("seed")?;
-        let scenario_dir = path.parent().unwrap_or(Path::new(""));
-        let (vehicle, front_design, rear_design) =
-            read_vehicle(&root, model, overrides, scenario_dir)?;
-        vehicle.validate().map_err(|e| ScenarioError::Invalid {
-            file: file.clone(),
-            key: format!("vehicle.{}", e.key),
-            value: e.value.to_string(),
-            expected: e.expected.to_string(),
-        })?;
-        let ss = StateSpace::from_model(&vehicle.linear_model()).ok_or_else(|| {
-            root.invalid(
-                "vehicle",
-                "(singular mass matrix)".into(),
-                "positive masses",
-            )
-        })?;
-        simulate::check_step(&ss, step_s).map_err(|e| match e {
-            simulate::SimError::StepTooLarge {
-                max_step_s,
-                fastest_hz,
-                ..
-            } => root.invalid(
-                "step_s",
-                step_s.to_string(),
-                &format!(
-                    "<= {} s: at least {} steps per period of the model's fastest mode ({} Hz)",
-                    significant(max_step_s),
-                    simulate::STEPS_PER_FASTEST_PERIOD,
-                    significant(fastest_hz)
-                ),
+        folders.push(f);
+    }
+    let duration_s = root.positive("duration_s", "a duration > 0 in s")?;
+    let step_s = root.positive("step_s", "a time step > 0 in s, e.g. 0.001")?;
+    let output_step_s = root.positive("output_step_s", "a time-history row interval > 0 in s")?;
+    let seed = root.seed("seed")?;
+    let scenario_dir = path.parent().unwrap_or(Path::new(""));
+    let (vehicle, front_design, rear_design) = read_vehicle(&root, model, overrides, scenario_dir)?;
+    vehicle.validate().map_err(|e| ScenarioError::Invalid {
+        file: file.clone(),
+        key: format!("vehicle.{}", e.key),
+        value: e.value.to_string(),
+        expected: e.expected.to_string(),
+    })?;
+    let ss = StateSpace::from_model(&vehicle.linear_model()).ok_or_else(|| {
+        root.invalid(
+            "vehicle",
+            "(singular mass matrix)".into(),
+            "positive masses",
+        )
+    })?;
+    simulate::check_step(&ss, step_s).map_err(|e| match e {
+        simulate::SimError::StepTooLarge {
+            max_step_s,
+            fastest_hz,
+            ..
+        } => root.invalid(
+            "step_s",
+            step_s.to_string(),
+            &format!(
+                "<= {} s: at least {} steps per period of the model's fastest mode ({} Hz)",
+                significant(max_step_s),
+                simulate::STEPS_PER_FASTEST_PERIOD,
+                significant(fastest_hz)
             ),
-            other => root.invalid("step_s", step_s.to_string(), &other.to_string()),
-        })?;
+        ),
+        other => root.invalid("step_s", step_s.to_string(), &other.to_string()),
+    })?;
 
-        if !is_multiple(duration_s, step_s) {
-            return Err(root.invalid(
-                "duration_s",
-                duration_s.to_string(),
-                &format!("a whole multiple of step_s = {step_s}"),
-            ));
-        }
-        if output_step_s > duration_s {
-            return Err(root.invalid(
-                "output_step_s",
-                output_step_s.to_string(),
-                &format!("<= duration_s = {duration_s} s"),
-            ));
-        }
-        if !is_multiple(output_step_s, step_s) {
-            return Err(root.invalid(
-                "output_step_s",
-                output_step_s.to_string(),
-                &format!("a whole multiple of step_s = {step_s} (>= step_s)"),
-            ));
-        }
-
-        let (road, road_spacing_m) = read_road(&root)?;
-        for &v in &speeds_kmh {
-            road.generator(v / 3.6, road_spacing_m, seed)
-                .map_err(|e| ScenarioError::Invalid {
-                    file: file.clone(),
-                    key: "road".into(),
-                    value: road.kind().into(),
-                    expected: format!("a usable road at {v} km/h: {e}"),
-                })?;
-        }
-
-        let frf_table = root.table("frf", "a [frf] table with segment_s and max_frequency_hz")?;
-        frf_table.allow(&["segment_s", "max_frequency_hz"])?;
-        let segment_s =
-            frf_table.positive("segment_s", "a Welch segment length > 0 in s, e.g. 20.0")?;
-        let max_frequency_hz =
-            frf_table.positive("max_frequency_hz", "a frequency > 0 in Hz, e.g. 30.0")?;
-        let nyquist = 0.5 / step_s;
-        if max_frequency_hz > nyquist {
-            return Err(frf_table.invalid(
-                "max_frequency_hz",
-                max_frequency_hz.to_string(),
-                &format!("<= {nyquist} Hz (half the sample rate 1/step_s)"),
-            ));
-        }
-        if segment_s * max_frequency_hz < 2.0 {
-            return Err(frf_table.invalid(
-                "segment_s",
-                segment_s.to_string(),
-                &format!(
-                    ">= {} s: at least 2 frequency bins up to max_frequency_hz",
-                    2.0 / max_frequency_hz
-                ),
-            ));
-        }
-        if (segment_s / step_s).round() < 16.0 {
-            return Err(frf_table.invalid(
-                "segment_s",
-                segment_s.to_string(),
-                &format!(">= {} s (16 steps of step_s)", 16.0 * step_s),
-            ));
-        }
-        if duration_s + 0.5 * step_s < segment_s {
-            return Err(root.invalid(
-                "duration_s",
-                duration_s.to_string(),
-                &format!(
-                    ">= frf.segment_s = {segment_s} s (one Welch segment for the FRF estimate)"
-                ),
-            ));
-        }
-        check_run_size(
-            &root,
-            &vehicle,
-            &speeds_kmh,
-            (duration_s, step_s, output_step_s, segment_s),
-            &road,
-            road_spacing_m,
-        )?;
-        Ok(Scenario {
-            source: path.to_path_buf(),
-            name,
-            model,
-            vehicle,
-            speeds_kmh,
-            duration_s,
-            step_s,
-            output_step_s,
-            seed,
-            road,
-            road_spacing_m,
-            frf: FrfSettings {
-                segment_s,
-                max_frequency_hz,
-            },
-            front_design,
-            rear_design,
-        })
+    if !is_multiple(duration_s, step_s) {
+        return Err(root.invalid(
+            "duration_s",
+            duration_s.to_string(),
+            &format!("a whole multiple of step_s = {step_s}"),
+        ));
     }
-}
-
-/// The output folder name of a speed: `40kmh`, `42.5kmh`.
-pub fn speed_folder_name(speed_kmh: f64) -> String {
-    if (speed_kmh - speed_kmh.round()).abs() < 1e-9 {
-        format!("{}kmh", speed_kmh.round() as i64)
-    } else {
-        format!("{speed_kmh}kmh")
+    if output_step_s > duration_s {
+        return Err(root.invalid(
+            "output_step_s",
+            output_step_s.to_string(),
+            &format!("<= duration_s = {duration_s} s"),
+        ));
     }
+    if !is_multiple(output_step_s, step_s) {
+        return Err(root.invalid(
+            "output_step_s",
+            output_step_s.to_string(),
+            &format!("a whole multiple of step_s = {step_s} (>= step_s)"),
+        ));
+    }
+
+    let (road, road_spacing_m) = read_road(&root)?;
+    for &v in &speeds_kmh {
+        road.generator(v / 3.6, road_spacing_m, seed)
+            .map_err(|e| ScenarioError::Invalid {
+                file: file.clone(),
+                key: "road".into(),
+                value: road.kind().into(),
+                expected: format!("a usable road at {v} km/h: {e}"),
+            })?;
+    }
+
+    let frf_table = root.table("frf", "a [frf] table with segment_s and max_frequency_hz")?;
+    frf_table.allow(&["segment_s", "max_frequency_hz"])?;
+    let segment_s =
+        frf_table.positive("segment_s", "a Welch segment length > 0 in s, e.g. 20.0")?;
+    let max_frequency_hz =
+        frf_table.positive("max_frequency_hz", "a frequency > 0 in Hz, e.g. 30.0")?;
+    let nyquist = 0.5 / step_s;
+    if max_frequency_hz > nyquist {
+        return Err(frf_table.invalid(
+            "max_frequency_hz",
+            max_frequency_hz.to_string(),
+            &format!("<= {nyquist} Hz (half the sample rate 1/step_s)"),
+        ));
+    }
+    if segment_s * max_frequency_hz < 2.0 {
+        return Err(frf_table.invalid(
+            "segment_s",
+            segment_s.to_string(),
+            &format!(
+                ">= {} s: at least 2 frequency bins up to max_frequency_hz",
+                2.0 / max_frequency_hz
+            ),
+        ));
+    }
+    if (segment_s / step_s).round() < 16.0 {
+        return Err(frf_table.invalid(
+            "segment_s",
+            segment_s.to_string(),
+            &format!(">= {} s (16 steps of step_s)", 16.0 * step_s),
+        ));
+    }
+    if duration_s + 0.5 * step_s < segment_s {
+        return Err(root.invalid(
+            "duration_s",
+            duration_s.to_string(),
+            &format!(">= frf.segment_s = {segment_s} s (one Welch segment for the FRF estimate)"),
+        ));
+    }
+    check_run_size(
+        &root,
+        &vehicle,
+        &speeds_kmh,
+        (duration_s, step_s, output_step_s, segment_s),
+        &road,
+        road_spacing_m,
+    )?;
+    Ok(RideSetup {
+        source: path.to_path_buf(),
+        name,
+        model,
+        vehicle,
+        speeds_kmh,
+        duration_s,
+        step_s,
+        output_step_s,
+        seed,
+        road,
+        road_spacing_m,
+        frf: FrfSettings {
+            segment_s,
+            max_frequency_hz,
+        },
+        front_design,
+        rear_design,
+    })
 }
 
 /// `value` is a whole multiple (>= 1) of `step` within rounding.
@@ -599,21 +494,6 @@ fn axle_expected(key: &str) -> &'static str {
 pub struct DesignOverrides {
     pub front: Option<PathBuf>,
     pub rear: Option<PathBuf>,
-}
-
-/// An axle whose wheel rates come from a design's kinematics: the
-/// coupling of the ride model to the kinematic module.
-#[derive(Debug, Clone, PartialEq)]
-pub struct AxleDesign {
-    /// The design file as read (scenario folder joined with `design`, or
-    /// the `--front-design` / `--rear-design` path).
-    pub design_file: PathBuf,
-    /// The design's `name`.
-    pub design_name: String,
-    /// The coil-over's own rates.
-    pub coil: CoilOver,
-    /// Motion ratio and the wheel rates k_coil MR^2, c_damper MR^2.
-    pub rates: CoilOverWheelRates,
 }
 
 /// How an axle's spring and damper are given.
@@ -1178,8 +1058,8 @@ segment_s = 20.0
 max_frequency_hz = 30.0
 "#;
 
-    fn parse(text: &str) -> Result<Scenario, ScenarioError> {
-        Scenario::parse(text, Path::new("test.toml"))
+    fn parse(text: &str) -> Result<RideSetup, ScenarioError> {
+        parse_scenario(text, Path::new("test.toml"))
     }
 
     #[test]
@@ -1282,8 +1162,8 @@ max_frequency_hz = 30.0
 
     /// Parsed as if the file were in scenarios/, so `design` keys resolve
     /// to scenarios/designs/ (tests run in the crate root).
-    fn parse_in_scenarios(text: &str) -> Result<Scenario, ScenarioError> {
-        Scenario::parse(text, Path::new("scenarios/test.toml"))
+    fn parse_in_scenarios(text: &str) -> Result<RideSetup, ScenarioError> {
+        parse_scenario(text, Path::new("scenarios/test.toml"))
     }
 
     const COUPLED: &str = "design = \"designs/paper-original.toml\"\ncoil_spring_rate_n_per_m = 30000.0\ndamper_rate_n_s_per_m = 2500.0\n";

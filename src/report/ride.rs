@@ -9,19 +9,22 @@
 //! renamed into place; the time histories are renamed only once every
 //! speed has finished.
 
+use crate::simulate::RideSetup;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 
-use crate::io::scenario::{speed_folder_name, AxleDesign, ModelKind, Scenario};
+use crate::config::scenario::{speed_folder_name, AxleDesign, ModelKind};
 use crate::io::{ensure_dir, temp_file_in, write_csv, IoError};
-use crate::plot::{write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series};
 use crate::progress::Progress;
+use crate::report::chart::{
+    write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series,
+};
 use crate::road::RoadSpec;
 use crate::vehicle::{AxleParams, Vehicle};
 
-use super::run::{run_speed, HistorySink, RunError, SpeedResult, PLOT_WINDOW_S};
+use crate::simulate::run::{run_speed, HistorySink, RunError, SpeedResult, PLOT_WINDOW_S};
 
 /// Writes CSV rows `t_s, inputs..., outputs...` to a writer.
 pub struct CsvHistory<W: Write> {
@@ -165,7 +168,7 @@ pub fn summary_row(model: ModelKind, r: &SpeedResult) -> Vec<String> {
 /// rates: per axle (half car: front then rear; quarter car: front) the
 /// design file (empty when the axle gives its wheel rates directly), the
 /// wheel rate and the wheel damping used. None when no axle is coupled.
-pub fn design_columns(scenario: &Scenario) -> Vec<&'static str> {
+pub fn design_columns(scenario: &RideSetup) -> Vec<&'static str> {
     if scenario.front_design.is_none() && scenario.rear_design.is_none() {
         return Vec::new();
     }
@@ -185,7 +188,7 @@ pub fn design_columns(scenario: &Scenario) -> Vec<&'static str> {
 }
 
 /// The [`design_columns`] fields (the same on every row).
-pub fn design_fields(scenario: &Scenario) -> Vec<String> {
+pub fn design_fields(scenario: &RideSetup) -> Vec<String> {
     if design_columns(scenario).is_empty() {
         return Vec::new();
     }
@@ -229,7 +232,7 @@ struct SpeedFiles {
 /// On failure nothing is left: temporary files are removed, and so are the
 /// folders this run created (when they are empty).
 pub fn run_scenario(
-    scenario: &Scenario,
+    scenario: &RideSetup,
     out_dir: &Path,
     progress: &dyn Progress,
 ) -> Result<ScenarioOutcome, RunError> {
@@ -257,7 +260,7 @@ pub fn run_scenario(
 }
 
 fn run_scenario_into(
-    scenario: &Scenario,
+    scenario: &RideSetup,
     out_dir: &Path,
     progress: &dyn Progress,
 ) -> Result<ScenarioOutcome, RunError> {
@@ -391,7 +394,7 @@ enum Job<'a> {
 }
 
 impl Job<'_> {
-    fn write(&self, scenario: &Scenario, path: &Path) -> Result<(), RunError> {
+    fn write(&self, scenario: &RideSetup, path: &Path) -> Result<(), RunError> {
         match self {
             Job::FrfCsv(r) => {
                 let rows = r.frf.iter().map(|f| {
@@ -546,7 +549,7 @@ const SPEED_REPORT_SIZE: (u32, u32) = (2100, 650);
 /// speeds): rms and ISO 2631-1 Wk-weighted rms body acceleration with the
 /// standard's comfort bands, rms suspension travel, and rms dynamic tyre
 /// load over static load (road holding), per axle.
-fn speed_report_charts(scenario: &Scenario, results: &[&SpeedResult]) -> Vec<LineChart> {
+fn speed_report_charts(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<LineChart> {
     let points = |f: &dyn Fn(&SpeedResult) -> Option<f64>, scale: f64| -> Vec<(f64, f64)> {
         results
             .iter()
@@ -669,7 +672,7 @@ fn speed_label(r: &SpeedResult) -> String {
 }
 
 /// The body-acceleration time history over the first seconds (Figure 6).
-fn time_chart(scenario: &Scenario, results: &[&SpeedResult]) -> LineChart {
+fn time_chart(scenario: &RideSetup, results: &[&SpeedResult]) -> LineChart {
     let window = PLOT_WINDOW_S.min(scenario.duration_s);
     let what = match scenario.model {
         ModelKind::HalfCar => "CG body acceleration",
@@ -709,7 +712,7 @@ enum FrfKind {
 }
 
 /// FRF estimate (solid) and analytic (dashed) on a log frequency axis.
-fn frf_chart(scenario: &Scenario, results: &[&SpeedResult], kind: FrfKind) -> LineChart {
+fn frf_chart(scenario: &RideSetup, results: &[&SpeedResult], kind: FrfKind) -> LineChart {
     let (what, y_label) = match kind {
         FrfKind::BodyAccel => (
             "Body acceleration / front road input",
