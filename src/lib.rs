@@ -7,6 +7,7 @@
 
 pub mod analysis;
 pub mod config;
+pub mod field;
 pub mod io;
 pub mod kinematics;
 pub mod optimize;

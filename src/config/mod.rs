@@ -51,3 +51,78 @@ impl InputError {
         }
     }
 }
+
+/// Where a TOML syntax error stands: line and column (1-based, columns in
+/// characters), the line itself (trimmed), and the parser's message (its
+/// first line). Each file kind words it in its own message.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TomlSyntax {
+    pub line: usize,
+    pub column: usize,
+    pub source_line: String,
+    pub message: String,
+}
+
+impl TomlSyntax {
+    /// " at line L, column C (`source`)", or "" when the parser gave no place.
+    pub fn at(&self) -> String {
+        if self.line == 0 {
+            String::new()
+        } else {
+            format!(
+                " at line {}, column {} (`{}`)",
+                self.line, self.column, self.source_line
+            )
+        }
+    }
+}
+
+/// The one TOML entry point of every loader: parses `text` into `T` (a raw
+/// grammar struct, or `toml::Table`), locating a syntax error.
+pub fn parse_toml<T: serde::de::DeserializeOwned>(
+    text: &str,
+) -> Result<T, (TomlSyntax, toml::de::Error)> {
+    toml::from_str(text).map_err(|e: toml::de::Error| {
+        let syntax = match e.span() {
+            Some(span) => {
+                let mut start = span.start.min(text.len());
+                while !text.is_char_boundary(start) {
+                    start -= 1;
+                }
+                let before = &text[..start];
+                let line = before.matches('\n').count() + 1;
+                let column = before[before.rfind('\n').map_or(0, |i| i + 1)..]
+                    .chars()
+                    .count()
+                    + 1;
+                TomlSyntax {
+                    line,
+                    column,
+                    source_line: text.lines().nth(line - 1).unwrap_or("").trim().to_string(),
+                    message: e
+                        .message()
+                        .trim()
+                        .lines()
+                        .next()
+                        .unwrap_or("")
+                        .trim()
+                        .to_string(),
+                }
+            }
+            None => TomlSyntax {
+                line: 0,
+                column: 0,
+                source_line: String::new(),
+                message: e
+                    .message()
+                    .trim()
+                    .lines()
+                    .next()
+                    .unwrap_or("")
+                    .trim()
+                    .to_string(),
+            },
+        };
+        (syntax, e)
+    })
+}

@@ -1,0 +1,53 @@
+//! One field-error type for every value that cannot be used: the key path
+//! (`vehicle.front.spring_rate_n_per_m`, `hardpoints.upper_ball_joint`),
+//! the value found and what is expected. The science returns it from its
+//! own checks; a file loader adds the file name (`config::InputError`).
+
+/// A value that cannot be used, named by its key path.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{key} = {value}: expected {expected}")]
+pub struct FieldError {
+    /// Dotted key path, tables first: `vehicle.front.tyre_rate_n_per_m`.
+    pub key: String,
+    /// The value as found (as the user wrote it, where possible).
+    pub value: String,
+    /// What would have been accepted.
+    pub expected: String,
+}
+
+impl FieldError {
+    pub fn new(
+        key: impl Into<String>,
+        value: impl Into<String>,
+        expected: impl Into<String>,
+    ) -> Self {
+        FieldError {
+            key: key.into(),
+            value: value.into(),
+            expected: expected.into(),
+        }
+    }
+
+    /// The same error one table deeper: `table.key`.
+    pub fn within(mut self, table: &str) -> Self {
+        if !table.is_empty() {
+            self.key = format!("{table}.{}", self.key);
+        }
+        self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_key_value_and_expectation_and_nests() {
+        let e = FieldError::new("tyre_rate_n_per_m", "-1", "> 0 in N/m").within("vehicle.front");
+        assert_eq!(
+            e.to_string(),
+            "vehicle.front.tyre_rate_n_per_m = -1: expected > 0 in N/m"
+        );
+        assert_eq!(FieldError::new("a", "1", "b").within("").key, "a");
+    }
+}
