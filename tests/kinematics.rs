@@ -3,7 +3,7 @@
 //! closed-form cases.
 
 use nalgebra::{Matrix3, Vector3};
-use ridesim::config::design::load_design;
+use ridesim::config::design::{load_design, parse_design};
 use ridesim::kinematics::newton::NewtonSolver;
 use ridesim::kinematics::*;
 
@@ -17,18 +17,18 @@ fn paper(name: &str) -> Design {
 /// upright, at a pose.
 fn lengths(hp: &Hardpoints, p: &Pose) -> Vec<(&'static str, f64)> {
     let (b, e, g, i, h, j) = (
-        p.lower_ball_joint,
-        p.upper_ball_joint,
-        p.tie_rod_outer,
-        p.tie_rod_inner,
-        p.wheel_center,
-        p.spindle_point,
+        p[Hardpoint::LowerBallJoint],
+        p[Hardpoint::UpperBallJoint],
+        p[Hardpoint::TieRodOuter],
+        p[Hardpoint::TieRodInner],
+        p[Hardpoint::WheelCenter],
+        p[Hardpoint::SpindlePoint],
     );
     vec![
-        ("A-B", (b - hp.lower_front_pivot).norm()),
-        ("C-B", (b - hp.lower_rear_pivot).norm()),
-        ("D-E", (e - hp.upper_front_pivot).norm()),
-        ("F-E", (e - hp.upper_rear_pivot).norm()),
+        ("A-B", (b - hp[Hardpoint::LowerFrontPivot]).norm()),
+        ("C-B", (b - hp[Hardpoint::LowerRearPivot]).norm()),
+        ("D-E", (e - hp[Hardpoint::UpperFrontPivot]).norm()),
+        ("F-E", (e - hp[Hardpoint::UpperRearPivot]).norm()),
         ("I-G", (g - i).norm()),
         ("B-E", (e - b).norm()),
         ("B-G", (g - b).norm()),
@@ -85,7 +85,7 @@ fn fast_path_holds_every_length_and_agrees_with_newton() {
                     "{name} t={t} r={r}: {what} {a} vs {b}"
                 );
             }
-            assert!((fast.wheel_center - slow.wheel_center).norm() < 1e-7);
+            assert!((fast[Hardpoint::WheelCenter] - slow[Hardpoint::WheelCenter]).norm() < 1e-7);
             checked += 1;
         }
         assert_eq!(checked, 61 + 3 * 25);
@@ -145,8 +145,8 @@ fn static_values_of_the_paper_design_by_hand() {
 /// The upright's rotation between two poses, from the B, E, G frames.
 fn rotation_between(from: &Pose, to: &Pose) -> Matrix3<f64> {
     let frame = |p: &Pose| {
-        let x = (p.upper_ball_joint - p.lower_ball_joint).normalize();
-        let g = p.tie_rod_outer - p.lower_ball_joint;
+        let x = (p[Hardpoint::UpperBallJoint] - p[Hardpoint::LowerBallJoint]).normalize();
+        let g = p[Hardpoint::TieRodOuter] - p[Hardpoint::LowerBallJoint];
         let y = (g - x * g.dot(&x)).normalize();
         Matrix3::from_columns(&[x, y, x.cross(&y)])
     };
@@ -167,8 +167,8 @@ fn roll_centre_velocity_matches_finite_differences() {
             let h = 1e-3;
             let carried = |tt: f64| {
                 let q = l.pose(&l.step(&s, tt, 0.0).unwrap());
-                q.lower_ball_joint
-                    + rotation_between(&p, &q) * (p.contact_point - p.lower_ball_joint)
+                q[Hardpoint::LowerBallJoint]
+                    + rotation_between(&p, &q) * (p.contact_point - p[Hardpoint::LowerBallJoint])
             };
             let fd: V3 = (carried(t + h) - carried(t - h)) / (2.0 * h);
             let v = l.contact_velocity_per_travel(&s);
@@ -191,11 +191,12 @@ fn motion_ratio_matches_finite_differences_of_spring_length() {
     let d = paper("paper-original");
     let l = Linkage::new(&d).unwrap();
     let hp = &d.hardpoints;
-    let l0 = (hp.spring_upper.unwrap() - hp.spring_lower.unwrap()).norm();
+    let l0 = (hp[Hardpoint::SpringUpper] - hp[Hardpoint::SpringLower]).norm();
     for t in [-25.0, 0.0, 20.0] {
         let s = l.solve(t, 0.0).unwrap();
-        let len =
-            |st: &SolverState| (hp.spring_upper.unwrap() - l.pose(st).spring_lower.unwrap()).norm();
+        let len = |st: &SolverState| {
+            (hp[Hardpoint::SpringUpper] - l.pose(st)[Hardpoint::SpringLower]).norm()
+        };
         let h = 1e-3;
         let fd = -(len(&l.step(&s, t + h, 0.0).unwrap()) - len(&l.step(&s, t - h, 0.0).unwrap()))
             / (2.0 * h);
@@ -203,13 +204,19 @@ fn motion_ratio_matches_finite_differences_of_spring_length() {
         assert!((p.motion_ratio.unwrap() - fd).abs() < 1e-7, "t={t}");
         assert!((p.spring_travel_mm.unwrap() - (len(&s) - l0)).abs() < 1e-12);
         // The spring end stays on its arm: |A-S| and |C-S| constant.
-        let sl = l.pose(&s).spring_lower.unwrap();
-        let sl0 = hp.spring_lower.unwrap();
+        let sl = l.pose(&s)[Hardpoint::SpringLower];
+        let sl0 = hp[Hardpoint::SpringLower];
         assert!(
-            ((sl - hp.lower_front_pivot).norm() - (sl0 - hp.lower_front_pivot).norm()).abs() < 1e-9
+            ((sl - hp[Hardpoint::LowerFrontPivot]).norm()
+                - (sl0 - hp[Hardpoint::LowerFrontPivot]).norm())
+            .abs()
+                < 1e-9
         );
         assert!(
-            ((sl - hp.lower_rear_pivot).norm() - (sl0 - hp.lower_rear_pivot).norm()).abs() < 1e-9
+            ((sl - hp[Hardpoint::LowerRearPivot]).norm()
+                - (sl0 - hp[Hardpoint::LowerRearPivot]).norm())
+            .abs()
+                < 1e-9
         );
     }
     // A coil-over on the lower arm, inboard of the ball joint: 0.6-0.8.
@@ -227,14 +234,14 @@ fn motion_ratio_matches_finite_differences_of_spring_length() {
 fn parallelogram() -> Design {
     let mut d = paper("paper-original");
     let hp = &mut d.hardpoints;
-    hp.lower_front_pivot = V3::new(-150.0, 250.0, -130.0);
-    hp.lower_rear_pivot = V3::new(150.0, 250.0, -130.0);
-    hp.lower_ball_joint = V3::new(0.0, 550.0, -130.0);
-    hp.upper_front_pivot = V3::new(-150.0, 250.0, 100.0);
-    hp.upper_rear_pivot = V3::new(150.0, 250.0, 100.0);
-    hp.upper_ball_joint = V3::new(0.0, 550.0, 100.0);
-    hp.tie_rod_outer = V3::new(-70.0, 560.0, -100.0);
-    hp.tie_rod_inner = V3::new(-70.0, 260.0, -100.0);
+    hp[Hardpoint::LowerFrontPivot] = V3::new(-150.0, 250.0, -130.0);
+    hp[Hardpoint::LowerRearPivot] = V3::new(150.0, 250.0, -130.0);
+    hp[Hardpoint::LowerBallJoint] = V3::new(0.0, 550.0, -130.0);
+    hp[Hardpoint::UpperFrontPivot] = V3::new(-150.0, 250.0, 100.0);
+    hp[Hardpoint::UpperRearPivot] = V3::new(150.0, 250.0, 100.0);
+    hp[Hardpoint::UpperBallJoint] = V3::new(0.0, 550.0, 100.0);
+    hp[Hardpoint::TieRodOuter] = V3::new(-70.0, 560.0, -100.0);
+    hp[Hardpoint::TieRodInner] = V3::new(-70.0, 260.0, -100.0);
     d
 }
 
@@ -361,26 +368,26 @@ fn lock_up_and_unreachable_rack_are_errors_with_the_value() {
 fn degenerate_designs_are_errors_never_panics() {
     let d = paper("paper-original");
     let mut nan = d.clone();
-    nan.hardpoints.upper_rear_pivot.z = f64::NAN;
+    nan.hardpoints[Hardpoint::UpperRearPivot].z = f64::NAN;
     assert!(matches!(
         Linkage::new(&nan),
         Err(KinematicsError::Design(_))
     ));
     let mut same = d.clone();
-    same.hardpoints.upper_rear_pivot = same.hardpoints.upper_front_pivot;
+    same.hardpoints[Hardpoint::UpperRearPivot] = same.hardpoints[Hardpoint::UpperFrontPivot];
     assert!(Linkage::new(&same).is_err());
     let mut on_axis = d.clone();
-    on_axis.hardpoints.lower_ball_joint = V3::new(0.0, 196.2, -134.3);
+    on_axis.hardpoints[Hardpoint::LowerBallJoint] = V3::new(0.0, 196.2, -134.3);
     assert!(Linkage::new(&on_axis).is_err());
     // Random hardpoint sets far beyond a GA's bounds: +-150 mm on the
     // paper's ten coordinates (and more): every call returns.
     let keys = [
-        "lower_front_pivot",
-        "lower_rear_pivot",
-        "upper_front_pivot",
-        "upper_rear_pivot",
-        "tie_rod_outer",
-        "upper_ball_joint",
+        Hardpoint::LowerFrontPivot,
+        Hardpoint::LowerRearPivot,
+        Hardpoint::UpperFrontPivot,
+        Hardpoint::UpperRearPivot,
+        Hardpoint::TieRodOuter,
+        Hardpoint::UpperBallJoint,
     ];
     let mut seed = 12345u64;
     let mut rnd = || {
@@ -393,7 +400,7 @@ fn degenerate_designs_are_errors_never_panics() {
     for _ in 0..3000 {
         let mut x = d.clone();
         for k in keys {
-            let p = x.hardpoints.get_mut(k).unwrap();
+            let p = &mut x.hardpoints[k];
             p.y += 150.0 * rnd();
             p.z += 150.0 * rnd();
         }
@@ -410,16 +417,28 @@ fn degenerate_designs_are_errors_never_panics() {
 }
 
 #[test]
-fn hardpoint_keys_address_the_fields() {
+fn hardpoints_are_indexed_by_the_named_points() {
     let mut d = paper("paper-original");
-    for key in HARDPOINT_KEYS {
-        assert!(d.hardpoints.get(key).is_some(), "{key}");
-    }
-    assert_eq!(d.hardpoints.get("lower_front_pivot").unwrap().y, 196.2);
-    d.hardpoints.get_mut("tie_rod_outer").unwrap().z = -75.0;
-    assert_eq!(d.hardpoints.tie_rod_outer.z, -75.0);
-    assert!(d.hardpoints.get("spring_lower").is_some());
-    assert!(d.hardpoints.get("nonsense").is_none());
+    // Every point of the paper design, the spring's included, in file order.
+    let present: Vec<Hardpoint> = d.hardpoints.iter().map(|(p, _)| p).collect();
+    assert_eq!(present, Hardpoint::ALL.to_vec());
+    assert_eq!(d.hardpoints[Hardpoint::LowerFrontPivot].y, 196.2);
+    assert_eq!(
+        d.hardpoints.coordinate(Hardpoint::LowerFrontPivot, Axis::Z),
+        Some(-134.3)
+    );
+    d.hardpoints.get_mut(Hardpoint::TieRodOuter).unwrap().z = -75.0;
+    assert_eq!(d.hardpoints[Hardpoint::TieRodOuter].z, -75.0);
+    d.hardpoints.remove_spring();
+    assert!(d.hardpoints.get(Hardpoint::SpringLower).is_none());
+    assert_eq!(
+        d.hardpoints.coordinate(Hardpoint::SpringUpper, Axis::X),
+        None
+    );
+    assert_eq!(d.hardpoints.iter().count(), Hardpoint::REQUIRED_COUNT);
+    // The mirror image flips y only.
+    let m = d.hardpoints.mirrored();
+    assert_eq!(m[Hardpoint::WheelCenter], V3::new(0.0, -622.0, 0.0));
 }
 
 #[test]
@@ -450,17 +469,12 @@ fn ga_like_designs_agree_with_newton() {
     // (the GA's default bounds): every bump point's angles agree with the
     // independent Newton solve to 1e-6 deg, lengths held to 1e-9 mm.
     let base = paper("paper-original");
-    let vars = [
-        ("lower_front_pivot", 1),
-        ("lower_front_pivot", 2),
-        ("lower_rear_pivot", 1),
-        ("lower_rear_pivot", 2),
-        ("upper_front_pivot", 1),
-        ("upper_front_pivot", 2),
-        ("upper_rear_pivot", 1),
-        ("upper_rear_pivot", 2),
-        ("tie_rod_outer", 1),
-        ("tie_rod_outer", 2),
+    let points = [
+        Hardpoint::LowerFrontPivot,
+        Hardpoint::LowerRearPivot,
+        Hardpoint::UpperFrontPivot,
+        Hardpoint::UpperRearPivot,
+        Hardpoint::TieRodOuter,
     ];
     let mut seed = 99u64;
     let mut rnd = || {
@@ -471,8 +485,10 @@ fn ga_like_designs_agree_with_newton() {
     };
     for _ in 0..20 {
         let mut d = base.clone();
-        for (key, axis) in vars {
-            d.hardpoints.get_mut(key).unwrap()[axis] += 10.0 * rnd();
+        for point in points {
+            for axis in [Axis::Y, Axis::Z] {
+                d.hardpoints[point][axis.index()] += 10.0 * rnd();
+            }
         }
         let l = Linkage::new(&d).unwrap();
         let n = NewtonSolver::new(&d).unwrap();
@@ -503,23 +519,29 @@ fn spring_on_the_upper_arm_matches_finite_differences() {
     // the upper arm; motion ratio -dL/dtravel by central differences.
     let mut d = paper("paper-original");
     d.spring_arm = SpringArm::Upper;
-    d.hardpoints.spring_lower = Some(V3::new(0.0, 450.0, 90.0));
-    d.hardpoints.spring_upper = Some(V3::new(0.0, 420.0, 400.0));
+    d.hardpoints
+        .set(Hardpoint::SpringLower, V3::new(0.0, 450.0, 90.0));
+    d.hardpoints
+        .set(Hardpoint::SpringUpper, V3::new(0.0, 420.0, 400.0));
     let l = Linkage::new(&d).unwrap();
     let hp = &d.hardpoints;
-    let sl0 = hp.spring_lower.unwrap();
+    let sl0 = hp[Hardpoint::SpringLower];
     for t in [-20.0, 0.0, 20.0] {
         let s = l.solve(t, 0.0).unwrap();
-        let sl = l.pose(&s).spring_lower.unwrap();
+        let sl = l.pose(&s)[Hardpoint::SpringLower];
         // The end keeps its distances to D and F (it rides on the upper arm)
         // and to E.
-        for pivot in [hp.upper_front_pivot, hp.upper_rear_pivot] {
+        for pivot in [
+            hp[Hardpoint::UpperFrontPivot],
+            hp[Hardpoint::UpperRearPivot],
+        ] {
             assert!(((sl - pivot).norm() - (sl0 - pivot).norm()).abs() < 1e-9);
         }
-        let e = l.pose(&s).upper_ball_joint;
-        assert!(((sl - e).norm() - (sl0 - hp.upper_ball_joint).norm()).abs() < 1e-9);
-        let len =
-            |st: &SolverState| (hp.spring_upper.unwrap() - l.pose(st).spring_lower.unwrap()).norm();
+        let e = l.pose(&s)[Hardpoint::UpperBallJoint];
+        assert!(((sl - e).norm() - (sl0 - hp[Hardpoint::UpperBallJoint]).norm()).abs() < 1e-9);
+        let len = |st: &SolverState| {
+            (hp[Hardpoint::SpringUpper] - l.pose(st)[Hardpoint::SpringLower]).norm()
+        };
         let h = 1e-3;
         let fd = -(len(&l.step(&s, t + h, 0.0).unwrap()) - len(&l.step(&s, t - h, 0.0).unwrap()))
             / (2.0 * h);
@@ -538,12 +560,12 @@ fn roll_centre_equals_the_front_view_instant_centre_construction() {
     // Then the roll centre is where the line K-IC crosses y = 0.
     let mut d = paper("paper-original");
     let hp = &mut d.hardpoints;
-    hp.lower_front_pivot = V3::new(-150.0, 200.0, -130.0);
-    hp.lower_rear_pivot = V3::new(150.0, 200.0, -130.0);
-    hp.lower_ball_joint = V3::new(0.0, 580.0, -120.0);
-    hp.upper_front_pivot = V3::new(-150.0, 260.0, 80.0);
-    hp.upper_rear_pivot = V3::new(150.0, 260.0, 80.0);
-    hp.upper_ball_joint = V3::new(0.0, 560.0, 110.0);
+    hp[Hardpoint::LowerFrontPivot] = V3::new(-150.0, 200.0, -130.0);
+    hp[Hardpoint::LowerRearPivot] = V3::new(150.0, 200.0, -130.0);
+    hp[Hardpoint::LowerBallJoint] = V3::new(0.0, 580.0, -120.0);
+    hp[Hardpoint::UpperFrontPivot] = V3::new(-150.0, 260.0, 80.0);
+    hp[Hardpoint::UpperRearPivot] = V3::new(150.0, 260.0, 80.0);
+    hp[Hardpoint::UpperBallJoint] = V3::new(0.0, 560.0, 110.0);
     // Arm lines (y, z): lower through (200, -130) and (580, -120), upper
     // through (260, 80) and (560, 110).
     let (sl, su) = (10.0 / 380.0, 30.0 / 300.0);
@@ -551,8 +573,8 @@ fn roll_centre_equals_the_front_view_instant_centre_construction() {
     let ic_z = -130.0 + sl * (ic_y - 200.0);
     let g = V3::new(-70.0, 575.0, -100.0);
     let to_ic = V3::new(0.0, ic_y - g.y, ic_z - g.z).normalize();
-    hp.tie_rod_outer = g;
-    hp.tie_rod_inner = g + to_ic * 350.0;
+    hp[Hardpoint::TieRodOuter] = g;
+    hp[Hardpoint::TieRodInner] = g + to_ic * 350.0;
     let l = Linkage::new(&d).unwrap();
     let p = l.bump_point(&l.design_state());
     // K = (0, 622, -300): the line K-IC at y = 0.
@@ -567,4 +589,46 @@ fn roll_centre_equals_the_front_view_instant_centre_construction() {
     let toe = |t: f64| l.bump_point(&l.solve(t, 0.0).unwrap()).toe_deg;
     let rate = (toe(0.01) - toe(-0.01)) / 0.02;
     assert!(rate.abs() < 1e-6, "toe rate {rate} deg/mm");
+}
+
+const PAPER: &str = include_str!("../scenarios/designs/paper-original.toml");
+
+#[test]
+fn newton_holds_every_constraint_and_the_travel() {
+    let d = parse_design(PAPER, "paper").unwrap();
+    let n = NewtonSolver::new(&d).unwrap();
+    let start = n.design_pose();
+    // At the design point the design pose itself is the solution.
+    let p0 = n.solve(0.0, 0.0, &start).unwrap();
+    assert!((p0[Hardpoint::UpperBallJoint] - start[Hardpoint::UpperBallJoint]).norm() < 1e-12);
+    for (t, r) in [(15.0, 0.0), (-25.0, 0.0), (0.0, 10.0), (20.0, -10.0)] {
+        use Hardpoint::*;
+        let p = n.solve(t, r, &start).unwrap();
+        let hp = &d.hardpoints;
+        let pairs = [
+            (LowerBallJoint, LowerFrontPivot),
+            (LowerBallJoint, LowerRearPivot),
+            (UpperBallJoint, UpperFrontPivot),
+            (UpperBallJoint, UpperRearPivot),
+        ];
+        for (moving, fixed) in pairs {
+            let (moved, design) = (p[moving], hp[moving]);
+            assert!(((moved - hp[fixed]).norm() - (design - hp[fixed]).norm()).abs() < 1e-10);
+        }
+        let tie = (p[TieRodOuter] - p[TieRodInner]).norm();
+        assert!((tie - (hp[TieRodOuter] - hp[TieRodInner]).norm()).abs() < 1e-10);
+        assert_eq!(p[TieRodInner].y, hp[TieRodInner].y + r);
+        // Travel at K: 300 mm below H at design, K_z = -300 + t.
+        assert!((p.contact_point.z - (-300.0 + t)).abs() < 1e-10);
+        // Eq. (1): (H - J).(K - H) = 0.
+        let eq1 = (p[WheelCenter] - p[SpindlePoint]).dot(&(p.contact_point - p[WheelCenter]));
+        assert!(eq1.abs() < 1e-9);
+    }
+}
+
+#[test]
+fn newton_reports_an_unreachable_point() {
+    let d = parse_design(PAPER, "paper").unwrap();
+    let n = NewtonSolver::new(&d).unwrap();
+    assert!(n.solve(2000.0, 0.0, &n.design_pose()).is_err());
 }

@@ -5,8 +5,8 @@
 
 use ridesim::config::design::{design_to_toml, load_design, parse_design};
 use ridesim::config::optimize::load_study_config;
-use ridesim::kinematics::{Design, Linkage, Quantity, SweepRange};
-use ridesim::optimize::config::{Axis, StudyConfig, VariableSpec};
+use ridesim::kinematics::{Axis, Design, Hardpoint, Linkage, Quantity, SweepRange};
+use ridesim::optimize::config::{DesignVariable, StudyConfig, VariableSpec};
 use ridesim::optimize::objectives::{Measure, ObjectiveSpec, Response};
 use ridesim::optimize::suspension::{optimize_design, StudyError, SuspensionProblem};
 use ridesim::optimize::{Evaluation, Method, Problem};
@@ -161,11 +161,10 @@ fn designs_that_cannot_assemble_are_penalized_not_fatal() {
     // 3 mm), so much of the box is infeasible; yet the run completes and
     // returns a feasible design.
     let mut c = small(Method::Ga, 2);
-    for v in c
-        .variables
-        .iter_mut()
-        .filter(|v| v.point.starts_with("upper") && v.axis == Axis::Y)
-    {
+    for v in c.variables.iter_mut().filter(|v| {
+        [Hardpoint::UpperFrontPivot, Hardpoint::UpperRearPivot].contains(&v.variable.point)
+            && v.variable.axis == Axis::Y
+    }) {
         v.min_mm = Some(480.0);
         v.max_mm = Some(552.0);
     }
@@ -191,10 +190,12 @@ fn designs_that_cannot_assemble_are_penalized_not_fatal() {
 fn study_errors_name_the_problem() {
     // A spring point on a design without a spring.
     let mut d = paper();
-    d.hardpoints.spring_lower = None;
-    d.hardpoints.spring_upper = None;
+    d.hardpoints.remove_spring();
     let mut c = small(Method::Ga, 1);
-    c.variables.push(VariableSpec::new("spring_lower", Axis::Z));
+    c.variables.push(VariableSpec::new(DesignVariable::new(
+        Hardpoint::SpringLower,
+        Axis::Z,
+    )));
     let e = SuspensionProblem::new(&d, &c).unwrap_err().to_string();
     assert!(e.contains("spring_lower.z"), "{e}");
     // A given bound on the wrong side of the design value.
@@ -211,7 +212,7 @@ fn study_errors_name_the_problem() {
     let mut c = small(Method::Nsga2, 1);
     c.pick = Some(10_000);
     match optimize_design(&paper(), &c, &NoProgress) {
-        Err(StudyError::Invalid { key, .. }) => assert_eq!(key, "pick"),
+        Err(StudyError::Invalid(e)) => assert_eq!(e.key, "pick"),
         other => panic!("{other:?}"),
     }
 }

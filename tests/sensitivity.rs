@@ -3,7 +3,7 @@
 //! the paper's Table 2.
 
 use ridesim::config::design::load_design;
-use ridesim::kinematics::{Design, Linkage, Quantity, SweepRange};
+use ridesim::kinematics::{Design, Hardpoint, Linkage, Quantity, SweepRange};
 use ridesim::optimize::config::paper_variables;
 use ridesim::optimize::objectives::{default_sensitivity_responses, Measure, Response};
 use ridesim::optimize::sensitivity::{sensitivity, SensitivityTable};
@@ -76,7 +76,7 @@ fn the_caster_range_of_the_paper_design_sits_at_a_kink() {
     let d0 = paper();
     let caster_range = |dz: f64| {
         let mut d = d0.clone();
-        d.hardpoints.lower_front_pivot.z += dz;
+        d.hardpoints[Hardpoint::LowerFrontPivot].z += dz;
         let s = Linkage::new(&d)
             .unwrap()
             .bump_sweep(&SweepRange::paper_bump())
@@ -161,8 +161,7 @@ fn camber_and_kpi_ranges_follow_the_signs_of_the_papers_table_2() {
 #[test]
 fn a_spring_response_of_a_design_without_spring_is_an_error() {
     let mut d = paper();
-    d.hardpoints.spring_lower = None;
-    d.hardpoints.spring_upper = None;
+    d.hardpoints.remove_spring();
     let r = sensitivity(
         &d,
         &paper_variables(),

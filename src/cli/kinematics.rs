@@ -108,16 +108,10 @@ fn steer_rows(steer: &SteerSweep) -> Vec<Vec<String>> {
         .points
         .iter()
         .map(|p| {
-            [
-                p.rack_mm,
-                p.toe_right_deg,
-                p.toe_left_deg,
-                p.camber_right_deg,
-                p.camber_left_deg,
-            ]
-            .iter()
-            .map(|v| csv_number(Some(*v)))
-            .collect()
+            p.csv_values()
+                .iter()
+                .map(|v| csv_number(Some(*v)))
+                .collect()
         })
         .collect()
 }

@@ -1,19 +1,23 @@
 //! Design files (TOML, keys and units of CONVENTIONS §2): load, validate,
 //! save. Saving then loading gives back the identical [`Design`].
+//!
+//! Two stages: the file's grammar ([`RawDesign`], unknown keys rejected),
+//! then [`Design::try_from`] with the design's own checks
+//! ([`Design::validate`]); the loader adds the file name to the error.
 
+use std::fmt;
 use std::path::Path;
 
 use nalgebra::Vector3;
+use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::Deserialize;
 
-use crate::kinematics::{Axle, Design, Hardpoints, SpringArm, Wheel, HARDPOINT_KEYS};
+use crate::field::FieldError;
+use crate::kinematics::{Axle, Design, Hardpoint, Hardpoints, SpringArm, Wheel};
 
-use super::InputError;
+use super::{parse_toml, InputError, TomlSyntax};
 
-/// A design file that cannot be used, naming the file, the key or value,
-/// and what is expected.
-pub type DesignError = InputError;
-
+/// The grammar of a design file.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawDesign {
@@ -26,22 +30,10 @@ struct RawDesign {
     spring: Option<RawSpring>,
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawHardpoints {
-    lower_front_pivot: Vec<f64>,
-    lower_rear_pivot: Vec<f64>,
-    lower_ball_joint: Vec<f64>,
-    upper_front_pivot: Vec<f64>,
-    upper_rear_pivot: Vec<f64>,
-    upper_ball_joint: Vec<f64>,
-    tie_rod_outer: Vec<f64>,
-    tie_rod_inner: Vec<f64>,
-    wheel_center: Vec<f64>,
-    spindle_point: Vec<f64>,
-    spring_lower: Option<Vec<f64>>,
-    spring_upper: Option<Vec<f64>>,
-}
+/// `[hardpoints]`: one `[x, y, z]` per key of [`Hardpoint`]'s name table,
+/// by [`Hardpoint`] index; the required ones are present. Unknown keys are
+/// rejected (as by `deny_unknown_fields`), the table's keys expected.
+struct RawHardpoints([Option<Vec<f64>>; Hardpoint::COUNT]);
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -55,20 +47,79 @@ struct RawSpring {
     arm: String,
 }
 
-fn invalid(source: &str, key: &str, value: String, expected: &str) -> DesignError {
-    DesignError::Invalid {
-        file: source.to_string(),
-        key: key.to_string(),
-        value,
-        expected: expected.to_string(),
+/// A `[hardpoints]` key.
+struct HardpointKey(Hardpoint);
+
+impl<'de> Deserialize<'de> for HardpointKey {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct KeyVisitor;
+        impl Visitor<'_> for KeyVisitor {
+            type Value = HardpointKey;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("field identifier")
+            }
+            fn visit_str<E: de::Error>(self, key: &str) -> Result<HardpointKey, E> {
+                Hardpoint::from_name(key)
+                    .map(HardpointKey)
+                    .ok_or_else(|| E::unknown_field(key, &Hardpoint::NAMES))
+            }
+        }
+        deserializer.deserialize_identifier(KeyVisitor)
     }
 }
 
-fn point(source: &str, key: &str, v: &[f64]) -> Result<Vector3<f64>, DesignError> {
+impl<'de> Deserialize<'de> for RawHardpoints {
+    /// As a derived struct of the table's fields would: a table (or,
+    /// positionally, an array of all twelve) of points.
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct PointsVisitor;
+        impl<'de> Visitor<'de> for PointsVisitor {
+            type Value = RawHardpoints;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("struct RawHardpoints")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RawHardpoints, A::Error> {
+                let mut points: [Option<Vec<f64>>; Hardpoint::COUNT] = Default::default();
+                while let Some(HardpointKey(point)) = map.next_key()? {
+                    if points[point as usize].is_some() {
+                        return Err(de::Error::duplicate_field(point.name()));
+                    }
+                    points[point as usize] = Some(map.next_value()?);
+                }
+                match Hardpoint::ALL
+                    .into_iter()
+                    .find(|p| p.is_required() && points[*p as usize].is_none())
+                {
+                    Some(missing) => Err(de::Error::missing_field(missing.name())),
+                    None => Ok(RawHardpoints(points)),
+                }
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<RawHardpoints, A::Error> {
+                let mut points: [Option<Vec<f64>>; Hardpoint::COUNT] = Default::default();
+                for (i, slot) in points.iter_mut().enumerate() {
+                    *slot = match seq.next_element::<Option<Vec<f64>>>()? {
+                        Some(Some(v)) => Some(v),
+                        Some(None) if !Hardpoint::ALL[i].is_required() => None,
+                        _ => {
+                            return Err(de::Error::invalid_length(
+                                i,
+                                &"struct RawHardpoints with 12 elements",
+                            ))
+                        }
+                    };
+                }
+                Ok(RawHardpoints(points))
+            }
+        }
+        deserializer.deserialize_struct("RawHardpoints", &Hardpoint::NAMES, PointsVisitor)
+    }
+}
+
+/// A point from its `[x, y, z]`.
+fn point(key: Hardpoint, v: &[f64]) -> Result<Vector3<f64>, FieldError> {
     if v.len() != 3 || !v.iter().all(|c| c.is_finite()) {
-        return Err(invalid(
-            source,
-            &format!("hardpoints.{key}"),
+        return Err(FieldError::new(
+            format!("hardpoints.{key}"),
             format!("{v:?}"),
             "three finite numbers [x, y, z] in mm",
         ));
@@ -76,23 +127,71 @@ fn point(source: &str, key: &str, v: &[f64]) -> Result<Vector3<f64>, DesignError
     Ok(Vector3::new(v[0], v[1], v[2]))
 }
 
-/// The TOML error with its line and, where the line is `key = ...`, the key.
-fn parse_message(text: &str, e: &toml::de::Error) -> String {
+impl TryFrom<RawDesign> for Design {
+    type Error = FieldError;
+
+    /// The design of a file's grammar, checked by [`Design::validate`]
+    /// (its field error, without the design's name).
+    fn try_from(raw: RawDesign) -> Result<Design, FieldError> {
+        use Hardpoint::{SpringLower, SpringUpper};
+        let axle = Axle::from_name(&raw.axle).ok_or_else(|| {
+            FieldError::new("axle", format!("{:?}", raw.axle), "\"front\" or \"rear\"")
+        })?;
+        let mut points = [None; Hardpoint::COUNT];
+        for p in Hardpoint::ALL {
+            if let Some(v) = &raw.hardpoints.0[p as usize] {
+                points[p as usize] = Some(point(p, v)?);
+            }
+        }
+        // Present by the grammar (a missing one is a parse error).
+        let required = std::array::from_fn(|i| points[i].unwrap_or_default());
+        let hardpoints = Hardpoints::new(
+            required,
+            points[SpringLower as usize],
+            points[SpringUpper as usize],
+        );
+        let spring_arm = match &raw.spring {
+            None => SpringArm::Lower,
+            Some(sp) => {
+                let arm = format!("{:?}", sp.arm);
+                if hardpoints.get(SpringLower).is_none() || hardpoints.get(SpringUpper).is_none() {
+                    return Err(FieldError::new(
+                        "spring.arm",
+                        arm,
+                        format!("[spring] only together with hardpoints.{SpringLower} and hardpoints.{SpringUpper}"),
+                    ));
+                }
+                SpringArm::from_name(&sp.arm).ok_or_else(|| {
+                    FieldError::new(
+                        "spring.arm",
+                        arm,
+                        format!("\"lower\" or \"upper\" (the arm carrying {SpringLower})"),
+                    )
+                })?
+            }
+        };
+        let design = Design {
+            name: raw.name,
+            description: raw.description,
+            axle,
+            hardpoints,
+            wheel: Wheel {
+                loaded_radius_mm: raw.wheel.loaded_radius_mm,
+            },
+            spring_arm,
+        };
+        design.validate().map_err(|e| e.field)?;
+        Ok(design)
+    }
+}
+
+/// A TOML error of a design file: the parser's message, its line and,
+/// where the line is `key = ...`, the key, then what a design file holds.
+fn syntax_message(syntax: &TomlSyntax, e: &toml::de::Error) -> String {
     let mut msg = e.message().trim_end().to_string();
-    if let Some(span) = e.span() {
-        let start = span.start.min(text.len());
-        let bytes = text.as_bytes();
-        let line_no = bytes[..start].iter().filter(|b| **b == b'\n').count() + 1;
-        let line_start = bytes[..start]
-            .iter()
-            .rposition(|b| *b == b'\n')
-            .map_or(0, |i| i + 1);
-        let line = String::from_utf8_lossy(&bytes[line_start..])
-            .lines()
-            .next()
-            .unwrap_or("")
-            .to_string();
-        match line.split_once('=') {
+    if syntax.line > 0 {
+        let line_no = syntax.line;
+        match syntax.source_line.split_once('=') {
             Some((key, _)) if !key.trim().is_empty() && !key.trim().starts_with('[') => {
                 msg += &format!(" (line {line_no}, key `{}`)", key.trim());
             }
@@ -104,103 +203,18 @@ fn parse_message(text: &str, e: &toml::de::Error) -> String {
 
 /// Parses and validates a design from TOML text; `source_name` (usually
 /// the file name) prefixes every error message.
-pub fn parse_design(text: &str, source_name: &str) -> Result<Design, DesignError> {
-    let raw: RawDesign = toml::from_str(text).map_err(|e| DesignError::Parse {
+pub fn parse_design(text: &str, source_name: &str) -> Result<Design, InputError> {
+    let raw: RawDesign = parse_toml(text).map_err(|(syntax, e)| InputError::Parse {
         file: source_name.to_string(),
-        message: parse_message(text, &e),
+        message: syntax_message(&syntax, &e),
     })?;
-    let s = source_name;
-    let axle = Axle::from_name(&raw.axle).ok_or_else(|| {
-        invalid(
-            s,
-            "axle",
-            format!("{:?}", raw.axle),
-            "\"front\" or \"rear\"",
-        )
-    })?;
-    let h = &raw.hardpoints;
-    let required: [(&str, &Vec<f64>); 10] = [
-        (HARDPOINT_KEYS[0], &h.lower_front_pivot),
-        (HARDPOINT_KEYS[1], &h.lower_rear_pivot),
-        (HARDPOINT_KEYS[2], &h.lower_ball_joint),
-        (HARDPOINT_KEYS[3], &h.upper_front_pivot),
-        (HARDPOINT_KEYS[4], &h.upper_rear_pivot),
-        (HARDPOINT_KEYS[5], &h.upper_ball_joint),
-        (HARDPOINT_KEYS[6], &h.tie_rod_outer),
-        (HARDPOINT_KEYS[7], &h.tie_rod_inner),
-        (HARDPOINT_KEYS[8], &h.wheel_center),
-        (HARDPOINT_KEYS[9], &h.spindle_point),
-    ];
-    let mut pts = [Vector3::zeros(); 10];
-    for (i, (key, v)) in required.iter().enumerate() {
-        pts[i] = point(s, key, v)?;
-    }
-    let spring_lower = h
-        .spring_lower
-        .as_ref()
-        .map(|v| point(s, "spring_lower", v))
-        .transpose()?;
-    let spring_upper = h
-        .spring_upper
-        .as_ref()
-        .map(|v| point(s, "spring_upper", v))
-        .transpose()?;
-    let spring_arm = match &raw.spring {
-        None => SpringArm::Lower,
-        Some(sp) => {
-            if spring_lower.is_none() || spring_upper.is_none() {
-                return Err(invalid(
-                    s,
-                    "spring.arm",
-                    format!("{:?}", sp.arm),
-                    "[spring] only together with hardpoints.spring_lower and hardpoints.spring_upper",
-                ));
-            }
-            SpringArm::from_name(&sp.arm).ok_or_else(|| {
-                invalid(
-                    s,
-                    "spring.arm",
-                    format!("{:?}", sp.arm),
-                    "\"lower\" or \"upper\" (the arm carrying spring_lower)",
-                )
-            })?
-        }
-    };
-    let design = Design {
-        name: raw.name,
-        description: raw.description,
-        axle,
-        hardpoints: Hardpoints {
-            lower_front_pivot: pts[0],
-            lower_rear_pivot: pts[1],
-            lower_ball_joint: pts[2],
-            upper_front_pivot: pts[3],
-            upper_rear_pivot: pts[4],
-            upper_ball_joint: pts[5],
-            tie_rod_outer: pts[6],
-            tie_rod_inner: pts[7],
-            wheel_center: pts[8],
-            spindle_point: pts[9],
-            spring_lower,
-            spring_upper,
-        },
-        wheel: Wheel {
-            loaded_radius_mm: raw.wheel.loaded_radius_mm,
-        },
-        spring_arm,
-    };
-    design.validate().map_err(|e| e.with_source(s))?;
-    Ok(design)
+    Design::try_from(raw).map_err(|field| InputError::invalid(source_name, field))
 }
 
 /// Reads, parses and validates a design file.
-pub fn load_design(path: impl AsRef<Path>) -> Result<Design, DesignError> {
+pub fn load_design(path: impl AsRef<Path>) -> Result<Design, InputError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|e| DesignError::Read {
-        kind: "design",
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })?;
+    let text = std::fs::read_to_string(path).map_err(|e| InputError::read("design", path, e))?;
     parse_design(&text, &path.display().to_string())
 }
 
@@ -240,19 +254,14 @@ pub fn design_to_toml(design: &Design) -> String {
     ));
     out.push_str(&format!("axle = \"{}\"\n", design.axle.name()));
     out.push_str("\n[hardpoints]  # mm; x rearward, y outboard, z up\n");
-    let hp = &design.hardpoints;
-    for key in HARDPOINT_KEYS
-        .iter()
-        .chain(["spring_lower", "spring_upper"].iter())
-    {
-        if let Some(p) = hp.get(key) {
-            out.push_str(&format!(
-                "{key:<18}= [{}, {}, {}]\n",
-                toml_float(p.x),
-                toml_float(p.y),
-                toml_float(p.z)
-            ));
-        }
+    for (point, p) in design.hardpoints.iter() {
+        out.push_str(&format!(
+            "{:<18}= [{}, {}, {}]\n",
+            point.name(),
+            toml_float(p.x),
+            toml_float(p.y),
+            toml_float(p.z)
+        ));
     }
     out.push_str(&format!(
         "\n[wheel]\nloaded_radius_mm = {}\n",
@@ -280,11 +289,11 @@ mod tests {
         assert_eq!(d.axle, Axle::Front);
         // Table 1 with E/F x exchanged (CONVENTIONS §3).
         assert_eq!(
-            d.hardpoints.upper_ball_joint,
+            d.hardpoints[Hardpoint::UpperBallJoint],
             Vector3::new(7.8, 555.2, 99.5)
         );
         assert_eq!(
-            d.hardpoints.upper_rear_pivot,
+            d.hardpoints[Hardpoint::UpperRearPivot],
             Vector3::new(126.3, 261.5, 75.7)
         );
         assert_eq!(d.wheel.loaded_radius_mm, 300.0);
@@ -296,8 +305,8 @@ mod tests {
     fn round_trip_is_exact() {
         let mut d = parse_design(PAPER, "x").unwrap();
         // Awkward values: shortest round-trip formatting must keep every bit.
-        d.hardpoints.tie_rod_outer.y = 571.2 + 1.0 / 3.0;
-        d.hardpoints.lower_ball_joint.z = -1e-7;
+        d.hardpoints[Hardpoint::TieRodOuter].y = 571.2 + 1.0 / 3.0;
+        d.hardpoints[Hardpoint::LowerBallJoint].z = -1e-7;
         d.wheel.loaded_radius_mm = 300.0;
         d.description = "quote \" and backslash \\ and\nnewline".into();
         let text = design_to_toml(&d);
@@ -311,7 +320,10 @@ mod tests {
         let text = PAPER.replace("[0.0, 622.0, 0.0]", "[0, 622, 0]");
         assert_ne!(text, PAPER);
         let d = parse_design(&text, "x").unwrap();
-        assert_eq!(d.hardpoints.wheel_center, Vector3::new(0.0, 622.0, 0.0));
+        assert_eq!(
+            d.hardpoints[Hardpoint::WheelCenter],
+            Vector3::new(0.0, 622.0, 0.0)
+        );
     }
 
     #[test]
@@ -351,7 +363,7 @@ mod tests {
     #[test]
     fn coincident_pivots_are_rejected() {
         let mut d = parse_design(PAPER, "x").unwrap();
-        d.hardpoints.lower_rear_pivot = d.hardpoints.lower_front_pivot;
+        d.hardpoints[Hardpoint::LowerRearPivot] = d.hardpoints[Hardpoint::LowerFrontPivot];
         let e = d.validate().unwrap_err().to_string();
         assert!(
             e.contains("lower_rear_pivot") && e.contains("zero length"),

@@ -6,6 +6,8 @@ pub mod design;
 pub mod optimize;
 pub mod scenario;
 
+use crate::field::FieldError;
+
 /// An input file (a design, a study configuration) that cannot be used,
 /// naming the file, the key or value, and what is expected.
 #[derive(Debug, thiserror::Error)]
@@ -19,35 +21,29 @@ pub enum InputError {
     },
     #[error("{file}: {message}")]
     Parse { file: String, message: String },
-    #[error("{file}: key `{key}` = {value}: expected {expected}")]
-    Invalid {
-        file: String,
-        key: String,
-        value: String,
-        expected: String,
-    },
+    #[error("{file}: key `{}` = {}: expected {}", .field.key, .field.value, .field.expected)]
+    Invalid { file: String, field: FieldError },
 }
 
 impl InputError {
-    /// The same error attributed to `source` (e.g. a file name).
-    pub(crate) fn with_source(self, new_source: &str) -> InputError {
-        match self {
-            InputError::Invalid {
-                key,
-                value,
-                expected,
-                ..
-            } => InputError::Invalid {
-                file: new_source.to_string(),
-                key,
-                value,
-                expected,
-            },
-            InputError::Parse { message, .. } => InputError::Parse {
-                file: new_source.to_string(),
-                message,
-            },
-            other => other,
+    /// A value of `file` that cannot be used.
+    pub fn invalid(file: &str, field: FieldError) -> InputError {
+        InputError::Invalid {
+            file: file.to_string(),
+            field,
+        }
+    }
+
+    /// `path` cannot be read as a `kind` file.
+    pub(crate) fn read(
+        kind: &'static str,
+        path: &std::path::Path,
+        e: std::io::Error,
+    ) -> InputError {
+        InputError::Read {
+            kind,
+            path: path.display().to_string(),
+            message: e.to_string(),
         }
     }
 }
@@ -79,6 +75,8 @@ impl TomlSyntax {
 
 /// The one TOML entry point of every loader: parses `text` into `T` (a raw
 /// grammar struct, or `toml::Table`), locating a syntax error.
+// The error is large but cold: each file is parsed once.
+#[allow(clippy::result_large_err)]
 pub fn parse_toml<T: serde::de::DeserializeOwned>(
     text: &str,
 ) -> Result<T, (TomlSyntax, toml::de::Error)> {

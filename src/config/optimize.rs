@@ -7,18 +7,19 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use crate::field::FieldError;
 use crate::kinematics::SweepRange;
-use crate::optimize::config::{StudyConfig, VariableSpec, DEFAULT_BITS, DEFAULT_HALF_WIDTH_MM};
-use crate::optimize::encoding::MAX_BITS;
+use crate::optimize::config::{
+    DesignVariable, StudyConfig, VariableSpec, DEFAULT_BITS, DEFAULT_HALF_WIDTH_MM,
+};
+use crate::optimize::encoding::check_bits;
 use crate::optimize::objectives::{ObjectiveSpec, Response};
-use crate::optimize::settings::{Crossover, Method, Weighting};
+use crate::optimize::sensitivity::check_step;
+use crate::optimize::settings::{Crossover, Method, Settings, Weighting};
 
-use super::InputError;
+use super::{parse_toml, InputError};
 
-/// A configuration file that cannot be used, naming the file, the key or
-/// value, and what is expected.
-pub type ConfigError = InputError;
-
+/// The grammar of a study configuration file.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawConfig {
@@ -89,15 +90,30 @@ struct RawSensitivity {
 
 /// Reads and validates a study configuration file. Relative paths in
 /// `reference_designs` are taken relative to the file's folder.
-pub fn load_study_config(path: impl AsRef<Path>) -> Result<StudyConfig, ConfigError> {
+pub fn load_study_config(path: impl AsRef<Path>) -> Result<StudyConfig, InputError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Read {
-        kind: "configuration",
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })?;
+    let text =
+        std::fs::read_to_string(path).map_err(|e| InputError::read("configuration", path, e))?;
     let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
     parse_study_config(&text, &path.display().to_string(), &base)
+}
+
+/// Parses a configuration from TOML text; `file` names it in errors and
+/// `base_dir` resolves relative reference-design paths.
+pub fn parse_study_config(
+    text: &str,
+    file: &str,
+    base_dir: &Path,
+) -> Result<StudyConfig, InputError> {
+    // A TOML error on one line, as the scenario loader writes it: "not
+    // valid TOML at line L, column C (`<the line>`): <the message's first
+    // line>" (the toml crate's own text spans several lines with a caret).
+    let raw: RawConfig = parse_toml(text).map_err(|(syntax, _)| InputError::Parse {
+        file: file.to_string(),
+        message: format!("not valid TOML{}: {}", syntax.at(), syntax.message),
+    })?;
+    raw.into_study_config(base_dir)
+        .map_err(|field| InputError::invalid(file, field))
 }
 
 fn response_names() -> String {
@@ -108,395 +124,296 @@ fn response_names() -> String {
         .join(", ")
 }
 
-/// Parses a configuration from TOML text; `file` names it in errors and
-/// `base_dir` resolves relative reference-design paths.
-pub fn parse_study_config(
-    text: &str,
-    file: &str,
-    base_dir: &Path,
-) -> Result<StudyConfig, ConfigError> {
-    let raw: RawConfig = toml::from_str(text).map_err(|e| ConfigError::Parse {
-        file: file.to_string(),
-        message: one_line_toml_error(text, &e),
-    })?;
-    let invalid = |key: String, value: String, expected: String| ConfigError::Invalid {
-        file: file.to_string(),
-        key,
-        value,
-        expected,
-    };
-    let mut c = StudyConfig::paper();
+/// A domain check's error with the value as the file gave it (an integer
+/// the domain type cannot hold is checked as 0).
+fn as_written(raw: i64) -> impl FnOnce(FieldError) -> FieldError {
+    move |e| FieldError {
+        value: raw.to_string(),
+        ..e
+    }
+}
 
-    if let Some(m) = raw.method {
-        c.settings.method = Method::from_name(&m).ok_or_else(|| {
-            invalid(
-                "method".into(),
-                format!("\"{m}\""),
-                "\"ga\" or \"nsga2\"".into(),
-            )
-        })?;
-    }
-    if let Some(s) = raw.seed {
-        c.settings.seed = u64::try_from(s)
-            .map_err(|_| invalid("seed".into(), s.to_string(), "an integer >= 0".into()))?;
-    }
-    if let Some(p) = raw.pick {
-        c.pick = Some(
-            usize::try_from(p)
-                .map_err(|_| invalid("pick".into(), p.to_string(), "an index >= 0".into()))?,
-        );
-    }
-    if let Some(refs) = raw.reference_designs {
-        c.reference_designs = refs
-            .into_iter()
-            .map(|r| {
-                let p = PathBuf::from(&r);
-                if p.is_absolute() {
-                    p
-                } else {
-                    base_dir.join(p)
+impl RawConfig {
+    /// The study of the file's keys over [`StudyConfig::paper`]; each value
+    /// is checked by the type it sets, in the file's order. `base_dir`
+    /// resolves relative reference-design paths.
+    fn into_study_config(self, base_dir: &Path) -> Result<StudyConfig, FieldError> {
+        let mut c = StudyConfig::paper();
+        if let Some(m) = self.method {
+            c.settings.method = Method::from_name(&m).ok_or_else(|| {
+                FieldError::new("method", format!("\"{m}\""), "\"ga\" or \"nsga2\"")
+            })?;
+        }
+        if let Some(s) = self.seed {
+            c.settings.seed = u64::try_from(s)
+                .map_err(|_| FieldError::new("seed", s.to_string(), "an integer >= 0"))?;
+        }
+        if let Some(p) = self.pick {
+            c.pick = Some(
+                usize::try_from(p)
+                    .map_err(|_| FieldError::new("pick", p.to_string(), "an index >= 0"))?,
+            );
+        }
+        if let Some(refs) = self.reference_designs {
+            c.reference_designs = refs
+                .into_iter()
+                .map(|r| {
+                    let p = PathBuf::from(&r);
+                    if p.is_absolute() {
+                        p
+                    } else {
+                        base_dir.join(p)
+                    }
+                })
+                .collect();
+        }
+        if let Some(sw) = self.sweep {
+            for (key, text, slot) in [
+                ("sweep.bump", sw.bump, &mut c.bump),
+                ("sweep.steer", sw.steer, &mut c.steer),
+            ] {
+                if let Some(t) = text {
+                    *slot = t.parse::<SweepRange>().map_err(|e| {
+                        FieldError::new(
+                            key,
+                            format!("\"{t}\""),
+                            format!("MIN:MAX:STEP in mm ({e})"),
+                        )
+                    })?;
                 }
-            })
-            .collect();
+            }
+        }
+        if let Some(ga) = self.ga {
+            ga.apply(&mut c.settings).map_err(|e| e.within("ga"))?;
+        }
+        let (mut bits, mut half_width) = (DEFAULT_BITS, DEFAULT_HALF_WIDTH_MM);
+        if let Some(e) = self.encoding {
+            if let Some(b) = e.bits {
+                bits = checked_bits(b).map_err(|e| e.within("encoding"))?;
+            }
+            if let Some(h) = e.half_width_mm {
+                half_width = VariableSpec::check_half_width(h).map_err(|e| e.within("encoding"))?;
+            }
+        }
+        c.variables = match self.variables {
+            None => c
+                .variables
+                .into_iter()
+                .map(|v| VariableSpec {
+                    bits,
+                    half_width_mm: half_width,
+                    ..v
+                })
+                .collect(),
+            Some(list) => variables(list, bits, half_width)?,
+        };
+        if let Some(list) = self.objectives {
+            c.objectives = objectives(list)?;
+        }
+        c.settings.objective_weights = c.objectives.iter().map(|o| o.weight).collect();
+        if let Some(s) = self.sensitivity {
+            if let Some(h) = s.step_mm {
+                c.sensitivity_step_mm = check_step(h).map_err(|e| e.within("sensitivity"))?;
+            }
+            if let Some(list) = s.responses {
+                if list.is_empty() {
+                    return Err(FieldError::new(
+                        "sensitivity.responses",
+                        "[]",
+                        "at least one response",
+                    ));
+                }
+                c.sensitivity_responses = list
+                    .iter()
+                    .enumerate()
+                    .map(|(i, n)| {
+                        Response::from_name(n).ok_or_else(|| {
+                            FieldError::new(
+                                format!("sensitivity.responses[{i}]"),
+                                format!("\"{n}\""),
+                                format!("one of {}", response_names()),
+                            )
+                        })
+                    })
+                    .collect::<Result<_, _>>()?;
+            }
+        }
+        // The engine's own checks (probabilities, ...), under the file's key names.
+        c.settings
+            .validate(c.objectives.len())
+            .map_err(|e| FieldError {
+                key: e
+                    .key
+                    .split(" x ")
+                    .map(|k| format!("ga.{k}"))
+                    .collect::<Vec<_>>()
+                    .join(" x "),
+                ..e
+            })?;
+        Ok(c)
     }
-    if let Some(sw) = raw.sweep {
-        for (key, text, slot) in [
-            ("sweep.bump", sw.bump, &mut c.bump),
-            ("sweep.steer", sw.steer, &mut c.steer),
-        ] {
-            if let Some(t) = text {
-                *slot = t.parse::<SweepRange>().map_err(|e| {
-                    invalid(
-                        key.into(),
-                        format!("\"{t}\""),
-                        format!("MIN:MAX:STEP in mm ({e})"),
-                    )
-                })?;
-            }
+}
+
+/// A bit count as written (`bits` key).
+fn checked_bits(b: i64) -> Result<u32, FieldError> {
+    check_bits(u32::try_from(b).unwrap_or(0)).map_err(as_written(b))
+}
+
+impl RawGa {
+    /// Sets the `[ga]` keys given, each checked by [`Settings`] (the
+    /// probabilities, and the evaluation count, by [`Settings::validate`]
+    /// once the whole file is read).
+    fn apply(self, s: &mut Settings) -> Result<(), FieldError> {
+        if let Some(p) = self.population {
+            s.population = Settings::check_population(usize::try_from(p).unwrap_or(0))
+                .map_err(as_written(p))?;
         }
-    }
-    if let Some(ga) = raw.ga {
-        let s = &mut c.settings;
-        if let Some(p) = ga.population {
-            s.population = usize::try_from(p).unwrap_or(0);
-            if p < 2 {
-                return Err(invalid(
-                    "ga.population".into(),
-                    p.to_string(),
-                    "an integer >= 2".into(),
-                ));
-            }
+        if let Some(g) = self.generations {
+            s.generations = Settings::check_generations(usize::try_from(g).unwrap_or(0))
+                .map_err(as_written(g))?;
         }
-        if let Some(g) = ga.generations {
-            if g < 1 {
-                return Err(invalid(
-                    "ga.generations".into(),
-                    g.to_string(),
-                    "an integer >= 1".into(),
-                ));
-            }
-            s.generations = g as usize;
-        }
-        if let Some(x) = ga.crossover {
+        if let Some(x) = self.crossover {
             s.crossover = Crossover::from_name(&x).ok_or_else(|| {
-                invalid(
-                    "ga.crossover".into(),
+                FieldError::new(
+                    "crossover",
                     format!("\"{x}\""),
-                    "\"single-point\", \"two-point\" or \"uniform\"".into(),
+                    "\"single-point\", \"two-point\" or \"uniform\"",
                 )
             })?;
         }
-        if let Some(p) = ga.crossover_probability {
+        if let Some(p) = self.crossover_probability {
             s.crossover_probability = p;
         }
-        if let Some(p) = ga.mutation_probability {
+        if let Some(p) = self.mutation_probability {
             s.mutation_probability = p;
         }
-        if let Some(t) = ga.tournament_size {
-            if t < 1 {
-                return Err(invalid(
-                    "ga.tournament_size".into(),
-                    t.to_string(),
-                    "an integer >= 1".into(),
-                ));
-            }
-            s.tournament_size = t as usize;
+        if let Some(t) = self.tournament_size {
+            s.tournament_size = Settings::check_tournament_size(usize::try_from(t).unwrap_or(0))
+                .map_err(as_written(t))?;
         }
-        if let Some(v) = ga.convergence_tolerance {
-            s.convergence_tolerance = match v {
-                toml::Value::Boolean(false) => None,
-                toml::Value::Float(t) if t.is_finite() && t >= 0.0 => Some(t),
-                toml::Value::Integer(t) if t >= 0 => Some(t as f64),
-                other => {
-                    return Err(invalid(
-                        "ga.convergence_tolerance".into(),
-                        other.to_string(),
-                        "a fraction >= 0 (0.04 = 4 %) or false (no convergence stop)".into(),
+        if let Some(v) = self.convergence_tolerance {
+            let tolerance = match v {
+                toml::Value::Boolean(false) => Some(None),
+                toml::Value::Float(t) => Some(Some(t)),
+                toml::Value::Integer(t) => Some(Some(t as f64)),
+                _ => None,
+            };
+            s.convergence_tolerance = match tolerance {
+                Some(None) => None,
+                Some(Some(t)) if Settings::check_convergence_tolerance(t).is_ok() => Some(t),
+                _ => {
+                    return Err(FieldError::new(
+                        "convergence_tolerance",
+                        v.to_string(),
+                        "a fraction >= 0 (0.04 = 4 %) or false (no convergence stop)",
                     ))
                 }
             };
         }
-        if let Some(w) = ga.weighting {
+        if let Some(w) = self.weighting {
             s.weighting = Weighting::from_name(&w).ok_or_else(|| {
-                invalid(
-                    "ga.weighting".into(),
-                    format!("\"{w}\""),
-                    "\"random\" or \"fixed\"".into(),
-                )
+                FieldError::new("weighting", format!("\"{w}\""), "\"random\" or \"fixed\"")
             })?;
         }
-    }
-    let (mut bits, mut half_width) = (DEFAULT_BITS, DEFAULT_HALF_WIDTH_MM);
-    if let Some(e) = raw.encoding {
-        if let Some(b) = e.bits {
-            bits = check_bits("encoding.bits", b).map_err(|(k, v, x)| invalid(k, v, x))?;
-        }
-        if let Some(h) = e.half_width_mm {
-            half_width = check_half_width("encoding.half_width_mm", h)
-                .map_err(|(k, v, x)| invalid(k, v, x))?;
-        }
-    }
-    let variables = raw.variables;
-    c.variables = match variables {
-        None => c
-            .variables
-            .into_iter()
-            .map(|v| VariableSpec {
-                bits,
-                half_width_mm: half_width,
-                ..v
-            })
-            .collect(),
-        Some(list) => {
-            if list.is_empty() {
-                return Err(invalid(
-                    "variables".into(),
-                    "[]".into(),
-                    "at least one variable".into(),
-                ));
-            }
-            let mut out: Vec<VariableSpec> = Vec::with_capacity(list.len());
-            for (i, rv) in list.into_iter().enumerate() {
-                let key = |k: &str| format!("variables[{i}].{k}");
-                let (point, axis) = VariableSpec::parse_name(&rv.name)
-                    .map_err(|why| invalid(key("name"), format!("\"{}\"", rv.name), why))?;
-                let mut v = VariableSpec::new(&point, axis);
-                v.bits = match rv.bits {
-                    Some(b) => check_bits(&key("bits"), b).map_err(|(k, v, x)| invalid(k, v, x))?,
-                    None => bits,
-                };
-                v.half_width_mm = match rv.half_width_mm {
-                    Some(h) => check_half_width(&key("half_width_mm"), h)
-                        .map_err(|(k, v, x)| invalid(k, v, x))?,
-                    None => half_width,
-                };
-                for (k, val) in [("min_mm", rv.min_mm), ("max_mm", rv.max_mm)] {
-                    if let Some(x) = val {
-                        if !x.is_finite() {
-                            return Err(invalid(
-                                key(k),
-                                x.to_string(),
-                                "a finite number (mm)".into(),
-                            ));
-                        }
-                    }
-                }
-                if let (Some(lo), Some(hi)) = (rv.min_mm, rv.max_mm) {
-                    if lo >= hi {
-                        return Err(invalid(
-                            key("min_mm"),
-                            format!("{lo} (max_mm = {hi})"),
-                            "min_mm < max_mm".into(),
-                        ));
-                    }
-                }
-                if rv.half_width_mm.is_some() && (rv.min_mm.is_some() || rv.max_mm.is_some()) {
-                    return Err(invalid(
-                        key("half_width_mm"),
-                        format!(
-                            "{} with min_mm/max_mm for \"{}\"",
-                            rv.half_width_mm.unwrap_or_default(),
-                            rv.name
-                        ),
-                        "either half_width_mm (bounds around the design value) or min_mm/max_mm (absolute bounds), not both".into(),
-                    ));
-                }
-                v.min_mm = rv.min_mm;
-                v.max_mm = rv.max_mm;
-                if out.iter().any(|o| o.name() == v.name()) {
-                    return Err(invalid(
-                        key("name"),
-                        format!("\"{}\"", rv.name),
-                        "each variable at most once".into(),
-                    ));
-                }
-                out.push(v);
-            }
-            out
-        }
-    };
-    if let Some(list) = raw.objectives {
-        if list.is_empty() {
-            return Err(invalid(
-                "objectives".into(),
-                "[]".into(),
-                "at least one objective".into(),
-            ));
-        }
-        let mut out: Vec<ObjectiveSpec> = Vec::with_capacity(list.len());
-        for (i, ro) in list.into_iter().enumerate() {
-            let key = |k: &str| format!("objectives[{i}].{k}");
-            let response = Response::from_name(&ro.name).ok_or_else(|| {
-                invalid(
-                    key("name"),
-                    format!("\"{}\"", ro.name),
-                    format!("one of {}", response_names()),
-                )
-            })?;
-            let mut o = ObjectiveSpec::new(response);
-            if let Some(w) = ro.weight {
-                if !(w.is_finite() && w > 0.0) {
-                    return Err(invalid(
-                        key("weight"),
-                        w.to_string(),
-                        "a finite number > 0".into(),
-                    ));
-                }
-                o.weight = w;
-            }
-            if let Some(t) = ro.target {
-                if !t.is_finite() {
-                    return Err(invalid(
-                        key("target"),
-                        t.to_string(),
-                        "a finite number".into(),
-                    ));
-                }
-                o.target = Some(t);
-            }
-            if let Some(f) = ro.normalizer_floor {
-                if !(f.is_finite() && f > 0.0) {
-                    return Err(invalid(
-                        key("normalizer_floor"),
-                        f.to_string(),
-                        "a finite number > 0".into(),
-                    ));
-                }
-                o.normalizer_floor = f;
-            }
-            if out.iter().any(|p| p.response == o.response) {
-                return Err(invalid(
-                    key("name"),
-                    format!("\"{}\"", ro.name),
-                    "each objective at most once".into(),
-                ));
-            }
-            out.push(o);
-        }
-        c.objectives = out;
-    }
-    c.settings.objective_weights = c.objectives.iter().map(|o| o.weight).collect();
-    if let Some(s) = raw.sensitivity {
-        if let Some(h) = s.step_mm {
-            if !(h.is_finite() && h > 0.0) {
-                return Err(invalid(
-                    "sensitivity.step_mm".into(),
-                    h.to_string(),
-                    "a step > 0 mm".into(),
-                ));
-            }
-            c.sensitivity_step_mm = h;
-        }
-        if let Some(list) = s.responses {
-            if list.is_empty() {
-                return Err(invalid(
-                    "sensitivity.responses".into(),
-                    "[]".into(),
-                    "at least one response".into(),
-                ));
-            }
-            c.sensitivity_responses = list
-                .iter()
-                .enumerate()
-                .map(|(i, n)| {
-                    Response::from_name(n).ok_or_else(|| {
-                        invalid(
-                            format!("sensitivity.responses[{i}]"),
-                            format!("\"{n}\""),
-                            format!("one of {}", response_names()),
-                        )
-                    })
-                })
-                .collect::<Result<_, _>>()?;
-        }
-    }
-    // The engine's own checks (probabilities, ...), under the file's key names.
-    c.settings.validate(c.objectives.len()).map_err(|e| {
-        invalid(
-            e.key
-                .split(" x ")
-                .map(|k| format!("ga.{k}"))
-                .collect::<Vec<_>>()
-                .join(" x "),
-            e.value,
-            e.expected,
-        )
-    })?;
-    Ok(c)
-}
-
-/// A TOML error on one line, as the scenario loader writes it: "not valid
-/// TOML at line L, column C (`<the line, trimmed>`): <the message's first
-/// line>" (the toml crate's own text spans several lines with a caret).
-fn one_line_toml_error(text: &str, e: &toml::de::Error) -> String {
-    let at = e
-        .span()
-        .map(|span| {
-            let mut start = span.start.min(text.len());
-            while !text.is_char_boundary(start) {
-                start -= 1;
-            }
-            let before = &text[..start];
-            let line = before.matches('\n').count() + 1;
-            let column = before[before.rfind('\n').map_or(0, |i| i + 1)..]
-                .chars()
-                .count()
-                + 1;
-            let source = text.lines().nth(line - 1).unwrap_or("").trim();
-            format!(" at line {line}, column {column} (`{source}`)")
-        })
-        .unwrap_or_default();
-    let message = e.message().trim().lines().next().unwrap_or("").trim();
-    format!("not valid TOML{at}: {message}")
-}
-
-type KeyError = (String, String, String);
-
-fn check_bits(key: &str, b: i64) -> Result<u32, KeyError> {
-    if (1..=MAX_BITS as i64).contains(&b) {
-        Ok(b as u32)
-    } else {
-        Err((
-            key.to_string(),
-            b.to_string(),
-            format!("an integer in 1..={MAX_BITS}"),
-        ))
+        Ok(())
     }
 }
 
-fn check_half_width(key: &str, h: f64) -> Result<f64, KeyError> {
-    if h.is_finite() && h > 0.0 {
-        Ok(h)
-    } else {
-        Err((key.to_string(), h.to_string(), "a half-width > 0 mm".into()))
+/// The `[[variables]]`: each name resolved once to its point and axis,
+/// `bits` and `half_width` the defaults of those that give none.
+fn variables(
+    list: Vec<RawVariable>,
+    bits: u32,
+    half_width: f64,
+) -> Result<Vec<VariableSpec>, FieldError> {
+    if list.is_empty() {
+        return Err(FieldError::new("variables", "[]", "at least one variable"));
     }
+    let mut out: Vec<VariableSpec> = Vec::with_capacity(list.len());
+    for (i, rv) in list.into_iter().enumerate() {
+        let table = format!("variables[{i}]");
+        let variable = DesignVariable::from_name(&rv.name).map_err(|why| {
+            FieldError::new("name", format!("\"{}\"", rv.name), why).within(&table)
+        })?;
+        let v = VariableSpec {
+            variable,
+            bits: match rv.bits {
+                Some(b) => checked_bits(b).map_err(|e| e.within(&table))?,
+                None => bits,
+            },
+            half_width_mm: rv.half_width_mm.unwrap_or(half_width),
+            min_mm: rv.min_mm,
+            max_mm: rv.max_mm,
+        };
+        v.validate().map_err(|e| e.within(&table))?;
+        if rv.half_width_mm.is_some() && (rv.min_mm.is_some() || rv.max_mm.is_some()) {
+            return Err(FieldError::new(
+                "half_width_mm",
+                format!(
+                    "{} with min_mm/max_mm for \"{}\"",
+                    rv.half_width_mm.unwrap_or_default(),
+                    rv.name
+                ),
+                "either half_width_mm (bounds around the design value) or min_mm/max_mm (absolute bounds), not both",
+            )
+            .within(&table));
+        }
+        if out.iter().any(|o| o.variable == v.variable) {
+            return Err(FieldError::new(
+                "name",
+                format!("\"{}\"", rv.name),
+                "each variable at most once",
+            )
+            .within(&table));
+        }
+        out.push(v);
+    }
+    Ok(out)
+}
+
+/// The `[[objectives]]`.
+fn objectives(list: Vec<RawObjective>) -> Result<Vec<ObjectiveSpec>, FieldError> {
+    if list.is_empty() {
+        return Err(FieldError::new(
+            "objectives",
+            "[]",
+            "at least one objective",
+        ));
+    }
+    let mut out: Vec<ObjectiveSpec> = Vec::with_capacity(list.len());
+    for (i, ro) in list.into_iter().enumerate() {
+        let table = format!("objectives[{i}]");
+        let response = Response::from_name(&ro.name).ok_or_else(|| {
+            FieldError::new(
+                "name",
+                format!("\"{}\"", ro.name),
+                format!("one of {}", response_names()),
+            )
+            .within(&table)
+        })?;
+        let mut o = ObjectiveSpec::new(response);
+        o.weight = ro.weight.unwrap_or(o.weight);
+        o.target = ro.target;
+        o.normalizer_floor = ro.normalizer_floor.unwrap_or(o.normalizer_floor);
+        o.validate().map_err(|e| e.within(&table))?;
+        if out.iter().any(|p| p.response == o.response) {
+            return Err(FieldError::new(
+                "name",
+                format!("\"{}\"", ro.name),
+                "each objective at most once",
+            )
+            .within(&table));
+        }
+        out.push(o);
+    }
+    Ok(out)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn parse(text: &str) -> Result<StudyConfig, ConfigError> {
+    fn parse(text: &str) -> Result<StudyConfig, InputError> {
         parse_study_config(text, "test.toml", Path::new("cfg"))
     }
 

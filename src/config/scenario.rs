@@ -41,7 +41,8 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::config::design::{load_design, DesignError};
+use crate::config::design::load_design;
+use crate::config::InputError;
 use crate::road::{RoadError, RoadSpec};
 use crate::simulate;
 pub use crate::simulate::setup::{
@@ -85,7 +86,7 @@ pub enum ScenarioError {
         file: String,
         key: String,
         value: String,
-        design_error: Box<DesignError>,
+        design_error: Box<InputError>,
     },
 }
 

@@ -5,27 +5,12 @@
 // `!(x > limit)` is deliberate: a NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use std::ops::{Index, IndexMut};
+
 use nalgebra::Vector3;
 
-use crate::config::design::DesignError;
-
-/// The required hardpoints, by design-file key (paper letters A, C, B, D,
-/// F, E, G, I, H, J).
-pub const HARDPOINT_KEYS: [&str; 10] = [
-    "lower_front_pivot",
-    "lower_rear_pivot",
-    "lower_ball_joint",
-    "upper_front_pivot",
-    "upper_rear_pivot",
-    "upper_ball_joint",
-    "tie_rod_outer",
-    "tie_rod_inner",
-    "wheel_center",
-    "spindle_point",
-];
-
-/// The optional spring hardpoints (both or neither).
-pub const SPRING_KEYS: [&str; 2] = ["spring_lower", "spring_upper"];
+use super::hardpoint::{Axis, Hardpoint};
+use crate::field::FieldError;
 
 /// Distances below this (mm) count as coincident points.
 pub const COINCIDENT_MM: f64 = 1e-3;
@@ -55,7 +40,7 @@ impl Axle {
     }
 }
 
-/// The arm that carries `spring_lower`.
+/// The arm that carries the spring's lower end.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SpringArm {
     Lower,
@@ -80,91 +65,105 @@ impl SpringArm {
 }
 
 /// The hardpoints of a front-right corner, mm, x rearward, y outboard,
-/// z up (CONVENTIONS §1-2). Field names are the design-file keys.
-#[derive(Debug, Clone, PartialEq)]
+/// z up (CONVENTIONS §1-2), indexed by [`Hardpoint`]:
+/// `hardpoints[Hardpoint::UpperBallJoint]`. The required points are always
+/// there; the spring ends may be absent ([`Hardpoints::get`] says so;
+/// indexing an absent one panics, as indexing a map by a missing key).
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hardpoints {
-    /// A, body.
-    pub lower_front_pivot: Vector3<f64>,
-    /// C, body.
-    pub lower_rear_pivot: Vector3<f64>,
-    /// B, lower arm / upright.
-    pub lower_ball_joint: Vector3<f64>,
-    /// D, body.
-    pub upper_front_pivot: Vector3<f64>,
-    /// F, body.
-    pub upper_rear_pivot: Vector3<f64>,
-    /// E, upper arm / upright.
-    pub upper_ball_joint: Vector3<f64>,
-    /// G, upright.
-    pub tie_rod_outer: Vector3<f64>,
-    /// I, rack (front) or body (rear toe link).
-    pub tie_rod_inner: Vector3<f64>,
-    /// H, upright.
-    pub wheel_center: Vector3<f64>,
-    /// J, upright: an inboard point on the spin axis (H - J gives s).
-    pub spindle_point: Vector3<f64>,
-    /// Spring (coil-over) end on the arm named by [`Design::spring_arm`].
-    pub spring_lower: Option<Vector3<f64>>,
-    /// Spring end on the body.
-    pub spring_upper: Option<Vector3<f64>>,
+    /// A..J, in [`Hardpoint`] order.
+    required: [Vector3<f64>; Hardpoint::REQUIRED_COUNT],
+    /// The spring ends, lower (on the arm named by [`Design::spring_arm`])
+    /// then upper (on the body).
+    spring: [Option<Vector3<f64>>; Hardpoint::COUNT - Hardpoint::REQUIRED_COUNT],
 }
 
 impl Hardpoints {
-    /// The point named by a design-file key (required or spring key);
-    /// `None` for an unknown key or an absent spring point.
-    pub fn get(&self, key: &str) -> Option<&Vector3<f64>> {
-        Some(match key {
-            "lower_front_pivot" => &self.lower_front_pivot,
-            "lower_rear_pivot" => &self.lower_rear_pivot,
-            "lower_ball_joint" => &self.lower_ball_joint,
-            "upper_front_pivot" => &self.upper_front_pivot,
-            "upper_rear_pivot" => &self.upper_rear_pivot,
-            "upper_ball_joint" => &self.upper_ball_joint,
-            "tie_rod_outer" => &self.tie_rod_outer,
-            "tie_rod_inner" => &self.tie_rod_inner,
-            "wheel_center" => &self.wheel_center,
-            "spindle_point" => &self.spindle_point,
-            "spring_lower" => return self.spring_lower.as_ref(),
-            "spring_upper" => return self.spring_upper.as_ref(),
-            _ => return None,
-        })
+    /// The required points in [`Hardpoint::ALL`] order and the optional
+    /// spring ends.
+    pub fn new(
+        required: [Vector3<f64>; Hardpoint::REQUIRED_COUNT],
+        spring_lower: Option<Vector3<f64>>,
+        spring_upper: Option<Vector3<f64>>,
+    ) -> Hardpoints {
+        Hardpoints {
+            required,
+            spring: [spring_lower, spring_upper],
+        }
     }
 
-    /// Mutable access by design-file key, as [`Hardpoints::get`].
-    pub fn get_mut(&mut self, key: &str) -> Option<&mut Vector3<f64>> {
-        Some(match key {
-            "lower_front_pivot" => &mut self.lower_front_pivot,
-            "lower_rear_pivot" => &mut self.lower_rear_pivot,
-            "lower_ball_joint" => &mut self.lower_ball_joint,
-            "upper_front_pivot" => &mut self.upper_front_pivot,
-            "upper_rear_pivot" => &mut self.upper_rear_pivot,
-            "upper_ball_joint" => &mut self.upper_ball_joint,
-            "tie_rod_outer" => &mut self.tie_rod_outer,
-            "tie_rod_inner" => &mut self.tie_rod_inner,
-            "wheel_center" => &mut self.wheel_center,
-            "spindle_point" => &mut self.spindle_point,
-            "spring_lower" => return self.spring_lower.as_mut(),
-            "spring_upper" => return self.spring_upper.as_mut(),
-            _ => return None,
-        })
+    /// The point, or `None` for an absent spring end.
+    pub fn get(&self, point: Hardpoint) -> Option<&Vector3<f64>> {
+        let i = point as usize;
+        match i.checked_sub(Hardpoint::REQUIRED_COUNT) {
+            None => Some(&self.required[i]),
+            Some(s) => self.spring[s].as_ref(),
+        }
+    }
+
+    /// Mutable access, as [`Hardpoints::get`].
+    pub fn get_mut(&mut self, point: Hardpoint) -> Option<&mut Vector3<f64>> {
+        let i = point as usize;
+        match i.checked_sub(Hardpoint::REQUIRED_COUNT) {
+            None => Some(&mut self.required[i]),
+            Some(s) => self.spring[s].as_mut(),
+        }
+    }
+
+    /// Sets a point (a spring end is present afterwards).
+    pub fn set(&mut self, point: Hardpoint, position: Vector3<f64>) {
+        let i = point as usize;
+        match i.checked_sub(Hardpoint::REQUIRED_COUNT) {
+            None => self.required[i] = position,
+            Some(s) => self.spring[s] = Some(position),
+        }
+    }
+
+    /// Removes both spring ends (a design without a spring).
+    pub fn remove_spring(&mut self) {
+        self.spring = [None, None];
+    }
+
+    /// One coordinate of a point, or `None` for an absent spring end.
+    pub fn coordinate(&self, point: Hardpoint, axis: Axis) -> Option<f64> {
+        self.get(point).map(|p| p[axis.index()])
+    }
+
+    /// The points present, in [`Hardpoint::ALL`] order.
+    pub fn iter(&self) -> impl Iterator<Item = (Hardpoint, &Vector3<f64>)> {
+        Hardpoint::ALL
+            .into_iter()
+            .filter_map(|p| self.get(p).map(|v| (p, v)))
     }
 
     /// The mirror image (y -> -y), e.g. the front-left corner.
     pub fn mirrored(&self) -> Hardpoints {
-        let m = |v: &Vector3<f64>| Vector3::new(v.x, -v.y, v.z);
+        let m = |v: Vector3<f64>| Vector3::new(v.x, -v.y, v.z);
         Hardpoints {
-            lower_front_pivot: m(&self.lower_front_pivot),
-            lower_rear_pivot: m(&self.lower_rear_pivot),
-            lower_ball_joint: m(&self.lower_ball_joint),
-            upper_front_pivot: m(&self.upper_front_pivot),
-            upper_rear_pivot: m(&self.upper_rear_pivot),
-            upper_ball_joint: m(&self.upper_ball_joint),
-            tie_rod_outer: m(&self.tie_rod_outer),
-            tie_rod_inner: m(&self.tie_rod_inner),
-            wheel_center: m(&self.wheel_center),
-            spindle_point: m(&self.spindle_point),
-            spring_lower: self.spring_lower.as_ref().map(m),
-            spring_upper: self.spring_upper.as_ref().map(m),
+            required: self.required.map(m),
+            spring: self.spring.map(|s| s.map(m)),
+        }
+    }
+}
+
+impl Index<Hardpoint> for Hardpoints {
+    type Output = Vector3<f64>;
+
+    /// Panics for an absent spring end (use [`Hardpoints::get`] there).
+    fn index(&self, point: Hardpoint) -> &Vector3<f64> {
+        match self.get(point) {
+            Some(p) => p,
+            None => panic!("the design has no {point}"),
+        }
+    }
+}
+
+impl IndexMut<Hardpoint> for Hardpoints {
+    /// Panics for an absent spring end (use [`Hardpoints::get_mut`] there).
+    fn index_mut(&mut self, point: Hardpoint) -> &mut Vector3<f64> {
+        match self.get_mut(point) {
+            Some(p) => p,
+            None => panic!("the design has no {point}"),
         }
     }
 }
@@ -185,9 +184,19 @@ pub struct Design {
     pub axle: Axle,
     pub hardpoints: Hardpoints,
     pub wheel: Wheel,
-    /// The arm carrying `spring_lower`; meaningful only when the spring
-    /// points are given.
+    /// The arm carrying the spring's lower end; meaningful only when the
+    /// spring points are given.
     pub spring_arm: SpringArm,
+}
+
+/// A design that fails [`Design::validate`]: the design's name and the
+/// offending field (key, value, expectation). A file loader reports the
+/// field under the file's name instead.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("design '{design}': key `{}` = {}: expected {}", .field.key, .field.value, .field.expected)]
+pub struct DesignError {
+    pub design: String,
+    pub field: FieldError,
 }
 
 /// Distance from `p` to the line through `a` and `b` (|b - a| > 0).
@@ -207,17 +216,17 @@ impl Design {
     /// their arms' pivot axes, a steerable upright, an outboard spin axis
     /// and the kingpin's upper end above its lower end.
     ///
-    /// The error names the offending key and value and what is expected;
-    /// its `source` is the design's name (the file loader puts the file
-    /// name there).
+    /// The error names the design, the offending key and value and what is
+    /// expected.
     pub fn validate(&self) -> Result<(), DesignError> {
-        let source = format!("design '{}'", self.name);
-        let invalid = |key: &str, value: String, expected: &str| DesignError::Invalid {
-            file: source.clone(),
-            key: key.to_string(),
-            value,
-            expected: expected.to_string(),
-        };
+        self.check().map_err(|field| DesignError {
+            design: self.name.clone(),
+            field,
+        })
+    }
+
+    fn check(&self) -> Result<(), FieldError> {
+        use Hardpoint::*;
         if self.name.trim().is_empty()
             || self
                 .name
@@ -226,146 +235,137 @@ impl Design {
             || self.name == "."
             || self.name == ".."
         {
-            return Err(invalid(
+            return Err(FieldError::new(
                 "name",
                 format!("{:?}", self.name),
                 "a non-empty name without path separators (it names the output folder)",
             ));
         }
         let hp = &self.hardpoints;
-        for key in HARDPOINT_KEYS.iter().chain(SPRING_KEYS.iter()) {
-            if let Some(p) = hp.get(key) {
-                if !p.iter().all(|c| c.is_finite()) {
-                    return Err(invalid(key, fmt_point(p), "three finite numbers (mm)"));
-                }
+        for (point, p) in hp.iter() {
+            if !p.iter().all(|c| c.is_finite()) {
+                return Err(FieldError::new(
+                    point.name(),
+                    fmt_point(p),
+                    "three finite numbers (mm)",
+                ));
             }
         }
         let r = self.wheel.loaded_radius_mm;
         if !(r.is_finite() && r > 0.0) {
-            return Err(invalid(
+            return Err(FieldError::new(
                 "wheel.loaded_radius_mm",
                 format!("{r}"),
                 "a finite radius > 0 mm",
             ));
         }
         // Pairs that must not coincide (zero-length axes and links).
-        let pairs: [(&str, &str, &str); 5] = [
+        let pairs: [(Hardpoint, Hardpoint, &str); 5] = [
             (
-                "lower_rear_pivot",
-                "lower_front_pivot",
+                LowerRearPivot,
+                LowerFrontPivot,
                 "distinct lower pivots (the lower arm's pivot axis has zero length)",
             ),
             (
-                "upper_rear_pivot",
-                "upper_front_pivot",
+                UpperRearPivot,
+                UpperFrontPivot,
                 "distinct upper pivots (the upper arm's pivot axis has zero length)",
             ),
             (
-                "upper_ball_joint",
-                "lower_ball_joint",
+                UpperBallJoint,
+                LowerBallJoint,
                 "distinct ball joints (the kingpin axis has zero length)",
             ),
             (
-                "tie_rod_inner",
-                "tie_rod_outer",
+                TieRodInner,
+                TieRodOuter,
                 "distinct tie-rod ends (the tie rod has zero length)",
             ),
             (
-                "spindle_point",
-                "wheel_center",
+                SpindlePoint,
+                WheelCenter,
                 "distinct points (the spin axis has zero length)",
             ),
         ];
-        for (key, other, expected) in pairs {
-            if let (Some(p), Some(q)) = (hp.get(key), hp.get(other)) {
-                if (p - q).norm() < COINCIDENT_MM {
-                    return Err(invalid(
-                        key,
-                        format!("{} (coincides with {other})", fmt_point(p)),
-                        expected,
-                    ));
-                }
-            }
-        }
-        type OffAxis<'a> = (
-            &'a str,
-            &'a Vector3<f64>,
-            &'a Vector3<f64>,
-            &'a Vector3<f64>,
-            &'a str,
-        );
-        let off_axis: [OffAxis; 3] = [
-            (
-                "lower_ball_joint",
-                &hp.lower_ball_joint,
-                &hp.lower_front_pivot,
-                &hp.lower_rear_pivot,
-                "a point off the lower pivot axis (lower_front_pivot - lower_rear_pivot)",
-            ),
-            (
-                "upper_ball_joint",
-                &hp.upper_ball_joint,
-                &hp.upper_front_pivot,
-                &hp.upper_rear_pivot,
-                "a point off the upper pivot axis (upper_front_pivot - upper_rear_pivot)",
-            ),
-            (
-                "tie_rod_outer",
-                &hp.tie_rod_outer,
-                &hp.lower_ball_joint,
-                &hp.upper_ball_joint,
-                "a point off the kingpin axis (lower_ball_joint - upper_ball_joint), so that the tie rod can hold the upright",
-            ),
-        ];
-        for (key, p, a, b, expected) in off_axis {
-            let d = distance_to_line(p, a, b);
-            if d.is_nan() || d < COINCIDENT_MM {
-                return Err(invalid(
-                    key,
-                    format!("{} ({d} mm from the axis)", fmt_point(p)),
+        for (point, other, expected) in pairs {
+            let (p, q) = (hp[point], hp[other]);
+            if (p - q).norm() < COINCIDENT_MM {
+                return Err(FieldError::new(
+                    point.name(),
+                    format!("{} (coincides with {other})", fmt_point(&p)),
                     expected,
                 ));
             }
         }
-        if hp.upper_ball_joint.z - hp.lower_ball_joint.z < COINCIDENT_MM {
-            return Err(invalid(
-                "upper_ball_joint",
-                fmt_point(&hp.upper_ball_joint),
-                "a point above lower_ball_joint (z larger), so the kingpin axis meets the ground",
+        // A point off the axis a-b: (point, a, b, the axis, why).
+        let off_axis: [(Hardpoint, Hardpoint, Hardpoint, &str, &str); 3] = [
+            (
+                LowerBallJoint,
+                LowerFrontPivot,
+                LowerRearPivot,
+                "lower pivot",
+                "",
+            ),
+            (
+                UpperBallJoint,
+                UpperFrontPivot,
+                UpperRearPivot,
+                "upper pivot",
+                "",
+            ),
+            (
+                TieRodOuter,
+                LowerBallJoint,
+                UpperBallJoint,
+                "kingpin",
+                ", so that the tie rod can hold the upright",
+            ),
+        ];
+        for (point, a, b, axis, why) in off_axis {
+            let p = hp[point];
+            let d = distance_to_line(&p, &hp[a], &hp[b]);
+            if d.is_nan() || d < COINCIDENT_MM {
+                return Err(FieldError::new(
+                    point.name(),
+                    format!("{} ({d} mm from the axis)", fmt_point(&p)),
+                    format!("a point off the {axis} axis ({a} - {b}){why}"),
+                ));
+            }
+        }
+        if hp[UpperBallJoint].z - hp[LowerBallJoint].z < COINCIDENT_MM {
+            return Err(FieldError::new(
+                UpperBallJoint.name(),
+                fmt_point(&hp[UpperBallJoint]),
+                format!(
+                    "a point above {LowerBallJoint} (z larger), so the kingpin axis meets the ground"
+                ),
             ));
         }
-        let spin = hp.wheel_center - hp.spindle_point;
+        let spin = hp[WheelCenter] - hp[SpindlePoint];
         if spin.y <= 0.5 * spin.norm() {
-            return Err(invalid(
-                "spindle_point",
-                fmt_point(&hp.spindle_point),
-                "a point inboard of wheel_center (spin axis wheel_center - spindle_point within 60 deg of +y)",
+            return Err(FieldError::new(
+                SpindlePoint.name(),
+                fmt_point(&hp[SpindlePoint]),
+                format!("a point inboard of {WheelCenter} (spin axis {WheelCenter} - {SpindlePoint} within 60 deg of +y)"),
             ));
         }
-        match (&hp.spring_lower, &hp.spring_upper) {
+        let together = || format!("{SpringLower} and {SpringUpper} given together (or neither)");
+        match (hp.get(SpringLower), hp.get(SpringUpper)) {
             (Some(l), Some(u)) => {
                 if (l - u).norm() < COINCIDENT_MM {
-                    return Err(invalid(
-                        "spring_upper",
-                        format!("{} (coincides with spring_lower)", fmt_point(u)),
+                    return Err(FieldError::new(
+                        SpringUpper.name(),
+                        format!("{} (coincides with {SpringLower})", fmt_point(u)),
                         "a spring of non-zero length",
                     ));
                 }
             }
             (None, None) => {}
             (Some(_), None) => {
-                return Err(invalid(
-                    "spring_upper",
-                    "missing".into(),
-                    "spring_lower and spring_upper given together (or neither)",
-                ))
+                return Err(FieldError::new(SpringUpper.name(), "missing", together()))
             }
             (None, Some(_)) => {
-                return Err(invalid(
-                    "spring_lower",
-                    "missing".into(),
-                    "spring_lower and spring_upper given together (or neither)",
-                ))
+                return Err(FieldError::new(SpringLower.name(), "missing", together()))
             }
         }
         Ok(())
@@ -373,6 +373,7 @@ impl Design {
 
     /// Whether the design carries a spring (spring travel, motion ratio).
     pub fn has_spring(&self) -> bool {
-        self.hardpoints.spring_lower.is_some() && self.hardpoints.spring_upper.is_some()
+        self.hardpoints.get(Hardpoint::SpringLower).is_some()
+            && self.hardpoints.get(Hardpoint::SpringUpper).is_some()
     }
 }

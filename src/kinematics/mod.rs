@@ -13,21 +13,19 @@
 //! ```
 
 pub mod alignment;
+pub mod hardpoint;
 pub mod hardpoints;
 pub mod newton;
 pub mod solver;
 pub mod sweep;
 
-pub use hardpoints::{
-    Axle, Design, Hardpoints, SpringArm, Wheel, COINCIDENT_MM, HARDPOINT_KEYS, SPRING_KEYS,
-};
+pub use hardpoint::{Axis, Hardpoint};
+pub use hardpoints::{Axle, Design, DesignError, Hardpoints, SpringArm, Wheel, COINCIDENT_MM};
 pub use solver::{AssemblyFailure, Linkage, Pose, SolverState};
 pub use sweep::{
     bump_sweep, steer_sweep, BumpPoint, BumpSweep, Quantity, SteerPoint, SteerSweep, SweepError,
     SweepRange, BUMP_CSV_COLUMNS, MAX_SWEEP_POINTS, STEER_CSV_COLUMNS,
 };
-
-use crate::config::design::DesignError;
 
 fn fmt_last(t: &Option<f64>, r: &Option<f64>) -> String {
     match (t, r) {

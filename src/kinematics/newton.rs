@@ -12,13 +12,24 @@
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
 use super::solver::Pose;
-use super::{AssemblyFailure, Design, Hardpoints, KinematicsError};
+use super::{AssemblyFailure, Design, Hardpoint, Hardpoints, KinematicsError};
 
 type V3 = Vector3<f64>;
+
+/// The upright's points, in the order of [`NewtonSolver`]'s `body0`.
+const UPRIGHT: [Hardpoint; 5] = [
+    Hardpoint::LowerBallJoint,
+    Hardpoint::UpperBallJoint,
+    Hardpoint::TieRodOuter,
+    Hardpoint::WheelCenter,
+    Hardpoint::SpindlePoint,
+];
 
 /// The reference solver for one design.
 #[derive(Debug, Clone)]
 pub struct NewtonSolver {
+    /// The design's points without the spring (it does not follow it).
+    design: Hardpoints,
     a: V3,
     c: V3,
     d: V3,
@@ -59,27 +70,25 @@ impl NewtonSolver {
     /// The reference solver of any hardpoint set, unchecked: e.g. the
     /// mirror-image (left) corner, which is not a valid right-corner design.
     pub fn from_hardpoints(hp: &Hardpoints, radius: f64) -> NewtonSolver {
-        let body0 = [
-            hp.lower_ball_joint,
-            hp.upper_ball_joint,
-            hp.tie_rod_outer,
-            hp.wheel_center,
-            hp.spindle_point,
-        ];
+        use Hardpoint::*;
+        let body0 = UPRIGHT.map(|p| hp[p]);
         let lengths = [
-            (hp.lower_ball_joint - hp.lower_front_pivot).norm(),
-            (hp.lower_ball_joint - hp.lower_rear_pivot).norm(),
-            (hp.upper_ball_joint - hp.upper_front_pivot).norm(),
-            (hp.upper_ball_joint - hp.upper_rear_pivot).norm(),
-            (hp.tie_rod_outer - hp.tie_rod_inner).norm(),
+            (hp[LowerBallJoint] - hp[LowerFrontPivot]).norm(),
+            (hp[LowerBallJoint] - hp[LowerRearPivot]).norm(),
+            (hp[UpperBallJoint] - hp[UpperFrontPivot]).norm(),
+            (hp[UpperBallJoint] - hp[UpperRearPivot]).norm(),
+            (hp[TieRodOuter] - hp[TieRodInner]).norm(),
         ];
-        let k0 = contact_from_points(&hp.wheel_center, &hp.spindle_point, radius);
+        let k0 = contact_from_points(&hp[WheelCenter], &hp[SpindlePoint], radius);
+        let mut design = *hp;
+        design.remove_spring();
         NewtonSolver {
-            a: hp.lower_front_pivot,
-            c: hp.lower_rear_pivot,
-            d: hp.upper_front_pivot,
-            f: hp.upper_rear_pivot,
-            i0: hp.tie_rod_inner,
+            design,
+            a: hp[LowerFrontPivot],
+            c: hp[LowerRearPivot],
+            d: hp[UpperFrontPivot],
+            f: hp[UpperRearPivot],
+            i0: hp[TieRodInner],
             body0,
             lengths,
             radius,
@@ -87,22 +96,27 @@ impl NewtonSolver {
         }
     }
 
-    /// The design position as a pose (start of a sweep).
-    pub fn design_pose(&self) -> Pose {
-        let [b, e, g, h, j] = self.body0;
+    /// The pose with the upright's points `upright` (B, E, G, H, J) and
+    /// the inner tie-rod point moved by the rack.
+    fn pose(&self, travel_mm: f64, rack_mm: f64, upright: [V3; 5]) -> Pose {
+        let mut points = self.design;
+        for (p, at) in UPRIGHT.into_iter().zip(upright) {
+            points.set(p, at);
+        }
+        points.set(Hardpoint::TieRodInner, self.i0 + V3::new(0.0, rack_mm, 0.0));
+        let [_, _, _, h, j] = upright;
         Pose {
-            travel_mm: 0.0,
-            rack_mm: 0.0,
-            lower_ball_joint: b,
-            upper_ball_joint: e,
-            tie_rod_outer: g,
-            tie_rod_inner: self.i0,
-            wheel_center: h,
-            spindle_point: j,
+            travel_mm,
+            rack_mm,
+            points,
             spin_axis: (h - j).normalize(),
             contact_point: contact_from_points(&h, &j, self.radius),
-            spring_lower: None,
         }
+    }
+
+    /// The design position as a pose (start of a sweep).
+    pub fn design_pose(&self) -> Pose {
+        self.pose(0.0, 0.0, self.body0)
     }
 
     /// The upright's points for position `b` of B and rotation `r` from design.
@@ -141,9 +155,12 @@ impl NewtonSolver {
             reason: AssemblyFailure::LockUp,
         };
         let [b0, e0, g0, _, _] = self.body0;
-        let mut b = start.lower_ball_joint;
-        let mut r = frame(&b, &start.upper_ball_joint, &start.tie_rod_outer)
-            * frame(&b0, &e0, &g0).transpose();
+        let mut b = start[Hardpoint::LowerBallJoint];
+        let mut r = frame(
+            &b,
+            &start[Hardpoint::UpperBallJoint],
+            &start[Hardpoint::TieRodOuter],
+        ) * frame(&b0, &e0, &g0).transpose();
         let perturbed = |b: &V3, r: &Matrix3<f64>, dx: &SVector<f64, 6>| {
             let nb = b + V3::new(dx[0], dx[1], dx[2]);
             let rot = Rotation3::new(V3::new(dx[3], dx[4], dx[5]));
@@ -153,21 +170,7 @@ impl NewtonSolver {
             let pts = self.place(&b, &r);
             let res = self.residual(&pts, travel_mm, rack_mm);
             if res.amax() < 1e-12 {
-                let [lb, ue, to, wc, sp] = pts;
-                let s = (wc - sp).normalize();
-                return Ok(Pose {
-                    travel_mm,
-                    rack_mm,
-                    lower_ball_joint: lb,
-                    upper_ball_joint: ue,
-                    tie_rod_outer: to,
-                    tie_rod_inner: self.i0 + V3::new(0.0, rack_mm, 0.0),
-                    wheel_center: wc,
-                    spindle_point: sp,
-                    spin_axis: s,
-                    contact_point: contact_from_points(&wc, &sp, self.radius),
-                    spring_lower: None,
-                });
+                return Ok(self.pose(travel_mm, rack_mm, pts));
             }
             let mut jac = SMatrix::<f64, 6, 6>::zeros();
             for col in 0..6 {
@@ -190,59 +193,5 @@ impl NewtonSolver {
             r = Rotation3::from_matrix(&nr).into_inner();
         }
         Err(fail())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::config::design::parse_design;
-
-    const PAPER: &str = include_str!("../../scenarios/designs/paper-original.toml");
-
-    #[test]
-    fn newton_holds_every_constraint_and_the_travel() {
-        let d = parse_design(PAPER, "paper").unwrap();
-        let n = NewtonSolver::new(&d).unwrap();
-        let start = n.design_pose();
-        // At the design point the design pose itself is the solution.
-        let p0 = n.solve(0.0, 0.0, &start).unwrap();
-        assert!((p0.upper_ball_joint - start.upper_ball_joint).norm() < 1e-12);
-        for (t, r) in [(15.0, 0.0), (-25.0, 0.0), (0.0, 10.0), (20.0, -10.0)] {
-            let p = n.solve(t, r, &start).unwrap();
-            let hp = &d.hardpoints;
-            let pairs = [
-                (
-                    p.lower_ball_joint,
-                    hp.lower_front_pivot,
-                    hp.lower_ball_joint,
-                ),
-                (p.lower_ball_joint, hp.lower_rear_pivot, hp.lower_ball_joint),
-                (
-                    p.upper_ball_joint,
-                    hp.upper_front_pivot,
-                    hp.upper_ball_joint,
-                ),
-                (p.upper_ball_joint, hp.upper_rear_pivot, hp.upper_ball_joint),
-            ];
-            for (moved, fixed, design) in pairs {
-                assert!(((moved - fixed).norm() - (design - fixed).norm()).abs() < 1e-10);
-            }
-            let tie = (p.tie_rod_outer - p.tie_rod_inner).norm();
-            assert!((tie - (hp.tie_rod_outer - hp.tie_rod_inner).norm()).abs() < 1e-10);
-            assert_eq!(p.tie_rod_inner.y, hp.tie_rod_inner.y + r);
-            // Travel at K: 300 mm below H at design, K_z = -300 + t.
-            assert!((p.contact_point.z - (-300.0 + t)).abs() < 1e-10);
-            // Eq. (1): (H - J).(K - H) = 0.
-            let eq1 = (p.wheel_center - p.spindle_point).dot(&(p.contact_point - p.wheel_center));
-            assert!(eq1.abs() < 1e-9);
-        }
-    }
-
-    #[test]
-    fn newton_reports_an_unreachable_point() {
-        let d = parse_design(PAPER, "paper").unwrap();
-        let n = NewtonSolver::new(&d).unwrap();
-        assert!(n.solve(2000.0, 0.0, &n.design_pose()).is_err());
     }
 }

@@ -26,7 +26,7 @@ use super::alignment::{
     camber_deg, caster_deg, contact_point, ground_offsets_mm, kpi_deg, mechanical_trail_mm,
     roll_center_height_ground_mm, toe_deg,
 };
-use super::{Axle, BumpPoint, Design, Hardpoints, KinematicsError, SpringArm};
+use super::{Axle, BumpPoint, Design, Hardpoint, Hardpoints, KinematicsError, SpringArm};
 
 type V3 = Vector3<f64>;
 
@@ -48,18 +48,23 @@ pub enum AssemblyFailure {
 
 impl std::fmt::Display for AssemblyFailure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            AssemblyFailure::UpperArmCannotReach => {
-                "the upper arm cannot reach the upright (upper ball-joint circle misses the sphere |lower_ball_joint - upper_ball_joint| about the lower ball joint): the arms lock up"
+        use Hardpoint::*;
+        match self {
+            AssemblyFailure::UpperArmCannotReach => write!(
+                f,
+                "the upper arm cannot reach the upright (upper ball-joint circle misses the sphere |{LowerBallJoint} - {UpperBallJoint}| about the lower ball joint): the arms lock up"
+            ),
+            AssemblyFailure::TieRodCannotReach => write!(
+                f,
+                "the tie rod cannot reach the upright ({TieRodOuter} circle about the kingpin axis misses the sphere |{TieRodInner} - {TieRodOuter}| about {TieRodInner})"
+            ),
+            AssemblyFailure::LockUp => f.write_str(
+                "the linkage locks up (toggle position: the contact point no longer moves vertically with the arms)",
+            ),
+            AssemblyFailure::Degenerate => {
+                f.write_str("the upright has turned into a degenerate pose")
             }
-            AssemblyFailure::TieRodCannotReach => {
-                "the tie rod cannot reach the upright (tie_rod_outer circle about the kingpin axis misses the sphere |tie_rod_inner - tie_rod_outer| about tie_rod_inner)"
-            }
-            AssemblyFailure::LockUp => {
-                "the linkage locks up (toggle position: the contact point no longer moves vertically with the arms)"
-            }
-            AssemblyFailure::Degenerate => "the upright has turned into a degenerate pose",
-        })
+        }
     }
 }
 
@@ -170,32 +175,40 @@ impl SolverState {
         self.rack_mm
     }
     /// The lower arm's rotation from the design position about the axis
-    /// lower_front_pivot -> lower_rear_pivot, rad.
+    /// A -> C (front to rear lower pivot), rad.
     pub fn lower_arm_angle_rad(&self) -> f64 {
         self.ev.theta
     }
 }
 
-/// The moving points of one solved pose, mm (body points stay at their
-/// design positions).
+/// One solved pose, mm: every hardpoint where it is now (the body points
+/// stay at their design positions), the spin axis and the contact point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Pose {
     pub travel_mm: f64,
     pub rack_mm: f64,
-    pub lower_ball_joint: V3,
-    pub upper_ball_joint: V3,
-    pub tie_rod_outer: V3,
-    pub tie_rod_inner: V3,
-    pub wheel_center: V3,
-    pub spindle_point: V3,
+    /// The hardpoints in this pose; also `pose[Hardpoint::WheelCenter]`.
+    pub points: Hardpoints,
     /// Unit spin axis s, outboard.
     pub spin_axis: V3,
     /// Contact point K.
     pub contact_point: V3,
-    pub spring_lower: Option<V3>,
+}
+
+impl std::ops::Index<Hardpoint> for Pose {
+    type Output = V3;
+
+    /// Panics for an absent spring end, as [`Hardpoints`] does.
+    fn index(&self, point: Hardpoint) -> &V3 {
+        &self.points[point]
+    }
 }
 
 impl Pose {
+    /// The kingpin axis k = E - B (not unit).
+    fn kingpin(&self) -> V3 {
+        self[Hardpoint::UpperBallJoint] - self[Hardpoint::LowerBallJoint]
+    }
     pub fn camber_deg(&self) -> f64 {
         camber_deg(&self.spin_axis)
     }
@@ -203,10 +216,10 @@ impl Pose {
         toe_deg(&self.spin_axis)
     }
     pub fn caster_deg(&self) -> f64 {
-        caster_deg(&(self.upper_ball_joint - self.lower_ball_joint))
+        caster_deg(&self.kingpin())
     }
     pub fn kpi_deg(&self) -> f64 {
-        kpi_deg(&(self.upper_ball_joint - self.lower_ball_joint))
+        kpi_deg(&self.kingpin())
     }
 }
 
@@ -255,35 +268,36 @@ impl Linkage {
     /// Prepares the solver; fails (never panics) for a design that does not
     /// validate or does not assemble at its own design position.
     pub fn new(design: &Design) -> Result<Linkage, KinematicsError> {
+        use Hardpoint::*;
         design.validate()?;
         let hp = &design.hardpoints;
         let lower = Circle::of(
-            &hp.lower_ball_joint,
-            &hp.lower_front_pivot,
-            &hp.lower_rear_pivot,
+            &hp[LowerBallJoint],
+            &hp[LowerFrontPivot],
+            &hp[LowerRearPivot],
         );
         let upper = Circle::of(
-            &hp.upper_ball_joint,
-            &hp.upper_front_pivot,
-            &hp.upper_rear_pivot,
+            &hp[UpperBallJoint],
+            &hp[UpperFrontPivot],
+            &hp[UpperRearPivot],
         );
-        let b0 = hp.lower_ball_joint;
-        let e0 = hp.upper_ball_joint;
+        let b0 = hp[LowerBallJoint];
+        let e0 = hp[UpperBallJoint];
         let kingpin_length = (e0 - b0).norm();
         let k0hat = (e0 - b0) / kingpin_length;
-        let g_rel = hp.tie_rod_outer - b0;
+        let g_rel = hp[TieRodOuter] - b0;
         let g_axial = g_rel.dot(&k0hat);
         let g_perp = g_rel - k0hat * g_axial;
         let g_radius = g_perp.norm();
         let ref_dir = g_perp / g_radius;
         let m0 = k0hat.cross(&ref_dir);
         let local = |v: V3| V3::new(v.dot(&k0hat), v.dot(&ref_dir), v.dot(&m0));
-        let spin = (hp.wheel_center - hp.spindle_point).normalize();
-        let spring = match (&hp.spring_lower, &hp.spring_upper) {
+        let spin = (hp[WheelCenter] - hp[SpindlePoint]).normalize();
+        let spring = match (hp.get(SpringLower), hp.get(SpringUpper)) {
             (Some(l), Some(u)) => {
                 let circle = match design.spring_arm {
-                    SpringArm::Lower => Circle::of(l, &hp.lower_front_pivot, &hp.lower_rear_pivot),
-                    SpringArm::Upper => Circle::of(l, &hp.upper_front_pivot, &hp.upper_rear_pivot),
+                    SpringArm::Lower => Circle::of(l, &hp[LowerFrontPivot], &hp[LowerRearPivot]),
+                    SpringArm::Upper => Circle::of(l, &hp[UpperFrontPivot], &hp[UpperRearPivot]),
                 };
                 Some(SpringLink {
                     arm: design.spring_arm,
@@ -307,7 +321,7 @@ impl Linkage {
         let mut linkage = Linkage {
             axle: design.axle,
             radius: design.wheel.loaded_radius_mm,
-            hardpoints: hp.clone(),
+            hardpoints: *hp,
             lower,
             upper,
             kingpin_length,
@@ -316,15 +330,15 @@ impl Linkage {
             ref_dir,
             g_axial,
             g_radius,
-            tie_rod_length: (hp.tie_rod_outer - hp.tie_rod_inner).norm(),
+            tie_rod_length: (hp[TieRodOuter] - hp[TieRodInner]).norm(),
             tie_rod_sign: 1.0,
-            tie_rod_inner0: hp.tie_rod_inner,
-            h_local: local(hp.wheel_center - b0),
-            j_local: local(hp.spindle_point - b0),
+            tie_rod_inner0: hp[TieRodInner],
+            h_local: local(hp[WheelCenter] - b0),
+            j_local: local(hp[SpindlePoint] - b0),
             s_local: local(spin),
             spring,
-            k0: contact_point(&hp.wheel_center, &spin, design.wheel.loaded_radius_mm),
-            h0: hp.wheel_center,
+            k0: contact_point(&hp[WheelCenter], &spin, design.wheel.loaded_radius_mm),
+            h0: hp[WheelCenter],
             design: SolverState {
                 travel_mm: 0.0,
                 rack_mm: 0.0,
@@ -335,10 +349,10 @@ impl Linkage {
                     phi_rate: 0.0,
                     b: b0,
                     e: e0,
-                    g: hp.tie_rod_outer,
-                    i: hp.tie_rod_inner,
-                    h: hp.wheel_center,
-                    j: hp.spindle_point,
+                    g: hp[TieRodOuter],
+                    i: hp[TieRodInner],
+                    h: hp[WheelCenter],
+                    j: hp[SpindlePoint],
                     s: spin,
                     k: V3::zeros(),
                     k_rate: V3::zeros(),
@@ -360,7 +374,7 @@ impl Linkage {
                 linkage.upper_sign = us;
                 linkage.tie_rod_sign = ts;
                 if let Ok(ev) = linkage.eval(0.0, 0.0) {
-                    let err = (ev.e - e0).norm() + (ev.g - hp.tie_rod_outer).norm();
+                    let err = (ev.e - e0).norm() + (ev.g - hp[TieRodOuter]).norm();
                     if err < best.0 {
                         best = (err, us, ts);
                     }
@@ -618,21 +632,30 @@ impl Linkage {
         self.step(&self.design, travel_mm, rack_mm)
     }
 
-    /// The moving points of a solved state.
+    /// The pose of a solved state.
     pub fn pose(&self, state: &SolverState) -> Pose {
+        use Hardpoint::*;
         let ev = &state.ev;
+        let mut points = self.hardpoints;
+        for (point, at) in [
+            (LowerBallJoint, ev.b),
+            (UpperBallJoint, ev.e),
+            (TieRodOuter, ev.g),
+            (TieRodInner, ev.i),
+            (WheelCenter, ev.h),
+            (SpindlePoint, ev.j),
+        ] {
+            points.set(point, at);
+        }
+        if let Some(sp) = &self.spring {
+            points.set(SpringLower, self.spring_point(sp, ev));
+        }
         Pose {
             travel_mm: state.travel_mm,
             rack_mm: state.rack_mm,
-            lower_ball_joint: ev.b,
-            upper_ball_joint: ev.e,
-            tie_rod_outer: ev.g,
-            tie_rod_inner: ev.i,
-            wheel_center: ev.h,
-            spindle_point: ev.j,
+            points,
             spin_axis: ev.s,
             contact_point: ev.k,
-            spring_lower: self.spring.map(|sp| self.spring_point(&sp, ev)),
         }
     }
 

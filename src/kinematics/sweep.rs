@@ -175,43 +175,123 @@ pub enum Quantity {
     MotionRatio,
 }
 
+/// One row of the quantity table.
+struct QuantityNames {
+    quantity: Quantity,
+    /// The `bump.csv` column.
+    column: &'static str,
+    /// "deg", "mm" or "-" (a ratio).
+    unit: &'static str,
+    /// A human label with unit, for tables and plots.
+    label: &'static str,
+}
+
+/// The one quantity table, in [`Quantity`] (and `bump.csv` column) order.
+const QUANTITIES: [QuantityNames; Quantity::COUNT] = [
+    QuantityNames {
+        quantity: Quantity::WheelCenterTravel,
+        column: "wheel_center_travel_mm",
+        unit: "mm",
+        label: "wheel-centre travel (mm)",
+    },
+    QuantityNames {
+        quantity: Quantity::Camber,
+        column: "camber_deg",
+        unit: "deg",
+        label: "camber (deg, + top out)",
+    },
+    QuantityNames {
+        quantity: Quantity::Toe,
+        column: "toe_deg",
+        unit: "deg",
+        label: "toe (deg, + toe-in)",
+    },
+    QuantityNames {
+        quantity: Quantity::Caster,
+        column: "caster_deg",
+        unit: "deg",
+        label: "caster (deg, + top rearward)",
+    },
+    QuantityNames {
+        quantity: Quantity::Kpi,
+        column: "kpi_deg",
+        unit: "deg",
+        label: "KPI (deg, + top inboard)",
+    },
+    QuantityNames {
+        quantity: Quantity::ScrubRadius,
+        column: "scrub_radius_mm",
+        unit: "mm",
+        label: "scrub radius (mm, + axis inboard of K)",
+    },
+    QuantityNames {
+        quantity: Quantity::CasterOffset,
+        column: "caster_offset_mm",
+        unit: "mm",
+        label: "caster offset (mm)",
+    },
+    QuantityNames {
+        quantity: Quantity::MechanicalTrail,
+        column: "mechanical_trail_mm",
+        unit: "mm",
+        label: "mechanical trail (mm)",
+    },
+    QuantityNames {
+        quantity: Quantity::HalfTrackChange,
+        column: "half_track_change_mm",
+        unit: "mm",
+        label: "half-track change (mm)",
+    },
+    QuantityNames {
+        quantity: Quantity::WheelbaseChange,
+        column: "wheelbase_change_mm",
+        unit: "mm",
+        label: "wheelbase change (mm)",
+    },
+    QuantityNames {
+        quantity: Quantity::RollCenterHeightGround,
+        column: "roll_center_height_ground_mm",
+        unit: "mm",
+        label: "roll-centre height to ground (mm)",
+    },
+    QuantityNames {
+        quantity: Quantity::RollCenterHeightBody,
+        column: "roll_center_height_body_mm",
+        unit: "mm",
+        label: "roll-centre height to body (mm)",
+    },
+    QuantityNames {
+        quantity: Quantity::SpringTravel,
+        column: "spring_travel_mm",
+        unit: "mm",
+        label: "spring travel (mm)",
+    },
+    QuantityNames {
+        quantity: Quantity::MotionRatio,
+        column: "motion_ratio",
+        unit: "-",
+        label: "motion ratio (-)",
+    },
+];
+
 impl Quantity {
+    /// The number of quantities.
+    pub const COUNT: usize = 14;
+
     /// Every quantity, in `bump.csv` column order.
-    pub const ALL: [Quantity; 14] = [
-        Quantity::WheelCenterTravel,
-        Quantity::Camber,
-        Quantity::Toe,
-        Quantity::Caster,
-        Quantity::Kpi,
-        Quantity::ScrubRadius,
-        Quantity::CasterOffset,
-        Quantity::MechanicalTrail,
-        Quantity::HalfTrackChange,
-        Quantity::WheelbaseChange,
-        Quantity::RollCenterHeightGround,
-        Quantity::RollCenterHeightBody,
-        Quantity::SpringTravel,
-        Quantity::MotionRatio,
-    ];
+    pub const ALL: [Quantity; Quantity::COUNT] = {
+        let mut all = [Quantity::WheelCenterTravel; Quantity::COUNT];
+        let mut i = 0;
+        while i < Quantity::COUNT {
+            all[i] = QUANTITIES[i].quantity;
+            i += 1;
+        }
+        all
+    };
 
     /// The `bump.csv` column name, e.g. "camber_deg".
     pub fn name(self) -> &'static str {
-        match self {
-            Quantity::WheelCenterTravel => "wheel_center_travel_mm",
-            Quantity::Camber => "camber_deg",
-            Quantity::Toe => "toe_deg",
-            Quantity::Caster => "caster_deg",
-            Quantity::Kpi => "kpi_deg",
-            Quantity::ScrubRadius => "scrub_radius_mm",
-            Quantity::CasterOffset => "caster_offset_mm",
-            Quantity::MechanicalTrail => "mechanical_trail_mm",
-            Quantity::HalfTrackChange => "half_track_change_mm",
-            Quantity::WheelbaseChange => "wheelbase_change_mm",
-            Quantity::RollCenterHeightGround => "roll_center_height_ground_mm",
-            Quantity::RollCenterHeightBody => "roll_center_height_body_mm",
-            Quantity::SpringTravel => "spring_travel_mm",
-            Quantity::MotionRatio => "motion_ratio",
-        }
+        QUANTITIES[self as usize].column
     }
 
     /// The quantity of a column name.
@@ -219,24 +299,14 @@ impl Quantity {
         Quantity::ALL.into_iter().find(|q| q.name() == name)
     }
 
+    /// The unit: "deg", "mm" or "-" (a ratio).
+    pub fn unit(self) -> &'static str {
+        QUANTITIES[self as usize].unit
+    }
+
     /// A human label with unit, for tables and plots.
     pub fn label(self) -> &'static str {
-        match self {
-            Quantity::WheelCenterTravel => "wheel-centre travel (mm)",
-            Quantity::Camber => "camber (deg, + top out)",
-            Quantity::Toe => "toe (deg, + toe-in)",
-            Quantity::Caster => "caster (deg, + top rearward)",
-            Quantity::Kpi => "KPI (deg, + top inboard)",
-            Quantity::ScrubRadius => "scrub radius (mm, + axis inboard of K)",
-            Quantity::CasterOffset => "caster offset (mm)",
-            Quantity::MechanicalTrail => "mechanical trail (mm)",
-            Quantity::HalfTrackChange => "half-track change (mm)",
-            Quantity::WheelbaseChange => "wheelbase change (mm)",
-            Quantity::RollCenterHeightGround => "roll-centre height to ground (mm)",
-            Quantity::RollCenterHeightBody => "roll-centre height to body (mm)",
-            Quantity::SpringTravel => "spring travel (mm)",
-            Quantity::MotionRatio => "motion ratio (-)",
-        }
+        QUANTITIES[self as usize].label
     }
 
     /// The label's name part, without unit and sign note (chart titles).
@@ -266,33 +336,39 @@ impl Quantity {
     }
 }
 
-/// The `bump.csv` header.
-pub const BUMP_CSV_COLUMNS: [&str; 15] = [
-    "travel_mm",
-    "wheel_center_travel_mm",
-    "camber_deg",
-    "toe_deg",
-    "caster_deg",
-    "kpi_deg",
-    "scrub_radius_mm",
-    "caster_offset_mm",
-    "mechanical_trail_mm",
-    "half_track_change_mm",
-    "wheelbase_change_mm",
-    "roll_center_height_ground_mm",
-    "roll_center_height_body_mm",
-    "spring_travel_mm",
-    "motion_ratio",
+/// The `bump.csv` header: travel, then every [`Quantity`]'s column.
+pub const BUMP_CSV_COLUMNS: [&str; Quantity::COUNT + 1] = {
+    let mut columns = ["travel_mm"; Quantity::COUNT + 1];
+    let mut i = 0;
+    while i < Quantity::COUNT {
+        columns[i + 1] = QUANTITIES[i].column;
+        i += 1;
+    }
+    columns
+};
+
+/// A `steer.csv` column: its name and its value at a point.
+type SteerColumn = (&'static str, fn(&SteerPoint) -> f64);
+
+/// The `steer.csv` columns, one table.
+const STEER_COLUMNS: [SteerColumn; 5] = [
+    ("rack_mm", |p| p.rack_mm),
+    ("toe_right_deg", |p| p.toe_right_deg),
+    ("toe_left_deg", |p| p.toe_left_deg),
+    ("camber_right_deg", |p| p.camber_right_deg),
+    ("camber_left_deg", |p| p.camber_left_deg),
 ];
 
 /// The `steer.csv` header.
-pub const STEER_CSV_COLUMNS: [&str; 5] = [
-    "rack_mm",
-    "toe_right_deg",
-    "toe_left_deg",
-    "camber_right_deg",
-    "camber_left_deg",
-];
+pub const STEER_CSV_COLUMNS: [&str; STEER_COLUMNS.len()] = {
+    let mut columns = [""; STEER_COLUMNS.len()];
+    let mut i = 0;
+    while i < STEER_COLUMNS.len() {
+        columns[i] = STEER_COLUMNS[i].0;
+        i += 1;
+    }
+    columns
+};
 
 /// A solved bump sweep (rack at 0).
 #[derive(Debug, Clone)]
@@ -346,6 +422,13 @@ pub struct SteerPoint {
     pub toe_left_deg: f64,
     pub camber_right_deg: f64,
     pub camber_left_deg: f64,
+}
+
+impl SteerPoint {
+    /// The values of a `steer.csv` row, in [`STEER_CSV_COLUMNS`] order.
+    pub fn csv_values(&self) -> [f64; STEER_CSV_COLUMNS.len()] {
+        STEER_COLUMNS.map(|(_, value)| value(self))
+    }
 }
 
 /// A solved steer sweep.
@@ -516,10 +599,35 @@ mod tests {
 
     #[test]
     fn quantity_names_round_trip_and_match_csv_columns() {
-        for (q, col) in Quantity::ALL.iter().zip(&BUMP_CSV_COLUMNS[1..]) {
+        assert_eq!(BUMP_CSV_COLUMNS[0], "travel_mm");
+        for (i, (q, col)) in Quantity::ALL.iter().zip(&BUMP_CSV_COLUMNS[1..]).enumerate() {
+            assert_eq!(*q as usize, i, "{q:?}");
             assert_eq!(q.name(), *col);
             assert_eq!(Quantity::from_name(col), Some(*q));
+            assert!(
+                col.ends_with(&format!("_{}", q.unit())) || q.unit() == "-",
+                "{col}"
+            );
+            assert!(q.label().contains(q.unit()), "{q:?}");
+        }
+        for a in Quantity::ALL {
+            for b in Quantity::ALL {
+                assert!(a == b || a.name() != b.name());
+            }
         }
         assert_eq!(Quantity::from_name("travel_mm"), None);
+    }
+
+    #[test]
+    fn steer_columns_name_the_values_of_a_row() {
+        let p = SteerPoint {
+            rack_mm: 1.0,
+            toe_right_deg: 2.0,
+            toe_left_deg: 3.0,
+            camber_right_deg: 4.0,
+            camber_left_deg: 5.0,
+        };
+        assert_eq!(STEER_CSV_COLUMNS[2], "toe_left_deg");
+        assert_eq!(p.csv_values(), [1.0, 2.0, 3.0, 4.0, 5.0]);
     }
 }

@@ -6,45 +6,12 @@
 
 use std::path::PathBuf;
 
-use crate::kinematics::{SweepRange, HARDPOINT_KEYS, SPRING_KEYS};
+use crate::field::FieldError;
+use crate::kinematics::{Axis, Hardpoint, Hardpoints, SweepRange};
 
+use super::encoding::check_bits;
 use super::objectives::{default_sensitivity_responses, paper_objectives, ObjectiveSpec, Response};
 use super::settings::Settings;
-
-/// A coordinate axis (CONVENTIONS §1: x rearward, y outboard, z up).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Axis {
-    X,
-    Y,
-    Z,
-}
-
-impl Axis {
-    pub fn name(self) -> &'static str {
-        match self {
-            Axis::X => "x",
-            Axis::Y => "y",
-            Axis::Z => "z",
-        }
-    }
-
-    pub fn from_name(s: &str) -> Option<Axis> {
-        match s {
-            "x" => Some(Axis::X),
-            "y" => Some(Axis::Y),
-            "z" => Some(Axis::Z),
-            _ => None,
-        }
-    }
-
-    pub fn index(self) -> usize {
-        match self {
-            Axis::X => 0,
-            Axis::Y => 1,
-            Axis::Z => 2,
-        }
-    }
-}
 
 /// Default bits per variable (the paper's eight).
 pub const DEFAULT_BITS: u32 = 8;
@@ -53,12 +20,77 @@ pub const DEFAULT_HALF_WIDTH_MM: f64 = 10.0;
 /// Default central-difference step of the sensitivity, mm (+- this).
 pub const DEFAULT_SENSITIVITY_STEP_MM: f64 = 0.5;
 
-/// One design variable: a coordinate of a hardpoint, `"key.axis"`.
+/// A design variable: one coordinate of one hardpoint, resolved once from
+/// its name `"hardpoint.axis"` (e.g. `"lower_front_pivot.y"`), so that
+/// setting it in a design is an index, not a string match.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct DesignVariable {
+    pub point: Hardpoint,
+    pub axis: Axis,
+}
+
+impl DesignVariable {
+    pub const fn new(point: Hardpoint, axis: Axis) -> DesignVariable {
+        DesignVariable { point, axis }
+    }
+
+    /// Parses `"key.axis"`, checking that the key is a hardpoint and the
+    /// axis x, y or z; the error says what is expected (without the word
+    /// "expected", which the caller's message supplies).
+    pub fn from_name(name: &str) -> Result<DesignVariable, String> {
+        let Some((point, axis)) = name.rsplit_once('.') else {
+            return Err(format!(
+                "\"hardpoint.axis\", e.g. \"{}\"",
+                DesignVariable::new(Hardpoint::LowerFrontPivot, Axis::Y)
+            ));
+        };
+        let Some(point) = Hardpoint::from_name(point) else {
+            return Err(format!(
+                "a hardpoint key before the dot (`{point}` is unknown): one of {}",
+                Hardpoint::NAMES.join(", ")
+            ));
+        };
+        let Some(axis) = Axis::from_name(axis) else {
+            return Err(format!(
+                "an axis x, y or z after the dot (`{axis}` is unknown)"
+            ));
+        };
+        Ok(DesignVariable { point, axis })
+    }
+
+    /// `"lower_front_pivot.y"`.
+    pub fn name(&self) -> String {
+        self.to_string()
+    }
+
+    /// The CSV column of the variable, `lower_front_pivot_y_mm`.
+    pub fn column(&self) -> String {
+        format!("{}_{}_mm", self.point, self.axis.name())
+    }
+
+    /// The variable's value in `hardpoints`; `None` for an absent spring end.
+    pub fn value_in(&self, hardpoints: &Hardpoints) -> Option<f64> {
+        hardpoints.coordinate(self.point, self.axis)
+    }
+
+    /// Sets the variable in `hardpoints` (nothing for an absent spring end).
+    pub fn set_in(&self, hardpoints: &mut Hardpoints, value_mm: f64) {
+        if let Some(p) = hardpoints.get_mut(self.point) {
+            p[self.axis.index()] = value_mm;
+        }
+    }
+}
+
+impl std::fmt::Display for DesignVariable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}.{}", self.point, self.axis.name())
+    }
+}
+
+/// One design variable of a study, with its bounds and bits.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VariableSpec {
-    /// A hardpoint key (CONVENTIONS §2), e.g. `lower_front_pivot`.
-    pub point: String,
-    pub axis: Axis,
+    pub variable: DesignVariable,
     /// Absolute bounds in mm; where one is `None` it is the design value
     /// -/+ `half_width_mm`.
     pub min_mm: Option<f64>,
@@ -68,10 +100,10 @@ pub struct VariableSpec {
 }
 
 impl VariableSpec {
-    pub fn new(point: &str, axis: Axis) -> VariableSpec {
+    /// The variable with the default bits and half-width.
+    pub fn new(variable: DesignVariable) -> VariableSpec {
         VariableSpec {
-            point: point.to_string(),
-            axis,
+            variable,
             min_mm: None,
             max_mm: None,
             half_width_mm: DEFAULT_HALF_WIDTH_MM,
@@ -81,38 +113,12 @@ impl VariableSpec {
 
     /// `"lower_front_pivot.y"`.
     pub fn name(&self) -> String {
-        format!("{}.{}", self.point, self.axis.name())
+        self.variable.name()
     }
 
     /// The CSV column of the variable, `lower_front_pivot_y_mm`.
     pub fn column(&self) -> String {
-        format!("{}_{}_mm", self.point, self.axis.name())
-    }
-
-    /// Splits `"key.axis"`, checking that the key is a hardpoint and the axis
-    /// x, y or z; the error says what is expected (without the word
-    /// "expected", which the caller's message supplies).
-    pub fn parse_name(name: &str) -> Result<(String, Axis), String> {
-        let Some((point, axis)) = name.rsplit_once('.') else {
-            return Err("\"hardpoint.axis\", e.g. \"lower_front_pivot.y\"".into());
-        };
-        if !HARDPOINT_KEYS.contains(&point) && !SPRING_KEYS.contains(&point) {
-            let known: Vec<&str> = HARDPOINT_KEYS
-                .iter()
-                .chain(SPRING_KEYS.iter())
-                .copied()
-                .collect();
-            return Err(format!(
-                "a hardpoint key before the dot (`{point}` is unknown): one of {}",
-                known.join(", ")
-            ));
-        }
-        let Some(axis) = Axis::from_name(axis) else {
-            return Err(format!(
-                "an axis x, y or z after the dot (`{axis}` is unknown)"
-            ));
-        };
-        Ok((point.to_string(), axis))
+        self.variable.column()
     }
 
     /// The bounds for a design whose coordinate is `design_value`.
@@ -122,19 +128,58 @@ impl VariableSpec {
             self.max_mm.unwrap_or(design_value + self.half_width_mm),
         )
     }
+
+    /// A half-width of the bounds around the design value: > 0 mm. The
+    /// error's key is `half_width_mm`.
+    pub fn check_half_width(half_width_mm: f64) -> Result<f64, FieldError> {
+        if half_width_mm.is_finite() && half_width_mm > 0.0 {
+            Ok(half_width_mm)
+        } else {
+            Err(FieldError::new(
+                "half_width_mm",
+                half_width_mm.to_string(),
+                "a half-width > 0 mm",
+            ))
+        }
+    }
+
+    /// Checks the bits, the half-width and the absolute bounds (finite,
+    /// `min_mm < max_mm`); the error's key is the setting's (`bits`,
+    /// `half_width_mm`, `min_mm`, `max_mm`).
+    pub fn validate(&self) -> Result<(), FieldError> {
+        check_bits(self.bits)?;
+        VariableSpec::check_half_width(self.half_width_mm)?;
+        for (key, bound) in [("min_mm", self.min_mm), ("max_mm", self.max_mm)] {
+            if let Some(x) = bound {
+                if !x.is_finite() {
+                    return Err(FieldError::new(key, x.to_string(), "a finite number (mm)"));
+                }
+            }
+        }
+        if let (Some(lo), Some(hi)) = (self.min_mm, self.max_mm) {
+            if lo >= hi {
+                return Err(FieldError::new(
+                    "min_mm",
+                    format!("{lo} (max_mm = {hi})"),
+                    "min_mm < max_mm",
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// The paper's ten variables: y and z of A, C, D, F and G (section 3.2).
 pub fn paper_variables() -> Vec<VariableSpec> {
     [
-        "lower_front_pivot",
-        "lower_rear_pivot",
-        "upper_front_pivot",
-        "upper_rear_pivot",
-        "tie_rod_outer",
+        Hardpoint::LowerFrontPivot,
+        Hardpoint::LowerRearPivot,
+        Hardpoint::UpperFrontPivot,
+        Hardpoint::UpperRearPivot,
+        Hardpoint::TieRodOuter,
     ]
-    .iter()
-    .flat_map(|p| [VariableSpec::new(p, Axis::Y), VariableSpec::new(p, Axis::Z)])
+    .into_iter()
+    .flat_map(|p| [Axis::Y, Axis::Z].map(|a| VariableSpec::new(DesignVariable::new(p, a))))
     .collect()
 }
 
@@ -197,21 +242,47 @@ mod tests {
     use super::*;
 
     #[test]
-    fn variable_names_parse_and_name_errors_say_what_is_wrong() {
+    fn every_point_and_axis_parses_back_from_its_name() {
+        for point in Hardpoint::ALL {
+            for axis in Axis::ALL {
+                let v = DesignVariable::new(point, axis);
+                let name = format!("{}.{}", point.name(), axis.name());
+                assert_eq!(v.name(), name);
+                assert_eq!(DesignVariable::from_name(&name), Ok(v));
+                assert_eq!(v.column(), format!("{}_{}_mm", point.name(), axis.name()));
+            }
+        }
+        let v = DesignVariable::from_name("tie_rod_outer.z").unwrap();
+        assert_eq!(v, DesignVariable::new(Hardpoint::TieRodOuter, Axis::Z));
+        let spec = VariableSpec::new(DesignVariable::new(Hardpoint::TieRodOuter, Axis::Y));
+        assert_eq!(spec.bounds(571.2), (561.2, 581.2));
+        assert_eq!(spec.column(), "tie_rod_outer_y_mm");
+    }
+
+    #[test]
+    fn variable_name_errors_say_what_is_expected_word_for_word() {
         assert_eq!(
-            VariableSpec::parse_name("tie_rod_outer.z"),
-            Ok(("tie_rod_outer".to_string(), Axis::Z))
+            DesignVariable::from_name("tie_rod_outer"),
+            Err("\"hardpoint.axis\", e.g. \"lower_front_pivot.y\"".to_string())
         );
-        assert!(VariableSpec::parse_name("tie_rod_outr.z")
-            .unwrap_err()
-            .contains("tie_rod_outr"));
-        assert!(VariableSpec::parse_name("tie_rod_outer.w")
-            .unwrap_err()
-            .contains("`w`"));
-        assert!(VariableSpec::parse_name("tie_rod_outer").is_err());
-        let v = VariableSpec::new("tie_rod_outer", Axis::Y);
-        assert_eq!(v.bounds(571.2), (561.2, 581.2));
-        assert_eq!(v.column(), "tie_rod_outer_y_mm");
+        assert_eq!(
+            DesignVariable::from_name("tie_rod_outr.z"),
+            Err(
+                "a hardpoint key before the dot (`tie_rod_outr` is unknown): one of \
+                 lower_front_pivot, lower_rear_pivot, lower_ball_joint, upper_front_pivot, \
+                 upper_rear_pivot, upper_ball_joint, tie_rod_outer, tie_rod_inner, \
+                 wheel_center, spindle_point, spring_lower, spring_upper"
+                    .to_string()
+            )
+        );
+        assert_eq!(
+            DesignVariable::from_name("tie_rod_outer.w"),
+            Err("an axis x, y or z after the dot (`w` is unknown)".to_string())
+        );
+        // The axis is after the last dot; a paper letter is not a key.
+        assert!(DesignVariable::from_name("tie_rod_outer.y.z").is_err());
+        assert!(DesignVariable::from_name("G.y").is_err());
+        assert!(DesignVariable::from_name("tie_rod_outer.Y").is_err());
     }
 
     #[test]

@@ -10,9 +10,23 @@
 //! `(x_max - x_min) / (2^bits - 1)`.
 
 use super::OptimizeError;
+use crate::field::FieldError;
 
 /// Largest number of bits per variable (the segment value must fit a `u32`).
 pub const MAX_BITS: u32 = 32;
+
+/// A variable's bit count: 1..=[`MAX_BITS`]. The error's key is `bits`.
+pub fn check_bits(bits: u32) -> Result<u32, FieldError> {
+    if (1..=MAX_BITS).contains(&bits) {
+        Ok(bits)
+    } else {
+        Err(FieldError::new(
+            "bits",
+            bits.to_string(),
+            format!("an integer in 1..={MAX_BITS}"),
+        ))
+    }
+}
 
 /// One design variable: a name, closed bounds and a bit count.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,19 +48,17 @@ impl Variable {
     ) -> Result<Self, OptimizeError> {
         let name = name.into();
         if !(min.is_finite() && max.is_finite()) || min >= max {
-            return Err(OptimizeError::Setting {
-                key: format!("{name}: min/max"),
-                value: format!("min = {min}, max = {max}"),
-                expected: "finite bounds with min < max".into(),
-            });
+            return Err(FieldError::new(
+                format!("{name}: min/max"),
+                format!("min = {min}, max = {max}"),
+                "finite bounds with min < max",
+            )
+            .into());
         }
-        if bits == 0 || bits > MAX_BITS {
-            return Err(OptimizeError::Setting {
-                key: format!("{name}: bits"),
-                value: bits.to_string(),
-                expected: format!("an integer in 1..={MAX_BITS}"),
-            });
-        }
+        check_bits(bits).map_err(|e| FieldError {
+            key: format!("{name}: {}", e.key),
+            ..e
+        })?;
         Ok(Variable {
             name,
             min,
@@ -110,11 +122,9 @@ impl Encoding {
     /// An encoding of `variables` in order; at least one variable.
     pub fn new(variables: Vec<Variable>) -> Result<Self, OptimizeError> {
         if variables.is_empty() {
-            return Err(OptimizeError::Setting {
-                key: "variables".into(),
-                value: "none".into(),
-                expected: "at least one design variable".into(),
-            });
+            return Err(
+                FieldError::new("variables", "none", "at least one design variable").into(),
+            );
         }
         let mut offsets = Vec::with_capacity(variables.len());
         let mut total_bits = 0usize;

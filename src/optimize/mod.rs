@@ -26,16 +26,14 @@ pub use pareto::hypervolume_2d;
 pub use problem::{Evaluation, Problem};
 pub use settings::{Crossover, Method, Settings, Weighting};
 
+use crate::field::FieldError;
+
 /// A bad optimization setting or design variable.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum OptimizeError {
-    /// `key` has the bad `value`; `expected` says what is accepted.
-    #[error("{key} = {value}: expected {expected}")]
-    Setting {
-        key: String,
-        value: String,
-        expected: String,
-    },
+    /// A setting or variable with a bad value: key, value, what is accepted.
+    #[error(transparent)]
+    Setting(#[from] FieldError),
     /// The user asked to stop (Ctrl-C); nothing is written.
     #[error("interrupted")]
     Interrupted,

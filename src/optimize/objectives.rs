@@ -4,6 +4,7 @@
 //! position). Named like the bump.csv column with the measure inserted
 //! before the unit: `toe_range_deg`, `camber_static_deg`, `motion_ratio_range`.
 
+use crate::field::FieldError;
 use crate::kinematics::{BumpSweep, Quantity};
 
 /// Which number of a quantity's bump curve.
@@ -76,17 +77,12 @@ impl Response {
     /// A short header for tables and plots, e.g. `toe range (deg)`: the
     /// quantity's label without its sign note, the measure, the unit.
     pub fn label(&self) -> String {
-        let l = self.quantity.label();
-        let stem = l.split(" (").next().unwrap_or(l);
-        let q = self.quantity.name();
-        let unit = if q.ends_with("_deg") {
-            "deg"
-        } else if q.ends_with("_mm") {
-            "mm"
-        } else {
-            "-"
-        };
-        format!("{stem} {} ({unit})", self.measure.name())
+        format!(
+            "{} {} ({})",
+            self.quantity.title(),
+            self.measure.name(),
+            self.quantity.unit()
+        )
     }
 }
 
@@ -142,6 +138,33 @@ impl ObjectiveSpec {
 
     pub fn name(&self) -> String {
         self.response.name()
+    }
+
+    /// Checks the weight (finite, > 0), the target (finite) and the
+    /// normalizer floor (finite, > 0); the error's key is the setting's.
+    pub fn validate(&self) -> Result<(), FieldError> {
+        let w = self.weight;
+        if !(w.is_finite() && w > 0.0) {
+            return Err(FieldError::new(
+                "weight",
+                w.to_string(),
+                "a finite number > 0",
+            ));
+        }
+        if let Some(t) = self.target {
+            if !t.is_finite() {
+                return Err(FieldError::new("target", t.to_string(), "a finite number"));
+            }
+        }
+        let f = self.normalizer_floor;
+        if !(f.is_finite() && f > 0.0) {
+            return Err(FieldError::new(
+                "normalizer_floor",
+                f.to_string(),
+                "a finite number > 0",
+            ));
+        }
+        Ok(())
     }
 
     /// The target for a design whose original response value is `original`.

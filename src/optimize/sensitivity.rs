@@ -8,6 +8,7 @@
 //! design are 0 by construction) the percentage is undefined and reported
 //! as `None`, not as a huge number.
 
+use crate::field::FieldError;
 use crate::kinematics::{BumpSweep, Design, Linkage, SweepRange};
 use crate::progress::Progress;
 
@@ -17,6 +18,19 @@ use super::suspension::{variable_value, StudyError};
 
 /// Nominal values smaller than this (deg or mm) get no percentage.
 pub const NEAR_ZERO: f64 = 1e-3;
+
+/// The central-difference step: > 0 mm. The error's key is `step_mm`.
+pub fn check_step(step_mm: f64) -> Result<f64, FieldError> {
+    if step_mm.is_finite() && step_mm > 0.0 {
+        Ok(step_mm)
+    } else {
+        Err(FieldError::new(
+            "step_mm",
+            step_mm.to_string(),
+            "a step > 0 mm",
+        ))
+    }
+}
 
 /// The sensitivity of every response to every variable.
 #[derive(Debug, Clone, PartialEq)]
@@ -64,13 +78,7 @@ pub fn sensitivity(
     step_mm: f64,
     progress: &dyn Progress,
 ) -> Result<SensitivityTable, StudyError> {
-    if !(step_mm.is_finite() && step_mm > 0.0) {
-        return Err(StudyError::Invalid {
-            key: "sensitivity.step_mm".into(),
-            value: step_mm.to_string(),
-            expected: "a step > 0 mm".into(),
-        });
-    }
+    check_step(step_mm).map_err(|e| StudyError::Invalid(e.within("sensitivity")))?;
     let linkage = Linkage::new(design).map_err(|error| StudyError::Design {
         design: design.name.clone(),
         error: Box::new(error),
@@ -91,9 +99,7 @@ pub fn sensitivity(
         let x0 = variable_value(design, v, i)?;
         let at = |offset: f64| -> Result<Vec<f64>, StudyError> {
             let mut d = design.clone();
-            if let Some(p) = d.hardpoints.get_mut(&v.point) {
-                p[v.axis.index()] = x0 + offset;
-            }
+            v.variable.set_in(&mut d.hardpoints, x0 + offset);
             let s = sweep(&d, bump).map_err(|error| StudyError::Perturbed {
                 variable: v.name(),
                 step_mm,

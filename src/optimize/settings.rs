@@ -1,7 +1,7 @@
 //! Settings of the optimization engine (GA and NSGA-II), with the paper's
 //! defaults (section 3.1) and validation.
 
-use super::OptimizeError;
+use crate::field::FieldError;
 
 /// The search method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -143,57 +143,66 @@ pub const MAX_GENERATIONS: usize = 1_000_000;
 /// `population * generations`.
 pub const MAX_EVALUATIONS: u128 = 100_000_000;
 
-/// A setting outside its domain: which one, its value, what is accepted.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{key} = {value}: expected {expected}")]
-pub struct SettingError {
-    pub key: String,
-    pub value: String,
-    pub expected: String,
-}
-
-impl From<SettingError> for OptimizeError {
-    fn from(e: SettingError) -> Self {
-        OptimizeError::Setting {
-            key: e.key,
-            value: e.value,
-            expected: e.expected,
-        }
-    }
-}
-
-fn bad(key: &str, value: impl ToString, expected: &str) -> SettingError {
-    SettingError {
-        key: key.to_string(),
-        value: value.to_string(),
-        expected: expected.to_string(),
-    }
+fn bad(key: &str, value: impl ToString, expected: &str) -> FieldError {
+    FieldError::new(key, value.to_string(), expected)
 }
 
 impl Settings {
-    /// Checks every setting against `objectives` objectives; the error names
-    /// the setting, its value and what is expected.
-    pub fn validate(&self, objectives: usize) -> Result<(), SettingError> {
-        if self.population < 2 {
-            return Err(bad("population", self.population, "an integer >= 2"));
+    /// Members per generation: 2..=[`MAX_POPULATION`].
+    pub fn check_population(population: usize) -> Result<usize, FieldError> {
+        if population < 2 {
+            return Err(bad("population", population, "an integer >= 2"));
         }
-        if self.population > MAX_POPULATION {
+        if population > MAX_POPULATION {
             return Err(bad(
                 "population",
-                self.population,
+                population,
                 &format!("an integer in 2..={MAX_POPULATION}"),
             ));
         }
-        if self.generations < 1 {
-            return Err(bad("generations", self.generations, "an integer >= 1"));
+        Ok(population)
+    }
+
+    /// Generations: 1..=[`MAX_GENERATIONS`].
+    pub fn check_generations(generations: usize) -> Result<usize, FieldError> {
+        if generations < 1 {
+            return Err(bad("generations", generations, "an integer >= 1"));
         }
-        if self.generations > MAX_GENERATIONS {
+        if generations > MAX_GENERATIONS {
             return Err(bad(
                 "generations",
-                self.generations,
+                generations,
                 &format!("an integer in 1..={MAX_GENERATIONS}"),
             ));
         }
+        Ok(generations)
+    }
+
+    /// The GA tournament size: >= 1.
+    pub fn check_tournament_size(size: usize) -> Result<usize, FieldError> {
+        if size < 1 {
+            return Err(bad("tournament_size", size, "an integer >= 1"));
+        }
+        Ok(size)
+    }
+
+    /// The GA convergence tolerance: a finite number >= 0.
+    pub fn check_convergence_tolerance(tolerance: f64) -> Result<f64, FieldError> {
+        if !(tolerance.is_finite() && tolerance >= 0.0) {
+            return Err(bad(
+                "convergence_tolerance",
+                tolerance,
+                "a finite number >= 0",
+            ));
+        }
+        Ok(tolerance)
+    }
+
+    /// Checks every setting against `objectives` objectives; the error names
+    /// the setting, its value and what is expected.
+    pub fn validate(&self, objectives: usize) -> Result<(), FieldError> {
+        Settings::check_population(self.population)?;
+        Settings::check_generations(self.generations)?;
         let requested = self.population as u128 * self.generations as u128;
         if requested > MAX_EVALUATIONS {
             return Err(bad(
@@ -213,17 +222,9 @@ impl Settings {
         if !(0.0..=1.0).contains(&p) {
             return Err(bad("mutation_probability", p, "a probability in 0..=1"));
         }
-        if self.tournament_size < 1 {
-            return Err(bad(
-                "tournament_size",
-                self.tournament_size,
-                "an integer >= 1",
-            ));
-        }
+        Settings::check_tournament_size(self.tournament_size)?;
         if let Some(t) = self.convergence_tolerance {
-            if !(t.is_finite() && t >= 0.0) {
-                return Err(bad("convergence_tolerance", t, "a finite number >= 0"));
-            }
+            Settings::check_convergence_tolerance(t)?;
         }
         if objectives == 0 {
             return Err(bad("objectives", "none", "at least one objective"));

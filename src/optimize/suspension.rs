@@ -4,10 +4,11 @@
 //! feasible when it assembles over the whole bump sweep and, on a front
 //! axle, the whole steer sweep.
 
+use crate::field::FieldError;
 use crate::kinematics::{Axle, BumpSweep, Design, KinematicsError, Linkage, SweepRange};
 use crate::progress::Progress;
 
-use super::config::{StudyConfig, VariableSpec};
+use super::config::{DesignVariable, StudyConfig, VariableSpec};
 use super::encoding::{Encoding, Variable};
 use super::engine::{optimize, summary_objective, Individual, RunResult};
 use super::objectives::ObjectiveSpec;
@@ -18,12 +19,8 @@ use super::OptimizeError;
 /// A study that cannot run on the given design and configuration.
 #[derive(Debug, thiserror::Error)]
 pub enum StudyError {
-    #[error("{key} = {value}: expected {expected}")]
-    Invalid {
-        key: String,
-        value: String,
-        expected: String,
-    },
+    #[error(transparent)]
+    Invalid(FieldError),
     // The kinematics error is part of the message, not chained as a
     // source (which would print it twice).
     #[error("design `{design}` cannot be analysed: {error}")]
@@ -62,7 +59,7 @@ impl StudyError {
     pub fn is_config_error(&self) -> bool {
         matches!(
             self,
-            StudyError::Invalid { .. }
+            StudyError::Invalid(_)
                 | StudyError::Sweep { .. }
                 | StudyError::Perturbed { .. }
                 | StudyError::Undefined { .. }
@@ -92,28 +89,18 @@ pub fn check_optimize_sweeps(config: &StudyConfig, axle: Axle) -> Result<(), Stu
     } else {
         ("steer", &config.steer, steer, format!("bump {bump}"))
     };
-    Err(StudyError::Invalid {
-        key: format!("[sweep] {key}"),
-        value: format!("\"{range}\" ({points} points, {other})"),
-        expected: format!(
+    Err(StudyError::Invalid(FieldError::new(
+        format!("[sweep] {key}"),
+        format!("\"{range}\" ({points} points, {other})"),
+        format!(
             "at most {MAX_OPTIMIZE_SWEEP_POINTS} bump + steer points per design evaluation of an optimization (a coarser step)"
         ),
-    })
-}
-
-/// Where each variable sits in a design.
-#[derive(Debug, Clone)]
-struct Slot {
-    point: String,
-    axis: usize,
+    )))
 }
 
 /// The value of `point.axis` in `design`, if the design has that point.
 pub fn coordinate(design: &Design, spec: &VariableSpec) -> Option<f64> {
-    design
-        .hardpoints
-        .get(&spec.point)
-        .map(|p| p[spec.axis.index()])
+    spec.variable.value_in(&design.hardpoints)
 }
 
 /// The value of variable `index` (`spec`) in `design`, or an error naming
@@ -123,13 +110,15 @@ pub(crate) fn variable_value(
     spec: &VariableSpec,
     index: usize,
 ) -> Result<f64, StudyError> {
-    coordinate(design, spec).ok_or_else(|| StudyError::Invalid {
-        key: format!("variables[{index}].name"),
-        value: format!("\"{}\"", spec.name()),
-        expected: format!(
-            "a hardpoint that design `{}` has (it has no {})",
-            design.name, spec.point
-        ),
+    coordinate(design, spec).ok_or_else(|| {
+        StudyError::Invalid(FieldError::new(
+            format!("variables[{index}].name"),
+            format!("\"{}\"", spec.name()),
+            format!(
+                "a hardpoint that design `{}` has (it has no {})",
+                design.name, spec.variable.point
+            ),
+        ))
     })
 }
 
@@ -141,13 +130,11 @@ pub fn encoding_for(design: &Design, variables: &[VariableSpec]) -> Result<Encod
         let value = variable_value(design, v, i)?;
         let (lo, hi) = v.bounds(value);
         if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
-            return Err(StudyError::Invalid {
-                key: format!("variables[{i}] ({}) bounds", v.name()),
-                value: format!("min {lo} mm, max {hi} mm"),
-                expected:
-                    "min < max (a given min_mm or max_mm on the wrong side of the design value?)"
-                        .into(),
-            });
+            return Err(StudyError::Invalid(FieldError::new(
+                format!("variables[{i}] ({}) bounds", v.name()),
+                format!("min {lo} mm, max {hi} mm"),
+                "min < max (a given min_mm or max_mm on the wrong side of the design value?)",
+            )));
         }
         vars.push(Variable::new(v.name(), lo, hi, v.bits)?);
     }
@@ -155,12 +142,10 @@ pub fn encoding_for(design: &Design, variables: &[VariableSpec]) -> Result<Encod
 }
 
 /// `design` with each variable's coordinate set to `x`.
-fn apply(design: &Design, slots: &[Slot], x: &[f64]) -> Design {
+fn apply(design: &Design, variables: &[DesignVariable], x: &[f64]) -> Design {
     let mut d = design.clone();
-    for (s, &v) in slots.iter().zip(x) {
-        if let Some(p) = d.hardpoints.get_mut(&s.point) {
-            p[s.axis] = v;
-        }
+    for (v, &value) in variables.iter().zip(x) {
+        v.set_in(&mut d.hardpoints, value);
     }
     d
 }
@@ -210,7 +195,8 @@ fn raw_values(
 pub struct SuspensionProblem {
     original: Design,
     config: StudyConfig,
-    slots: Vec<Slot>,
+    /// The variables in encoding order, resolved once.
+    variables: Vec<DesignVariable>,
     encoding: Encoding,
     targets: Vec<f64>,
     normalizers: Vec<f64>,
@@ -274,14 +260,7 @@ impl SuspensionProblem {
         Ok(SuspensionProblem {
             original: design.clone(),
             config: config.clone(),
-            slots: config
-                .variables
-                .iter()
-                .map(|v| Slot {
-                    point: v.point.clone(),
-                    axis: v.axis.index(),
-                })
-                .collect(),
+            variables: config.variables.iter().map(|v| v.variable).collect(),
             encoding,
             targets,
             normalizers,
@@ -320,7 +299,7 @@ impl SuspensionProblem {
 
     /// The original design with the variables set to `x`.
     pub fn design_at(&self, x: &[f64]) -> Design {
-        apply(&self.original, &self.slots, x)
+        apply(&self.original, &self.variables, x)
     }
 
     /// The design's raw objective values (deg or mm), or why it is infeasible.
@@ -404,14 +383,14 @@ pub fn optimize_design(
             }
             let index = match config.pick {
                 Some(i) if i >= run.front.len() => {
-                    return Err(StudyError::Invalid {
-                        key: "pick".into(),
-                        value: i.to_string(),
-                        expected: format!(
+                    return Err(StudyError::Invalid(FieldError::new(
+                        "pick",
+                        i.to_string(),
+                        format!(
                             "an index into the Pareto front, 0..={}",
                             run.front.len() - 1
                         ),
-                    })
+                    )))
                 }
                 Some(i) => i,
                 None => {

@@ -7,7 +7,7 @@
 use nalgebra::Vector3;
 
 use super::{LegendPosition, LineChart, LineStyle, Series};
-use crate::kinematics::{Hardpoints, Pose};
+use crate::kinematics::{Hardpoint, Hardpoints, Pose};
 
 type V3 = Vector3<f64>;
 
@@ -28,17 +28,18 @@ fn wheel_outline(h: &V3, s: &V3, r: f64) -> Vec<V3> {
 /// The segments of one pose: arms, upright, tie rod, spin axis, spring
 /// and the wheel outline.
 fn segments(hp: &Hardpoints, p: &Pose, radius: f64) -> Vec<Vec<V3>> {
-    let (b, e, g) = (p.lower_ball_joint, p.upper_ball_joint, p.tie_rod_outer);
+    use Hardpoint::*;
+    let (b, e, g) = (p[LowerBallJoint], p[UpperBallJoint], p[TieRodOuter]);
     let mut out = vec![
-        vec![hp.lower_front_pivot, b, hp.lower_rear_pivot],
-        vec![hp.upper_front_pivot, e, hp.upper_rear_pivot],
+        vec![hp[LowerFrontPivot], b, hp[LowerRearPivot]],
+        vec![hp[UpperFrontPivot], e, hp[UpperRearPivot]],
         vec![b, e, g, b],
-        vec![p.tie_rod_inner, g],
-        vec![p.spindle_point, p.wheel_center],
-        wheel_outline(&p.wheel_center, &p.spin_axis, radius),
+        vec![p[TieRodInner], g],
+        vec![p[SpindlePoint], p[WheelCenter]],
+        wheel_outline(&p[WheelCenter], &p.spin_axis, radius),
     ];
-    if let (Some(l), Some(u)) = (p.spring_lower, hp.spring_upper) {
-        out.push(vec![l, u]);
+    if let (Some(l), Some(u)) = (p.points.get(SpringLower), hp.get(SpringUpper)) {
+        out.push(vec![*l, *u]);
     }
     out
 }
