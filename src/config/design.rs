@@ -1,7 +1,7 @@
 //! Design files (TOML, keys and units of CONVENTIONS §2): load, validate,
 //! save. Saving then loading gives back the identical [`Design`].
 //!
-//! Two stages: the file's grammar ([`RawDesign`], unknown keys rejected),
+//! Two stages: the file's grammar (`RawDesign`, unknown keys rejected),
 //! then [`Design::try_from`] with the design's own checks
 //! ([`Design::validate`]); the loader adds the file name to the error.
 
@@ -147,8 +147,7 @@ impl TryFrom<RawDesign> for Design {
         let required = std::array::from_fn(|i| points[i].unwrap_or_default());
         let hardpoints = Hardpoints::new(
             required,
-            points[SpringLower as usize],
-            points[SpringUpper as usize],
+            [points[SpringLower as usize], points[SpringUpper as usize]],
         );
         let spring_arm = match &raw.spring {
             None => SpringArm::Lower,
@@ -365,10 +364,16 @@ mod tests {
         let mut d = parse_design(PAPER, "x").unwrap();
         d.hardpoints[Hardpoint::LowerRearPivot] = d.hardpoints[Hardpoint::LowerFrontPivot];
         let e = d.validate().unwrap_err().to_string();
-        assert!(
-            e.contains("lower_rear_pivot") && e.contains("zero length"),
-            "{e}"
+        assert_eq!(
+            e,
+            "design 'paper-original': key `lower_rear_pivot` = [-146.6, 196.2, -134.3] (coincides with \
+             lower_front_pivot): expected distinct lower pivots (the lower arm's pivot axis \
+             has zero length)"
         );
+        // Loaded from a file, the file names the error instead.
+        let text = PAPER.replace("[126.3, 196.2, -134.3]", "[-146.6, 196.2, -134.3]");
+        let e = parse_design(&text, "f.toml").unwrap_err().to_string();
+        assert!(e.starts_with("f.toml: key `lower_rear_pivot` = "), "{e}");
     }
 
     #[test]

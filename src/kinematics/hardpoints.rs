@@ -80,16 +80,12 @@ pub struct Hardpoints {
 
 impl Hardpoints {
     /// The required points in [`Hardpoint::ALL`] order and the optional
-    /// spring ends.
+    /// spring ends, lower then upper.
     pub fn new(
         required: [Vector3<f64>; Hardpoint::REQUIRED_COUNT],
-        spring_lower: Option<Vector3<f64>>,
-        spring_upper: Option<Vector3<f64>>,
+        spring: [Option<Vector3<f64>>; 2],
     ) -> Hardpoints {
-        Hardpoints {
-            required,
-            spring: [spring_lower, spring_upper],
-        }
+        Hardpoints { required, spring }
     }
 
     /// The point, or `None` for an absent spring end.

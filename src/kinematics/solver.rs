@@ -253,7 +253,8 @@ pub struct Linkage {
     g_radius: f64,
     tie_rod_length: f64,
     tie_rod_sign: f64,
-    tie_rod_inner0: V3,
+    /// I at the design position (the rack moves it by +y).
+    i0: V3,
     /// Local coordinates (along k, p, m) of H, J and the spin axis.
     h_local: V3,
     j_local: V3,
@@ -332,7 +333,7 @@ impl Linkage {
             g_radius,
             tie_rod_length: (hp[TieRodOuter] - hp[TieRodInner]).norm(),
             tie_rod_sign: 1.0,
-            tie_rod_inner0: hp[TieRodInner],
+            i0: hp[TieRodInner],
             h_local: local(hp[WheelCenter] - b0),
             j_local: local(hp[SpindlePoint] - b0),
             s_local: local(spin),
@@ -439,7 +440,7 @@ impl Linkage {
         let pref = pref / pn;
         let qref = khat.cross(&pref);
         let cg = b + khat * self.g_axial;
-        let i = self.tie_rod_inner0 + V3::new(0.0, rack_mm, 0.0);
+        let i = self.i0 + V3::new(0.0, rack_mm, 0.0);
         let d = cg - i;
         let (cp, sp) = circle_sphere(
             2.0 * self.g_radius * d.dot(&pref),
