@@ -2,7 +2,7 @@
 //! design variables, objectives, sweeps, engine settings and reference
 //! designs. [`StudyConfig::paper`] is the paper's setup (sections 2.4,
 //! 3.1-3.2); `scenarios/optimize-paper.toml` spells the same out as a file
-//! (loaded by `crate::config::optimize`).
+//! (read by the `config` layer).
 
 use std::path::PathBuf;
 
