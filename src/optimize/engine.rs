@@ -1,17 +1,21 @@
-//! The shared machinery of both methods: the evaluation cache (identical
-//! chromosomes are evaluated once), parallel evaluation with rayon, the
-//! archive of non-dominated designs, the best design and the per-generation
-//! history; and [`optimize`], the entry point.
+//! The generational loop both methods share, and its machinery: the random
+//! initial population, evaluation through a cache (identical chromosomes are
+//! evaluated once) in parallel with rayon, the per-generation statistics, the
+//! stop rules, progress and cancellation, the archive of non-dominated
+//! designs and the best design. A method ([`SearchMethod`]: the GA, NSGA-II)
+//! supplies selection, variation and survival; [`run`] owns everything else.
 
 use std::collections::{HashMap, HashSet};
 
+use rand::SeedableRng;
+use rand_pcg::Pcg64;
 use rayon::prelude::*;
 
 use super::encoding::{Chromosome, Encoding};
+use super::operators::random_chromosome;
 use super::pareto::ParetoArchive;
 use super::problem::{Evaluation, Problem};
-use super::settings::{Method, Settings};
-use super::{ga, nsga2, OptimizeError};
+use super::settings::Settings;
 use crate::progress::Progress;
 
 /// One evaluated design.
@@ -94,9 +98,9 @@ impl RunResult {
 /// Evaluates chromosomes through a cache, in parallel, and keeps the archive
 /// and the best design. Everything order-dependent happens sequentially in
 /// population order, so the result does not depend on the thread count.
-pub(crate) struct Evaluator<'a, P: Problem + ?Sized> {
+struct Evaluator<'a, P: Problem + ?Sized> {
     problem: &'a P,
-    pub encoding: &'a Encoding,
+    encoding: &'a Encoding,
     settings: &'a Settings,
     names: Vec<String>,
     objectives: usize,
@@ -104,11 +108,11 @@ pub(crate) struct Evaluator<'a, P: Problem + ?Sized> {
     cache: HashMap<Chromosome, Evaluation>,
     archive: ParetoArchive<Individual>,
     best: Option<(f64, Individual)>,
-    pub requested: usize,
+    requested: usize,
 }
 
 impl<'a, P: Problem + ?Sized> Evaluator<'a, P> {
-    pub fn new(
+    fn new(
         problem: &'a P,
         encoding: &'a Encoding,
         settings: &'a Settings,
@@ -131,7 +135,7 @@ impl<'a, P: Problem + ?Sized> Evaluator<'a, P> {
 
     /// The evaluations of `population`, in order; new designs are evaluated
     /// in parallel, known ones come from the cache.
-    pub fn evaluate(&mut self, population: &[Chromosome]) -> Vec<Evaluation> {
+    fn evaluate(&mut self, population: &[Chromosome]) -> Vec<Evaluation> {
         self.requested += population.len();
         let mut seen = HashSet::new();
         let fresh: Vec<&Chromosome> = population
@@ -165,16 +169,16 @@ impl<'a, P: Problem + ?Sized> Evaluator<'a, P> {
         population.iter().map(|c| self.cache[c].clone()).collect()
     }
 
-    pub fn unique(&self) -> usize {
+    fn unique(&self) -> usize {
         self.cache.len()
     }
 
-    pub fn best_summary(&self) -> Option<f64> {
+    fn best_summary(&self) -> Option<f64> {
         self.best.as_ref().map(|b| b.0)
     }
 
     /// Statistics of a population whose evaluations are `evals`.
-    pub fn stats(&self, generation: usize, evals: &[Evaluation]) -> GenerationStats {
+    fn stats(&self, generation: usize, evals: &[Evaluation]) -> GenerationStats {
         let s: Vec<f64> = evals
             .iter()
             .filter_map(|e| e.objectives())
@@ -190,19 +194,19 @@ impl<'a, P: Problem + ?Sized> Evaluator<'a, P> {
         }
     }
 
-    /// Wraps up: `population` and its evaluations become the final
-    /// population, `front` (indices into it) the method's front.
-    pub fn finish(
+    /// Wraps up: `population` becomes the final population, `front`
+    /// (indices into it) the method's front.
+    fn finish(
         self,
-        population: Vec<Chromosome>,
-        evals: Vec<Evaluation>,
+        population: Population,
         front: &[usize],
         history: Vec<GenerationStats>,
         stop: StopReason,
     ) -> RunResult {
         let final_population: Vec<Individual> = population
+            .chromosomes
             .into_iter()
-            .zip(evals)
+            .zip(population.evaluations)
             .map(|(chromosome, evaluation)| Individual {
                 x: self.encoding.decode(&chromosome),
                 chromosome,
@@ -239,24 +243,124 @@ impl<'a, P: Problem + ?Sized> Evaluator<'a, P> {
     }
 }
 
-/// Runs the configured method on `problem` over the chromosomes of
-/// `encoding`. Deterministic for a given seed, whatever rayon's thread
-/// count: all random draws happen in the calling thread.
-pub fn optimize<P: Problem + ?Sized>(
+/// A population and the evaluations of its members, in the same order.
+pub(crate) struct Population {
+    pub chromosomes: Vec<Chromosome>,
+    pub evaluations: Vec<Evaluation>,
+}
+
+/// What a search method adds to the loop of [`run`]: how it scores a
+/// population, picks parents (selection), makes children (variation) and
+/// forms the next population (survival). The engine calls these in a fixed
+/// order and hands every method the one random stream of the run, so a
+/// method's draws, and hence its results, depend on the seed alone.
+pub(crate) trait SearchMethod {
+    /// What the progress display counts, e.g. "GA generations".
+    fn progress_label(&self) -> &'static str;
+
+    /// Takes in the evaluations of the random initial population.
+    fn initialize(&mut self, _evaluations: &[Evaluation]) {}
+
+    /// Scores the current population at the start of each generation,
+    /// before its statistics are recorded.
+    fn assess(&mut self, _rng: &mut Pcg64, _evaluations: &[Evaluation]) {}
+
+    /// The method's own stop test on the population just assessed.
+    fn converged(&self) -> bool {
+        false
+    }
+
+    /// Puts the members that pass unchanged into the offspring (elites)
+    /// into `offspring`, before any child is bred.
+    fn carry_over(&self, _population: &[Chromosome], _offspring: &mut Vec<Chromosome>) {}
+
+    /// Selection: the index of one parent in the current population.
+    fn select(&self, rng: &mut Pcg64) -> usize;
+
+    /// Variation: the children of two parents. The second child is made
+    /// only if `second_wanted` (the offspring has room for it), so that a
+    /// child that would be dropped costs no random draw.
+    fn vary(
+        &self,
+        rng: &mut Pcg64,
+        parents: [Chromosome; 2],
+        second_wanted: bool,
+    ) -> (Chromosome, Option<Chromosome>);
+
+    /// Survival: the next population from the current one and its
+    /// offspring (both evaluated).
+    fn survive(&mut self, parents: Population, offspring: Population) -> Population;
+
+    /// The method's front: indices into the final population.
+    fn front(&self, evaluations: &[Evaluation]) -> Vec<usize>;
+}
+
+/// Runs `method` on `problem` (whose objectives are `names`) over the
+/// chromosomes of `encoding` for at most
+/// `settings.generations` generations: a random initial population, then
+/// per generation assessment, statistics, progress, the stop tests
+/// (cancellation, the method's convergence, the generation limit) and, if
+/// the run goes on, selection, variation, evaluation of the offspring and
+/// survival. Deterministic for a given seed, whatever rayon's thread count:
+/// all random draws happen in the calling thread. A cancelled run ends
+/// after the generation it was cancelled in; the caller reports it.
+pub(crate) fn run<P: Problem + ?Sized>(
+    method: &mut dyn SearchMethod,
     problem: &P,
     encoding: &Encoding,
     settings: &Settings,
+    names: Vec<String>,
     progress: &dyn Progress,
-) -> Result<RunResult, OptimizeError> {
-    let names = problem.objective_names();
-    settings.validate(names.len())?;
-    let result = match settings.method {
-        Method::Ga => ga::run(problem, encoding, settings, names, progress),
-        Method::Nsga2 => nsga2::run(problem, encoding, settings, names, progress),
+) -> RunResult {
+    let mut rng = Pcg64::seed_from_u64(settings.seed);
+    let size = settings.population;
+    let mut evaluator = Evaluator::new(problem, encoding, settings, names);
+    progress.start(settings.generations as u64, method.progress_label());
+
+    let chromosomes: Vec<Chromosome> = (0..size)
+        .map(|_| random_chromosome(&mut rng, encoding.total_bits()))
+        .collect();
+    let evaluations = evaluator.evaluate(&chromosomes);
+    let mut population = Population {
+        chromosomes,
+        evaluations,
     };
-    progress.finish();
-    if progress.cancelled() {
-        return Err(OptimizeError::Interrupted);
+    method.initialize(&population.evaluations);
+    let mut history: Vec<GenerationStats> = Vec::new();
+    let mut stop = StopReason::GenerationLimit;
+
+    for generation in 1..=settings.generations {
+        method.assess(&mut rng, &population.evaluations);
+        history.push(evaluator.stats(generation, &population.evaluations));
+        progress.advance(1);
+        if progress.cancelled() {
+            break;
+        }
+        if method.converged() {
+            stop = StopReason::Converged { generation };
+            break;
+        }
+        if generation == settings.generations {
+            break;
+        }
+        let mut children = Vec::with_capacity(size);
+        method.carry_over(&population.chromosomes, &mut children);
+        while children.len() < size {
+            let a = population.chromosomes[method.select(&mut rng)].clone();
+            let b = population.chromosomes[method.select(&mut rng)].clone();
+            let second_wanted = size - children.len() >= 2;
+            let (first, second) = method.vary(&mut rng, [a, b], second_wanted);
+            children.push(first);
+            children.extend(second);
+        }
+        let evaluations = evaluator.evaluate(&children);
+        let offspring = Population {
+            chromosomes: children,
+            evaluations,
+        };
+        population = method.survive(population, offspring);
     }
-    Ok(result)
+
+    let front = method.front(&population.evaluations);
+    evaluator.finish(population, &front, history, stop)
 }

@@ -1,9 +1,10 @@
-//! The paper's GA (section 3.1, Steps 1-7): a random initial population;
-//! each generation draws new objective weights (Step 2), scalarizes the
-//! objectives, selects parents by tournaments of three, recombines pairs with
-//! probability 0.8, flips bits with probability 1 %, and carries the best
-//! member over unchanged (elitism). It stops at the generation limit or when
-//! every member's fitness lies within 4 % of the best's.
+//! The paper's GA (section 3.1, Steps 2-7; Step 1, the random initial
+//! population, is the engine's): each generation draws new objective
+//! weights (Step 2), scalarizes the objectives, selects parents by
+//! tournaments of three, recombines pairs with probability 0.8, flips bits
+//! with probability 1 %, and carries the best member over unchanged
+//! (elitism). It stops at the generation limit or when every member's
+//! fitness lies within 4 % of the best's.
 //!
 //! Infeasible designs are penalized, never dropped: any infeasible design
 //! ranks below every feasible one, and of two infeasible designs the smaller
@@ -11,16 +12,15 @@
 
 use std::cmp::Ordering;
 
-use rand::{RngExt, SeedableRng};
+use rand::RngExt;
 use rand_pcg::Pcg64;
 
-use super::encoding::{Chromosome, Encoding};
-use super::engine::{Evaluator, GenerationStats, RunResult, StopReason};
-use super::operators::{crossover, mutate, random_chromosome};
+use super::encoding::Chromosome;
+use super::engine::{Population, SearchMethod};
+use super::operators::Variation;
 use super::pareto::dominates;
-use super::problem::{Evaluation, Problem};
+use super::problem::Evaluation;
 use super::settings::{Settings, Weighting};
-use crate::progress::Progress;
 
 /// The penalized fitness of one member: (infeasible?, value), value = the
 /// weighted objective sum if feasible, else the violation. Smaller is better.
@@ -92,93 +92,104 @@ fn tournament(rng: &mut Pcg64, fitness: &[Fitness], size: usize) -> usize {
     winner
 }
 
-pub(crate) fn run<P: Problem + ?Sized>(
-    problem: &P,
-    encoding: &Encoding,
-    settings: &Settings,
-    names: Vec<String>,
-    progress: &dyn Progress,
-) -> RunResult {
-    let mut rng = Pcg64::seed_from_u64(settings.seed);
-    let n = settings.population;
-    let importance = settings.importance(names.len());
-    let mut eval = Evaluator::new(problem, encoding, settings, names);
-    progress.start(settings.generations as u64, "GA generations");
+/// The paper's GA as a [`SearchMethod`]: its state is the current
+/// generation's penalized fitness, one per member.
+pub(crate) struct Ga {
+    weighting: Weighting,
+    /// The importance `c_j` of each objective.
+    importance: Vec<f64>,
+    tournament_size: usize,
+    convergence_tolerance: Option<f64>,
+    variation: Variation,
+    fitness: Vec<Fitness>,
+}
 
-    // Step 1: a random initial population.
-    let mut population: Vec<Chromosome> = (0..n)
-        .map(|_| random_chromosome(&mut rng, encoding.total_bits()))
-        .collect();
-    let mut evals = eval.evaluate(&population);
-    let mut history: Vec<GenerationStats> = Vec::new();
-    let mut stop = StopReason::GenerationLimit;
+impl Ga {
+    /// The GA of `settings` on objectives of the given importance.
+    pub fn new(settings: &Settings, importance: Vec<f64>) -> Ga {
+        Ga {
+            weighting: settings.weighting,
+            importance,
+            tournament_size: settings.tournament_size,
+            convergence_tolerance: settings.convergence_tolerance,
+            variation: Variation::of(settings),
+            fitness: Vec::new(),
+        }
+    }
+}
 
-    for generation in 1..=settings.generations {
-        // Step 2: new weights; Step 3: fitness.
-        let weights = draw_weights(&mut rng, settings.weighting, &importance);
-        let fitness: Vec<Fitness> = evals.iter().map(|e| Fitness::of(e, &weights)).collect();
-        history.push(eval.stats(generation, &evals));
-        progress.advance(1);
-        if progress.cancelled() {
-            break; // `optimize` turns this into OptimizeError::Interrupted.
-        }
-        if let Some(tol) = settings.convergence_tolerance {
-            if converged(&fitness, tol) {
-                stop = StopReason::Converged { generation };
-                break;
-            }
-        }
-        if generation == settings.generations {
-            break;
-        }
-        // Elitism: the best member survives unchanged (first on ties).
-        let elite = (0..n)
+impl SearchMethod for Ga {
+    fn progress_label(&self) -> &'static str {
+        "GA generations"
+    }
+
+    /// Step 2: new weights; Step 3: fitness.
+    fn assess(&mut self, rng: &mut Pcg64, evaluations: &[Evaluation]) {
+        let weights = draw_weights(rng, self.weighting, &self.importance);
+        self.fitness = evaluations
+            .iter()
+            .map(|e| Fitness::of(e, &weights))
+            .collect();
+    }
+
+    fn converged(&self) -> bool {
+        self.convergence_tolerance
+            .is_some_and(|tol| converged(&self.fitness, tol))
+    }
+
+    /// Elitism: the best member survives unchanged (first on ties).
+    fn carry_over(&self, population: &[Chromosome], offspring: &mut Vec<Chromosome>) {
+        let elite = (0..population.len())
             .reduce(|a, b| {
-                if fitness[b].cmp(&fitness[a]) == Ordering::Less {
+                if self.fitness[b].cmp(&self.fitness[a]) == Ordering::Less {
                     b
                 } else {
                     a
                 }
             })
             .unwrap_or(0);
-        let mut next = Vec::with_capacity(n);
-        next.push(population[elite].clone());
-        // Steps 4-6: tournaments, crossover, mutation.
-        while next.len() < n {
-            let mut a =
-                population[tournament(&mut rng, &fitness, settings.tournament_size)].clone();
-            let mut b =
-                population[tournament(&mut rng, &fitness, settings.tournament_size)].clone();
-            if rng.random_bool(settings.crossover_probability) {
-                crossover(&mut rng, settings.crossover, &mut a, &mut b);
-            }
-            mutate(&mut rng, settings.mutation_probability, &mut a);
-            next.push(a);
-            if next.len() < n {
-                mutate(&mut rng, settings.mutation_probability, &mut b);
-                next.push(b);
-            }
-        }
-        population = next;
-        evals = eval.evaluate(&population);
+        offspring.push(population[elite].clone());
     }
 
-    // The GA's front: non-dominated feasible members of the final population.
-    let front: Vec<usize> = (0..population.len())
-        .filter(|&i| {
-            evals[i].objectives().is_some_and(|fi| {
-                !evals
-                    .iter()
-                    .any(|e| e.objectives().is_some_and(|fj| dominates(fj, fi)))
+    /// Step 4: a tournament.
+    fn select(&self, rng: &mut Pcg64) -> usize {
+        tournament(rng, &self.fitness, self.tournament_size)
+    }
+
+    /// Steps 5-6: crossover and mutation.
+    fn vary(
+        &self,
+        rng: &mut Pcg64,
+        parents: [Chromosome; 2],
+        second_wanted: bool,
+    ) -> (Chromosome, Option<Chromosome>) {
+        self.variation.apply(rng, parents, second_wanted)
+    }
+
+    /// Generational replacement: the offspring (the elite among them) is
+    /// the next population.
+    fn survive(&mut self, _parents: Population, offspring: Population) -> Population {
+        offspring
+    }
+
+    /// The non-dominated feasible members of the final population.
+    fn front(&self, evaluations: &[Evaluation]) -> Vec<usize> {
+        (0..evaluations.len())
+            .filter(|&i| {
+                evaluations[i].objectives().is_some_and(|fi| {
+                    !evaluations
+                        .iter()
+                        .any(|e| e.objectives().is_some_and(|fj| dominates(fj, fi)))
+                })
             })
-        })
-        .collect();
-    eval.finish(population, evals, &front, history, stop)
+            .collect()
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::SeedableRng;
 
     #[test]
     fn weights_sum_to_one_and_follow_importance_when_fixed() {

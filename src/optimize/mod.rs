@@ -11,6 +11,7 @@ pub mod config;
 pub mod encoding;
 pub mod engine;
 mod ga;
+mod method;
 mod nsga2;
 pub mod objectives;
 pub mod operators;
@@ -21,7 +22,8 @@ pub mod settings;
 pub mod suspension;
 
 pub use encoding::{Chromosome, Encoding, Variable};
-pub use engine::{optimize, summary_objective, GenerationStats, Individual, RunResult, StopReason};
+pub use engine::{summary_objective, GenerationStats, Individual, RunResult, StopReason};
+pub use method::optimize;
 pub use pareto::hypervolume_2d;
 pub use problem::{Evaluation, Problem};
 pub use settings::{Crossover, Method, Settings, Weighting};

@@ -6,16 +6,15 @@
 //! fronts of parents and children, the last front cut by crowding distance.
 //! Constraints by Deb's constraint domination.
 
-use rand::{RngExt, SeedableRng};
+use rand::RngExt;
 use rand_pcg::Pcg64;
 
-use super::encoding::{Chromosome, Encoding};
-use super::engine::{Evaluator, GenerationStats, RunResult, StopReason};
-use super::operators::{crossover, mutate, random_chromosome};
+use super::encoding::Chromosome;
+use super::engine::{Population, SearchMethod};
+use super::operators::Variation;
 use super::pareto::{crowding_distances, non_dominated_fronts};
-use super::problem::{Evaluation, Problem};
+use super::problem::Evaluation;
 use super::settings::Settings;
-use crate::progress::Progress;
 
 /// Rank (0 = first front) and crowding distance of each member of `evals`.
 fn rank_and_crowding(evals: &[Evaluation]) -> (Vec<Vec<usize>>, Vec<usize>, Vec<f64>) {
@@ -44,50 +43,58 @@ fn binary_tournament(rng: &mut Pcg64, rank: &[usize], crowd: &[f64]) -> usize {
     }
 }
 
-pub(crate) fn run<P: Problem + ?Sized>(
-    problem: &P,
-    encoding: &Encoding,
-    settings: &Settings,
-    names: Vec<String>,
-    progress: &dyn Progress,
-) -> RunResult {
-    let mut rng = Pcg64::seed_from_u64(settings.seed);
-    let n = settings.population;
-    let mut eval = Evaluator::new(problem, encoding, settings, names);
-    progress.start(settings.generations as u64, "NSGA-II generations");
+/// NSGA-II as a [`SearchMethod`]: its state is the rank and crowding
+/// distance of each member of the current population.
+pub(crate) struct Nsga2 {
+    size: usize,
+    variation: Variation,
+    rank: Vec<usize>,
+    crowding: Vec<f64>,
+}
 
-    let mut population: Vec<Chromosome> = (0..n)
-        .map(|_| random_chromosome(&mut rng, encoding.total_bits()))
-        .collect();
-    let mut evals = eval.evaluate(&population);
-    let (_, mut rank, mut crowd) = rank_and_crowding(&evals);
-    let mut history: Vec<GenerationStats> = Vec::new();
+impl Nsga2 {
+    pub fn new(settings: &Settings) -> Nsga2 {
+        Nsga2 {
+            size: settings.population,
+            variation: Variation::of(settings),
+            rank: Vec::new(),
+            crowding: Vec::new(),
+        }
+    }
+}
 
-    for generation in 1..=settings.generations {
-        history.push(eval.stats(generation, &evals));
-        progress.advance(1);
-        if progress.cancelled() || generation == settings.generations {
-            break;
-        }
-        let mut children = Vec::with_capacity(n);
-        while children.len() < n {
-            let mut a = population[binary_tournament(&mut rng, &rank, &crowd)].clone();
-            let mut b = population[binary_tournament(&mut rng, &rank, &crowd)].clone();
-            if rng.random_bool(settings.crossover_probability) {
-                crossover(&mut rng, settings.crossover, &mut a, &mut b);
-            }
-            mutate(&mut rng, settings.mutation_probability, &mut a);
-            children.push(a);
-            if children.len() < n {
-                mutate(&mut rng, settings.mutation_probability, &mut b);
-                children.push(b);
-            }
-        }
-        let child_evals = eval.evaluate(&children);
-        let mut all = std::mem::take(&mut population);
-        all.extend(children);
-        let mut all_evals = std::mem::take(&mut evals);
-        all_evals.extend(child_evals);
+impl SearchMethod for Nsga2 {
+    fn progress_label(&self) -> &'static str {
+        "NSGA-II generations"
+    }
+
+    fn initialize(&mut self, evaluations: &[Evaluation]) {
+        (_, self.rank, self.crowding) = rank_and_crowding(evaluations);
+    }
+
+    fn select(&self, rng: &mut Pcg64) -> usize {
+        binary_tournament(rng, &self.rank, &self.crowding)
+    }
+
+    fn vary(
+        &self,
+        rng: &mut Pcg64,
+        parents: [Chromosome; 2],
+        second_wanted: bool,
+    ) -> (Chromosome, Option<Chromosome>) {
+        self.variation.apply(rng, parents, second_wanted)
+    }
+
+    /// The elitist (mu + lambda) survival: the best fronts of parents and
+    /// children together, the last front that does not fit whole cut by
+    /// crowding distance. The survivors keep the rank and crowding they
+    /// have in the merged set.
+    fn survive(&mut self, parents: Population, offspring: Population) -> Population {
+        let n = self.size;
+        let mut all = parents.chromosomes;
+        all.extend(offspring.chromosomes);
+        let mut all_evals = parents.evaluations;
+        all_evals.extend(offspring.evaluations);
         let (fronts, all_rank, all_crowd) = rank_and_crowding(&all_evals);
         let mut chosen: Vec<usize> = Vec::with_capacity(n);
         for front in fronts {
@@ -103,19 +110,17 @@ pub(crate) fn run<P: Problem + ?Sized>(
                 break;
             }
         }
-        population = chosen.iter().map(|&i| all[i].clone()).collect();
-        evals = chosen.iter().map(|&i| all_evals[i].clone()).collect();
-        rank = chosen.iter().map(|&i| all_rank[i]).collect();
-        crowd = chosen.iter().map(|&i| all_crowd[i]).collect();
+        self.rank = chosen.iter().map(|&i| all_rank[i]).collect();
+        self.crowding = chosen.iter().map(|&i| all_crowd[i]).collect();
+        Population {
+            chromosomes: chosen.iter().map(|&i| all[i].clone()).collect(),
+            evaluations: chosen.iter().map(|&i| all_evals[i].clone()).collect(),
+        }
     }
 
-    let (fronts, _, _) = rank_and_crowding(&evals);
-    let first = fronts.into_iter().next().unwrap_or_default();
-    eval.finish(
-        population,
-        evals,
-        &first,
-        history,
-        StopReason::GenerationLimit,
-    )
+    /// The first front of the final population.
+    fn front(&self, evaluations: &[Evaluation]) -> Vec<usize> {
+        let (fronts, _, _) = rank_and_crowding(evaluations);
+        fronts.into_iter().next().unwrap_or_default()
+    }
 }

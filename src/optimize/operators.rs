@@ -5,7 +5,7 @@ use rand::RngExt;
 use rand_pcg::Pcg64;
 
 use super::encoding::Chromosome;
-use super::settings::Crossover;
+use super::settings::{Crossover, Settings};
 
 /// A chromosome of `bits` independent fair bits.
 pub fn random_chromosome(rng: &mut Pcg64, bits: usize) -> Chromosome {
@@ -60,6 +60,48 @@ pub fn mutate(rng: &mut Pcg64, p: f64, c: &mut Chromosome) {
         if rng.random_bool(p) {
             *bit = !*bit;
         }
+    }
+}
+
+/// The variation both methods share (the paper's Steps 5-6): a selected
+/// pair is recombined with its probability, then every bit of each child
+/// flips with the mutation probability. Both methods use it, so that a
+/// comparison of them measures selection alone.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variation {
+    pub crossover: Crossover,
+    pub crossover_probability: f64,
+    pub mutation_probability: f64,
+}
+
+impl Variation {
+    pub fn of(settings: &Settings) -> Variation {
+        Variation {
+            crossover: settings.crossover,
+            crossover_probability: settings.crossover_probability,
+            mutation_probability: settings.mutation_probability,
+        }
+    }
+
+    /// The children of `parents`. The second is mutated and returned only
+    /// if `second_wanted`, so that a child the offspring has no room for
+    /// costs no random draw.
+    pub fn apply(
+        &self,
+        rng: &mut Pcg64,
+        parents: [Chromosome; 2],
+        second_wanted: bool,
+    ) -> (Chromosome, Option<Chromosome>) {
+        let [mut a, mut b] = parents;
+        if rng.random_bool(self.crossover_probability) {
+            crossover(rng, self.crossover, &mut a, &mut b);
+        }
+        mutate(rng, self.mutation_probability, &mut a);
+        if !second_wanted {
+            return (a, None);
+        }
+        mutate(rng, self.mutation_probability, &mut b);
+        (a, Some(b))
     }
 }
 

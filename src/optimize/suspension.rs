@@ -9,7 +9,8 @@ use crate::progress::Progress;
 
 use super::config::{StudyConfig, VariableSpec};
 use super::encoding::{Encoding, Variable};
-use super::engine::{optimize, summary_objective, Individual, RunResult};
+use super::engine::{summary_objective, Individual, RunResult};
+use super::method::optimize;
 use super::objectives::ObjectiveSpec;
 use super::problem::{Evaluation, Problem};
 use super::settings::Method;
