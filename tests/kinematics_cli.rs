@@ -1,12 +1,11 @@
 //! The `ridesim kinematics` and `ridesim compare` binaries on the shipped
 //! designs and on broken ones (tests/data/designs/).
 
-use assert_cmd::Command;
+mod common;
+
 use std::path::Path;
 
-fn ridesim() -> Command {
-    Command::cargo_bin("ridesim").unwrap()
-}
+use common::{project_dir, ridesim, temp_dir};
 
 fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     let mut r = csv::Reader::from_path(path).unwrap();
@@ -23,7 +22,7 @@ const BUMP_HEADER: &str = "travel_mm,wheel_center_travel_mm,camber_deg,toe_deg,c
 #[test]
 fn paper_designs_write_csvs_pngs_and_a_table() {
     for name in ["paper-original", "paper-optimized"] {
-        let dir = tempfile::tempdir().unwrap();
+        let dir = temp_dir();
         let out = dir.path().join("k");
         let res = ridesim()
             .args([
@@ -87,8 +86,8 @@ fn paper_designs_write_csvs_pngs_and_a_table() {
 
 #[test]
 fn custom_sweeps_and_the_default_folder_name() {
-    let dir = tempfile::tempdir().unwrap();
-    let root = std::env::current_dir().unwrap();
+    let dir = temp_dir();
+    let root = project_dir();
     ridesim()
         .current_dir(dir.path())
         .args(["kinematics"])
@@ -103,7 +102,7 @@ fn custom_sweeps_and_the_default_folder_name() {
 
 #[test]
 fn rear_axle_skips_the_steer_sweep_with_a_note() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let res = ridesim()
         .args(["kinematics", "tests/data/designs/rear.toml", "--out"])
         .arg(dir.path())
@@ -118,7 +117,7 @@ fn rear_axle_skips_the_steer_sweep_with_a_note() {
 
 #[test]
 fn design_without_spring_leaves_spring_columns_empty() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     ridesim()
         .args(["kinematics", "tests/data/designs/no_spring.toml", "--out"])
         .arg(dir.path())
@@ -131,7 +130,7 @@ fn design_without_spring_leaves_spring_columns_empty() {
 /// Runs `args`, expects failure with every `needles` in stderr, and no
 /// output folder.
 fn fails(args: &[&str], needles: &[&str]) {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let out = dir.path().join("out");
     let res = ridesim()
         .args(args)
@@ -251,7 +250,7 @@ fn bad_sweeps_and_lock_up_fail_without_output() {
 
 #[test]
 fn compare_writes_csv_overlays_and_ranges() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let res = ridesim()
         .args([
             "compare",
@@ -267,15 +266,10 @@ fn compare_writes_csv_overlays_and_ranges() {
     let (header, rows) = read_csv(&dir.path().join("compare.csv"));
     assert_eq!(header.join(","), "design,quantity,static,min,max,range");
     assert_eq!(rows.len(), 2 * 14);
-    for r in &rows {
-        let (mn, mx, range): (f64, f64, f64) = (
-            r[3].parse().unwrap(),
-            r[4].parse().unwrap(),
-            r[5].parse().unwrap(),
-        );
-        assert!((mx - mn - range).abs() < 1e-12);
-    }
-    // The compare ranges equal the kinematics command's bump.csv ranges.
+    // Every compare row of paper-original against the raw samples of the
+    // kinematics command's bump.csv (same design, same default sweep):
+    // static = the sample at travel 0 (row 30), min and max of the column,
+    // range = max - min (the convention's definition), for all 14 quantities.
     let k = dir.path().join("k");
     ridesim()
         .args([
@@ -286,15 +280,22 @@ fn compare_writes_csv_overlays_and_ranges() {
         .arg(&k)
         .assert()
         .success();
-    let (_, bump) = read_csv(&k.join("bump.csv"));
-    let camber: Vec<f64> = bump.iter().map(|r| r[2].parse().unwrap()).collect();
-    let range = camber.iter().cloned().fold(f64::MIN, f64::max)
-        - camber.iter().cloned().fold(f64::MAX, f64::min);
-    let row = rows
-        .iter()
-        .find(|r| r[0] == "paper-original" && r[1] == "camber_deg")
-        .unwrap();
-    assert_eq!(row[5].parse::<f64>().unwrap(), range);
+    let (bump_header, bump) = read_csv(&k.join("bump.csv"));
+    let original: Vec<&Vec<String>> = rows.iter().filter(|r| r[0] == "paper-original").collect();
+    assert_eq!(original.len(), 14);
+    for row in original {
+        let column = bump_header
+            .iter()
+            .position(|h| *h == row[1])
+            .unwrap_or_else(|| panic!("{} is a bump.csv column", row[1]));
+        let samples: Vec<f64> = bump.iter().map(|r| r[column].parse().unwrap()).collect();
+        let min = samples.iter().copied().fold(f64::INFINITY, f64::min);
+        let max = samples.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let value = |i: usize| row[i].parse::<f64>().unwrap();
+        assert_eq!(value(2), samples[30], "{} static", row[1]);
+        assert_eq!((value(3), value(4)), (min, max), "{} min, max", row[1]);
+        assert_eq!(value(5), max - min, "{} range", row[1]);
+    }
     for png in ["camber.png", "toe.png"] {
         assert!(dir.path().join(png).exists());
     }
@@ -310,7 +311,7 @@ fn compare_labels_designs_of_the_same_name_by_their_file() {
     // Two files holding designs both named `paper-original`: each is
     // labelled "name (path)" in compare.csv and the table, so 2 x 14 rows
     // under 2 distinct labels.
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let original = "scenarios/designs/paper-original.toml";
     let copy = dir.path().join("copy.toml");
     std::fs::copy(original, &copy).unwrap();

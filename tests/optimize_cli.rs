@@ -2,15 +2,13 @@
 //! configurations (clear error, non-zero exit, nothing written), and
 //! byte-identical outputs for one and two threads.
 
+mod common;
+
 use std::path::Path;
 
-use assert_cmd::Command;
+use common::{ridesim, temp_dir};
 
 const PAPER: &str = "scenarios/designs/paper-original.toml";
-
-fn ridesim() -> Command {
-    Command::cargo_bin("ridesim").unwrap()
-}
 
 fn stderr_of(out: &std::process::Output) -> String {
     String::from_utf8_lossy(&out.stderr).to_string()
@@ -39,7 +37,7 @@ fn bad_configs_fail_with_file_key_and_value_and_write_nothing() {
     ];
     for command in ["optimize", "sensitivity"] {
         for (file, key, value) in cases {
-            let dir = tempfile::tempdir().unwrap();
+            let dir = temp_dir();
             let out_dir = dir.path().join("out");
             let config = format!("tests/data/optimize/{file}");
             let out = ridesim()
@@ -70,7 +68,7 @@ fn bad_command_line_values_fail() {
         vec!["--generations", "0"],
         vec!["--method", "pso"],
     ] {
-        let dir = tempfile::tempdir().unwrap();
+        let dir = temp_dir();
         let out = ridesim()
             .args(["optimize", PAPER, "--out"])
             .arg(dir.path().join("o"))
@@ -93,7 +91,7 @@ fn read(p: &Path) -> String {
 
 #[test]
 fn ga_run_writes_its_files_and_the_design_loads_in_kinematics() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let out = dir.path().join("ga");
     let o = ridesim()
         .args([
@@ -159,7 +157,7 @@ fn ga_run_writes_its_files_and_the_design_loads_in_kinematics() {
 
 #[test]
 fn nsga2_run_writes_the_pareto_front_and_honours_pick() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let out = dir.path().join("n");
     let o = ridesim()
         .args([
@@ -225,7 +223,7 @@ fn nsga2_run_writes_the_pareto_front_and_honours_pick() {
 
 #[test]
 fn outputs_are_byte_identical_for_one_and_two_threads() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let run = |threads: &str, method: &str| {
         let out = dir.path().join(format!("{method}-{threads}"));
         let o = ridesim()
@@ -274,7 +272,7 @@ fn outputs_are_byte_identical_for_one_and_two_threads() {
 
 #[test]
 fn sensitivity_writes_the_table_and_heat_maps() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let out = dir.path().join("s");
     let o = ridesim()
         .args(["sensitivity", PAPER, "--quiet", "--out"])
@@ -309,7 +307,7 @@ fn sensitivity_writes_the_table_and_heat_maps() {
 /// Runs `ridesim <command> PAPER --config <text in a file> ARGS` expecting
 /// failure: the one-line error (returned) names the file; nothing is written.
 fn fails_with_config(command: &str, config: &str, args: &[&str]) -> String {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let file = dir.path().join("study.toml");
     std::fs::write(&file, config).unwrap();
     let out_dir = dir.path().join("out");
@@ -351,7 +349,7 @@ fn huge_run_sizes_are_refused_before_any_allocation() {
             "1000000000 evaluations requested",
         ),
     ] {
-        let dir = tempfile::tempdir().unwrap();
+        let dir = temp_dir();
         let out = ridesim()
             .args(["optimize", PAPER, "--quiet", "--out"])
             .arg(dir.path().join("o"))
@@ -417,7 +415,7 @@ fn default_sweep_is_named_when_no_config_is_given() {
     // short_tie_rod.toml loses its tie rod at 18 mm of bump, inside the
     // paper's -30:30:1.
     for command in ["optimize", "sensitivity"] {
-        let dir = tempfile::tempdir().unwrap();
+        let dir = temp_dir();
         let out = ridesim()
             .args([
                 command,
@@ -478,7 +476,7 @@ fn config_syntax_errors_are_one_line() {
 fn warnings_for_a_design_no_better_and_bounds_without_the_design() {
     // Seed 1, 2 members, 1 generation: the best random design has summary
     // objective 1.026 > 1 (worse than the original): a warning.
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let o = ridesim()
         .args([
             "optimize",

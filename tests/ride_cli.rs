@@ -2,20 +2,12 @@
 //! the issue lists, byte-identical reruns, and broken scenarios that must
 //! fail with a clear message and write nothing.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
+use common::{project_dir, ridesim, temp_dir};
 use ridesim::config::scenario::load_scenario;
-
-fn manifest() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn ridesim() -> Command {
-    let mut c = Command::cargo_bin("ridesim").unwrap();
-    c.current_dir(manifest());
-    c
-}
 
 fn header(path: &Path) -> String {
     std::fs::read_to_string(path)
@@ -52,10 +44,10 @@ fn shipped_scenarios_load() {
         "paper-band-limited",
         "speed-sweep",
     ] {
-        let s = load_scenario(&manifest().join(format!("scenarios/{name}.toml"))).unwrap();
+        let s = load_scenario(&project_dir().join(format!("scenarios/{name}.toml"))).unwrap();
         assert_eq!(s.name, name);
     }
-    let sweep = load_scenario(&manifest().join("scenarios/speed-sweep.toml")).unwrap();
+    let sweep = load_scenario(&project_dir().join("scenarios/speed-sweep.toml")).unwrap();
     let expect: Vec<f64> = (2..=14).map(|k| 10.0 * k as f64).collect();
     assert_eq!(sweep.speeds_kmh, expect);
 }
@@ -63,7 +55,7 @@ fn shipped_scenarios_load() {
 #[test]
 fn default_run_writes_the_paper_outputs_with_the_issue_columns() {
     // `ridesim run` with no scenario runs scenarios/paper.toml.
-    let out = tempfile::tempdir().unwrap();
+    let out = temp_dir();
     let assert = ridesim()
         .args(["run", "--quiet", "--out"])
         .arg(out.path())
@@ -137,8 +129,8 @@ fn default_run_writes_the_paper_outputs_with_the_issue_columns() {
 
 #[test]
 fn same_seed_gives_byte_identical_outputs_with_any_thread_count() {
-    let a = tempfile::tempdir().unwrap();
-    let b = tempfile::tempdir().unwrap();
+    let a = temp_dir();
+    let b = temp_dir();
     for (dir, threads) in [(&a, "1"), (&b, "2")] {
         ridesim()
             .env("RAYON_NUM_THREADS", threads)
@@ -160,7 +152,7 @@ fn same_seed_gives_byte_identical_outputs_with_any_thread_count() {
 
 #[test]
 fn quarter_car_leaves_out_the_rear_and_pitch_columns() {
-    let out = tempfile::tempdir().unwrap();
+    let out = temp_dir();
     ridesim()
         .args(["run", "scenarios/paper-quarter.toml", "--quiet", "--out"])
         .arg(out.path())
@@ -216,7 +208,7 @@ fn broken_scenarios_fail_clearly_and_write_nothing() {
         ),
         ("not_toml.toml", "not valid TOML at line 11"),
     ];
-    let out = tempfile::tempdir().unwrap();
+    let out = temp_dir();
     for (file, expect) in cases {
         let path = format!("tests/data/scenarios/{file}");
         let target = out.path().join(file);

@@ -2,24 +2,24 @@
 //! refused up front with the key to change; a run that fails part-way
 //! leaves no folder behind.
 
-use assert_cmd::Command;
-use std::path::Path;
+mod common;
+
+use common::{project_dir, ridesim, ridesim_process, temp_dir};
 
 /// scenarios/paper.toml with `edits` (from, to) applied, run into a fresh
 /// folder: returns (exit code, stderr, whether the output folder exists).
 fn run_edited(edits: &[(&str, &str)]) -> (i32, String, bool) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = project_dir();
     let mut text = std::fs::read_to_string(root.join("scenarios/paper.toml")).unwrap();
     for (from, to) in edits {
         assert!(text.contains(from), "{from}");
         text = text.replace(from, to);
     }
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let file = dir.path().join("s.toml");
     std::fs::write(&file, text).unwrap();
     let out = dir.path().join("out/deep");
-    let o = Command::cargo_bin("ridesim")
-        .unwrap()
+    let o = ridesim()
         .args(["run", "--quiet", "--out"])
         .arg(&out)
         .arg(&file)
@@ -98,15 +98,15 @@ fn a_run_that_fails_part_way_leaves_no_folder() {
 fn an_interrupted_run_removes_its_temporary_files_and_folders() {
     // A 1-hour run, stopped by SIGTERM (as Ctrl-C's SIGINT) once it is
     // writing: exit code 130, "interrupted", and nothing left behind.
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = project_dir();
     let text = std::fs::read_to_string(root.join("scenarios/paper.toml"))
         .unwrap()
         .replace("duration_s = 120.0", "duration_s = 3600.0");
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let file = dir.path().join("s.toml");
     std::fs::write(&file, text).unwrap();
     let out = dir.path().join("out");
-    let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("ridesim"))
+    let child = ridesim_process()
         .args(["run", "--quiet", "--out"])
         .arg(&out)
         .arg(&file)

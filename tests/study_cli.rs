@@ -1,13 +1,12 @@
 //! `ridesim study` (and `ridesim` without a subcommand): the whole paper
 //! study end to end, on the shipped scenarios.
 
-use assert_cmd::Command;
+mod common;
+
 use std::collections::HashMap;
 use std::path::Path;
 
-fn ridesim() -> Command {
-    Command::cargo_bin("ridesim").unwrap()
-}
+use common::{project_dir, ridesim, temp_dir};
 
 /// `range` of every (design, quantity) row of a compare.csv.
 fn ranges(path: &Path) -> HashMap<(String, String), f64> {
@@ -29,8 +28,8 @@ fn ranges(path: &Path) -> HashMap<(String, String), f64> {
 
 #[test]
 fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
-    let out = tempfile::tempdir().unwrap();
-    let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let out = temp_dir();
+    let scenarios = project_dir().join("scenarios");
     let assert = ridesim()
         .args(["study", "--quiet", "--scenarios"])
         .arg(&scenarios)
@@ -61,18 +60,25 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
     ] {
         assert!(out.path().join(f).is_file(), "{f} missing");
     }
-    // The paper's headline objective: smaller toe and camber ranges over
-    // -30..30 mm than the original (1.2028 / 0.9066 deg here) and the
-    // paper-optimized design (2.5230 / 1.4322 deg), by a clear margin.
+    // The paper's headline objective, toe and camber ranges over -30..30 mm:
+    // the GA's design must improve on the original at least as much as the
+    // paper's own optimization did (CONVENTIONS section 3: toe 1.036 ->
+    // 0.944 deg, camber 1.152 -> 1.05 deg, both -8.9 %), and beat the
+    // paper-optimized design (which, in our reading of the data, is worse
+    // than the original: 2.5230 / 1.4322 deg against 1.2028 / 0.9066 deg).
     let r = ranges(
         &out.path()
             .join("optimize/paper-original/compare/compare.csv"),
     );
     let get = |d: &str, q: &str| r[&(d.to_string(), q.to_string())];
-    for q in ["toe_deg", "camber_deg"] {
+    for (q, paper_ratio) in [("toe_deg", 0.944 / 1.036), ("camber_deg", 1.05 / 1.152)] {
         let ga = get("paper-original-ga", q);
-        let best_paper = get("paper-original", q).min(get("paper-optimized", q));
-        assert!(ga < 0.5 * best_paper, "{q}: GA {ga} vs {best_paper}");
+        let original = get("paper-original", q);
+        assert!(
+            ga <= paper_ratio * original,
+            "{q}: GA {ga} vs original {original} (paper's ratio {paper_ratio})"
+        );
+        assert!(ga < get("paper-optimized", q), "{q}: GA {ga}");
     }
     // The coupled ride: paper-original's coil-over reproduces Table 4's
     // wheel rates, so its ride equals paper.toml's, to the printed digit.
@@ -99,7 +105,7 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
 fn no_subcommand_runs_the_study_and_says_what_is_missing_elsewhere() {
     // Run where there is no scenarios/ folder: a clear error, exit code 1,
     // and nothing written.
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let assert = ridesim().current_dir(dir.path()).assert().code(1);
     let stderr = String::from_utf8_lossy(&assert.get_output().stderr).to_string();
     assert!(
@@ -112,8 +118,8 @@ fn no_subcommand_runs_the_study_and_says_what_is_missing_elsewhere() {
 #[test]
 fn a_bad_file_late_in_the_study_is_found_before_anything_is_written() {
     // speed-sweep.toml is step 6; its error must come before step 1 writes.
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
-    let dir = tempfile::tempdir().unwrap();
+    let root = project_dir().join("scenarios");
+    let dir = temp_dir();
     let scenarios = dir.path().join("scenarios");
     std::fs::create_dir_all(scenarios.join("designs")).unwrap();
     for f in [

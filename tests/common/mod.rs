@@ -1,0 +1,31 @@
+//! Helpers shared by the command-line tests: the one way to start the
+//! `ridesim` binary and the one way to get a scratch folder.
+
+// Every test file compiles its own copy of this module and uses a part of it.
+#![allow(dead_code)]
+
+use std::path::Path;
+
+/// The project folder, where `scenarios/` and `tests/data/` live.
+pub fn project_dir() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The `ridesim` binary of this build as a plain process, run in the project
+/// folder, for a test that must signal the running child.
+pub fn ridesim_process() -> std::process::Command {
+    let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_ridesim"));
+    command.current_dir(project_dir());
+    command
+}
+
+/// The `ridesim` binary of this build, run in the project folder so that
+/// relative paths such as `scenarios/paper.toml` resolve.
+pub fn ridesim() -> assert_cmd::Command {
+    assert_cmd::Command::from_std(ridesim_process())
+}
+
+/// A fresh temporary folder, removed with everything in it when dropped.
+pub fn temp_dir() -> tempfile::TempDir {
+    tempfile::tempdir().expect("a temporary folder")
+}
