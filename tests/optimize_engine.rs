@@ -70,45 +70,70 @@ fn sphere_setup() -> (Sphere, Encoding) {
 }
 
 #[test]
-fn ga_finds_the_sphere_minimum_to_the_grid_resolution() {
-    // The encoding's grid spacing is 10/255 = 0.0392; the best grid point is
-    // within half a step of the centre in each coordinate. The GA must find
-    // it: every coordinate of its best design within one step of the centre.
-    let (p, enc) = sphere_setup();
-    let s = Settings {
-        population: 60,
-        generations: 150,
-        convergence_tolerance: None,
-        seed: 5,
-        ..Settings::default()
-    };
-    let r = optimize(&p, &enc, &s, &NoProgress).unwrap();
-    let best = r.best.as_ref().unwrap();
-    let step = enc.variables()[0].resolution();
-    for (x, c) in best.x.iter().zip(&p.centre) {
-        assert!((x - c).abs() <= step, "x = {x}, centre {c}, step {step}");
-    }
-    // The exact grid optimum has objective sum of the squared rounding errors.
-    let grid_opt = enc.decode(&enc.encode_nearest(&p.centre));
-    let f_opt: f64 = grid_opt
+fn ga_beats_blind_random_search_on_the_sphere_by_far() {
+    // The grid: 8 bits on [-5, 5] per coordinate, step h = 10/255. Its
+    // optimum, by arithmetic: each coordinate of the centre rounded to the
+    // nearest grid value -5 + k h, k = round((c + 5) / h).
+    let h = 10.0 / 255.0;
+    let f_grid_optimum: f64 = sphere_setup()
+        .0
+        .centre
         .iter()
-        .zip(&p.centre)
-        .map(|(a, c)| (a - c).powi(2))
+        .map(|c| (-5.0 + ((c + 5.0) / h).round() * h - c).powi(2))
         .sum();
-    let f_best = best.evaluation.objectives().unwrap()[0];
+    // The yardstick: blind random search with the same number N of distinct
+    // designs (N = the most any of these runs evaluated, 770). Its best f is
+    // the squared distance to the nearest of N uniform points in the
+    // 10 x 10 x 10 box (the centre is > 2.9 from every face, so the small
+    // balls around it lie inside); the median r of that distance solves
+    // N (4/3) pi r^3 / 1000 = ln 2, so its median best is r^2 = 0.36. The GA
+    // must do at least 20 times better in the median over the first 20 seeds
+    // (it measures 0.0065; per seed its best ranges from the grid optimum
+    // to ~0.5 over 200 seeds, so one seed proves little), and some seed must
+    // find the grid optimum itself (about 30 % of seeds do).
+    let mut bests = Vec::new();
+    let mut most_unique = 0;
+    for seed in 1..=20 {
+        let (p, enc) = sphere_setup();
+        let s = Settings {
+            population: 60,
+            generations: 150,
+            convergence_tolerance: None,
+            seed,
+            ..Settings::default()
+        };
+        let r = optimize(&p, &enc, &s, &NoProgress).unwrap();
+        let f_best = r.best.as_ref().unwrap().evaluation.objectives().unwrap()[0];
+        assert!(
+            f_best >= f_grid_optimum - 1e-12,
+            "seed {seed}: {f_best} beats the grid optimum {f_grid_optimum}"
+        );
+        bests.push(f_best);
+        most_unique = most_unique.max(r.unique_evaluations);
+        // The cache: the problem was called exactly once per unique chromosome.
+        assert_eq!(p.calls.load(Ordering::Relaxed), r.unique_evaluations);
+        assert_eq!(r.requested_evaluations, 60 * 150);
+        assert!(
+            r.unique_evaluations < r.requested_evaluations,
+            "a GA revisits designs"
+        );
+        assert_eq!(r.history.len(), 150);
+        assert_eq!(r.stop, StopReason::GenerationLimit);
+    }
+    bests.sort_by(f64::total_cmp);
+    let median = 0.5 * (bests[9] + bests[10]);
+    let r_random = (1000.0 * std::f64::consts::LN_2 * 3.0
+        / (4.0 * std::f64::consts::PI * most_unique as f64))
+        .cbrt();
+    let f_random = r_random * r_random;
     assert!(
-        f_best <= f_opt + 3.0 * step * step,
-        "{f_best} vs grid optimum {f_opt}"
+        median <= f_random / 20.0,
+        "GA median best {median} vs blind random search's median {f_random} (N = {most_unique})"
     );
-    // The cache: the problem was called exactly once per unique chromosome.
-    assert_eq!(p.calls.load(Ordering::Relaxed), r.unique_evaluations);
-    assert_eq!(r.requested_evaluations, 60 * 150);
     assert!(
-        r.unique_evaluations < r.requested_evaluations,
-        "a GA revisits designs"
+        (bests[0] - f_grid_optimum).abs() < 1e-12,
+        "no seed found the grid optimum {f_grid_optimum}: {bests:?}"
     );
-    assert_eq!(r.history.len(), 150);
-    assert_eq!(r.stop, StopReason::GenerationLimit);
 }
 
 #[test]
@@ -141,64 +166,119 @@ fn front_points(ind: &[ridesim::optimize::Individual]) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// The exact ZDT1 front is f2 = 1 - sqrt(f1), 0 <= f1 <= 1, reached where
+/// x2..xn = 0 (g = 1, its minimum; the grid of [`unit_vars`] holds 0 exactly).
+/// The hypervolume it dominates within the reference point (1, 1) is
+/// int_0^1 (1 - f2) df1 = int_0^1 sqrt(f1) df1 = 2/3 exactly, and no point
+/// set can exceed it (a finite one stays strictly below).
+const ZDT1_REFERENCE: [f64; 2] = [1.0, 1.0];
+const ZDT1_MAX_HYPERVOLUME: f64 = 2.0 / 3.0;
+
+/// Checks `points` against the exact ZDT1 front: their hypervolume is at
+/// least `fraction` of the exact maximum (and below it), and each point
+/// inside the reference box (the ones that count in the hypervolume) lies
+/// at most `worst_gap` above the front, `mean_gap` on average. Returns the
+/// hypervolume.
+fn assert_near_zdt1_front(
+    what: &str,
+    points: &[[f64; 2]],
+    fraction: f64,
+    worst_gap: f64,
+    mean_gap: f64,
+) -> f64 {
+    let hv = hypervolume_2d(points, ZDT1_REFERENCE);
+    assert!(
+        hv >= fraction * ZDT1_MAX_HYPERVOLUME && hv < ZDT1_MAX_HYPERVOLUME,
+        "{what}: hypervolume {hv}, exact maximum {ZDT1_MAX_HYPERVOLUME}"
+    );
+    let gaps: Vec<f64> = points
+        .iter()
+        .filter(|p| p[0] < ZDT1_REFERENCE[0] && p[1] < ZDT1_REFERENCE[1])
+        .map(|p| p[1] - (1.0 - p[0].sqrt()))
+        .collect();
+    assert!(!gaps.is_empty(), "{what}: no point in the reference box");
+    assert!(
+        gaps.iter().all(|&g| g >= -1e-12),
+        "{what}: a point below the exact front"
+    );
+    let worst = gaps.iter().copied().fold(0.0, f64::max);
+    let mean = gaps.iter().sum::<f64>() / gaps.len() as f64;
+    assert!(
+        worst <= worst_gap && mean <= mean_gap,
+        "{what}: gaps above the front: worst {worst} (allowed {worst_gap}), mean {mean} (allowed {mean_gap})"
+    );
+    hv
+}
+
+// Why these bounds. A design's vertical gap above the front is
+// (sqrt g - 1)(sqrt g + 1 - sqrt f1) >= sqrt g - 1, so a gap <= 0.1 needs
+// g <= 1.21, i.e. x2 + .. + x5 <= 0.093: a uniform random design does that
+// with probability 0.093^4 / 4! = 3e-6, so blind search with these budgets
+// (9000 evaluations) places even one point that close only with
+// probability 3 %, let alone all of them. A front covered
+// with f1-gaps of at most d and gaps above it of at most e loses at most
+// about d + e of the area (the staircase misses < d per unit of f2, the
+// offset < e per unit of f1): 95 % of 2/3 allows d + e = 1/30. Both methods
+// must meet the bounds for each of the first five seeds, not one chosen
+// seed. For reference (not the bounds' source), seeds 1..=30 measure: the
+// GA's archive 96.4..98.8 % of 2/3, worst gap <= 0.071, mean <= 0.0055;
+// NSGA-II's front 97.8..98.1 %, worst gap <= 0.022.
+
 #[test]
 fn nsga2_front_is_close_to_the_zdt1_front() {
-    // True front: f2 = 1 - sqrt(f1); its hypervolume with reference (1, 1)
-    // is the integral of sqrt(f1) over 0..1 = 2/3.
+    // The final population's first front: 60 members at most.
     let enc = unit_vars(5, 12);
-    let s = Settings {
-        method: Method::Nsga2,
-        population: 60,
-        generations: 150,
-        seed: 3,
-        ..Settings::default()
-    };
-    let r = optimize(&Zdt1, &enc, &s, &NoProgress).unwrap();
-    assert!(r.front.len() >= 20, "front of {}", r.front.len());
-    let pts = front_points(&r.front);
-    let max_gap = pts
-        .iter()
-        .map(|p| p[1] - (1.0 - p[0].sqrt()))
-        .fold(0.0, f64::max);
-    assert!(
-        max_gap < 0.05,
-        "front points are within 0.05 of the true front: {max_gap}"
-    );
-    let hv = hypervolume_2d(&pts, [1.0, 1.0]);
-    assert!(
-        hv > 0.62 && hv < 2.0 / 3.0,
-        "hypervolume {hv} (ideal 0.6667)"
-    );
-    let hv_archive = hypervolume_2d(&front_points(&r.archive), [1.0, 1.0]);
-    assert!(
-        hv_archive >= hv - 1e-12,
-        "the archive holds everything the front holds"
-    );
-    // The archive is mutually non-dominated.
-    let a = front_points(&r.archive);
-    for p in &a {
-        for q in &a {
-            assert!(!(q[0] <= p[0] && q[1] <= p[1] && (q[0] < p[0] || q[1] < p[1])));
+    for seed in 1..=5 {
+        let s = Settings {
+            method: Method::Nsga2,
+            population: 60,
+            generations: 150,
+            seed,
+            ..Settings::default()
+        };
+        let r = optimize(&Zdt1, &enc, &s, &NoProgress).unwrap();
+        assert!(
+            r.front.len() >= 20,
+            "seed {seed}: front of {}",
+            r.front.len()
+        );
+        let what = format!("NSGA-II seed {seed} front");
+        let hv = assert_near_zdt1_front(&what, &front_points(&r.front), 0.95, 0.05, 0.01);
+        let hv_archive = hypervolume_2d(&front_points(&r.archive), ZDT1_REFERENCE);
+        assert!(
+            hv_archive >= hv - 1e-12,
+            "the archive holds everything the front holds"
+        );
+        // The archive is mutually non-dominated.
+        let a = front_points(&r.archive);
+        for p in &a {
+            for q in &a {
+                assert!(!(q[0] <= p[0] && q[1] <= p[1] && (q[0] < p[0] || q[1] < p[1])));
+            }
         }
     }
 }
 
 #[test]
 fn ga_with_random_weights_also_approaches_the_zdt1_front() {
-    // The paper's random weights scatter the search along the front (a
-    // convex front is reachable by weighted sums); its archive must reach
-    // 95 % of the ideal hypervolume 2/3 (measured 0.651 for seed 3).
+    // The paper's random weights scatter the search along the front: every
+    // point of a convex front minimizes some weighted sum, so the archive of
+    // all non-dominated designs found must cover it (bounds above). The GA's
+    // archive also keeps early designs in corners of the front it rarely
+    // revisits, hence the looser worst gap than NSGA-II's front.
     let enc = unit_vars(5, 12);
-    let s = Settings {
-        population: 60,
-        generations: 150,
-        convergence_tolerance: None,
-        seed: 3,
-        ..Settings::default()
-    };
-    let r = optimize(&Zdt1, &enc, &s, &NoProgress).unwrap();
-    let hv = hypervolume_2d(&front_points(&r.archive), [1.0, 1.0]);
-    assert!(hv > 0.63, "GA archive hypervolume {hv}");
+    for seed in 1..=5 {
+        let s = Settings {
+            population: 60,
+            generations: 150,
+            convergence_tolerance: None,
+            seed,
+            ..Settings::default()
+        };
+        let r = optimize(&Zdt1, &enc, &s, &NoProgress).unwrap();
+        let what = format!("GA seed {seed} archive");
+        assert_near_zdt1_front(&what, &front_points(&r.archive), 0.95, 0.1, 0.01);
+    }
 }
 
 /// f in [1, 1.01] everywhere: every population is within 4 % at once.
