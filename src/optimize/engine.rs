@@ -364,3 +364,139 @@ pub(crate) fn run<P: Problem + ?Sized>(
     let front = method.front(&population.evaluations);
     evaluator.finish(population, &front, history, stop)
 }
+
+#[cfg(test)]
+mod tests {
+    use std::cell::RefCell;
+
+    use super::super::encoding::Variable;
+    use super::*;
+    use crate::progress::NoProgress;
+
+    /// f = x on one 4-bit variable.
+    struct Identity;
+
+    impl Problem for Identity {
+        fn objective_names(&self) -> Vec<String> {
+            vec!["x".into()]
+        }
+        fn evaluate(&self, x: &[f64]) -> Evaluation {
+            Evaluation::Feasible(vec![x[0]])
+        }
+    }
+
+    /// A method that logs every call the engine makes, keeps the first
+    /// member as an elite, always selects member 0 and leaves children
+    /// unchanged.
+    struct Logger {
+        log: RefCell<Vec<String>>,
+        converge: bool,
+    }
+
+    impl Logger {
+        fn note(&self, entry: String) {
+            self.log.borrow_mut().push(entry);
+        }
+    }
+
+    impl SearchMethod for Logger {
+        fn progress_label(&self) -> &'static str {
+            "test generations"
+        }
+        fn initialize(&mut self, evaluations: &[Evaluation]) {
+            self.note(format!("initialize {}", evaluations.len()));
+        }
+        fn assess(&mut self, _rng: &mut Pcg64, evaluations: &[Evaluation]) {
+            self.note(format!("assess {}", evaluations.len()));
+        }
+        fn converged(&self) -> bool {
+            self.converge
+        }
+        fn carry_over(&self, population: &[Chromosome], offspring: &mut Vec<Chromosome>) {
+            self.note("carry_over".into());
+            offspring.push(population[0].clone());
+        }
+        fn select(&self, _rng: &mut Pcg64) -> usize {
+            self.note("select".into());
+            0
+        }
+        fn vary(
+            &self,
+            _rng: &mut Pcg64,
+            [a, b]: [Chromosome; 2],
+            second_wanted: bool,
+        ) -> (Chromosome, Option<Chromosome>) {
+            self.note(format!("vary {second_wanted}"));
+            (a, second_wanted.then_some(b))
+        }
+        fn survive(&mut self, parents: Population, offspring: Population) -> Population {
+            self.note(format!(
+                "survive {} {}",
+                parents.chromosomes.len(),
+                offspring.chromosomes.len()
+            ));
+            offspring
+        }
+        fn front(&self, evaluations: &[Evaluation]) -> Vec<usize> {
+            self.note(format!("front {}", evaluations.len()));
+            vec![0]
+        }
+    }
+
+    fn run_logger(converge: bool) -> (RunResult, Vec<String>) {
+        let encoding = Encoding::new(vec![Variable::new("x", 0.0, 1.0, 4).unwrap()]).unwrap();
+        let settings = Settings {
+            population: 4,
+            generations: 2,
+            ..Settings::default()
+        };
+        let mut method = Logger {
+            log: RefCell::new(Vec::new()),
+            converge,
+        };
+        let names = Identity.objective_names();
+        let result = run(
+            &mut method,
+            &Identity,
+            &encoding,
+            &settings,
+            names,
+            &NoProgress,
+        );
+        (result, method.log.into_inner())
+    }
+
+    #[test]
+    fn the_loop_calls_the_method_in_order_and_breeds_exactly_the_population() {
+        // Population 4 with one elite: three children to breed, so the
+        // second pair's second child is not wanted.
+        let (result, log) = run_logger(false);
+        let expected = [
+            "initialize 4",
+            "assess 4",
+            "carry_over",
+            "select",
+            "select",
+            "vary true",
+            "select",
+            "select",
+            "vary false",
+            "survive 4 4",
+            "assess 4",
+            "front 4",
+        ];
+        assert_eq!(log, expected);
+        assert_eq!(result.history.len(), 2);
+        assert_eq!(result.requested_evaluations, 8);
+        assert_eq!(result.stop, StopReason::GenerationLimit);
+        assert_eq!(result.front.len(), 1);
+    }
+
+    #[test]
+    fn the_methods_convergence_stops_the_loop_after_the_generations_statistics() {
+        let (result, log) = run_logger(true);
+        assert_eq!(log, ["initialize 4", "assess 4", "front 4"]);
+        assert_eq!(result.history.len(), 1);
+        assert_eq!(result.stop, StopReason::Converged { generation: 1 });
+    }
+}
