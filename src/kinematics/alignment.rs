@@ -55,6 +55,29 @@ pub fn roll_center_height_ground_mm(k: &Vector3<f64>, v: &Vector3<f64>) -> f64 {
     k.y * v.y / v.z
 }
 
+/// All metrics at one bump-travel point (CONVENTIONS §1), the columns of
+/// `bump.csv`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BumpPoint {
+    pub travel_mm: f64,
+    pub wheel_center_travel_mm: f64,
+    pub camber_deg: f64,
+    pub toe_deg: f64,
+    pub caster_deg: f64,
+    pub kpi_deg: f64,
+    pub scrub_radius_mm: f64,
+    pub caster_offset_mm: f64,
+    pub mechanical_trail_mm: f64,
+    pub half_track_change_mm: f64,
+    pub wheelbase_change_mm: f64,
+    pub roll_center_height_ground_mm: f64,
+    pub roll_center_height_body_mm: f64,
+    /// L - L0, + = extension; `None` without a spring.
+    pub spring_travel_mm: Option<f64>,
+    /// -dL/d(travel); `None` without a spring.
+    pub motion_ratio: Option<f64>,
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

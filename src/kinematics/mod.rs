@@ -19,12 +19,13 @@ pub mod newton;
 pub mod solver;
 pub mod sweep;
 
+pub use alignment::BumpPoint;
 pub use hardpoint::{Axis, Hardpoint};
 pub use hardpoints::{Axle, Design, DesignError, Hardpoints, SpringArm, Wheel, COINCIDENT_MM};
 pub use solver::{AssemblyFailure, Linkage, Pose, SolverState};
 pub use sweep::{
-    bump_sweep, steer_sweep, BumpPoint, BumpSweep, Quantity, SteerPoint, SteerSweep, SweepError,
-    SweepRange, BUMP_CSV_COLUMNS, MAX_SWEEP_POINTS, STEER_CSV_COLUMNS,
+    bump_sweep, steer_sweep, BumpSweep, Quantity, SteerPoint, SteerSweep, SweepError, SweepRange,
+    BUMP_CSV_COLUMNS, MAX_SWEEP_POINTS, STEER_CSV_COLUMNS,
 };
 
 fn fmt_last(t: &Option<f64>, r: &Option<f64>) -> String {

@@ -24,9 +24,9 @@ use nalgebra::Vector3;
 
 use super::alignment::{
     camber_deg, caster_deg, contact_point, ground_offsets_mm, kpi_deg, mechanical_trail_mm,
-    roll_center_height_ground_mm, toe_deg,
+    roll_center_height_ground_mm, toe_deg, BumpPoint,
 };
-use super::{Axle, BumpPoint, Design, Hardpoint, Hardpoints, KinematicsError, SpringArm};
+use super::{Axle, Design, Hardpoint, Hardpoints, KinematicsError, SpringArm};
 
 type V3 = Vector3<f64>;
 

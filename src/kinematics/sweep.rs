@@ -8,7 +8,7 @@
 use std::str::FromStr;
 
 use super::solver::{Linkage, SolverState};
-use super::{Axle, Design, KinematicsError};
+use super::{Axle, BumpPoint, Design, KinematicsError};
 
 /// Most points a sweep may have.
 pub const MAX_SWEEP_POINTS: usize = 1_000_000;
@@ -131,29 +131,6 @@ impl std::fmt::Display for SweepRange {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "{}:{}:{}", self.min_mm, self.max_mm, self.step_mm)
     }
-}
-
-/// All metrics at one bump-travel point (CONVENTIONS §1), the columns of
-/// `bump.csv`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BumpPoint {
-    pub travel_mm: f64,
-    pub wheel_center_travel_mm: f64,
-    pub camber_deg: f64,
-    pub toe_deg: f64,
-    pub caster_deg: f64,
-    pub kpi_deg: f64,
-    pub scrub_radius_mm: f64,
-    pub caster_offset_mm: f64,
-    pub mechanical_trail_mm: f64,
-    pub half_track_change_mm: f64,
-    pub wheelbase_change_mm: f64,
-    pub roll_center_height_ground_mm: f64,
-    pub roll_center_height_body_mm: f64,
-    /// L - L0, + = extension; `None` without a spring.
-    pub spring_travel_mm: Option<f64>,
-    /// -dL/d(travel); `None` without a spring.
-    pub motion_ratio: Option<f64>,
 }
 
 /// A quantity of a bump sweep (every `bump.csv` column but travel).
