@@ -20,11 +20,11 @@ fn quarter_car_analytic_rms_matches_check_values_including_wk() {
         (80.0, 1.628, 1.423, 10.36e-3),
     ] {
         let v = kmh / 3.6;
-        let plain =
-            output_rms_on_road(&m, 0.0, class_c_psd(v), |_, _| 1.0, 1e-4, 500.0, 40_000).unwrap();
+        let plain = output_rms_on_road(&m, &[0.0], class_c_psd(v), |_, _| 1.0, 1e-4, 500.0, 40_000)
+            .unwrap();
         let weighted = output_rms_on_road(
             &m,
-            0.0,
+            &[0.0],
             class_c_psd(v),
             |_, f| wk_magnitude(f),
             1e-4,
@@ -53,11 +53,12 @@ fn half_car_heave_rms_is_below_the_quarter_car_by_the_wheelbase_filter() {
     let q = QuarterCar::paper().linear_model();
     for kmh in [40.0, 80.0] {
         let v = kmh / 3.6;
-        let tau = h.delay_s(v);
-        let half =
-            output_rms_on_road(&m, tau, class_c_psd(v), |_, _| 1.0, 1e-4, 500.0, 40_000).unwrap();
+        let delays = [0.0, h.delay_s(v)];
+        let half = output_rms_on_road(&m, &delays, class_c_psd(v), |_, _| 1.0, 1e-4, 500.0, 40_000)
+            .unwrap();
         let quarter =
-            output_rms_on_road(&q, 0.0, class_c_psd(v), |_, _| 1.0, 1e-4, 500.0, 40_000).unwrap();
+            output_rms_on_road(&q, &[0.0], class_c_psd(v), |_, _| 1.0, 1e-4, 500.0, 40_000)
+                .unwrap();
         assert!(
             half[0] < 0.8 * quarter[0],
             "{kmh}: {} vs {}",
@@ -94,7 +95,7 @@ fn simulated_half_car_rms_matches_its_analytic_integral() {
         let v = kmh / 3.6;
         let analytic = output_rms_on_road(
             &m,
-            h.delay_s(v),
+            &[0.0, h.delay_s(v)],
             class_c_psd(v),
             |_, _| 1.0,
             1e-4,
@@ -103,7 +104,7 @@ fn simulated_half_car_rms_matches_its_analytic_integral() {
         )
         .unwrap();
         let r = run_speed(&s, kmh, &mut NoHistory, &NoProgress).unwrap();
-        for ((name, a), b) in m.output_names.iter().zip(&analytic).zip(&r.output_rms) {
+        for ((name, a), b) in m.output_names().iter().zip(&analytic).zip(&r.output_rms) {
             assert!(
                 (b / a - 1.0).abs() < 0.04,
                 "{kmh} km/h {name}: simulated {b} vs analytic {a}"

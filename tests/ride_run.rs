@@ -5,10 +5,11 @@
 mod ride_support;
 
 use ride_support::Case;
+use ridesim::kinematics::Axle;
 use ridesim::progress::NoProgress;
 use ridesim::simulate::run::{run_speed, run_speed_with, MemoryHistory, NoHistory};
 use ridesim::simulate::{OdeMethod, OdeStepper};
-use ridesim::vehicle::StateSpace;
+use ridesim::vehicle::{Channel, StateSpace};
 
 fn db(a: f64, b: f64) -> f64 {
     20.0 * (a / b).log10()
@@ -96,6 +97,53 @@ damping_n_s_per_m = 1900.0"#;
     check_frf_within_1_db(&case, 57.0);
 }
 
+/// The Table 4 quarter car's dynamic tyre force per unit road displacement,
+/// in closed form: with Delta(s) = m_s m_u s^4 + (m_s + m_u) c_s s^3 +
+/// (m_s (k_s + k_t) + m_u k_s) s^2 + c_s k_t s + k_s k_t (CHECK-VALUES.md)
+/// the wheel follows Z_u/Q = k_t (m_s s^2 + c_s s + k_s) / Delta, so
+/// F/Q = k_t (1 - Z_u/Q) = k_t s^2 (m_s m_u s^2 + (m_s + m_u)(c_s s + k_s)) / Delta
+/// (at low frequency (m_s + m_u) s^2: the whole mass rides the road).
+fn quarter_car_tyre_force_gain(f: f64) -> f64 {
+    let (ms, mu, ks, kt, cs) = (240.0f64, 36.0, 16000.0, 160000.0, 1400.0);
+    let w = 2.0 * std::f64::consts::PI * f;
+    // s = j w: s^2 = -w^2, s^3 = -j w^3, s^4 = w^4 (real, imaginary parts).
+    let delta = (
+        ms * mu * w.powi(4) - (ms * (ks + kt) + mu * ks) * w * w + ks * kt,
+        -(ms + mu) * cs * w.powi(3) + cs * kt * w,
+    );
+    let num = (
+        kt * w * w * (ms * mu * w * w - (ms + mu) * ks),
+        -kt * w * w * (ms + mu) * cs * w,
+    );
+    (num.0.hypot(num.1)) / delta.0.hypot(delta.1)
+}
+
+/// The rms dynamic tyre force (N) of that quarter car on the class C road
+/// at `speed_m_s`: the variance integral of |F/Q|^2 against the road's time
+/// PSD n0^2 G_d v / (f^2 + (n00 v)^2) (CONVENTIONS §5), by Simpson's rule in
+/// ln f from 1e-5 to 1e4 Hz, plus the tail above, where |F/Q| -> k_t:
+/// k_t^2 n0^2 G_d v / 1e4.
+fn class_c_rms_tyre_force_n(speed_m_s: f64) -> f64 {
+    let g = |f: f64| 0.1f64.powi(2) * 256e-6 * speed_m_s / (f * f + (0.011 * speed_m_s).powi(2));
+    let (a, b, n) = (1e-5f64.ln(), 1e4f64.ln(), 20_000);
+    let h = (b - a) / n as f64;
+    let integral: f64 = (0..=n)
+        .map(|i| {
+            let f = (a + i as f64 * h).exp();
+            let weight = if i == 0 || i == n {
+                1.0
+            } else {
+                [2.0, 4.0][i % 2]
+            };
+            weight * quarter_car_tyre_force_gain(f).powi(2) * g(f) * f
+        })
+        .sum::<f64>()
+        * h
+        / 3.0;
+    let tail = 160000.0f64.powi(2) * 0.1f64.powi(2) * 256e-6 * speed_m_s / 1e4;
+    (integral + tail).sqrt()
+}
+
 #[test]
 fn quarter_car_on_class_c_has_the_check_value_rms() {
     // CHECK-VALUES.md (integral of |H|^2 times the class C PSD): rms body
@@ -114,17 +162,34 @@ fn quarter_car_on_class_c_has_the_check_value_rms() {
     ] {
         let r = run_speed(&s, v, &mut NoHistory, &NoProgress).unwrap();
         let rel = |a: f64, b: f64| (a / b - 1.0).abs();
-        let got_acc = r.output_rms_of("body_accel_m_s2").unwrap();
-        let got_travel = r.output_rms_of("travel_front_m").unwrap();
-        let got_tyre = r.output_rms_of("tyre_force_front_n").unwrap();
+        let got_acc = r.output_rms_of(Channel::BodyAccel).unwrap();
+        let got_travel = r.output_rms_of(Channel::Travel(Axle::Front)).unwrap();
+        let got_tyre = r.output_rms_of(Channel::TyreForce(Axle::Front)).unwrap();
         let got_wk = r.wk_rms_m_s2.unwrap();
         assert!(rel(got_acc, acc) < 0.03, "{v}: accel {got_acc}");
         assert!(rel(got_wk, wk) < 0.03, "{v}: Wk {got_wk}");
         assert!(rel(got_travel, travel) < 0.04, "{v}: travel {got_travel}");
         assert!(rel(got_tyre, tyre) < 0.03, "{v}: tyre {got_tyre}");
-        // The load ratio is the rms dynamic force over (m_s + m_u) g.
-        let ratio = got_tyre / (276.0 * 9.80665);
-        assert!((r.tyre_load_ratio[0] - ratio).abs() < 1e-12);
+        // The road-holding ratio against the closed-form tyre force: the
+        // analytic rms force (493.9 N at 40 km/h, 697.7 N at 80 km/h, the
+        // whole band; CHECK-VALUES' ~490 / 692 N stop at 500 Hz) over the
+        // static load (240 + 36) kg x 9.80665 m/s^2 = 2706.6 N: 0.1825 and
+        // 0.2578. The simulated ratio scatters like the force, 3 %.
+        let analytic_n = class_c_rms_tyre_force_n(v / 3.6);
+        let (analytic_expected, ratio_expected) = match v {
+            40.0 => (493.9, 0.1825),
+            _ => (697.7, 0.2578),
+        };
+        assert!(
+            rel(analytic_n, analytic_expected) < 2e-4,
+            "{v}: {analytic_n} N"
+        );
+        assert!(rel(analytic_n / 2706.6354, ratio_expected) < 5e-4);
+        assert!(
+            rel(r.tyre_load_ratio[0], ratio_expected) < 0.03,
+            "{v}: tyre load ratio {}",
+            r.tyre_load_ratio[0]
+        );
         // VDV^4 ~ integral a_w^4 dt: for a Gaussian a_w, E[a^4] = 3 sigma^4,
         // so VDV ~ (3 T)^(1/4) sigma (within 5 %: the fourth moment
         // scatters more than the second).
@@ -170,7 +235,9 @@ fn rear_input_is_the_front_input_delayed_by_tau() {
     for (v, lag) in [(40.0, 45usize), (36.0, 50usize)] {
         let mut h = MemoryHistory::default();
         let r = run_speed(&s, v, &mut h, &NoProgress).unwrap();
-        assert!((r.delay_s.unwrap() - 2.5 / (v / 3.6)).abs() < 1e-12);
+        // 2.5 m at 11.11 m/s (CHECK-VALUES) and at 10 m/s.
+        let tau = if v == 40.0 { 0.225 } else { 0.25 };
+        assert!((r.delay_s.unwrap() - tau).abs() < 1e-12);
         let rows = &h.rows;
         assert_eq!(rows.len(), 6001);
         for k in lag..rows.len() {
@@ -232,7 +299,7 @@ fn exact_rk4_and_dopri5_runs_agree_on_a_random_road() {
         let ode =
             run_speed_with(&s, 60.0, stepper, &model, &ss, &mut NoHistory, &NoProgress).unwrap();
         for (name, (a, b)) in model
-            .output_names
+            .output_names()
             .iter()
             .zip(exact.output_rms.iter().zip(&ode.output_rms))
         {
@@ -300,7 +367,8 @@ fn tyre_lift_off_fraction_is_the_gaussian_tail_of_the_dynamic_tyre_force() {
     // A linear model on a Gaussian road has a Gaussian dynamic tyre force F
     // of rms sigma, so P(F < -F_static) = Phi(-1 / (sigma / F_static)).
     // Class E (16 x class C's G_d, 4 x its rms) at 40 km/h gives
-    // sigma / F_static ~ 0.7 for the quarter car: about 8 % lift-off.
+    // sigma / F_static = 4 x 0.1825 = 0.730 for the quarter car (the
+    // closed-form class C ratio above): about 8.6 % lift-off.
     let case = Case {
         speeds_kmh: "[40.0]",
         duration_s: 600.0,
@@ -312,7 +380,7 @@ fn tyre_lift_off_fraction_is_the_gaussian_tail_of_the_dynamic_tyre_force() {
     let expected = normal_tail(1.0 / ratio);
     let got = r.tyre_lift_off_fraction[0];
     println!("class E: rms ratio {ratio:.4}, lift-off {got:.4}, Gaussian tail {expected:.4}");
-    assert!((0.5..1.0).contains(&ratio), "ratio {ratio}");
+    assert!((ratio / 0.730 - 1.0).abs() < 0.04, "ratio {ratio}");
     assert!(
         (got - expected).abs() < 0.1 * expected,
         "lift-off {got} vs {expected}"

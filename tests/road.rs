@@ -414,29 +414,61 @@ fn road_spec_validation_messages() {
 
 #[test]
 fn road_spec_reads_scenario_tables() {
-    let spec: RoadSpec = toml::from_str("kind = \"iso8608\"\nclass = \"C\"\n").unwrap();
-    assert_eq!(spec, RoadSpec::iso_class("C"));
-    let spec: RoadSpec =
-        toml::from_str("kind = \"band-limited-white-noise\"\nnoise_power_m3 = 256e-6\n").unwrap();
-    assert_eq!(
-        spec,
-        RoadSpec::BandLimitedWhiteNoise {
+    // The [road] table of every shipped scenario, read through the grammar
+    // the loader uses (RoadTable: the RoadSpec tagged by `kind`, and
+    // spacing_m), gives the values written in the file; so does the loader.
+    let class_c = RoadTable {
+        spec: RoadSpec::iso_class("C"),
+        spacing_m: 0.01,
+    };
+    let paper_noise = RoadTable {
+        spec: RoadSpec::BandLimitedWhiteNoise {
             noise_power_m3: 256e-6,
-            sample_time_s: 0.01
+            sample_time_s: 0.01,
+        },
+        spacing_m: 0.01,
+    };
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    for (file, expected) in [
+        ("paper", &class_c),
+        ("paper-quarter", &class_c),
+        ("paper-coil", &class_c),
+        ("speed-sweep", &class_c),
+        ("paper-band-limited", &paper_noise),
+    ] {
+        let path = root.join(format!("scenarios/{file}.toml"));
+        let text = std::fs::read_to_string(&path).unwrap();
+        let table: toml::Table = toml::from_str(&text).unwrap();
+        let road: RoadTable = table["road"].clone().try_into().unwrap();
+        assert_eq!(&road, expected, "{file}");
+        let setup = ridesim::config::scenario::load_scenario(&path).unwrap();
+        assert_eq!(
+            (&setup.road, setup.road_spacing_m),
+            (&expected.spec, expected.spacing_m),
+            "{file}"
+        );
+    }
+    // spacing_m is part of the grammar; other kinds read as written.
+    let road: RoadTable = toml::from_str(
+        "kind = \"bump\"\nheight_m = 0.05\nlength_m = 0.5\nstart_m = 2.0\nspacing_m = 0.005\n",
+    )
+    .unwrap();
+    assert_eq!(
+        road,
+        RoadTable {
+            spec: RoadSpec::Bump {
+                height_m: 0.05,
+                length_m: 0.5,
+                start_m: 2.0
+            },
+            spacing_m: 0.005
         }
     );
-    let spec: RoadSpec =
-        toml::from_str("kind = \"bump\"\nheight_m = 0.05\nlength_m = 0.5\nstart_m = 2.0\n")
-            .unwrap();
-    assert_eq!(spec.kind(), "bump");
-    assert!(toml::from_str::<RoadSpec>("kind = \"gravel\"\n").is_err());
-    assert!(toml::from_str::<RoadSpec>("kind = \"iso8608\"\nclas = \"C\"\n").is_err());
+    assert!(toml::from_str::<RoadTable>("kind = \"gravel\"\n").is_err());
+    assert!(toml::from_str::<RoadTable>("kind = \"iso8608\"\nclas = \"C\"\n").is_err());
     // Round trip.
-    let text = toml::to_string(&RoadSpec::iso_class("D")).unwrap();
-    assert_eq!(
-        toml::from_str::<RoadSpec>(&text).unwrap(),
-        RoadSpec::iso_class("D")
-    );
+    let text = toml::to_string(&road).unwrap();
+    assert_eq!(toml::from_str::<RoadTable>(&text).unwrap(), road);
 }
 
 #[test]

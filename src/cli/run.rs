@@ -9,9 +9,11 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::Args;
-use ridesim::config::scenario::{load_scenario_with, AxleDesign, DesignOverrides, ModelKind};
+use ridesim::config::scenario::{load_scenario_with, DesignOverrides};
+use ridesim::kinematics::Axle;
 use ridesim::report::{run_scenario, ScenarioOutcome};
-use ridesim::vehicle::Vehicle;
+use ridesim::simulate::{AxleDesign, ModelKind};
+use ridesim::vehicle::{Channel, Vehicle};
 
 use super::TerminalProgress;
 
@@ -102,17 +104,17 @@ fn table(s: &RideSetup, o: &ScenarioOutcome) -> String {
     ]));
     for r in &o.speeds {
         let travel_r = if half {
-            r.output_rms_of("travel_rear_m")
+            r.output_rms_of(Channel::Travel(Axle::Rear))
         } else {
             None
         };
         let cols = [
             r.speed_kmh.to_string(),
             num(r.delay_s, 1.0, 4),
-            num(r.output_rms_of("body_accel_m_s2"), 1.0, 3),
+            num(r.output_rms_of(Channel::BodyAccel), 1.0, 3),
             num(r.wk_rms_m_s2, 1.0, 3),
             num(r.vdv_m_s1_75, 1.0, 3),
-            num(r.output_rms_of("travel_front_m"), 1e3, 2),
+            num(r.output_rms_of(Channel::Travel(Axle::Front)), 1e3, 2),
             num(travel_r, 1e3, 2),
             num(r.tyre_load_ratio.first().copied(), 1.0, 3),
             num(r.tyre_load_ratio.get(1).copied(), 1.0, 3),

@@ -13,8 +13,9 @@ use std::time::Instant;
 use anyhow::Context;
 use clap::Args;
 use ridesim::config::design::load_design;
-use ridesim::kinematics::SweepRange;
+use ridesim::kinematics::{Axle, SweepRange};
 use ridesim::report::{write_design_comparison, ScenarioOutcome};
+use ridesim::vehicle::Channel;
 
 use super::kinematics::{CompareArgs, KinematicsArgs};
 use super::optimize::OptimizeArgs;
@@ -218,9 +219,9 @@ fn design_comparison_table(runs: &[(String, &ScenarioOutcome)]) -> String {
                 "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}  {}\n",
                 name,
                 r.speed_kmh,
-                f(r.output_rms_of("body_accel_m_s2"), 1.0, 3),
+                f(r.output_rms_of(Channel::BodyAccel), 1.0, 3),
                 f(r.wk_rms_m_s2, 1.0, 3),
-                f(r.output_rms_of("travel_front_m"), 1e3, 2),
+                f(r.output_rms_of(Channel::Travel(Axle::Front)), 1e3, 2),
                 f(r.tyre_load_ratio.first().copied(), 1.0, 3),
                 r.comfort
             ));

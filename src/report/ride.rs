@@ -15,14 +15,15 @@ use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 
-use crate::config::scenario::{speed_folder_name, AxleDesign, ModelKind};
 use crate::io::{ensure_dir, temp_file_in, write_csv, IoError};
+use crate::kinematics::Axle;
 use crate::progress::Progress;
 use crate::report::chart::{
     write_line_chart, write_panels, LegendPosition, LineChart, LineStyle, Series,
 };
 use crate::road::RoadSpec;
-use crate::vehicle::{AxleParams, Vehicle};
+use crate::simulate::setup::{speed_folder_name, AxleDesign, ModelKind};
+use crate::vehicle::{AxleParams, Channel, Vehicle};
 
 use crate::simulate::run::{run_speed, HistorySink, RunError, SpeedResult, PLOT_WINDOW_S};
 
@@ -139,21 +140,21 @@ pub fn summary_header(model: ModelKind) -> Vec<&'static str> {
 /// summary.csv fields of one speed, in [`summary_header`] order.
 pub fn summary_row(model: ModelKind, r: &SpeedResult) -> Vec<String> {
     let num = |v: Option<f64>| v.map(csv_field).unwrap_or_default();
-    let o = |n: &str| num(r.output_rms_of(n));
+    let o = |c: Channel| num(r.output_rms_of(c));
     let mut row = vec![csv_field(r.speed_kmh)];
     match model {
         ModelKind::HalfCar => {
             row.push(num(r.delay_s));
-            row.push(o("body_accel_m_s2"));
-            row.push(o("pitch_accel_rad_s2"));
-            row.push(o("travel_front_m"));
-            row.push(o("travel_rear_m"));
+            row.push(o(Channel::BodyAccel));
+            row.push(o(Channel::PitchAccel));
+            row.push(o(Channel::Travel(Axle::Front)));
+            row.push(o(Channel::Travel(Axle::Rear)));
             row.push(num(r.tyre_load_ratio.first().copied()));
             row.push(num(r.tyre_load_ratio.get(1).copied()));
         }
         ModelKind::QuarterCar => {
-            row.push(o("body_accel_m_s2"));
-            row.push(o("travel_front_m"));
+            row.push(o(Channel::BodyAccel));
+            row.push(o(Channel::Travel(Axle::Front)));
             row.push(num(r.tyre_load_ratio.first().copied()));
         }
     }
@@ -268,8 +269,8 @@ fn run_scenario_into(
     progress.start(total, &format!("{}: simulating", scenario.name));
     let model = scenario.vehicle.linear_model();
     let mut header = vec!["t_s"];
-    header.extend(model.input_names.iter());
-    header.extend(model.output_names.iter());
+    header.extend(model.input_names());
+    header.extend(model.output_names());
 
     // Temporary time-history files, one per speed folder.
     let mut slots = Vec::new();
@@ -496,9 +497,9 @@ pub fn write_design_comparison(
             vec![
                 label.clone(),
                 csv_field(r.speed_kmh),
-                num(r.output_rms_of("body_accel_m_s2")),
+                num(r.output_rms_of(Channel::BodyAccel)),
                 num(r.wk_rms_m_s2),
-                num(r.output_rms_of("travel_front_m")),
+                num(r.output_rms_of(Channel::Travel(Axle::Front))),
                 num(r.tyre_load_ratio.first().copied()),
                 r.comfort.to_string(),
             ]
@@ -530,7 +531,8 @@ pub fn write_design_comparison(
             &|r| r.wk_rms_m_s2,
         ),
         panel("Front suspension travel", "travel (mm rms)", &|r| {
-            r.output_rms_of("travel_front_m").map(|v| v * 1e3)
+            r.output_rms_of(Channel::Travel(Axle::Front))
+                .map(|v| v * 1e3)
         }),
         panel(
             "Front dynamic tyre load",
@@ -571,7 +573,7 @@ fn speed_report_charts(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<Li
     );
     accel.legend = LegendPosition::UpperLeft;
     accel.series.push(
-        Series::new("rms", points(&|r| r.output_rms_of("body_accel_m_s2"), 1.0))
+        Series::new("rms", points(&|r| r.output_rms_of(Channel::BodyAccel), 1.0))
             .style(LineStyle::LineMarkers)
             .color(0),
     );
@@ -634,9 +636,12 @@ fn speed_report_charts(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<Li
         "rms dynamic tyre load / static load (-)",
     );
     tyre.legend = LegendPosition::UpperLeft;
-    let axles: &[(&str, &str, usize)] = match scenario.model {
-        ModelKind::HalfCar => &[("front", "travel_front_m", 0), ("rear", "travel_rear_m", 1)],
-        ModelKind::QuarterCar => &[("corner", "travel_front_m", 0)],
+    let axles: &[(&str, Channel, usize)] = match scenario.model {
+        ModelKind::HalfCar => &[
+            ("front", Channel::Travel(Axle::Front), 0),
+            ("rear", Channel::Travel(Axle::Rear), 1),
+        ],
+        ModelKind::QuarterCar => &[("corner", Channel::Travel(Axle::Front), 0)],
     };
     for (i, &(axle, travel_name, tyre_index)) in axles.iter().enumerate() {
         travel.series.push(

@@ -42,20 +42,21 @@ impl AxleInputs {
     ) -> Result<Self, RoadError> {
         require_finite("wheelbase_m", wheelbase_m)?;
         if wheelbase_m < 0.0 {
-            return Err(RoadError::Negative {
-                key: "wheelbase_m",
-                value: wheelbase_m,
-            });
+            return Err(super::invalid(
+                "wheelbase_m",
+                wheelbase_m,
+                "a finite number >= 0",
+            ));
         }
         let spacing_m = generator.spacing_m();
         super::require_positive("spacing_m", spacing_m)?;
         let delay_samples = (wheelbase_m / spacing_m).ceil();
         if delay_samples > 1e8 {
-            return Err(RoadError::TooFine {
-                key: "spacing_m",
-                value: spacing_m,
-                samples: delay_samples,
-            });
+            return Err(super::invalid(
+                "spacing_m",
+                spacing_m,
+                format!("a coarser grid: {delay_samples} samples between the axles, at most 1e8"),
+            ));
         }
         let delay_samples = delay_samples as usize;
         let capacity = (delay_samples + 4).next_power_of_two();
@@ -129,33 +130,55 @@ impl AxleInputs {
     /// sample has left the buffer (positions must be non-decreasing, a step
     /// back of up to a few samples is tolerated).
     pub fn try_at(&mut self, x_front_m: f64) -> Result<(f64, f64), RoadError> {
+        let mut q = [0.0; 2];
+        self.try_at_wheels(x_front_m, &[0.0, self.wheelbase_m], &mut q)?;
+        Ok((q[0], q[1]))
+    }
+
+    /// The road under each wheel of a model, `out[i]` = q(x_front -
+    /// `behind_front_axle_m[i]`) (m), each `behind_front_axle_m[i]` in
+    /// [0, a + b]: the front/rear reading of [`AxleInputs::try_at`] for any
+    /// number of wheels on this road, with the same errors.
+    pub fn try_at_wheels(
+        &mut self,
+        x_front_m: f64,
+        behind_front_axle_m: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), RoadError> {
         require_finite("x_front_m", x_front_m)?;
         let u_front = x_front_m * self.inv_spacing;
-        let u_rear = (x_front_m - self.wheelbase_m) * self.inv_spacing;
         if u_front.abs() >= 4e18 {
-            return Err(RoadError::NotFinite {
-                key: "x_front_m",
-                value: x_front_m,
-            });
+            return Err(super::invalid("x_front_m", x_front_m, "a finite number"));
         }
         let i_front = Self::floor_index(u_front);
-        let i_rear = Self::floor_index(u_rear);
         while self.loaded_to <= i_front {
             self.loaded_to += 1;
             let slot = self.slot(self.loaded_to);
             self.buffer[slot] = self.generator.next_sample();
         }
         let oldest = (self.loaded_to - self.mask as i64).max(self.first_index);
-        if i_rear < oldest {
-            return Err(RoadError::PositionBehindBuffer {
-                x_front_m,
-                oldest_m: self.oldest_front_m(),
-            });
+        for (q, &behind_m) in out.iter_mut().zip(behind_front_axle_m) {
+            if !(0.0..=self.wheelbase_m).contains(&behind_m) {
+                return Err(super::invalid(
+                    "behind_front_axle_m",
+                    behind_m,
+                    format!(
+                        "a wheel from 0 to {} m behind the front axle",
+                        self.wheelbase_m
+                    ),
+                ));
+            }
+            let u = (x_front_m - behind_m) * self.inv_spacing;
+            let i = Self::floor_index(u);
+            if i < oldest {
+                return Err(RoadError::PositionBehindBuffer {
+                    x_front_m,
+                    oldest_m: self.oldest_front_m(),
+                });
+            }
+            *q = self.interpolate(u, i);
         }
-        Ok((
-            self.interpolate(u_front, i_front),
-            self.interpolate(u_rear, i_rear),
-        ))
+        Ok(())
     }
 
     /// As [`AxleInputs::try_at`], for the simulation loop where x_front is

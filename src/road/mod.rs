@@ -20,40 +20,35 @@ pub use iso8608::{
     iso8608_class_gd_n0_m3, iso8608_psd_m3, iso8608_stationary_rms_m, Iso8608Road, ISO8608_CLASSES,
     ISO8608_N00_CYCLE_PER_M, ISO8608_N0_CYCLE_PER_M,
 };
-pub use spec::RoadSpec;
+pub use spec::{RoadSpec, RoadTable, DEFAULT_SPACING_M};
 
-/// Errors from road definitions and the axle delay line. Messages name the
-/// key (as in the scenario's `[road]` table), the value and what is expected;
-/// the caller adds the file name.
+use crate::field::FieldError;
+
+/// Errors from road definitions and the axle delay line. A value that
+/// cannot be used is a [`FieldError`] naming the key as in the scenario's
+/// `[road]` table (`road.spacing_m`), the value and what is expected; the
+/// caller adds the file name.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RoadError {
-    /// A value that must be finite and strictly positive is not.
-    #[error("road.{key} = {value}: expected a finite number > 0")]
-    NotPositive { key: &'static str, value: f64 },
-    /// A grid so fine that the axle delay line would need too many samples.
-    #[error("road.{key} = {value}: expected a coarser grid: {samples} samples between the axles, at most 1e8")]
-    TooFine {
-        key: &'static str,
-        value: f64,
-        samples: f64,
-    },
-    /// A value that must be finite is NaN or infinite.
-    #[error("road.{key} = {value}: expected a finite number")]
-    NotFinite { key: &'static str, value: f64 },
-    /// A value that must be >= 0 is negative.
-    #[error("road.{key} = {value}: expected a finite number >= 0")]
-    Negative { key: &'static str, value: f64 },
-    /// An ISO 8608 class letter outside A..H.
-    #[error(
-        "road.class = \"{0}\": unknown ISO 8608 class; expected one of A, B, C, D, E, F, G, H"
-    )]
-    UnknownClass(String),
+    #[error(transparent)]
+    Field(#[from] FieldError),
     /// Both or neither of `class` and `gd_n0_m3` given for an ISO 8608 road.
     #[error("road: {0}")]
     Ambiguous(String),
     /// The axle delay line was asked for a position behind what it still holds.
     #[error("axle inputs: front position {x_front_m} m is behind the oldest buffered road sample (expected positions non-decreasing, >= {oldest_m} m)")]
     PositionBehindBuffer { x_front_m: f64, oldest_m: f64 },
+}
+
+impl RoadError {
+    /// The error as a field error of the `[road]` table: the value's own,
+    /// or the road of `kind` as a whole.
+    pub fn into_field_error(self, kind: &str) -> FieldError {
+        match self {
+            RoadError::Field(e) => e,
+            other => FieldError::new("road.kind", format!("{kind:?}"), other.to_string()),
+        }
+    }
 }
 
 /// A road profile sampled on a fixed spatial grid.
@@ -90,21 +85,30 @@ impl<G: ProfileGenerator + ?Sized> ProfileGenerator for Box<G> {
     }
 }
 
+/// `road.key = value: expected ...`: a `[road]` value that cannot be used.
+pub(crate) fn invalid(key: &str, value: f64, expected: impl Into<String>) -> RoadError {
+    RoadError::Field(FieldError::new(
+        format!("road.{key}"),
+        value.to_string(),
+        expected,
+    ))
+}
+
 /// Check `value` is finite and > 0, naming `key` otherwise.
-pub(crate) fn require_positive(key: &'static str, value: f64) -> Result<f64, RoadError> {
+pub(crate) fn require_positive(key: &str, value: f64) -> Result<f64, RoadError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(RoadError::NotPositive { key, value })
+        Err(invalid(key, value, "a finite number > 0"))
     }
 }
 
 /// Check `value` is finite, naming `key` otherwise.
-pub(crate) fn require_finite(key: &'static str, value: f64) -> Result<f64, RoadError> {
+pub(crate) fn require_finite(key: &str, value: f64) -> Result<f64, RoadError> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(RoadError::NotFinite { key, value })
+        Err(invalid(key, value, "a finite number"))
     }
 }
 

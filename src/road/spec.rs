@@ -1,17 +1,49 @@
-//! Road definitions as read from a scenario's `[road]` table.
+//! Road definitions as a scenario's `[road]` table gives them: the serde
+//! form of [`RoadTable`] (the road kind with its parameters, and the grid
+//! spacing) is the one grammar of that table.
 
 use super::{
     iso8608_class_gd_n0_m3, require_finite, require_positive, BandLimitedWhiteNoiseRoad,
     HalfSineBump, Iso8608Road, ProfileGenerator, RoadError, Sine, Step,
 };
+use crate::field::FieldError;
 use serde::{Deserialize, Serialize};
 
 fn default_sample_time_s() -> f64 {
     0.01
 }
 
+/// The profile grid spacing (m) when `[road] spacing_m` is not given.
+pub const DEFAULT_SPACING_M: f64 = 0.01;
+
+fn default_spacing_m() -> f64 {
+    DEFAULT_SPACING_M
+}
+
+/// A scenario's `[road]` table: the road, tagged by `kind`, and the grid
+/// its profile is sampled on (the same in space at every speed).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RoadTable {
+    #[serde(flatten)]
+    pub spec: RoadSpec,
+    /// Profile grid spacing dx (m), default [`DEFAULT_SPACING_M`].
+    #[serde(default = "default_spacing_m")]
+    pub spacing_m: f64,
+}
+
+impl RoadTable {
+    /// The keys the table takes beside `kind` and the kind's own.
+    pub const GRID_KEYS: [&'static str; 1] = ["spacing_m"];
+
+    /// [`RoadSpec::validate_on_grid`] of the table's road and spacing.
+    pub fn validate(&self) -> Result<(), RoadError> {
+        self.spec.validate_on_grid(self.spacing_m)
+    }
+}
+
 /// A road kind with its parameters (SI). Serde form: internally tagged by
-/// `kind`, e.g. `kind = "iso8608"`, `class = "C"`.
+/// `kind`, e.g. `kind = "iso8608"`, `class = "C"`; the kinds in the order
+/// messages list them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", deny_unknown_fields)]
 pub enum RoadSpec {
@@ -41,12 +73,12 @@ pub enum RoadSpec {
         length_m: f64,
         start_m: f64,
     },
-    /// Step of `height_m` at `start_m`.
-    #[serde(rename = "step")]
-    Step { height_m: f64, start_m: f64 },
     /// Sine of `amplitude_m` and `wavelength_m`, phase 0 at x = 0.
     #[serde(rename = "sine")]
     Sine { amplitude_m: f64, wavelength_m: f64 },
+    /// Step of `height_m` at `start_m`.
+    #[serde(rename = "step")]
+    Step { height_m: f64, start_m: f64 },
 }
 
 impl RoadSpec {
@@ -72,9 +104,13 @@ impl RoadSpec {
     /// G_d(n0) (m^3) of an ISO 8608 road, validated.
     fn iso_gd_n0_m3(class: &Option<String>, gd: &Option<f64>) -> Result<f64, RoadError> {
         match (class, gd) {
-            (Some(c), None) => {
-                iso8608_class_gd_n0_m3(c).ok_or_else(|| RoadError::UnknownClass(c.clone()))
-            }
+            (Some(c), None) => iso8608_class_gd_n0_m3(c).ok_or_else(|| {
+                RoadError::Field(FieldError::new(
+                    "road.class",
+                    format!("{c:?}"),
+                    "an ISO 8608 class: one of A, B, C, D, E, F, G, H",
+                ))
+            }),
             (None, Some(g)) => require_positive("gd_n0_m3", *g),
             (Some(c), Some(g)) => Err(RoadError::Ambiguous(format!(
                 "both class = \"{c}\" and gd_n0_m3 = {g} given for kind = \"iso8608\"; give exactly one"
@@ -83,6 +119,14 @@ impl RoadSpec {
                 "kind = \"iso8608\" needs class (\"A\"..\"H\") or gd_n0_m3 (m^3, e.g. 256e-6)".into(),
             )),
         }
+    }
+
+    /// Checks a grid of `spacing_m` (> 0), then [`RoadSpec::validate`].
+    pub fn validate_on_grid(&self, spacing_m: f64) -> Result<(), RoadError> {
+        if !(spacing_m.is_finite() && spacing_m > 0.0) {
+            return Err(super::invalid("spacing_m", spacing_m, "a spacing > 0 in m"));
+        }
+        self.validate()
     }
 
     /// Check every parameter (class known, values finite, lengths and powers > 0).

@@ -8,19 +8,21 @@
 //! - [`ode::OdeStepper`]: any [`Dynamics`] (later nonlinear models) with
 //!   ode_solvers' Rk4 or Dopri5.
 //!
-//! [`run`] streams a scenario: road -> stepper -> CSV, statistics, FRF.
+//! [`run`] streams a ride setup ([`setup::RideSetup`]): road -> stepper ->
+//! history rows, statistics, FRF.
 
 pub mod exact;
 pub mod ode;
 pub mod run;
 pub mod setup;
 
-use crate::vehicle::StateSpace;
+use crate::field::FieldError;
+use crate::vehicle::{StateSpace, Vehicle};
 
 pub use exact::ExactStepper;
 pub use ode::{OdeMethod, OdeStepper};
 pub use run::{run_speed, run_speed_with, RunError, SpeedResult};
-pub use setup::{AxleDesign, FrfSettings, ModelKind, RideSetup};
+pub use setup::{speed_m_s, AxleDesign, FrfSettings, ModelKind, RideSetup};
 
 /// A simulation failure.
 #[derive(Debug, thiserror::Error)]
@@ -68,6 +70,49 @@ pub fn check_step(ss: &StateSpace, step_s: f64) -> Result<(), SimError> {
         });
     }
     Ok(())
+}
+
+/// The step rule for `vehicle`'s model as a check of the field `step_s`
+/// ([`check_step`], worded for a scenario file).
+pub fn check_step_s(vehicle: &Vehicle, step_s: f64) -> Result<(), FieldError> {
+    let ss = StateSpace::from_model(&vehicle.linear_model())
+        .ok_or_else(|| FieldError::new("vehicle", "(singular mass matrix)", "positive masses"))?;
+    check_step(&ss, step_s).map_err(|e| match e {
+        SimError::StepTooLarge {
+            max_step_s,
+            fastest_hz,
+            ..
+        } => FieldError::new(
+            "step_s",
+            step_s.to_string(),
+            format!(
+                "<= {} s: at least {} steps per period of the model's fastest mode ({} Hz)",
+                significant(max_step_s),
+                STEPS_PER_FASTEST_PERIOD,
+                significant(fastest_hz)
+            ),
+        ),
+        other => FieldError::new("step_s", step_s.to_string(), other.to_string()),
+    })
+}
+
+/// A number with 4 significant digits, in scientific notation when very
+/// small or large (for limits in messages).
+pub(crate) fn significant(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && !(1e-3..1e6).contains(&a) {
+        format!("{x:.3e}")
+    } else if a == 0.0 {
+        "0".to_string()
+    } else {
+        let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
+        let s = format!("{x:.decimals$}");
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    }
 }
 
 /// A model's continuous dynamics `x' = f(x, u)` and outputs `y = g(x, u)`:

@@ -7,13 +7,12 @@
 //! the hour.
 
 use crate::analysis::{comfort_label, AnalysisError, RunningStats, Vdv, WelchFrf, WkFilter};
-use crate::simulate::RideSetup;
-
+use crate::kinematics::Axle;
 use crate::progress::Progress;
 use crate::road::{AxleInputs, RoadError};
-use crate::vehicle::{frf::frequency_response, LinearModel, StateSpace, Vehicle};
+use crate::vehicle::{frf::frequency_response, Channel, LinearModel, SizedWork, StateSpace};
 
-use super::{ExactStepper, SimError, Stepper};
+use super::{speed_m_s, ExactStepper, RideSetup, SimError, Stepper};
 
 /// A failure during a run.
 #[derive(Debug, thiserror::Error)]
@@ -87,15 +86,16 @@ pub struct SpeedResult {
     pub speed_kmh: f64,
     /// tau = (a+b)/v; `None` for the quarter car.
     pub delay_s: Option<f64>,
-    pub input_names: Vec<&'static str>,
-    pub output_names: Vec<&'static str>,
-    /// rms of each input (m).
+    /// The model's outputs, in the order of `output_rms`.
+    pub channels: Vec<Channel>,
+    /// rms of each input (m), in the order of the model's wheels.
     pub input_rms: Vec<f64>,
     /// rms of each output (SI), about zero (static equilibrium).
     pub output_rms: Vec<f64>,
-    /// rms dynamic tyre force over the static tyre load, per axle.
+    /// rms dynamic tyre force over the static tyre load, per wheel (front,
+    /// then rear).
     pub tyre_load_ratio: Vec<f64>,
-    /// Per axle, the fraction of time steps at which the dynamic tyre force
+    /// Per wheel, the fraction of time steps at which the dynamic tyre force
     /// pulls harder than the static load holds (k_t (q - z_u) < -F_static):
     /// a real tyre would leave the road there, where the linear model (a
     /// tyre spring that can pull) no longer holds. 0 for a valid run.
@@ -117,11 +117,11 @@ pub struct SpeedResult {
 }
 
 impl SpeedResult {
-    /// rms of the output named `name`.
-    pub fn output_rms_of(&self, name: &str) -> Option<f64> {
-        self.output_names
+    /// rms of the output `channel`, if the model has it.
+    pub fn output_rms_of(&self, channel: Channel) -> Option<f64> {
+        self.channels
             .iter()
-            .position(|n| *n == name)
+            .position(|c| *c == channel)
             .map(|i| self.output_rms[i])
     }
 }
@@ -129,8 +129,9 @@ impl SpeedResult {
 /// Length of the body-acceleration window kept for the time-history plot.
 pub const PLOT_WINDOW_S: f64 = 10.0;
 
-/// Runs `scenario` at `speed_kmh` with the exact stepper, streaming rows
-/// to `history`; `progress.advance` is called with steps done.
+/// Runs `scenario` at `speed_kmh` with the exact stepper (of the sizes the
+/// model chooses), streaming rows to `history`; `progress.advance` is
+/// called with steps done.
 pub fn run_speed(
     scenario: &RideSetup,
     speed_kmh: f64,
@@ -140,16 +141,49 @@ pub fn run_speed(
     let model = scenario.vehicle.linear_model();
     let ss = StateSpace::from_model(&model)
         .ok_or_else(|| RunError::Model("the mass matrix is singular".into()))?;
-    match scenario.vehicle {
-        Vehicle::Half(_) => {
-            let stepper = ExactStepper::<8, 2, 6>::new(&ss, scenario.step_s)?;
-            run_speed_with(scenario, speed_kmh, stepper, &model, &ss, history, progress)
-        }
-        Vehicle::Quarter(_) => {
-            let stepper = ExactStepper::<4, 1, 3>::new(&ss, scenario.step_s)?;
-            run_speed_with(scenario, speed_kmh, stepper, &model, &ss, history, progress)
-        }
+    scenario.vehicle.with_sizes(ExactRun {
+        scenario,
+        speed_kmh,
+        model: &model,
+        ss: &ss,
+        history,
+        progress,
+    })
+}
+
+/// [`run_speed_with`] on an [`ExactStepper`] of the model's sizes.
+struct ExactRun<'a> {
+    scenario: &'a RideSetup,
+    speed_kmh: f64,
+    model: &'a LinearModel,
+    ss: &'a StateSpace,
+    history: &'a mut dyn HistorySink,
+    progress: &'a dyn Progress,
+}
+
+impl SizedWork for ExactRun<'_> {
+    type Output = Result<SpeedResult, RunError>;
+    fn run<const STATES: usize, const INPUTS: usize, const OUTPUTS: usize>(self) -> Self::Output {
+        let stepper = ExactStepper::<STATES, INPUTS, OUTPUTS>::new(self.ss, self.scenario.step_s)?;
+        run_speed_with(
+            self.scenario,
+            self.speed_kmh,
+            stepper,
+            self.model,
+            self.ss,
+            self.history,
+            self.progress,
+        )
     }
+}
+
+/// A wheel as a run follows it: where it meets the road, its dynamic tyre
+/// force output, its static load, and the steps at which the tyre would
+/// lift off.
+struct WheelTrack {
+    tyre_force: usize,
+    static_load_n: f64,
+    lift_off_steps: u64,
 }
 
 /// [`run_speed`] with any stepper of the model (exact, Rk4, Dopri5).
@@ -164,7 +198,7 @@ pub fn run_speed_with<S: Stepper>(
 ) -> Result<SpeedResult, RunError> {
     let n_in = stepper.n_inputs();
     let n_out = stepper.n_outputs();
-    if n_in != model.n_inputs() || n_out != model.n_outputs() || !(1..=2).contains(&n_in) {
+    if n_in != model.n_inputs() || n_out != model.n_outputs() {
         return Err(SimError::Dimension {
             what: "inputs/outputs",
             got: n_in,
@@ -172,19 +206,30 @@ pub fn run_speed_with<S: Stepper>(
         }
         .into());
     }
-    let idx = |name: &str| {
+    let idx = |channel: Channel| {
         model
-            .output_index(name)
-            .ok_or_else(|| RunError::Model(format!("the model has no output {name}")))
+            .channel_index(channel)
+            .ok_or_else(|| RunError::Model(format!("the model has no output {}", channel.name())))
     };
-    let body = idx("body_accel_m_s2")?;
-    let travel = idx("travel_front_m")?;
-    let tyre: Vec<usize> = ["tyre_force_front_n", "tyre_force_rear_n"]
+    // The FRF is of the body acceleration and the front travel to the
+    // front road input (frf.csv).
+    let body = idx(Channel::BodyAccel)?;
+    let travel = idx(Channel::Travel(Axle::Front))?;
+    let mut wheels = model
+        .wheels
         .iter()
-        .filter_map(|n| model.output_index(n))
-        .collect();
+        .map(|w| {
+            Ok(WheelTrack {
+                tyre_force: idx(Channel::TyreForce(w.axle))?,
+                static_load_n: w.static_tyre_load_n,
+                lift_off_steps: 0,
+            })
+        })
+        .collect::<Result<Vec<_>, RunError>>()?;
+    let behind_front_axle_m: Vec<f64> =
+        model.wheels.iter().map(|w| w.behind_front_axle_m).collect();
 
-    let speed_m_s = speed_kmh / 3.6;
+    let speed_m_s = speed_m_s(speed_kmh);
     let h = scenario.step_s;
     let fs = 1.0 / h;
     let steps = scenario.steps();
@@ -193,21 +238,18 @@ pub fn run_speed_with<S: Stepper>(
     let generator = scenario
         .road
         .generator(speed_m_s, scenario.road_spacing_m, scenario.seed)?;
-    let mut axles = AxleInputs::new(generator, scenario.vehicle.wheelbase_m().unwrap_or(0.0))?;
+    let mut axles = AxleInputs::new(
+        generator,
+        behind_front_axle_m.iter().copied().fold(0.0, f64::max),
+    )?;
 
-    let mut u = [0.0f64; 2];
-    let read = |axles: &mut AxleInputs, x_m: f64, u: &mut [f64; 2]| -> Result<(), RunError> {
-        let (f, r) = axles.try_at(x_m)?;
-        u[0] = f;
-        u[1] = r;
-        Ok(())
-    };
-    read(&mut axles, 0.0, &mut u)?;
+    let mut u = vec![0.0f64; n_in];
+    axles.try_at_wheels(0.0, &behind_front_axle_m, &mut u)?;
     // Start at the equilibrium under the initial road heights, at rest.
     let x0 = ss
-        .steady_state(&u[..n_in])
+        .steady_state(&u)
         .ok_or_else(|| RunError::Model("no static equilibrium (singular A)".into()))?;
-    stepper.reset(x0.as_slice(), &u[..n_in]);
+    stepper.reset(x0.as_slice(), &u);
 
     let mut welch = WelchFrf::new(fs, scenario.segment_len(), 2)?;
     let mut wk = if fs > 200.0 {
@@ -223,13 +265,11 @@ pub fn run_speed_with<S: Stepper>(
     let window_rows = (PLOT_WINDOW_S / scenario.output_step_s).round() as usize;
     let mut y = vec![0.0; n_out];
     let chunk = 8192;
-    let static_loads = scenario.vehicle.static_tyre_loads_n();
-    let mut lift_off_steps = vec![0u64; tyre.len()];
 
     for k in 0..=steps {
         if k > 0 {
-            read(&mut axles, speed_m_s * h * k as f64, &mut u)?;
-            stepper.step(&u[..n_in])?;
+            axles.try_at_wheels(speed_m_s * h * k as f64, &behind_front_axle_m, &mut u)?;
+            stepper.step(&u)?;
             if k % chunk == 0 {
                 progress.advance(chunk as u64);
                 if progress.cancelled() {
@@ -238,15 +278,15 @@ pub fn run_speed_with<S: Stepper>(
             }
         }
         stepper.outputs(&mut y);
-        for (s, v) in in_stats.iter_mut().zip(&u[..n_in]) {
+        for (s, v) in in_stats.iter_mut().zip(&u) {
             s.push(*v);
         }
         for (s, v) in out_stats.iter_mut().zip(&y) {
             s.push(*v);
         }
-        for ((count, &i), load) in lift_off_steps.iter_mut().zip(&tyre).zip(&static_loads) {
-            if y[i] < -load {
-                *count += 1;
+        for w in wheels.iter_mut() {
+            if y[w.tyre_force] < -w.static_load_n {
+                w.lift_off_steps += 1;
             }
         }
         welch.push(u[0], &[y[body], y[travel]]);
@@ -257,7 +297,7 @@ pub fn run_speed_with<S: Stepper>(
         }
         if k % every == 0 {
             let t = k as f64 * h;
-            history.row(t, &u[..n_in], &y).map_err(RunError::History)?;
+            history.row(t, &u, &y).map_err(RunError::History)?;
             if k / every <= window_rows {
                 window.push((t, y[body]));
             }
@@ -266,22 +306,21 @@ pub fn run_speed_with<S: Stepper>(
     progress.advance((steps % chunk) as u64);
 
     let output_rms: Vec<f64> = out_stats.iter().map(|s| s.rms()).collect();
-    for (name, v) in model.output_names.iter().zip(&output_rms) {
+    for (channel, v) in model.channels.iter().zip(&output_rms) {
         if !v.is_finite() {
             return Err(RunError::NonFinite {
                 speed_kmh,
-                what: name.to_string(),
+                what: channel.name().to_string(),
             });
         }
     }
-    let tyre_load_ratio = tyre
+    let tyre_load_ratio = wheels
         .iter()
-        .zip(&static_loads)
-        .map(|(&i, l)| output_rms[i] / l)
+        .map(|w| output_rms[w.tyre_force] / w.static_load_n)
         .collect();
     let wk_rms = wk.as_ref().map(|_| wk_stats.rms());
     let estimates = welch.finish()?;
-    let tau = delay_s.unwrap_or(0.0);
+    let input_delays_s = model.input_delays_s(speed_m_s);
     let (eb, et) = (&estimates[0], &estimates[1]);
     let mut frf = Vec::new();
     for i in 0..eb.frequency_hz.len() {
@@ -289,7 +328,7 @@ pub fn run_speed_with<S: Stepper>(
         if f > scenario.frf.max_frequency_hz + 1e-9 {
             break;
         }
-        let r = frequency_response(model, f, tau)
+        let r = frequency_response(model, f, &input_delays_s)
             .ok_or_else(|| RunError::Model(format!("singular dynamic stiffness at {f} Hz")))?;
         frf.push(FrfRow {
             frequency_hz: f,
@@ -304,14 +343,13 @@ pub fn run_speed_with<S: Stepper>(
     Ok(SpeedResult {
         speed_kmh,
         delay_s,
-        input_names: model.input_names.clone(),
-        output_names: model.output_names.clone(),
+        channels: model.channels.clone(),
         input_rms: in_stats.iter().map(|s| s.rms()).collect(),
         output_rms,
         tyre_load_ratio,
-        tyre_lift_off_fraction: lift_off_steps
+        tyre_lift_off_fraction: wheels
             .iter()
-            .map(|&n| n as f64 / (steps + 1) as f64)
+            .map(|w| w.lift_off_steps as f64 / (steps + 1) as f64)
             .collect(),
         wk_rms_m_s2: wk_rms,
         vdv_m_s1_75: wk.as_ref().map(|_| vdv.value()),

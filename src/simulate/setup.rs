@@ -1,12 +1,36 @@
 //! The domain ride setup: everything a ride run needs (model, vehicle,
-//! per-axle corner data, road, speeds, steps, FRF settings), as plain data.
+//! per-axle corner data, road, speeds, steps, FRF settings), as plain data,
+//! with the rules that make it runnable ([`RideSetup::validate`]).
 //! `config::scenario` builds it from a scenario file; `simulate` runs it.
 
 use std::path::PathBuf;
 
+use crate::field::FieldError;
 use crate::road::RoadSpec;
 use crate::vehicle::coupling::{CoilOver, CoilOverWheelRates};
 use crate::vehicle::Vehicle;
+
+use super::significant;
+
+/// km/h per m/s.
+pub const KMH_PER_M_S: f64 = 3.6;
+
+/// A setup's speed (km/h) in m/s: the one conversion of the ride code.
+pub fn speed_m_s(speed_kmh: f64) -> f64 {
+    speed_kmh / KMH_PER_M_S
+}
+
+/// The fastest speed a setup may run (km/h).
+pub const MAX_SPEED_KMH: f64 = 1000.0;
+/// Limits that keep a run's time, memory and files bounded: simulation
+/// steps per speed, time-history rows per speed (about 200 bytes each),
+/// samples in a Welch segment, and samples in the axle delay line (the road
+/// between the wheels, or the band-limited road's held values behind the
+/// rear wheel at start-up).
+pub const MAX_STEPS_PER_SPEED: f64 = 1e9;
+pub const MAX_HISTORY_ROWS_PER_SPEED: f64 = 2e7;
+pub const MAX_SEGMENT_SAMPLES: f64 = 16_777_216.0;
+pub const MAX_DELAY_SAMPLES: f64 = 1e7;
 
 /// Which ride model a scenario runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -16,10 +40,21 @@ pub enum ModelKind {
 }
 
 impl ModelKind {
+    /// The model names, as `model` gives them.
+    pub const EXPECTED: &'static str = "\"half-car\" or \"quarter-car\"";
+
     pub fn as_str(&self) -> &'static str {
         match self {
             ModelKind::HalfCar => "half-car",
             ModelKind::QuarterCar => "quarter-car",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<ModelKind> {
+        match name {
+            "half-car" => Some(ModelKind::HalfCar),
+            "quarter-car" => Some(ModelKind::QuarterCar),
+            _ => None,
         }
     }
 }
@@ -31,6 +66,43 @@ pub struct FrfSettings {
     pub segment_s: f64,
     /// Highest frequency written to frf.csv and plotted.
     pub max_frequency_hz: f64,
+}
+
+impl FrfSettings {
+    /// The band within the Nyquist frequency of `step_s`, at least 2
+    /// frequency bins, a segment of at least 16 steps (keys within `[frf]`).
+    pub fn validate(&self, step_s: f64) -> Result<(), FieldError> {
+        let FrfSettings {
+            segment_s,
+            max_frequency_hz,
+        } = *self;
+        let nyquist = 0.5 / step_s;
+        if max_frequency_hz > nyquist {
+            return Err(FieldError::new(
+                "max_frequency_hz",
+                max_frequency_hz.to_string(),
+                format!("<= {nyquist} Hz (half the sample rate 1/step_s)"),
+            ));
+        }
+        if segment_s * max_frequency_hz < 2.0 {
+            return Err(FieldError::new(
+                "segment_s",
+                segment_s.to_string(),
+                format!(
+                    ">= {} s: at least 2 frequency bins up to max_frequency_hz",
+                    2.0 / max_frequency_hz
+                ),
+            ));
+        }
+        if (segment_s / step_s).round() < 16.0 {
+            return Err(FieldError::new(
+                "segment_s",
+                segment_s.to_string(),
+                format!(">= {} s (16 steps of step_s)", 16.0 * step_s),
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// A validated ride setup (a scenario file, loaded).
@@ -61,6 +133,167 @@ pub struct RideSetup {
 }
 
 impl RideSetup {
+    /// Checks the setup is runnable: a folder-safe name, speeds up to
+    /// [`MAX_SPEED_KMH`] with distinct folders, a valid vehicle, a step that
+    /// resolves its fastest mode, whole steps per duration and history row,
+    /// a valid road that generates at every speed, the FRF settings, and a
+    /// run of bounded size. The error names the key as a scenario file does.
+    pub fn validate(&self) -> Result<(), FieldError> {
+        check_name(&self.name)?;
+        self.check_speeds()?;
+        self.vehicle.validate().map_err(|e| e.within("vehicle"))?;
+        super::check_step_s(&self.vehicle, self.step_s)?;
+        self.check_steps()?;
+        self.road
+            .validate_on_grid(self.road_spacing_m)
+            .map_err(|e| e.into_field_error(self.road.kind()))?;
+        for &v in &self.speeds_kmh {
+            self.road
+                .generator(speed_m_s(v), self.road_spacing_m, self.seed)
+                .map_err(|e| {
+                    FieldError::new(
+                        "road",
+                        self.road.kind(),
+                        format!("a usable road at {v} km/h: {e}"),
+                    )
+                })?;
+        }
+        self.frf
+            .validate(self.step_s)
+            .map_err(|e| e.within("frf"))?;
+        if self.duration_s + 0.5 * self.step_s < self.frf.segment_s {
+            return Err(FieldError::new(
+                "duration_s",
+                self.duration_s.to_string(),
+                format!(
+                    ">= frf.segment_s = {} s (one Welch segment for the FRF estimate)",
+                    self.frf.segment_s
+                ),
+            ));
+        }
+        self.check_run_size()
+    }
+
+    fn check_speeds(&self) -> Result<(), FieldError> {
+        let speeds = &self.speeds_kmh;
+        let invalid =
+            |expected: String| FieldError::new("speeds_kmh", format!("{speeds:?}"), expected);
+        if let Some(&v) = speeds.iter().find(|&&v| v > MAX_SPEED_KMH) {
+            return Err(invalid(format!(
+                "speeds up to {MAX_SPEED_KMH} km/h ({v} is not)"
+            )));
+        }
+        let mut folders: Vec<String> = Vec::new();
+        for &v in speeds {
+            let f = speed_folder_name(v);
+            if folders.contains(&f) {
+                return Err(invalid(format!(
+                    "distinct speeds (two give the output folder name '{f}')"
+                )));
+            }
+            folders.push(f);
+        }
+        Ok(())
+    }
+
+    /// The duration and the history row interval are whole steps.
+    fn check_steps(&self) -> Result<(), FieldError> {
+        let (duration_s, step_s, output_step_s) =
+            (self.duration_s, self.step_s, self.output_step_s);
+        if !is_multiple(duration_s, step_s) {
+            return Err(FieldError::new(
+                "duration_s",
+                duration_s.to_string(),
+                format!("a whole multiple of step_s = {step_s}"),
+            ));
+        }
+        if output_step_s > duration_s {
+            return Err(FieldError::new(
+                "output_step_s",
+                output_step_s.to_string(),
+                format!("<= duration_s = {duration_s} s"),
+            ));
+        }
+        if !is_multiple(output_step_s, step_s) {
+            return Err(FieldError::new(
+                "output_step_s",
+                output_step_s.to_string(),
+                format!("a whole multiple of step_s = {step_s} (>= step_s)"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Rejects a run that would not end in reasonable time or would fill the
+    /// disk or memory (the `MAX_*` limits), naming the key to change.
+    fn check_run_size(&self) -> Result<(), FieldError> {
+        let (duration_s, step_s, output_step_s) =
+            (self.duration_s, self.step_s, self.output_step_s);
+        let steps = duration_s / step_s;
+        if steps > MAX_STEPS_PER_SPEED {
+            return Err(FieldError::new(
+                "duration_s",
+                duration_s.to_string(),
+                format!(
+                    "at most {MAX_STEPS_PER_SPEED:e} steps of step_s = {step_s} s per speed ({} asked)",
+                    significant(steps)
+                ),
+            ));
+        }
+        let rows = duration_s / output_step_s;
+        if rows > MAX_HISTORY_ROWS_PER_SPEED {
+            return Err(FieldError::new(
+                "output_step_s",
+                output_step_s.to_string(),
+                format!(
+                    ">= {} s: at most {MAX_HISTORY_ROWS_PER_SPEED:e} time-history rows per speed (about 4 GB); {} asked",
+                    significant(duration_s / MAX_HISTORY_ROWS_PER_SPEED),
+                    significant(rows)
+                ),
+            ));
+        }
+        let segment_s = self.frf.segment_s;
+        if segment_s / step_s > MAX_SEGMENT_SAMPLES {
+            return Err(FieldError::new(
+                "frf.segment_s",
+                segment_s.to_string(),
+                format!(
+                    "<= {} s: at most {MAX_SEGMENT_SAMPLES} samples of step_s per Welch segment",
+                    significant(MAX_SEGMENT_SAMPLES * step_s)
+                ),
+            ));
+        }
+        let wheelbase_m = self.vehicle.wheelbase_m().unwrap_or(0.0);
+        let spacing_m = self.road_spacing_m;
+        if wheelbase_m / spacing_m > MAX_DELAY_SAMPLES {
+            return Err(FieldError::new(
+                "road.spacing_m",
+                spacing_m.to_string(),
+                format!(
+                    ">= {} m: at most {MAX_DELAY_SAMPLES:e} road samples between the axles ({wheelbase_m} m)",
+                    significant(wheelbase_m / MAX_DELAY_SAMPLES)
+                ),
+            ));
+        }
+        if let RoadSpec::BandLimitedWhiteNoise { sample_time_s, .. } = self.road {
+            for &v in &self.speeds_kmh {
+                let held = wheelbase_m / speed_m_s(v) / sample_time_s;
+                if held > MAX_DELAY_SAMPLES {
+                    return Err(FieldError::new(
+                        "speeds_kmh",
+                        format!("{:?}", self.speeds_kmh),
+                        format!(
+                            "speeds of at least {} km/h on the band-limited road: tau / sample_time_s = {} held values behind the rear wheel, at most {MAX_DELAY_SAMPLES:e}",
+                            significant(KMH_PER_M_S * wheelbase_m / (MAX_DELAY_SAMPLES * sample_time_s)),
+                            significant(held)
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Number of simulation steps: duration_s / step_s.
     pub fn steps(&self) -> usize {
         (self.duration_s / self.step_s).round() as usize
@@ -102,6 +335,30 @@ impl RideSetup {
             } => format!("sine {amplitude_m} m, wavelength {wavelength_m} m"),
         }
     }
+}
+
+/// A name usable as a folder: letters, digits, `-`, `_`, `.`, not starting
+/// with `.` (the run writes below `results/<name>`).
+fn check_name(name: &str) -> Result<(), FieldError> {
+    if name.is_empty()
+        || name.starts_with('.')
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
+    {
+        return Err(FieldError::new(
+            "name",
+            format!("{name:?}"),
+            "a folder-safe name: letters, digits, '-', '_', '.' (not starting with '.')",
+        ));
+    }
+    Ok(())
+}
+
+/// `value` is a whole multiple (>= 1) of `step` within rounding.
+fn is_multiple(value: f64, step: f64) -> bool {
+    let n = (value / step).round();
+    n >= 1.0 && (n * step - value).abs() <= 1e-9 * value.max(step)
 }
 
 /// The output folder name of a speed: `40kmh`, `42.5kmh`.

@@ -1,6 +1,7 @@
 //! Analytic frequency response of a [`LinearModel`] (CONVENTIONS §4):
-//! `(-w^2 M + j w C + K) X = F U(w)`, with the rear road input equal to the
-//! front one delayed by tau (paper eqs. 6-7), U = [1, exp(-j w tau)].
+//! `(-w^2 M + j w C + K) X = F U(w)`, each wheel's road input equal to the
+//! front one delayed by its tau_i (paper eqs. 6-7: the rear's is (a+b)/v),
+//! U_i = exp(-j w tau_i).
 
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -10,7 +11,7 @@ use super::LinearModel;
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyResponse {
     pub frequency_hz: f64,
-    /// One per model output, in the order of `LinearModel::output_names`.
+    /// One per model output, in the order of `LinearModel::channels`.
     pub outputs: Vec<Complex<f64>>,
 }
 
@@ -21,12 +22,14 @@ impl FrequencyResponse {
     }
 }
 
-/// Road input phasors per unit front input: `[1]` for one input,
-/// `[1, exp(-j w tau)]` for two (the rear lags the front by `delay_s`).
-pub fn delayed_inputs(n_inputs: usize, omega_rad_s: f64, delay_s: f64) -> Vec<Complex<f64>> {
-    (0..n_inputs)
-        .map(|i| {
-            if i == 0 {
+/// Road input phasors per unit front input: exp(-j w tau_i) for each
+/// input's delay tau_i (`input_delays_s`, e.g. [`LinearModel::input_delays_s`]),
+/// exactly 1 for an undelayed one.
+pub fn delayed_inputs(input_delays_s: &[f64], omega_rad_s: f64) -> Vec<Complex<f64>> {
+    input_delays_s
+        .iter()
+        .map(|&delay_s| {
+            if delay_s == 0.0 {
                 Complex::new(1.0, 0.0)
             } else {
                 Complex::from_polar(1.0, -omega_rad_s * delay_s)
@@ -62,19 +65,15 @@ pub fn response_to(
     })
 }
 
-/// The response per unit front road displacement with the rear input
-/// delayed by `delay_s` (ignored for a one-input model).
+/// The response per unit front road displacement with each input delayed
+/// by its `input_delays_s` (one per model input).
 pub fn frequency_response(
     model: &LinearModel,
     frequency_hz: f64,
-    delay_s: f64,
+    input_delays_s: &[f64],
 ) -> Option<FrequencyResponse> {
     let w = 2.0 * std::f64::consts::PI * frequency_hz;
-    response_to(
-        model,
-        frequency_hz,
-        &delayed_inputs(model.n_inputs(), w, delay_s),
-    )
+    response_to(model, frequency_hz, &delayed_inputs(input_delays_s, w))
 }
 
 /// The rms of each output on a stationary random road whose front input
@@ -82,10 +81,10 @@ pub fn frequency_response(
 /// |H(f)|^2 G_q(f) df from 0 to `max_frequency_hz` by the trapezoid rule on
 /// a logarithmic grid of `points` frequencies from `min_frequency_hz`.
 /// This is the variance identity of a linear system driven by a stationary
-/// input; the rear input is the front one delayed by `delay_s`.
+/// input; each input is the front one delayed by its `input_delays_s`.
 pub fn output_rms_on_road(
     model: &LinearModel,
-    delay_s: f64,
+    input_delays_s: &[f64],
     road_psd: impl Fn(f64) -> f64,
     weight: impl Fn(usize, f64) -> f64,
     min_frequency_hz: f64,
@@ -99,7 +98,7 @@ pub fn output_rms_on_road(
     // edge's value (negligible for accelerations and travels).
     for i in 0..points {
         let f = min_frequency_hz * (ratio * i as f64 / (points - 1) as f64).exp();
-        let r = frequency_response(model, f, delay_s)?;
+        let r = frequency_response(model, f, input_delays_s)?;
         let g = road_psd(f);
         let density: Vec<f64> = (0..model.n_outputs())
             .map(|k| {
@@ -156,7 +155,7 @@ mod tests {
             (20.0, 269.701),
         ];
         for (f, g) in expect {
-            let r = frequency_response(&m, f, 0.0).unwrap();
+            let r = frequency_response(&m, f, &[0.0]).unwrap();
             let cf = closed_form(f);
             assert!((r.outputs[0] - cf).norm() < 1e-9 * cf.norm(), "{f} Hz");
             assert!((r.gain(0) - g).abs() < 5e-4, "{f} Hz: {} vs {g}", r.gain(0));
@@ -165,7 +164,7 @@ mod tests {
         // closed form family: travel = -s^2 m_s k_t / Delta (from the body
         // equation m_s s^2 Z_s = (c_s s + k_s)(Z_u - Z_s)).
         for f in [0.7, 3.0, 12.0] {
-            let r = frequency_response(&m, f, 0.0).unwrap();
+            let r = frequency_response(&m, f, &[0.0]).unwrap();
             let h = closed_form(f);
             let travel =
                 h * 240.0 / (Complex::new(0.0, 2.0 * std::f64::consts::PI * f) * 1400.0 + 16000.0);
@@ -195,9 +194,9 @@ mod tests {
         let tau = h.delay_s(40.0 / 3.6);
         for f in [0.3, 1.1, 2.22, 5.0, 11.1, 25.0] {
             let w = 2.0 * std::f64::consts::PI * f;
-            let r = frequency_response(&m, f, tau).unwrap();
-            let zf = frequency_response(&front, f, 0.0).unwrap().outputs[0];
-            let zr = frequency_response(&rear, f, 0.0).unwrap().outputs[0]
+            let r = frequency_response(&m, f, &[0.0, tau]).unwrap();
+            let zf = frequency_response(&front, f, &[0.0]).unwrap().outputs[0];
+            let zr = frequency_response(&rear, f, &[0.0]).unwrap().outputs[0]
                 * Complex::from_polar(1.0, -w * tau);
             let heave = (zf * b + zr * a) / (a + b);
             assert!(
@@ -216,7 +215,7 @@ mod tests {
         let n = 2000;
         for i in 0..=n {
             let f = f0 * (0.75 + 0.5 * i as f64 / n as f64);
-            let g = frequency_response(m, f, tau).unwrap().gain(0);
+            let g = frequency_response(m, f, &[0.0, tau]).unwrap().gain(0);
             peak = peak.max(g);
             if g < best.1 {
                 best = (f, g);
@@ -257,7 +256,7 @@ mod tests {
         ] {
             let v: f64 = kmh / 3.6;
             let psd = |f: f64| 0.01 * 256e-6 * v / (f * f + (0.011 * v).powi(2));
-            let rms = output_rms_on_road(&m, 0.0, psd, |_, _| 1.0, 1e-4, 500.0, 40_000).unwrap();
+            let rms = output_rms_on_road(&m, &[0.0], psd, |_, _| 1.0, 1e-4, 500.0, 40_000).unwrap();
             assert!((rms[0] - acc).abs() < 1e-3, "{kmh}: accel {}", rms[0]);
             assert!((rms[1] - travel).abs() < 1e-5, "{kmh}: travel {}", rms[1]);
             assert!(

@@ -5,12 +5,13 @@
 //!
 //! Each model is assembled as a second-order system
 //! `M q'' + C q' + K q = F u` (u = road displacements under the tyres) and a
-//! set of named outputs that are linear in q, q', q'' and u
-//! ([`LinearModel`]). From it follow the analytic frequency response with
+//! set of outputs ([`Channel`]s) that are linear in q, q', q'' and u, with
+//! one road input per [`Wheel`] ([`LinearModel`]). From it follow the analytic frequency response with
 //! the rear input delayed by tau = (a+b)/v ([`frf`]), the natural
 //! frequencies and modes ([`modes`]) and the first-order state-space form
 //! used for exact stepping ([`state_space`]).
 
+pub mod channel;
 pub mod coupling;
 pub mod frf;
 pub mod modes;
@@ -18,6 +19,10 @@ pub mod state_space;
 
 use nalgebra::DMatrix;
 
+use crate::field::FieldError;
+use crate::kinematics::Axle;
+
+pub use channel::{Channel, Wheel};
 pub use frf::{frequency_response, FrequencyResponse};
 pub use modes::{natural_modes, NaturalMode};
 pub use state_space::StateSpace;
@@ -25,32 +30,24 @@ pub use state_space::StateSpace;
 /// Standard gravity (m/s^2), for the static axle loads.
 pub const GRAVITY_M_S2: f64 = 9.806_65;
 
-/// An invalid vehicle parameter: which one, its value and what is expected.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{key} = {value}: expected {expected}")]
-pub struct VehicleError {
-    /// The parameter's scenario key, e.g. `front.spring_rate_n_per_m`.
-    pub key: String,
-    pub value: f64,
-    pub expected: &'static str,
-}
-
 /// The range every vehicle parameter (SI: kg, kg m^2, m, N/m, N s/m) must
 /// lie in: wide enough for any road vehicle or test rig, narrow enough that
 /// the model's matrices stay well conditioned (a 1e300 kg body would stall
 /// the eigenvalue solve of the step check).
 pub const PARAMETER_RANGE_SI: (f64, f64) = (1e-6, 1e12);
 
-fn positive(key: &str, value: f64) -> Result<(), VehicleError> {
+/// Checks a parameter lies in [`PARAMETER_RANGE_SI`]; the error names it by
+/// its scenario key within `[vehicle]` (e.g. `front.spring_rate_n_per_m`).
+fn positive(key: &str, value: f64) -> Result<(), FieldError> {
     let (lo, hi) = PARAMETER_RANGE_SI;
     if value.is_finite() && (lo..=hi).contains(&value) {
         Ok(())
     } else {
-        Err(VehicleError {
-            key: key.to_string(),
-            value,
-            expected: "a positive finite number from 1e-6 to 1e12 (SI units)",
-        })
+        Err(FieldError::new(
+            key,
+            value.to_string(),
+            "a positive finite number from 1e-6 to 1e12 (SI units)",
+        ))
     }
 }
 
@@ -81,7 +78,7 @@ impl AxleParams {
 
     /// Checks every value is positive; `prefix` names the axle in errors
     /// (e.g. `"front."`).
-    pub fn validate(&self, prefix: &str) -> Result<(), VehicleError> {
+    pub fn validate(&self, prefix: &str) -> Result<(), FieldError> {
         positive(&format!("{prefix}unsprung_mass_kg"), self.unsprung_mass_kg)?;
         positive(
             &format!("{prefix}spring_rate_n_per_m"),
@@ -107,6 +104,12 @@ pub struct QuarterCar {
 }
 
 impl QuarterCar {
+    /// States [z_s, z_u, z_s', z_u'], road inputs and outputs of
+    /// [`QuarterCar::linear_model`]: the sizes of its stepper.
+    pub const STATES: usize = 4;
+    pub const INPUTS: usize = 1;
+    pub const OUTPUTS: usize = 3;
+
     /// Table 4 of the seed paper.
     pub fn paper() -> Self {
         QuarterCar {
@@ -115,7 +118,7 @@ impl QuarterCar {
         }
     }
 
-    pub fn validate(&self) -> Result<(), VehicleError> {
+    pub fn validate(&self) -> Result<(), FieldError> {
         positive("sprung_mass_kg", self.sprung_mass_kg)?;
         self.axle.validate("")
     }
@@ -125,9 +128,10 @@ impl QuarterCar {
         (self.sprung_mass_kg + self.axle.unsprung_mass_kg) * GRAVITY_M_S2
     }
 
-    /// `M q'' + C q' + K q = F q_road` with q = [z_s, z_u]; outputs
-    /// body_accel_m_s2 (z_s''), travel_front_m (z_u - z_s, + bump) and
-    /// tyre_force_front_n (dynamic tyre force k_t (q - z_u), + compression).
+    /// `M q'' + C q' + K q = F q_road` with q = [z_s, z_u], its one wheel
+    /// on the front axle; outputs the body acceleration z_s'', the travel
+    /// z_u - z_s (+ bump) and the dynamic tyre force k_t (q - z_u)
+    /// (+ compression).
     pub fn linear_model(&self) -> LinearModel {
         let ms = self.sprung_mass_kg;
         let AxleParams {
@@ -148,8 +152,16 @@ impl QuarterCar {
         outputs.input[(2, 0)] = kt;
         LinearModel {
             coordinate_names: vec!["z_s_m", "z_u_m"],
-            input_names: vec!["road_front_m"],
-            output_names: vec!["body_accel_m_s2", "travel_front_m", "tyre_force_front_n"],
+            wheels: vec![Wheel {
+                axle: Axle::Front,
+                behind_front_axle_m: 0.0,
+                static_tyre_load_n: self.static_tyre_load_n(),
+            }],
+            channels: vec![
+                Channel::BodyAccel,
+                Channel::Travel(Axle::Front),
+                Channel::TyreForce(Axle::Front),
+            ],
             mass,
             damping,
             stiffness,
@@ -177,6 +189,12 @@ pub struct HalfCar {
 }
 
 impl HalfCar {
+    /// States [z, theta, z_uf, z_ur and their rates], road inputs and
+    /// outputs of [`HalfCar::linear_model`]: the sizes of its stepper.
+    pub const STATES: usize = 8;
+    pub const INPUTS: usize = 2;
+    pub const OUTPUTS: usize = 6;
+
     /// Table 4 of the seed paper with M = 2 x 240 kg and I_y = M a b.
     pub fn paper() -> Self {
         let (m, a, b) = (480.0, 1.2, 1.3);
@@ -216,7 +234,7 @@ impl HalfCar {
         )
     }
 
-    pub fn validate(&self) -> Result<(), VehicleError> {
+    pub fn validate(&self) -> Result<(), FieldError> {
         positive("sprung_mass_kg", self.sprung_mass_kg)?;
         positive("pitch_inertia_kg_m2", self.pitch_inertia_kg_m2)?;
         positive("cg_to_front_axle_m", self.cg_to_front_axle_m)?;
@@ -225,11 +243,11 @@ impl HalfCar {
         self.rear.validate("rear.")
     }
 
-    /// `M q'' + C q' + K q = F [q_f, q_r]` with q = [z, theta, z_uf, z_ur].
-    /// Outputs: body_accel_m_s2 (z''), pitch_accel_rad_s2 (theta''),
-    /// travel_front_m (z_uf - z - a theta), travel_rear_m
-    /// (z_ur - z + b theta), tyre_force_front_n, tyre_force_rear_n
-    /// (dynamic, k_t (q - z_u), + compression).
+    /// `M q'' + C q' + K q = F [q_f, q_r]` with q = [z, theta, z_uf, z_ur],
+    /// the rear wheel a + b behind the front one. Outputs: the body
+    /// acceleration z'', the pitch acceleration theta'', the travels
+    /// z_uf - z - a theta and z_ur - z + b theta, and the dynamic tyre
+    /// forces k_t (q - z_u) (+ compression), front then rear.
     pub fn linear_model(&self) -> LinearModel {
         let (a, b) = (self.cg_to_front_axle_m, self.cg_to_rear_axle_m);
         let (kf, kr) = (
@@ -284,16 +302,28 @@ impl HalfCar {
         outputs.input[(4, 0)] = ktf;
         outputs.displacement[(5, 3)] = -ktr;
         outputs.input[(5, 1)] = ktr;
+        let (load_front_n, load_rear_n) = self.static_tyre_loads_n();
         LinearModel {
             coordinate_names: vec!["z_m", "theta_rad", "z_uf_m", "z_ur_m"],
-            input_names: vec!["road_front_m", "road_rear_m"],
-            output_names: vec![
-                "body_accel_m_s2",
-                "pitch_accel_rad_s2",
-                "travel_front_m",
-                "travel_rear_m",
-                "tyre_force_front_n",
-                "tyre_force_rear_n",
+            wheels: vec![
+                Wheel {
+                    axle: Axle::Front,
+                    behind_front_axle_m: 0.0,
+                    static_tyre_load_n: load_front_n,
+                },
+                Wheel {
+                    axle: Axle::Rear,
+                    behind_front_axle_m: self.wheelbase_m(),
+                    static_tyre_load_n: load_rear_n,
+                },
+            ],
+            channels: vec![
+                Channel::BodyAccel,
+                Channel::PitchAccel,
+                Channel::Travel(Axle::Front),
+                Channel::Travel(Axle::Rear),
+                Channel::TyreForce(Axle::Front),
+                Channel::TyreForce(Axle::Rear),
             ],
             mass,
             damping,
@@ -311,8 +341,27 @@ pub enum Vehicle {
     Half(HalfCar),
 }
 
+/// Work done with a model's sizes as compile-time constants (states, road
+/// inputs, outputs), e.g. on a fixed-size stepper: the model chooses them
+/// ([`Vehicle::with_sizes`]), so a new model plugs into such work unchanged.
+pub trait SizedWork {
+    type Output;
+    fn run<const STATES: usize, const INPUTS: usize, const OUTPUTS: usize>(self) -> Self::Output;
+}
+
 impl Vehicle {
-    pub fn validate(&self) -> Result<(), VehicleError> {
+    /// Runs `work` with this model's sizes.
+    pub fn with_sizes<W: SizedWork>(&self, work: W) -> W::Output {
+        match self {
+            Vehicle::Quarter(_) => work
+                .run::<{ QuarterCar::STATES }, { QuarterCar::INPUTS }, { QuarterCar::OUTPUTS }>(),
+            Vehicle::Half(_) => {
+                work.run::<{ HalfCar::STATES }, { HalfCar::INPUTS }, { HalfCar::OUTPUTS }>()
+            }
+        }
+    }
+
+    pub fn validate(&self) -> Result<(), FieldError> {
         match self {
             Vehicle::Quarter(q) => q.validate(),
             Vehicle::Half(h) => h.validate(),
@@ -341,17 +390,6 @@ impl Vehicle {
             Vehicle::Half(h) => Some(h.wheelbase_m()),
         }
     }
-
-    /// Static tyre loads (N) per axle: `[front]` or `[front, rear]`.
-    pub fn static_tyre_loads_n(&self) -> Vec<f64> {
-        match self {
-            Vehicle::Quarter(q) => vec![q.static_tyre_load_n()],
-            Vehicle::Half(h) => {
-                let (f, r) = h.static_tyre_loads_n();
-                vec![f, r]
-            }
-        }
-    }
 }
 
 /// Outputs linear in the coordinates, their rates and accelerations and
@@ -378,14 +416,14 @@ impl OutputMap {
 }
 
 /// A linear second-order model `M q'' + C q' + K q = F u` with named
-/// coordinates, inputs (road displacements, m) and outputs.
+/// coordinates, one road input (m) per wheel and typed outputs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearModel {
     pub coordinate_names: Vec<&'static str>,
-    /// CSV column names of the inputs, e.g. `road_front_m`.
-    pub input_names: Vec<&'static str>,
-    /// CSV column names of the outputs, e.g. `body_accel_m_s2`.
-    pub output_names: Vec<&'static str>,
+    /// The wheels, one per input (column of `forcing`).
+    pub wheels: Vec<Wheel>,
+    /// The outputs, one per row of `outputs`.
+    pub channels: Vec<Channel>,
     pub mass: DMatrix<f64>,
     pub damping: DMatrix<f64>,
     pub stiffness: DMatrix<f64>,
@@ -402,11 +440,27 @@ impl LinearModel {
         self.forcing.ncols()
     }
     pub fn n_outputs(&self) -> usize {
-        self.output_names.len()
+        self.channels.len()
     }
-    /// Index of the output named `name`.
-    pub fn output_index(&self, name: &str) -> Option<usize> {
-        self.output_names.iter().position(|n| *n == name)
+    /// Index of the output `channel`.
+    pub fn channel_index(&self, channel: Channel) -> Option<usize> {
+        self.channels.iter().position(|c| *c == channel)
+    }
+    /// CSV column names of the inputs, e.g. `road_front_m`.
+    pub fn input_names(&self) -> Vec<&'static str> {
+        self.wheels.iter().map(Wheel::input_name).collect()
+    }
+    /// CSV column names of the outputs, e.g. `body_accel_m_s2`.
+    pub fn output_names(&self) -> Vec<&'static str> {
+        self.channels.iter().map(|c| c.name()).collect()
+    }
+    /// Each input's delay behind the front one at `speed_m_s` (s): its
+    /// wheel's distance behind the front axle over the speed (paper eq. 7).
+    pub fn input_delays_s(&self, speed_m_s: f64) -> Vec<f64> {
+        self.wheels
+            .iter()
+            .map(|w| w.behind_front_axle_m / speed_m_s)
+            .collect()
     }
 }
 
@@ -448,12 +502,56 @@ mod tests {
     }
 
     #[test]
+    fn models_declare_their_sizes_and_name_their_channels_once() {
+        let sizes = |m: &LinearModel| {
+            let ss = StateSpace::from_model(m).unwrap();
+            (ss.n_states(), ss.n_inputs(), ss.n_outputs())
+        };
+        let q = QuarterCar::paper().linear_model();
+        let h = HalfCar::paper().linear_model();
+        assert_eq!(
+            sizes(&q),
+            (QuarterCar::STATES, QuarterCar::INPUTS, QuarterCar::OUTPUTS)
+        );
+        assert_eq!(
+            sizes(&h),
+            (HalfCar::STATES, HalfCar::INPUTS, HalfCar::OUTPUTS)
+        );
+        // The time-history columns of docs/ride.md.
+        assert_eq!(
+            h.input_names()
+                .iter()
+                .chain(&h.output_names())
+                .copied()
+                .collect::<Vec<_>>(),
+            [
+                "road_front_m",
+                "road_rear_m",
+                "body_accel_m_s2",
+                "pitch_accel_rad_s2",
+                "travel_front_m",
+                "travel_rear_m",
+                "tyre_force_front_n",
+                "tyre_force_rear_n"
+            ]
+        );
+        assert_eq!(
+            q.output_names(),
+            ["body_accel_m_s2", "travel_front_m", "tyre_force_front_n"]
+        );
+        // The rear wheel reads the road a + b = 2.5 m behind the front one:
+        // 0.225 s later at 40 km/h.
+        assert_eq!(h.wheels[1].behind_front_axle_m, 2.5);
+        assert!((h.input_delays_s(40.0 / 3.6)[1] - 0.225).abs() < 1e-15);
+    }
+
+    #[test]
     fn validation_names_the_key() {
         let mut h = HalfCar::paper();
         h.rear.spring_rate_n_per_m = -1.0;
         let e = h.validate().unwrap_err();
         assert_eq!(e.key, "rear.spring_rate_n_per_m");
-        assert_eq!(e.value, -1.0);
+        assert_eq!(e.value, "-1");
         let mut q = QuarterCar::paper();
         q.sprung_mass_kg = 0.0;
         assert_eq!(q.validate().unwrap_err().key, "sprung_mass_kg");

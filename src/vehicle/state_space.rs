@@ -7,15 +7,14 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 use super::LinearModel;
 
-/// `x' = A x + B u`, `y = C x + D u`, with names for inputs and outputs.
+/// `x' = A x + B u`, `y = C x + D u`: the inputs and outputs those of the
+/// [`LinearModel`] it came from, in its order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpace {
     pub a: DMatrix<f64>,
     pub b: DMatrix<f64>,
     pub c: DMatrix<f64>,
     pub d: DMatrix<f64>,
-    pub input_names: Vec<&'static str>,
-    pub output_names: Vec<&'static str>,
 }
 
 impl StateSpace {
@@ -42,14 +41,7 @@ impl StateSpace {
         c.view_mut((0, n), (q, n))
             .copy_from(&(&o.velocity - &o.acceleration * &mc));
         let d = &o.input + &o.acceleration * &mf;
-        Some(StateSpace {
-            a,
-            b,
-            c,
-            d,
-            input_names: model.input_names.clone(),
-            output_names: model.output_names.clone(),
-        })
+        Some(StateSpace { a, b, c, d })
     }
 
     pub fn n_states(&self) -> usize {
@@ -112,7 +104,7 @@ mod tests {
             let t = ss.transfer_matrix(f).unwrap();
             let w = 2.0 * std::f64::consts::PI * f;
             let e = Complex::from_polar(1.0, -w * tau);
-            let r = frequency_response(&m, f, tau).unwrap();
+            let r = frequency_response(&m, f, &m.input_delays_s(17.0)).unwrap();
             for k in 0..ss.n_outputs() {
                 let y = t[(k, 0)] + t[(k, 1)] * e;
                 assert!(

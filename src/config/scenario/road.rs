@@ -1,0 +1,126 @@
+//! The `[road]` table, read through its grammar [`RoadTable`]: the kind,
+//! the kind's keys, their types, and the keys the kind requires.
+
+use crate::road::{RoadSpec, RoadTable};
+
+use super::raw::{kind_keys_of, kinds_of, read_entries, GrammarError, Scalar};
+use super::{ScenarioError, Source};
+
+/// What a `[road]` key of a road `kind` holds, for messages.
+fn road_expected(kind: &str, key: &str) -> &'static str {
+    match (kind, key) {
+        (_, "class") => "an ISO 8608 class letter \"A\"..\"H\"",
+        (_, "gd_n0_m3") => "G_d(n0) > 0 in m^3, e.g. 256e-6",
+        (_, "noise_power_m3") => "the noise power P in m^3, e.g. 256e-6",
+        (_, "sample_time_s") => "the hold time Te > 0 in s, e.g. 0.01",
+        ("step", "height_m") => "the step height in m",
+        ("step", "start_m") => "where the step is, in m along the road",
+        (_, "height_m") => "the bump height in m",
+        (_, "length_m") => "the bump length > 0 in m",
+        (_, "start_m") => "where the bump starts, in m along the road",
+        (_, "amplitude_m") => "the amplitude in m",
+        (_, "wavelength_m") => "the wavelength > 0 in m",
+        _ => "the road grid spacing > 0 in m, e.g. 0.01",
+    }
+}
+
+/// The `[road]` keys whose value is a string; every other is a number.
+const ROAD_TEXT_KEYS: [&str; 1] = ["class"];
+
+impl Source<'_> {
+    /// The `[road]` table: its kind, the kind's keys as the grammar
+    /// ([`RoadTable`]) takes them, and exactly one of `class` and
+    /// `gd_n0_m3` for an ISO 8608 road.
+    pub(super) fn road(&self, value: &toml::Value) -> Result<RoadTable, ScenarioError> {
+        let table = self.as_table(value, "road")?;
+        let kinds = kinds_of::<RoadSpec>("kind");
+        let kinds_expected = kinds
+            .iter()
+            .map(|k| format!("{k:?}"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let kind = match table.get("kind") {
+            None => return Err(self.missing("road.kind", &kinds_expected)),
+            Some(toml::Value::String(s)) => s.as_str(),
+            Some(other) => {
+                return Err(self.invalid(
+                    "road.kind",
+                    other.to_string(),
+                    &format!("a string: {kinds_expected}"),
+                ))
+            }
+        };
+        if !kinds.contains(&kind) {
+            return Err(self.invalid("road.kind", format!("{kind:?}"), &kinds_expected));
+        }
+        let keys: Vec<&str> = kind_keys_of::<RoadSpec>("kind", kind)
+            .iter()
+            .chain(&RoadTable::GRID_KEYS)
+            .copied()
+            .collect();
+        let allowed: Vec<&str> = std::iter::once("kind")
+            .chain(keys.iter().copied())
+            .collect();
+        self.allow(table, "road", &allowed)?;
+        // Each key's type in order, then the first key the grammar misses:
+        // whichever comes first is reported.
+        let mut entries = vec![("kind", Scalar::Text(kind.to_string()))];
+        let mut wrong_type = None;
+        for (i, &key) in keys.iter().enumerate() {
+            let Some(v) = table.get(key) else { continue };
+            let text = ROAD_TEXT_KEYS.contains(&key);
+            let scalar = match v {
+                toml::Value::String(s) if text => Some(Scalar::Text(s.clone())),
+                toml::Value::Float(x) if !text => Some(Scalar::Number(*x)),
+                toml::Value::Integer(n) if !text => Some(Scalar::Number(*n as f64)),
+                _ => None,
+            };
+            match scalar {
+                Some(s) => entries.push((key, s)),
+                None if wrong_type.is_none() => {
+                    let what = if text { "a string" } else { "a number" };
+                    wrong_type = Some((
+                        i,
+                        self.invalid(
+                            &format!("road.{key}"),
+                            v.to_string(),
+                            &format!("{what}: {}", road_expected(kind, key)),
+                        ),
+                    ));
+                }
+                None => {}
+            }
+        }
+        let road = match (read_entries::<RoadTable>(entries), wrong_type) {
+            (Err(GrammarError::Missing(missing)), wrong)
+                if wrong
+                    .as_ref()
+                    .is_none_or(|(i, _)| keys.iter().position(|k| *k == missing) < Some(*i)) =>
+            {
+                return Err(self.missing(&format!("road.{missing}"), road_expected(kind, missing)))
+            }
+            (_, Some((_, e))) => return Err(e),
+            (Err(e), None) => return Err(self.invalid("road", value.to_string(), &e.to_string())),
+            (Ok(road), None) => road,
+        };
+        if let RoadSpec::Iso8608 { class, gd_n0_m3 } = &road.spec {
+            match (class, gd_n0_m3) {
+                (Some(_), Some(g)) => {
+                    return Err(self.invalid(
+                        "road.gd_n0_m3",
+                        g.to_string(),
+                        "either class or gd_n0_m3, not both",
+                    ))
+                }
+                (None, None) => {
+                    return Err(self.missing(
+                        "road.class",
+                        "an ISO 8608 class \"A\"..\"H\" (or gd_n0_m3 in m^3, e.g. 256e-6)",
+                    ))
+                }
+                _ => {}
+            }
+        }
+        Ok(road)
+    }
+}
