@@ -1,5 +1,5 @@
 //! Ride scenario files (TOML, SI units), read in two stages: the raw
-//! grammar ([`raw`]: which keys each table takes, the `[road]` table's
+//! grammar (module `raw`: which keys each table takes, the `[road]` table's
 //! being [`crate::road::RoadTable`]), then the domain
 //! [`crate::simulate::RideSetup`], whose own rules
 //! ([`RideSetup::validate`]: the vehicle's, the step against the model's
@@ -48,8 +48,6 @@ mod road;
 #[cfg(test)]
 mod tests;
 mod vehicle;
-
-pub use vehicle::{DESIGN_KEYS, WHEEL_RATE_KEYS};
 
 use std::path::{Path, PathBuf};
 

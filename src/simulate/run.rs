@@ -177,9 +177,8 @@ impl SizedWork for ExactRun<'_> {
     }
 }
 
-/// A wheel as a run follows it: where it meets the road, its dynamic tyre
-/// force output, its static load, and the steps at which the tyre would
-/// lift off.
+/// A wheel as a run follows it: its dynamic tyre force output, its static
+/// load, and the steps at which the tyre would lift off.
 struct WheelTrack {
     tyre_force: usize,
     static_load_n: f64,

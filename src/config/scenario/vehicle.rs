@@ -14,11 +14,11 @@ use super::raw::{RawAxle, RawHalfBody, RawQuarterBody, Written};
 use super::{ScenarioError, Source};
 
 /// The spring and damper given directly as wheel rates.
-pub const WHEEL_RATE_KEYS: [&str; 2] = ["spring_rate_n_per_m", "damping_n_s_per_m"];
+const WHEEL_RATE_KEYS: [&str; 2] = ["spring_rate_n_per_m", "damping_n_s_per_m"];
 
 /// The spring and damper given as a design (kinematics file, relative to
 /// the scenario's folder) and the coil-over's own rates along its axis.
-pub const DESIGN_KEYS: [&str; 3] = [
+const DESIGN_KEYS: [&str; 3] = [
     "design",
     "coil_spring_rate_n_per_m",
     "damper_rate_n_s_per_m",
@@ -379,5 +379,35 @@ impl Source<'_> {
             format!("{:?}", path.display().to_string()),
             expected,
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::scenario::raw::keys_of;
+
+    #[test]
+    fn every_axle_key_of_the_grammar_is_read() {
+        let text = keys_of::<RawAxle>()
+            .iter()
+            .map(|k| match *k {
+                "design" => format!("{k} = \"d.toml\""),
+                _ => format!("{k} = 1.0"),
+            })
+            .collect::<Vec<_>>()
+            .join("\n");
+        let raw: RawAxle = toml::from_str(&text).unwrap();
+        let table = AxleTable {
+            raw: &raw,
+            at: "vehicle".into(),
+        };
+        for k in keys_of::<RawAxle>() {
+            assert!(table.written(k).is_some(), "{k}");
+        }
+        assert!(WHEEL_RATE_KEYS
+            .iter()
+            .chain(&DESIGN_KEYS)
+            .all(|k| keys_of::<RawAxle>().contains(k)));
     }
 }
