@@ -1,10 +1,9 @@
-//! File boundary: atomic writes and CSV output shared by every command.
+//! File boundary: atomic writes, shared by every command that writes files.
 //!
 //! Every output file is written to a temporary file in the destination
 //! folder and renamed into place, so a failed run never leaves a
 //! half-written file behind.
 
-use std::fmt::Display;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -101,32 +100,6 @@ pub fn temp_path_for(path: &Path) -> Result<tempfile::TempPath, IoError> {
     Ok(temp_file_in(&dir, &suffix)?.into_temp_path())
 }
 
-/// Formats one CSV field: numbers with enough digits to round-trip,
-/// `None` as an empty field.
-pub fn csv_number(value: Option<f64>) -> String {
-    match value {
-        Some(v) => format!("{v}"),
-        None => String::new(),
-    }
-}
-
-/// Writes a CSV table atomically: a header row, then one row per record.
-pub fn write_csv<S: Display>(
-    path: &Path,
-    header: &[&str],
-    rows: impl IntoIterator<Item = Vec<S>>,
-) -> Result<(), IoError> {
-    write_atomic_with(path, |w| {
-        let mut out = csv::Writer::from_writer(w);
-        out.write_record(header).map_err(std::io::Error::other)?;
-        for row in rows {
-            out.write_record(row.iter().map(|v| v.to_string()))
-                .map_err(std::io::Error::other)?;
-        }
-        out.flush()
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -135,8 +108,9 @@ mod tests {
     fn atomic_write_replaces_and_leaves_no_temp_files() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("sub/out.csv");
-        write_csv(&path, &["a", "b"], vec![vec![1.0, 2.5], vec![3.0, 4.0]]).unwrap();
-        assert_eq!(std::fs::read_to_string(&path).unwrap(), "a,b\n1,2.5\n3,4\n");
+        write_atomic(&path, b"old").unwrap();
+        write_atomic(&path, b"a,b\n1,2.5\n").unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "a,b\n1,2.5\n");
         let entries = std::fs::read_dir(path.parent().unwrap()).unwrap().count();
         assert_eq!(entries, 1, "only the output file remains");
     }

@@ -1,5 +1,7 @@
-//! The `ridesim` subcommands: each parses its arguments, calls the library
-//! and writes files. No science lives here.
+//! The `ridesim` subcommands: each parses its arguments, loads its inputs
+//! (`config`), calls the library and the report builders (`report`, which
+//! also writes the files) and prints the text they return. No science and
+//! no chart lives here.
 
 pub mod kinematics;
 pub mod optimize;

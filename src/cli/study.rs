@@ -13,12 +13,15 @@ use std::time::Instant;
 use anyhow::Context;
 use clap::Args;
 use ridesim::config::design::load_design;
-use ridesim::kinematics::SweepRange;
-use ridesim::report::{write_design_comparison, ScenarioOutcome};
+use ridesim::config::optimize::load_study_config;
+use ridesim::config::scenario::{load_scenario, load_scenario_with, DesignOverrides};
+use ridesim::kinematics::{Design, SweepRange};
+use ridesim::report::ride::ScenarioOutcome;
+use ridesim::report::study::{design_comparison_text, write_design_comparison};
+use ridesim::simulate::RideSetup;
 
 use super::kinematics::{CompareArgs, KinematicsArgs};
 use super::optimize::OptimizeArgs;
-use super::run::RunArgs;
 use super::sensitivity::SensitivityArgs;
 
 /// Arguments of `ridesim study`.
@@ -51,9 +54,23 @@ fn heading(n: usize, what: &str) {
     println!("\n=== {n}. {what}\n");
 }
 
-/// The design's `name` (its output folder name).
-fn design_name(path: &Path) -> anyhow::Result<String> {
-    Ok(load_design(path)?.name)
+/// The design-coupled scenario at `path` (`plain`, as loaded) with its
+/// front design replaced by the one at `design`: `plain` itself when it
+/// already names that file (spelled the same, so every message and output
+/// is the same too), else the scenario loaded with the override.
+fn with_front_design(plain: &RideSetup, path: &Path, design: &Path) -> anyhow::Result<RideSetup> {
+    if plain
+        .front_design
+        .as_ref()
+        .is_some_and(|d| d.design_file.as_os_str() == design.as_os_str())
+    {
+        return Ok(plain.clone());
+    }
+    let overrides = DesignOverrides {
+        front: Some(design.to_path_buf()),
+        rear: None,
+    };
+    Ok(load_scenario_with(path, &overrides)?)
 }
 
 pub fn run(args: StudyArgs) -> anyhow::Result<()> {
@@ -62,13 +79,16 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     let original = s.join("designs/paper-original.toml");
     let paper_optimized = s.join("designs/paper-optimized.toml");
     let optimize_config = s.join("optimize-paper.toml");
+    let paper = s.join("paper.toml");
+    let speed_sweep = s.join("speed-sweep.toml");
+    let paper_coil = s.join("paper-coil.toml");
     for needed in [
         &original,
         &paper_optimized,
         &optimize_config,
-        &s.join("paper.toml"),
-        &s.join("speed-sweep.toml"),
-        &s.join("paper-coil.toml"),
+        &paper,
+        &speed_sweep,
+        &paper_coil,
     ] {
         anyhow::ensure!(
             needed.is_file(),
@@ -76,93 +96,102 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             needed.display()
         );
     }
-    // Check every input before writing anything, so that a bad file late
-    // in the study does not leave the earlier steps' outputs half done.
-    use ridesim::config::scenario::{load_scenario, load_scenario_with, DesignOverrides};
-    load_design(&paper_optimized)?;
-    ridesim::config::optimize::load_study_config(&optimize_config)?;
-    for scenario in ["paper.toml", "speed-sweep.toml", "paper-coil.toml"] {
-        load_scenario(&s.join(scenario))?;
-    }
-    load_scenario_with(
-        &s.join("paper-coil.toml"),
-        &DesignOverrides {
-            front: Some(paper_optimized.clone()),
-            rear: None,
-        },
-    )?;
-    let original_name = design_name(&original)?;
-    let kinematics = |design: &Path, name: &str| -> anyhow::Result<()> {
-        super::kinematics::run(KinematicsArgs {
-            design: design.to_path_buf(),
-            bump: SweepRange::paper_bump(),
-            steer: SweepRange::default_steer(),
-            out: Some(args.out.join("kinematics").join(name)),
-        })
+    // Load every input once, before writing anything, so that a bad file
+    // late in the study does not leave the earlier steps' outputs half
+    // done; the steps take the loaded values.
+    let paper_optimized_design = load_design(&paper_optimized)?;
+    let config = load_study_config(&optimize_config)?;
+    let paper_setup = load_scenario(&paper)?;
+    let speed_sweep_setup = load_scenario(&speed_sweep)?;
+    let coil_setup = load_scenario(&paper_coil)?;
+    let coil_paper_optimized = with_front_design(&coil_setup, &paper_coil, &paper_optimized)?;
+    let original_design = load_design(&original)?;
+    let coil_original = with_front_design(&coil_setup, &paper_coil, &original)?;
+
+    let kinematics = |design: &Design, path: &Path| -> anyhow::Result<()> {
+        super::kinematics::run_loaded(
+            design,
+            &KinematicsArgs {
+                design: path.to_path_buf(),
+                bump: SweepRange::paper_bump(),
+                steer: SweepRange::default_steer(),
+                out: Some(args.out.join("kinematics").join(&design.name)),
+            },
+        )
     };
 
     heading(
         1,
         "Kinematics of the paper's designs (Table 1; Table 3 applied)",
     );
-    kinematics(&original, &original_name)?;
+    kinematics(&original_design, &original)?;
     println!();
-    kinematics(&paper_optimized, &design_name(&paper_optimized)?)?;
+    kinematics(&paper_optimized_design, &paper_optimized)?;
 
     heading(2, "Original against paper-optimized (Figures 9-10)");
-    super::kinematics::run_compare(CompareArgs {
-        designs: vec![original.clone(), paper_optimized.clone()],
-        bump: SweepRange::paper_bump(),
-        out: args.out.join("compare"),
-        quiet: args.quiet,
-    })?;
+    super::kinematics::run_compare_loaded(
+        &[
+            (original.display().to_string(), original_design.clone()),
+            (
+                paper_optimized.display().to_string(),
+                paper_optimized_design.clone(),
+            ),
+        ],
+        &CompareArgs {
+            designs: vec![original.clone(), paper_optimized.clone()],
+            bump: SweepRange::paper_bump(),
+            out: args.out.join("compare"),
+            quiet: args.quiet,
+        },
+    )?;
 
     heading(3, "Hardpoint sensitivity (Table 2)");
-    super::sensitivity::run(SensitivityArgs {
-        design: original.clone(),
-        config: Some(optimize_config.clone()),
-        out: Some(args.out.join("sensitivity").join(&original_name)),
-        quiet: args.quiet,
-    })?;
+    super::sensitivity::run_loaded(
+        &original_design,
+        &config,
+        &SensitivityArgs {
+            design: original.clone(),
+            config: Some(optimize_config.clone()),
+            out: Some(args.out.join("sensitivity").join(&original_design.name)),
+            quiet: args.quiet,
+        },
+    )?;
 
     heading(4, "GA optimization of the hardpoints (sections 3.1-3.2)");
-    let optimize_out = args.out.join("optimize").join(&original_name);
-    super::optimize::run(OptimizeArgs {
-        design: original.clone(),
-        config: Some(optimize_config),
-        seed: None,
-        population: None,
-        generations: None,
-        method: None,
-        pick: None,
-        out: Some(optimize_out.clone()),
-        quiet: args.quiet,
-    })?;
-    let ga_design = optimize_out.join("optimized.toml");
+    let optimize_out = args.out.join("optimize").join(&original_design.name);
+    super::optimize::run_loaded(
+        &original_design,
+        &config,
+        &[(&paper_optimized, &paper_optimized_design)],
+        &OptimizeArgs {
+            design: original.clone(),
+            config: Some(optimize_config),
+            seed: None,
+            population: None,
+            generations: None,
+            method: None,
+            pick: None,
+            out: Some(optimize_out.clone()),
+            quiet: args.quiet,
+        },
+    )?;
+    let ga_file = optimize_out.join("optimized.toml");
     println!();
-    kinematics(&ga_design, &design_name(&ga_design)?)
-        .with_context(|| format!("kinematics of {}", ga_design.display()))?;
+    let ga_design = load_design(&ga_file)?;
+    kinematics(&ga_design, &ga_file)
+        .with_context(|| format!("kinematics of {}", ga_file.display()))?;
 
     heading(
         5,
         "Half-car ride with the front-to-rear delay, 40 and 80 km/h (Figures 6-8)",
     );
-    let ride = |scenario: &str| -> anyhow::Result<()> {
-        super::run::run(
-            RunArgs {
-                scenario: s.join(scenario),
-                front_design: None,
-                rear_design: None,
-                out: None,
-                quiet: args.quiet,
-            }
-            .with_out_below(&args.out)?,
-        )
+    let ride = |setup: &RideSetup, file: &Path| -> anyhow::Result<ScenarioOutcome> {
+        super::run::run_loaded(setup, file, &args.out.join(&setup.name), args.quiet)
     };
-    ride("paper.toml")?;
+    ride(&paper_setup, &paper)?;
 
     heading(6, "Ride-comfort report against speed, 20-140 km/h");
-    ride("speed-sweep.toml")?;
+    ride(&speed_sweep_setup, &speed_sweep)?;
 
     heading(
         7,
@@ -170,22 +199,29 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     );
     let designs_out = args.out.join("ride-designs");
     let mut runs = Vec::new();
-    for design in [&original, &paper_optimized, &ga_design] {
-        let name = design_name(design)?;
-        let (_, outcome) = super::run::run_and_report(RunArgs {
-            scenario: s.join("paper-coil.toml"),
-            front_design: Some(design.clone()),
-            rear_design: None,
-            out: Some(designs_out.join(&name)),
-            quiet: args.quiet,
-        })?;
-        runs.push((name, outcome));
+    // The GA design's ride setup is loaded at its turn: its file is new.
+    for (design, setup) in [
+        (&original_design, Some(coil_original)),
+        (&paper_optimized_design, Some(coil_paper_optimized)),
+        (&ga_design, None),
+    ] {
+        let setup = match setup {
+            Some(setup) => setup,
+            None => with_front_design(&coil_setup, &paper_coil, &ga_file)?,
+        };
+        let outcome = super::run::run_loaded(
+            &setup,
+            &paper_coil,
+            &designs_out.join(&design.name),
+            args.quiet,
+        )?;
+        runs.push((design.name.clone(), outcome));
         println!();
     }
     let labelled: Vec<(String, &ScenarioOutcome)> =
         runs.iter().map(|(n, o)| (n.clone(), o)).collect();
     let files = write_design_comparison(&designs_out, &labelled)?;
-    print!("{}", design_comparison_table(&labelled));
+    print!("{}", design_comparison_text(&labelled));
     for f in files {
         println!("wrote {}", f.display());
     }
@@ -196,44 +232,4 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         args.out.display()
     );
     Ok(())
-}
-
-/// The designs' ride side by side: per design and speed, the Wk-weighted
-/// and plain rms body acceleration, front travel and front tyre load.
-fn design_comparison_table(runs: &[(String, &ScenarioOutcome)]) -> String {
-    let mut t = format!(
-        "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}  {}\n",
-        "design", "km/h", "body acc", "Wk acc", "travel f", "tyre f", "comfort"
-    );
-    t.push_str(&format!(
-        "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}\n",
-        "", "", "m/s^2 rms", "m/s^2", "mm rms", "rms/stat"
-    ));
-    let f = |v: Option<f64>, scale: f64, prec: usize| {
-        v.map_or("-".to_string(), |x| format!("{:.*}", prec, x * scale))
-    };
-    for (name, o) in runs {
-        for r in &o.speeds {
-            t.push_str(&format!(
-                "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}  {}\n",
-                name,
-                r.speed_kmh,
-                f(r.output_rms_of("body_accel_m_s2"), 1.0, 3),
-                f(r.wk_rms_m_s2, 1.0, 3),
-                f(r.output_rms_of("travel_front_m"), 1e3, 2),
-                f(r.tyre_load_ratio.first().copied(), 1.0, 3),
-                r.comfort
-            ));
-        }
-    }
-    t
-}
-
-impl RunArgs {
-    /// The same run with its output in `root/<scenario name>`.
-    fn with_out_below(mut self, root: &Path) -> anyhow::Result<RunArgs> {
-        let scenario = ridesim::config::scenario::load_scenario(&self.scenario)?;
-        self.out = Some(root.join(scenario.name));
-        Ok(self)
-    }
 }

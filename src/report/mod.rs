@@ -1,7 +1,21 @@
-//! What ridesim writes: every command's tables and charts built as data,
-//! then written as CSV and PNG, atomically.
+//! What ridesim writes and prints: every command's tables and charts built
+//! as data (one module per command: [`kinematics`] (with `compare`),
+//! [`sensitivity`], [`optimize`], [`ride`] (`run`), [`study`]), then
+//! written as CSV and PNG, each file atomically ([`output`]). The command
+//! line only loads the inputs, calls the library and these builders, and
+//! prints the text they return.
+//!
+//! Floor 4: may use the science, `vehicle`, `simulate`, `optimize` and
+//! `io`; never `config` or the command line.
 
 pub mod chart;
+pub mod kinematics;
+pub mod optimize;
+pub mod output;
 pub mod ride;
+pub mod sensitivity;
+pub mod study;
+pub mod table;
+pub mod text;
 
-pub use ride::{run_scenario, write_design_comparison, ScenarioOutcome};
+pub use ride::{run_scenario, ScenarioOutcome};

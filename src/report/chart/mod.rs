@@ -1,8 +1,9 @@
 //! PNG charts with an embedded font (Noto Sans), so that text renders on a
 //! machine with no system fonts.
 //!
-//! Charts are described as data ([`LineChart`], [`Series`]) by the modules
-//! that own the numbers and drawn here. Files are written atomically.
+//! Charts are described as data ([`LineChart`], [`Series`], [`Panels`],
+//! [`HeatMap`], together a [`Figure`]) by the report modules that own the
+//! numbers, and drawn here. Files are written atomically.
 
 pub mod heatmap;
 pub mod linkage;
@@ -15,6 +16,8 @@ use plotters::prelude::*;
 use plotters::style::FontStyle;
 
 use crate::io::{temp_path_for, IoError};
+
+pub use heatmap::HeatMap;
 
 /// The font family name every chart uses.
 pub const FONT: &str = "sans-serif";
@@ -162,6 +165,44 @@ impl LineChart {
 
 /// Default size of a single chart, in pixels.
 pub const CHART_SIZE: (u32, u32) = (1000, 650);
+
+/// Several charts in a grid of `columns` columns, drawn into one image of
+/// `size_px` pixels.
+#[derive(Debug, Clone)]
+pub struct Panels {
+    pub charts: Vec<LineChart>,
+    pub columns: usize,
+    pub size_px: (u32, u32),
+}
+
+/// Everything that becomes one PNG.
+#[derive(Debug, Clone)]
+pub enum Figure {
+    /// One chart of [`CHART_SIZE`].
+    Chart(LineChart),
+    Panels(Panels),
+    HeatMap(HeatMap),
+}
+
+impl Figure {
+    /// Draws the figure to a PNG at `path` (atomically).
+    pub fn write(&self, path: &Path) -> Result<(), PlotError> {
+        match self {
+            Figure::Chart(c) => write_line_chart(c, path),
+            Figure::Panels(p) => write_panels(&p.charts, p.columns, p.size_px, path),
+            Figure::HeatMap(h) => heatmap::write_heatmap(h, path),
+        }
+    }
+
+    /// The line charts drawn (one, each panel, or none for a heat map).
+    pub fn charts(&self) -> &[LineChart] {
+        match self {
+            Figure::Chart(c) => std::slice::from_ref(c),
+            Figure::Panels(p) => &p.charts,
+            Figure::HeatMap(_) => &[],
+        }
+    }
+}
 
 /// Draws one chart to a PNG at `path`.
 pub fn write_line_chart(chart: &LineChart, path: &Path) -> Result<(), PlotError> {
@@ -411,17 +452,111 @@ where
 mod tests {
     use super::*;
 
-    #[test]
-    fn writes_png_with_text() {
+    /// Decodes a PNG written by [`write_line_chart`] into RGB pixels.
+    fn draw_and_decode(chart: &LineChart) -> image::RgbImage {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("chart.png");
-        let chart = LineChart::new("test", "x (s)", "y (m)")
-            .with_series(Series::new("a", vec![(0.0, 0.0), (1.0, 1.0)]))
-            .with_series(Series::new("b", vec![(0.0, 1.0), (1.0, 0.0)]).style(LineStyle::Dashed));
-        write_line_chart(&chart, &path).unwrap();
-        let bytes = std::fs::read(&path).unwrap();
-        assert_eq!(&bytes[1..4], b"PNG");
-        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+        write_line_chart(chart, &path).unwrap();
+        assert_eq!(
+            std::fs::read_dir(dir.path()).unwrap().count(),
+            1,
+            "no temporary file left"
+        );
+        image::open(&path).unwrap().to_rgb8()
+    }
+
+    /// Rows and columns of the pixels of exactly `colour`.
+    fn pixels_of(img: &image::RgbImage, colour: RGBColor) -> Vec<(u32, u32)> {
+        img.enumerate_pixels()
+            .filter(|(_, _, p)| p.0 == [colour.0, colour.1, colour.2])
+            .map(|(x, y, _)| (x, y))
+            .collect()
+    }
+
+    fn median(mut v: Vec<u32>) -> u32 {
+        v.sort_unstable();
+        v[v.len() / 2]
+    }
+
+    #[test]
+    fn written_png_shows_the_title_and_each_series_where_its_data_lie() {
+        // Two horizontal lines on fixed axes: `low` at a quarter of the
+        // height, `high` at three quarters, both across the whole width.
+        let mut chart = LineChart::new("A title", "x (s)", "y (m)")
+            .with_series(Series::new("low", vec![(0.0, 0.25), (1.0, 0.25)]))
+            .with_series(
+                Series::new("high", vec![(0.0, 0.75), (1.0, 0.75)]).style(LineStyle::Dashed),
+            );
+        chart.x_range = Some((0.0, 1.0));
+        chart.y_range = Some((0.0, 1.0));
+        let img = draw_and_decode(&chart);
+        assert_eq!(img.dimensions(), CHART_SIZE);
+
+        // The title band (above the plot) holds dark text pixels, centred.
+        let dark: Vec<(u32, u32)> = img
+            .enumerate_pixels()
+            .filter(|(_, y, p)| *y < 40 && p.0.iter().all(|c| *c < 100))
+            .map(|(x, y, _)| (x, y))
+            .collect();
+        assert!(
+            dark.len() > 50,
+            "title band blank: {} dark pixels",
+            dark.len()
+        );
+        let mid = median(dark.iter().map(|p| p.0).collect()) as i64;
+        assert!(
+            (mid - CHART_SIZE.0 as i64 / 2).abs() < 80,
+            "title centred, at {mid}"
+        );
+
+        // Each series in its palette colour, as a horizontal line.
+        let low = pixels_of(&img, PALETTE[0]);
+        let high = pixels_of(&img, PALETTE[1]);
+        assert!(
+            low.len() > 500 && high.len() > 300,
+            "{} {}",
+            low.len(),
+            high.len()
+        );
+        let (low_y, high_y) = (
+            median(low.iter().map(|p| p.1).collect()),
+            median(high.iter().map(|p| p.1).collect()),
+        );
+        // y grows downwards: the 0.25 line lies below the 0.75 line, and the
+        // plot's mid-height lies between them, halfway.
+        assert!(
+            low_y > high_y + 150,
+            "low at row {low_y}, high at row {high_y}"
+        );
+        let gap = (low_y - high_y) as f64;
+        let band = |v: &[(u32, u32)], row: u32| v.iter().filter(|p| p.1.abs_diff(row) <= 2).count();
+        assert!(
+            band(&low, low_y) as f64 > 0.9 * low.len() as f64 - 60.0,
+            "low is one line"
+        );
+        // The solid line spans the plot's width (about 1000 - 12 - 84 - 12 px).
+        let (x0, x1) = low
+            .iter()
+            .filter(|p| p.1.abs_diff(low_y) <= 2)
+            .fold((u32::MAX, 0), |(a, b), p| (a.min(p.0), b.max(p.0)));
+        assert!(x1 - x0 > 800, "low spans {x0}..{x1}");
+        // The dashed line has gaps: fewer pixels per row than the solid one.
+        assert!(band(&high, high_y) < band(&low, low_y));
+        // Fixed y range 0..1: the two lines are half the plot height apart.
+        let plot_h = CHART_SIZE.1 as f64 - 12.0 * 2.0 - 30.0 - 3.0 * 22.0;
+        assert!((gap / plot_h - 0.5).abs() < 0.1, "gap {gap} of {plot_h}");
+    }
+
+    #[test]
+    fn figures_expose_their_charts() {
+        let c = LineChart::new("t", "x (-)", "y (-)");
+        assert_eq!(Figure::Chart(c.clone()).charts().len(), 1);
+        let p = Figure::Panels(Panels {
+            charts: vec![c.clone(), c],
+            columns: 2,
+            size_px: (200, 100),
+        });
+        assert_eq!(p.charts().len(), 2);
     }
 
     #[test]

@@ -1,0 +1,223 @@
+//! A scenario's files: per speed `DIR/<v>kmh/` with time_history.csv,
+//! frf.csv, body_accel.png, frf_body_accel.png, frf_travel.png; in `DIR`
+//! the speeds overlaid (body_accel.png, frf_body_accel.png,
+//! frf_travel.png: the seed paper's Figures 6-8), comfort.png (two or more
+//! speeds) and summary.csv.
+//!
+//! Speeds run in parallel (rayon), each from the scenario's seed, so every
+//! speed sees the same road in space and the files are byte-identical
+//! whatever the thread count. The simulation is `simulate::run::run_speed`;
+//! this module only gives each speed its time-history file and writes the
+//! rest from the results. Every file is written to a temporary file and
+//! renamed into place; the time histories are renamed only once every
+//! speed has finished.
+
+pub mod charts;
+pub mod history;
+pub mod measures;
+pub mod tables;
+pub mod text;
+
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use rayon::prelude::*;
+
+use crate::io::{ensure_dir, temp_file_in, IoError};
+use crate::progress::Progress;
+use crate::report::chart::{Figure, LineChart, Panels};
+use crate::report::output::{Output, ReportError};
+use crate::simulate::run::{run_speed, SpeedResult};
+use crate::simulate::setup::speed_folder_name;
+use crate::simulate::RideSetup;
+
+use charts::{frf_chart, share_y_range, speed_report_charts, time_chart, FrfKind};
+use history::CsvHistory;
+use tables::{frf_table, summary_table};
+
+/// Everything a run produced, for the summary table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScenarioOutcome {
+    pub out_dir: PathBuf,
+    pub speeds: Vec<SpeedResult>,
+    /// The files written, in order.
+    pub files: Vec<PathBuf>,
+}
+
+/// Up to this many speeds are overlaid in one chart; more get a panel each.
+pub const MAX_OVERLAID_SPEEDS: usize = 4;
+
+/// Columns and panel size of the per-speed panel grids.
+const PANEL_COLUMNS: usize = 3;
+const PANEL_SIZE: (u32, u32) = (800, 520);
+
+/// Size of a three-panel report against speed (comfort.png, compare.png).
+pub const SPEED_REPORT_SIZE: (u32, u32) = (2100, 650);
+
+/// Runs every speed of `scenario` and writes its files below `out_dir`.
+/// On failure nothing is left: temporary files are removed, and so are the
+/// folders this run created (when they are empty).
+pub fn run_scenario(
+    scenario: &RideSetup,
+    out_dir: &Path,
+    progress: &dyn Progress,
+) -> Result<ScenarioOutcome, ReportError> {
+    // The folders that do not exist yet, deepest last.
+    let mut new_dirs: Vec<PathBuf> = out_dir
+        .ancestors()
+        .take_while(|d| !d.as_os_str().is_empty() && !d.exists())
+        .map(Path::to_path_buf)
+        .collect();
+    new_dirs.reverse();
+    for &v in &scenario.speeds_kmh {
+        let dir = out_dir.join(speed_folder_name(v));
+        if !dir.exists() {
+            new_dirs.push(dir);
+        }
+    }
+    let result = run_scenario_into(scenario, out_dir, progress);
+    if result.is_err() {
+        for dir in new_dirs.iter().rev() {
+            // Only empty folders go: remove_dir refuses anything else.
+            let _ = std::fs::remove_dir(dir);
+        }
+    }
+    result
+}
+
+/// A speed's folder and its time history, written to a temporary file.
+struct SpeedFiles {
+    dir: PathBuf,
+    history: tempfile::NamedTempFile,
+}
+
+fn run_scenario_into(
+    scenario: &RideSetup,
+    out_dir: &Path,
+    progress: &dyn Progress,
+) -> Result<ScenarioOutcome, ReportError> {
+    let total = (scenario.steps() * scenario.speeds_kmh.len()) as u64;
+    progress.start(total, &format!("{}: simulating", scenario.name));
+    let model = scenario.vehicle.linear_model();
+    let mut header = vec!["t_s"];
+    header.extend(model.input_names.iter());
+    header.extend(model.output_names.iter());
+
+    // Temporary time-history files, one per speed folder.
+    let mut slots = Vec::new();
+    for &v in &scenario.speeds_kmh {
+        let dir = out_dir.join(speed_folder_name(v));
+        ensure_dir(&dir)?;
+        let history = temp_file_in(&dir, ".csv")?;
+        slots.push((v, SpeedFiles { dir, history }));
+    }
+
+    let results: Vec<(SpeedResult, SpeedFiles)> = slots
+        .into_par_iter()
+        .map(|(v, files)| -> Result<_, ReportError> {
+            let path = files.dir.join("time_history.csv");
+            let w = BufWriter::with_capacity(1 << 16, files.history.as_file());
+            let mut sink =
+                CsvHistory::new(w, &header, scenario.step_s).map_err(|e| IoError::at(&path, e))?;
+            let result = run_speed(scenario, v, &mut sink, progress)?;
+            sink.into_inner()
+                .flush()
+                .map_err(|e| IoError::at(&path, e))?;
+            Ok((result, files))
+        })
+        .collect::<Result<_, _>>()?;
+    progress.finish();
+
+    let all: Vec<&SpeedResult> = results.iter().map(|(r, _)| r).collect();
+    let jobs = outputs(scenario, &all);
+    let written = jobs
+        .par_iter()
+        .map(|o| o.write(out_dir))
+        .collect::<Result<Vec<PathBuf>, ReportError>>()?;
+
+    let mut files: Vec<PathBuf> = Vec::new();
+    let mut speeds = Vec::new();
+    for (r, f) in results {
+        let path = f.dir.join("time_history.csv");
+        f.history
+            .persist(&path)
+            .map_err(|e| IoError::at(&path, e.error))?;
+        files.push(path);
+        speeds.push(r);
+    }
+    files.extend(written);
+    Ok(ScenarioOutcome {
+        out_dir: out_dir.to_path_buf(),
+        speeds,
+        files,
+    })
+}
+
+/// A grid of one panel per speed, sharing one y range, for more speeds
+/// than [`MAX_OVERLAID_SPEEDS`].
+fn speed_panels(results: &[&SpeedResult], chart: impl Fn(&SpeedResult) -> LineChart) -> Figure {
+    let mut charts: Vec<LineChart> = results.iter().map(|r| chart(r)).collect();
+    share_y_range(&mut charts);
+    let rows = charts.len().div_ceil(PANEL_COLUMNS) as u32;
+    Figure::Panels(Panels {
+        charts,
+        columns: PANEL_COLUMNS,
+        size_px: (PANEL_SIZE.0 * PANEL_COLUMNS as u32, PANEL_SIZE.1 * rows),
+    })
+}
+
+/// Every file of a run but the time histories, named relative to the
+/// scenario's folder, in order: per speed frf.csv and its three charts,
+/// then the speeds overlaid (or in panels), comfort.png (two or more
+/// speeds) and summary.csv.
+pub fn outputs(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<Output> {
+    let mut out = Vec::new();
+    for r in results {
+        let dir = PathBuf::from(speed_folder_name(r.speed_kmh));
+        out.push(Output::table(dir.join("frf.csv"), frf_table(r)));
+        out.push(Output::figure(
+            dir.join("body_accel.png"),
+            Figure::Chart(time_chart(scenario, &[r])),
+        ));
+        out.push(Output::figure(
+            dir.join("frf_body_accel.png"),
+            Figure::Chart(frf_chart(scenario, &[r], FrfKind::BodyAccel)),
+        ));
+        out.push(Output::figure(
+            dir.join("frf_travel.png"),
+            Figure::Chart(frf_chart(scenario, &[r], FrfKind::Travel)),
+        ));
+    }
+    let (time, body, travel) = if results.len() <= MAX_OVERLAID_SPEEDS {
+        (
+            Figure::Chart(time_chart(scenario, results)),
+            Figure::Chart(frf_chart(scenario, results, FrfKind::BodyAccel)),
+            Figure::Chart(frf_chart(scenario, results, FrfKind::Travel)),
+        )
+    } else {
+        // Too many speeds to overlay legibly: one panel per speed.
+        (
+            speed_panels(results, |r| time_chart(scenario, &[r])),
+            speed_panels(results, |r| frf_chart(scenario, &[r], FrfKind::BodyAccel)),
+            speed_panels(results, |r| frf_chart(scenario, &[r], FrfKind::Travel)),
+        )
+    };
+    out.push(Output::figure("body_accel.png", time));
+    out.push(Output::figure("frf_body_accel.png", body));
+    out.push(Output::figure("frf_travel.png", travel));
+    if results.len() >= 2 {
+        out.push(Output::figure(
+            "comfort.png",
+            Figure::Panels(Panels {
+                charts: speed_report_charts(scenario, results),
+                columns: 3,
+                size_px: SPEED_REPORT_SIZE,
+            }),
+        ));
+    }
+    out.push(Output::table(
+        "summary.csv",
+        summary_table(scenario, results),
+    ));
+    out
+}

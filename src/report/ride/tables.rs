@@ -1,0 +1,173 @@
+//! The ride CSV tables: summary.csv (one row per speed, with the design
+//! columns of design-coupled axles) and frf.csv (one speed's FRF).
+
+use crate::report::table::{csv_field, Table};
+use crate::simulate::{AxleDesign, ModelKind, RideSetup, SpeedResult};
+use crate::vehicle::{AxleParams, Vehicle};
+
+use super::measures::{body_accel_rms, pitch_accel_rms, travel_rms, tyre_load_ratio, RideAxle};
+
+/// Column names of summary.csv for a model.
+pub fn summary_header(model: ModelKind) -> Vec<&'static str> {
+    match model {
+        ModelKind::HalfCar => vec![
+            "speed_kmh",
+            "tau_s",
+            "rms_body_accel_m_s2",
+            "rms_pitch_accel_rad_s2",
+            "rms_travel_front_m",
+            "rms_travel_rear_m",
+            "rms_tyre_load_over_static_front",
+            "rms_tyre_load_over_static_rear",
+            "wk_rms_body_accel_m_s2",
+            "vdv_body_accel_m_s1_75",
+            "comfort",
+            "tyre_lift_off_fraction_front",
+            "tyre_lift_off_fraction_rear",
+        ],
+        ModelKind::QuarterCar => vec![
+            "speed_kmh",
+            "rms_body_accel_m_s2",
+            "rms_travel_front_m",
+            "rms_tyre_load_over_static_front",
+            "wk_rms_body_accel_m_s2",
+            "vdv_body_accel_m_s1_75",
+            "comfort",
+            "tyre_lift_off_fraction_front",
+        ],
+    }
+}
+
+/// A measure for CSV: empty when the model has none.
+fn num(v: Option<f64>) -> String {
+    v.map(csv_field).unwrap_or_default()
+}
+
+/// summary.csv fields of one speed, in [`summary_header`] order.
+pub fn summary_row(model: ModelKind, r: &SpeedResult) -> Vec<String> {
+    let mut row = vec![csv_field(r.speed_kmh)];
+    match model {
+        ModelKind::HalfCar => {
+            row.push(num(r.delay_s));
+            row.push(num(body_accel_rms(r)));
+            row.push(num(pitch_accel_rms(r)));
+            row.push(num(travel_rms(r, RideAxle::Front)));
+            row.push(num(travel_rms(r, RideAxle::Rear)));
+            row.push(num(tyre_load_ratio(r, RideAxle::Front)));
+            row.push(num(tyre_load_ratio(r, RideAxle::Rear)));
+        }
+        ModelKind::QuarterCar => {
+            row.push(num(body_accel_rms(r)));
+            row.push(num(travel_rms(r, RideAxle::Front)));
+            row.push(num(tyre_load_ratio(r, RideAxle::Front)));
+        }
+    }
+    row.push(num(r.wk_rms_m_s2));
+    row.push(num(r.vdv_m_s1_75));
+    row.push(r.comfort.to_string());
+    row.extend(r.tyre_lift_off_fraction.iter().map(|f| csv_field(*f)));
+    row
+}
+
+/// Columns appended to summary.csv when a design gives an axle's wheel
+/// rates: per axle (half car: front then rear; quarter car: front) the
+/// design file (empty when the axle gives its wheel rates directly), the
+/// wheel rate and the wheel damping used. None when no axle is coupled.
+pub fn design_columns(scenario: &RideSetup) -> Vec<&'static str> {
+    if scenario.front_design.is_none() && scenario.rear_design.is_none() {
+        return Vec::new();
+    }
+    let mut cols = vec![
+        "front_design",
+        "front_wheel_rate_n_per_m",
+        "front_wheel_damping_n_s_per_m",
+    ];
+    if scenario.model == ModelKind::HalfCar {
+        cols.extend([
+            "rear_design",
+            "rear_wheel_rate_n_per_m",
+            "rear_wheel_damping_n_s_per_m",
+        ]);
+    }
+    cols
+}
+
+/// Each axle's wheel rates and, when coupled, its design (front first).
+pub fn axles(scenario: &RideSetup) -> Vec<(&AxleParams, &Option<AxleDesign>)> {
+    match &scenario.vehicle {
+        Vehicle::Half(h) => vec![
+            (&h.front, &scenario.front_design),
+            (&h.rear, &scenario.rear_design),
+        ],
+        Vehicle::Quarter(q) => vec![(&q.axle, &scenario.front_design)],
+    }
+}
+
+/// The [`design_columns`] fields (the same on every row).
+pub fn design_fields(scenario: &RideSetup) -> Vec<String> {
+    if design_columns(scenario).is_empty() {
+        return Vec::new();
+    }
+    let mut fields = Vec::new();
+    for (axle, design) in axles(scenario) {
+        fields.push(
+            design
+                .as_ref()
+                .map(|d| d.design_file.display().to_string())
+                .unwrap_or_default(),
+        );
+        fields.push(csv_field(axle.spring_rate_n_per_m));
+        fields.push(csv_field(axle.damping_n_s_per_m));
+    }
+    fields
+}
+
+/// summary.csv: one row per speed, the design columns appended.
+pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
+    let mut header = summary_header(scenario.model);
+    header.extend(design_columns(scenario));
+    let mut t = Table::new(&header);
+    let design = design_fields(scenario);
+    t.rows = results
+        .iter()
+        .map(|r| {
+            let mut row = summary_row(scenario.model, r);
+            row.extend(design.iter().cloned());
+            row
+        })
+        .collect();
+    t
+}
+
+/// Header of frf.csv.
+pub const FRF_HEADER: [&str; 6] = [
+    "frequency_hz",
+    "body_accel_gain",
+    "body_accel_gain_analytic",
+    "travel_front_gain",
+    "travel_front_gain_analytic",
+    "coherence",
+];
+
+/// frf.csv of one speed: the Welch H1 and analytic gains and the coherence.
+pub fn frf_table(r: &SpeedResult) -> Table {
+    let mut t = Table::new(&FRF_HEADER);
+    t.rows = r
+        .frf
+        .iter()
+        .map(|f| {
+            [
+                f.frequency_hz,
+                f.body_accel_gain,
+                f.body_accel_gain_analytic,
+                f.travel_front_gain,
+                f.travel_front_gain_analytic,
+                f.coherence,
+            ]
+            .into_iter()
+            .map(csv_field)
+            .collect()
+        })
+        .collect();
+    t
+}
