@@ -335,7 +335,7 @@ mod tests {
     }
 
     #[test]
-    fn writes_a_png_and_rejects_a_ragged_table() {
+    fn written_png_shows_each_cell_in_its_colour_and_rejects_a_ragged_table() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("h.png");
         let mut map = HeatMap {
@@ -349,7 +349,51 @@ mod tests {
             log_colour: true,
         };
         write_heatmap(&map, &path).unwrap();
-        assert_eq!(&std::fs::read(&path).unwrap()[1..4], b"PNG");
+        let img = image::open(&path).unwrap().to_rgb8();
+        // Rows of 40 px and columns of 118 px after a row-label margin of
+        // 24 + 10 px per character and a header of 64 + 22 px per line;
+        // the colour legend (170 px) on the right, the note (48 px) below.
+        let (left, top) = (24 + 10, 64 + 2 * 22);
+        assert_eq!(img.dimensions(), (left + 2 * 118 + 170, top + 260 + 48));
+        // A pixel inside a cell, clear of its number.
+        let cell = |row: u32, col: u32| img.get_pixel(left + col * 118 + 6, top + row * 40 + 6).0;
+        assert_eq!(cell(1, 0), [33, 102, 172], "-3, the limit: full blue");
+        assert_eq!(cell(0, 1), [215, 215, 215], "no value: grey");
+        assert_eq!(cell(1, 1), [255, 255, 255], "0: white");
+        // +1 on the signed log scale of limit 3: t = ln(1 + 1/0.03) / ln(101)
+        // of the way from white to red.
+        let t = (1.0f64 + 1.0 / 0.03).ln() / 101f64.ln();
+        let toward = |c: f64| (255.0 + (c - 255.0) * t).round() as u8;
+        assert_eq!(
+            cell(0, 0),
+            [toward(178.0), toward(24.0), toward(43.0)],
+            "+1: red"
+        );
+        // The numbers are written in the cells: dark and light text pixels
+        // in the middle of the blue cell (white text) and the white one (black).
+        let has = |row: u32, col: u32, f: &dyn Fn([u8; 3]) -> bool| {
+            (0..60).any(|dx| {
+                (0..12).any(|dy| {
+                    f(img
+                        .get_pixel(left + col * 118 + 29 + dx, top + row * 40 + 14 + dy)
+                        .0)
+                })
+            })
+        };
+        assert!(
+            has(1, 0, &|p| p.iter().all(|c| *c > 240)),
+            "white digits on blue"
+        );
+        assert!(
+            has(1, 1, &|p| p.iter().all(|c| *c < 80)),
+            "black digits on white"
+        );
+        // The title band is not blank.
+        let title_dark = (0..img.width())
+            .flat_map(|x| (10..40).map(move |y| (x, y)))
+            .filter(|(x, y)| img.get_pixel(*x, *y).0.iter().all(|c| *c < 100))
+            .count();
+        assert!(title_dark > 5, "title band blank");
         map.values[1].pop();
         assert!(write_heatmap(&map, &dir.path().join("bad.png")).is_err());
         assert!(!dir.path().join("bad.png").exists());
