@@ -44,7 +44,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
 }
 
 /// Loads the scenario `args` names, with its design options.
-pub fn load(args: &RunArgs) -> anyhow::Result<RideSetup> {
+fn load(args: &RunArgs) -> anyhow::Result<RideSetup> {
     let overrides = DesignOverrides {
         front: args.front_design.clone(),
         rear: args.rear_design.clone(),
@@ -53,7 +53,7 @@ pub fn load(args: &RunArgs) -> anyhow::Result<RideSetup> {
 }
 
 /// The output folder without `--out`: results/<scenario name>.
-pub fn default_out(scenario: &RideSetup) -> PathBuf {
+fn default_out(scenario: &RideSetup) -> PathBuf {
     PathBuf::from("results").join(&scenario.name)
 }
 

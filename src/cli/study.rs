@@ -6,6 +6,10 @@
 //! 80 km/h with the front-to-rear delay (section 3.3, Figures 6-8), a
 //! speed sweep, and the ride of the three designs through the kinematic
 //! coupling of their coil-over (scenarios/paper-coil.toml).
+//!
+//! Every input is loaded once, before anything is written (the GA design,
+//! which the study itself writes, once it exists), and the steps take the
+//! loaded values.
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
