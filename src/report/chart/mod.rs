@@ -542,7 +542,9 @@ mod tests {
         assert!(x1 - x0 > 800, "low spans {x0}..{x1}");
         // The dashed line has gaps: fewer pixels per row than the solid one.
         assert!(band(&high, high_y) < band(&low, low_y));
-        // Fixed y range 0..1: the two lines are half the plot height apart.
+        // Fixed y range 0..1: the two lines are half the plot height apart
+        // (the image less the margins, 2 x 12 px, the title, about 30 px,
+        // and the x label area, 3 x the 22 px label font).
         let plot_h = CHART_SIZE.1 as f64 - 12.0 * 2.0 - 30.0 - 3.0 * 22.0;
         assert!((gap / plot_h - 0.5).abs() < 0.1, "gap {gap} of {plot_h}");
     }
