@@ -89,7 +89,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
 
 /// A temporary path in `path`'s folder with the same extension, for writers
 /// (such as the PNG encoder) that insist on opening a path themselves.
-/// Rename it onto `path` with [`TempPath::persist`].
+/// Rename it onto `path` with [`tempfile::TempPath::persist`].
 pub fn temp_path_for(path: &Path) -> Result<tempfile::TempPath, IoError> {
     let dir = parent_dir(path);
     ensure_dir(&dir)?;

@@ -6,7 +6,8 @@ use std::path::Path;
 
 use crate::kinematics::SweepRange;
 use crate::optimize::sensitivity::{SensitivityTable, NEAR_ZERO};
-use crate::report::chart::{Figure, HeatMap};
+use crate::report::chart::heatmap::HeatMap;
+use crate::report::chart::Figure;
 use crate::report::output::Output;
 use crate::report::table::{csv_number, Table};
 use crate::report::text::outln;

@@ -2,7 +2,7 @@
 //! machine with no system fonts.
 //!
 //! Charts are described as data ([`LineChart`], [`Series`], [`Panels`],
-//! [`HeatMap`], together a [`Figure`]) by the report modules that own the
+//! [`heatmap::HeatMap`], together a [`Figure`]) by the report modules that own the
 //! numbers, and drawn here. Files are written atomically.
 
 pub mod heatmap;
@@ -16,8 +16,7 @@ use plotters::prelude::*;
 use plotters::style::FontStyle;
 
 use crate::io::{temp_path_for, IoError};
-
-pub use heatmap::HeatMap;
+use heatmap::HeatMap;
 
 /// The font family name every chart uses.
 pub const FONT: &str = "sans-serif";
