@@ -53,8 +53,8 @@ use std::path::{Path, PathBuf};
 
 use serde::de::DeserializeOwned;
 
-use crate::config::InputError;
 use crate::config::parse_toml;
+use crate::config::InputError;
 use crate::field::FieldError;
 use crate::simulate::{FrfSettings, ModelKind, RideSetup};
 

@@ -23,10 +23,6 @@ pub enum RunError {
     Road(#[from] RoadError),
     #[error(transparent)]
     Analysis(#[from] AnalysisError),
-    #[error(transparent)]
-    Io(#[from] crate::io::IoError),
-    #[error(transparent)]
-    Plot(#[from] crate::report::chart::PlotError),
     #[error("writing the time history: {0}")]
     History(std::io::Error),
     #[error("{0}")]
@@ -88,12 +84,14 @@ pub struct SpeedResult {
     pub delay_s: Option<f64>,
     /// The model's outputs, in the order of `output_rms`.
     pub channels: Vec<Channel>,
+    /// The axle of each wheel, in the order of the per-wheel vectors
+    /// (`input_rms`, `tyre_load_ratio`, `tyre_lift_off_fraction`).
+    pub wheel_axles: Vec<Axle>,
     /// rms of each input (m), in the order of the model's wheels.
     pub input_rms: Vec<f64>,
     /// rms of each output (SI), about zero (static equilibrium).
     pub output_rms: Vec<f64>,
-    /// rms dynamic tyre force over the static tyre load, per wheel (front,
-    /// then rear).
+    /// rms dynamic tyre force over the static tyre load, per wheel.
     pub tyre_load_ratio: Vec<f64>,
     /// Per wheel, the fraction of time steps at which the dynamic tyre force
     /// pulls harder than the static load holds (k_t (q - z_u) < -F_static):
@@ -123,6 +121,21 @@ impl SpeedResult {
             .iter()
             .position(|c| *c == channel)
             .map(|i| self.output_rms[i])
+    }
+
+    /// rms dynamic tyre force over the static load at `axle`'s wheel.
+    pub fn tyre_load_ratio_of(&self, axle: Axle) -> Option<f64> {
+        self.wheel_index(axle).map(|i| self.tyre_load_ratio[i])
+    }
+
+    /// The fraction of time steps at which `axle`'s tyre would lift off.
+    pub fn tyre_lift_off_fraction_of(&self, axle: Axle) -> Option<f64> {
+        self.wheel_index(axle)
+            .map(|i| self.tyre_lift_off_fraction[i])
+    }
+
+    fn wheel_index(&self, axle: Axle) -> Option<usize> {
+        self.wheel_axles.iter().position(|a| *a == axle)
     }
 }
 
@@ -343,6 +356,7 @@ pub fn run_speed_with<S: Stepper>(
         speed_kmh,
         delay_s,
         channels: model.channels.clone(),
+        wheel_axles: model.wheels.iter().map(|w| w.axle).collect(),
         input_rms: in_stats.iter().map(|s| s.rms()).collect(),
         output_rms,
         tyre_load_ratio,
