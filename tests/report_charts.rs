@@ -439,7 +439,10 @@ fn ride_charts_show_each_speed_with_its_delay_gains_and_comfort_bands() {
     let travel = &charts[1];
     assert_eq!(travel.y_label, "travel (mm rms)");
     assert_eq!(labels(travel), ["front", "rear"]);
-    let rear_mm = results[1].output_rms_of(Channel::Travel(Axle::Rear)).unwrap() * 1e3;
+    let rear_mm = results[1]
+        .output_rms_of(Channel::Travel(Axle::Rear))
+        .unwrap()
+        * 1e3;
     assert_eq!(travel.series[1].points[1], (80.0, rear_mm));
     let travel_top = travel
         .series
