@@ -2,6 +2,7 @@
 //! PSD / FRF estimates and the ISO 2631-1 comfort measures.
 
 pub mod iso2631;
+pub mod roughness;
 mod welch;
 
 pub use iso2631::{

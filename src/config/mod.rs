@@ -2,8 +2,10 @@
 //! optimization configuration (TOML), each read in two stages: a raw
 //! grammar, then the domain type the science takes.
 
+pub mod crg;
 pub mod design;
 pub mod optimize;
+pub mod profile;
 pub mod scenario;
 
 /// An input file (a design, a study configuration) that cannot be used,

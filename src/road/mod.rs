@@ -11,7 +11,9 @@ mod axle;
 mod band_limited;
 mod deterministic;
 mod iso8608;
+pub mod profile;
 mod spec;
+pub mod surface;
 
 pub use axle::AxleInputs;
 pub use band_limited::BandLimitedWhiteNoiseRoad;
