@@ -28,8 +28,9 @@ const FLOORS: [(&str, u8); 12] = [
 ];
 
 /// Same-floor imports that are allowed (importer, imported): the file
-/// formats and the reports both write through `io`.
-const SAME_FLOOR: [(&str, &str); 2] = [("config", "io"), ("report", "io")];
+/// formats and the reports both write through `io`; a road's roughness
+/// (IRI, the ISO 8608 class fit) reads the class table that `road` owns.
+const SAME_FLOOR: [(&str, &str); 3] = [("config", "io"), ("report", "io"), ("analysis", "road")];
 
 /// The longest source file allowed, and the one file excepted.
 const MAX_LINES: usize = 700;
