@@ -305,3 +305,63 @@ fn comfort_labels_follow_iso_2631_wording() {
     assert_eq!(comfort_label(3.0), "extremely uncomfortable");
     assert_eq!(comfort_label(f64::NAN), "undefined");
 }
+
+#[test]
+fn a_sines_crest_factor_is_sqrt2_and_its_mtvv_its_rms() {
+    // a_w = A sin(2 pi 5 t) at 1 kHz over 10 s: 200 samples a period, one
+    // on each crest, so peak = A and rms = A / sqrt 2 (whole periods):
+    // crest factor sqrt 2. Every full 1 s window holds 5 whole periods, so
+    // the running rms there is A / sqrt 2 exactly and the earlier partial
+    // windows are smaller: MTVV = rms. VDV = (A^4 T 3/8)^(1/4) (mean of
+    // sin^4 = 3/8). The rms method is valid (1.41 <= 9, 1.0 <= 1.5,
+    // (3/8)^(1/4) / (1/sqrt 2) = 1.107 <= 1.75).
+    let (fs, a) = (1000.0, 2.0);
+    let mut m = WeightedMeasures::new(fs).unwrap();
+    for k in 0..10_000 {
+        m.push(a * (2.0 * PI * 5.0 * k as f64 / fs).sin());
+    }
+    let s = m.summary();
+    assert!((s.rms - a / 2f64.sqrt()).abs() < 1e-12, "{}", s.rms);
+    assert!((s.crest_factor.unwrap() - 2f64.sqrt()).abs() < 1e-12);
+    assert!((s.mtvv - s.rms).abs() < 1e-12, "{} {}", s.mtvv, s.rms);
+    let vdv = (a.powi(4) * 10.0 * 3.0 / 8.0).powf(0.25);
+    assert!((s.vdv - vdv).abs() < 1e-9, "{} {vdv}", s.vdv);
+    assert_eq!(s.rms_method_invalid(), None);
+    assert_eq!(s.comfort(), comfort_label(s.rms));
+}
+
+#[test]
+fn an_isolated_pulse_is_a_shock_the_rms_method_underrates() {
+    // 10 s at 1 kHz, at rest but for a rectangular pulse a_w = 2 m/s^2 for
+    // 0.1 s (100 samples). By hand: rms = sqrt(4 * 0.1 / 10) = 0.2;
+    // peak 2, crest factor 10 > 9; MTVV = sqrt(4 * 0.1 / 1 s) = 0.6325
+    // (the 1 s window holding the whole pulse), MTVV/a_w = 3.16 > 1.5;
+    // VDV = (2^4 * 0.1)^(1/4) = 1.6^(1/4) = 1.1247, VDV / (a_w T^1/4) =
+    // 1.1247 / (0.2 * 10^0.25) = 3.16 > 1.75. The rms label would say
+    // "not uncomfortable" (0.2 < 0.315); it must say "not valid".
+    let fs = 1000.0;
+    let mut m = WeightedMeasures::new(fs).unwrap();
+    for k in 0..10_000 {
+        m.push(if (5000..5100).contains(&k) { 2.0 } else { 0.0 });
+    }
+    let s = m.summary();
+    assert!((s.rms - 0.2).abs() < 1e-12);
+    assert!((s.crest_factor.unwrap() - 10.0).abs() < 1e-9);
+    assert!((s.mtvv - 0.4f64.sqrt()).abs() < 1e-12, "{}", s.mtvv);
+    assert!((s.vdv - 1.6f64.powf(0.25)).abs() < 1e-12, "{}", s.vdv);
+    assert!((s.vdv_ratio().unwrap() - 1.6f64.powf(0.25) / (0.2 * 10f64.powf(0.25))).abs() < 1e-9);
+    let c = s.comfort();
+    assert!(
+        c.starts_with("not valid: crest factor 10.0 > 9") && c.contains("see MTVV/VDV"),
+        "{c}"
+    );
+    assert_eq!(comfort_label(s.rms), "not uncomfortable");
+}
+
+#[test]
+fn weighted_measures_of_nothing_are_zero_and_valid() {
+    let s = WeightedMeasures::new(1000.0).unwrap().summary();
+    assert_eq!((s.rms, s.peak, s.mtvv, s.vdv), (0.0, 0.0, 0.0, 0.0));
+    assert_eq!(s.crest_factor, None);
+    assert_eq!(s.comfort(), "not uncomfortable");
+}

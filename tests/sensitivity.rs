@@ -95,6 +95,83 @@ fn the_caster_range_of_the_paper_design_sits_at_a_kink() {
 }
 
 #[test]
+fn the_kink_is_flagged_with_both_one_sided_slopes() {
+    // At the V of the caster range (above) the backward difference
+    // (R(0) - R(-0.5)) / 0.5 is negative and the forward one positive: they
+    // disagree in sign, so the entry must be flagged not differentiable and
+    // carry both, each equal to its secant over the half step.
+    let d0 = paper();
+    let caster_range = |dz: f64| {
+        let mut d = d0.clone();
+        d.hardpoints[Hardpoint::LowerFrontPivot].z += dz;
+        let s = Linkage::new(&d)
+            .unwrap()
+            .bump_sweep(&SweepRange::paper_bump())
+            .unwrap();
+        s.range(Quantity::Caster).unwrap()
+    };
+    let (minus, zero, plus) = (caster_range(-0.5), caster_range(0.0), caster_range(0.5));
+    let t = table(0.5);
+    let (i, j) = (row(&t, "lower_front_pivot.z"), col(&t, "caster_range_deg"));
+    assert!(!t.differentiable[i][j]);
+    let (dm, dp) = (t.derivative_minus_per_mm[i][j], t.derivative_plus_per_mm[i][j]);
+    assert!(dm < 0.0 && dp > 0.0, "{dm} {dp}");
+    assert!((dm - (zero - minus) / 0.5).abs() < 1e-12);
+    assert!((dp - (plus - zero) / 0.5).abs() < 1e-12);
+    // The csv carries the flag and both effects.
+    let csv = ridesim::report::sensitivity::table(&t);
+    assert_eq!(
+        &csv.header[4..],
+        [
+            "derivative_minus_per_mm",
+            "derivative_plus_per_mm",
+            "effect_minus_pct",
+            "effect_plus_pct",
+            "differentiable"
+        ]
+    );
+    let r = csv
+        .rows
+        .iter()
+        .find(|r| r[0] == "lower_front_pivot.z" && r[1] == "caster_range_deg")
+        .unwrap();
+    assert_eq!(r[8], "false");
+}
+
+#[test]
+fn smooth_responses_are_not_flagged() {
+    // Every response but the caster range passes the O(h^2) test above
+    // (smooth at this design), so no entry outside the caster range column
+    // may be flagged.
+    let t = table(0.5);
+    for (i, v) in t.variables.iter().enumerate() {
+        for (j, r) in t.responses.iter().enumerate() {
+            if r.name() != "caster_range_deg" {
+                assert!(t.differentiable[i][j], "{v} / {}", r.name());
+            }
+        }
+    }
+}
+
+#[test]
+fn steps_outside_the_stated_range_are_refused() {
+    // 1e-12 mm drowns the difference in solver round-off (it gave -986 %);
+    // 200 mm is no derivative. The range is 1e-3..10 mm.
+    for h in [1e-12, 200.0] {
+        let r = sensitivity(
+            &paper(),
+            &paper_variables(),
+            &default_sensitivity_responses(),
+            &SweepRange::paper_bump(),
+            h,
+            &NoProgress,
+        );
+        let e = r.unwrap_err().to_string();
+        assert!(e.contains("sensitivity.step_mm") && e.contains("10 mm"), "{e}");
+    }
+}
+
+#[test]
 fn static_alignment_does_not_depend_on_body_points() {
     // At the design position (travel 0) the upright sits where the design
     // file puts it, and the static alignment follows from H, J (toe,

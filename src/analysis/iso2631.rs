@@ -241,6 +241,149 @@ pub fn vdv(weighted_signal: &[f64], sample_rate_hz: f64) -> Result<f64, Analysis
     Ok(v.value())
 }
 
+/// ISO 2631-1 §6.3.1: the basic rms method suffices for crest factors up
+/// to 9; above, it may underestimate shocks.
+pub const CREST_FACTOR_LIMIT: f64 = 9.0;
+/// ISO 2631-1 §6.3.3 eq. (8): MTVV / a_w above 1.5 means the rms method
+/// underestimates.
+pub const MTVV_RATIO_LIMIT: f64 = 1.5;
+/// ISO 2631-1 §6.3.3 eq. (9): VDV / (a_w T^(1/4)) above 1.75 means the rms
+/// method underestimates.
+pub const VDV_RATIO_LIMIT: f64 = 1.75;
+/// The running-rms integration time of the MTVV, s (ISO 2631-1 §6.3.1).
+pub const MTVV_INTEGRATION_S: f64 = 1.0;
+
+/// Streaming ISO 2631-1 measures of a Wk-weighted acceleration a_w (m/s^2):
+/// rms (eq. 1), peak |a_w|, VDV (eq. 6, rectangle rule) and the MTVV, the
+/// maximum of the running rms (eq. 4, **linear** integration over the last
+/// tau = 1 s: `sqrt(sum of a_w^2 dt over the window / tau)`; before the
+/// first second the window holds the rest state, a_w = 0). Memory: one
+/// second of a_w^2 samples, whatever the run's duration.
+#[derive(Debug, Clone)]
+pub struct WeightedMeasures {
+    dt_s: f64,
+    count: u64,
+    sum2: f64,
+    peak: f64,
+    vdv: Vdv,
+    window: Vec<f64>,
+    next: usize,
+    window_sum: f64,
+    max_window_sum: f64,
+}
+
+/// What [`WeightedMeasures`] found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShockSummary {
+    /// Weighted rms a_w (m/s^2).
+    pub rms: f64,
+    /// Peak |a_w| (m/s^2).
+    pub peak: f64,
+    /// Crest factor peak / rms; `None` for a zero signal.
+    pub crest_factor: Option<f64>,
+    /// Maximum transient vibration value (m/s^2), 1 s linear running rms.
+    pub mtvv: f64,
+    /// Vibration dose value (m/s^1.75).
+    pub vdv: f64,
+    /// Measurement duration T (s): samples times the sample interval.
+    pub duration_s: f64,
+}
+
+impl WeightedMeasures {
+    /// Accumulator for samples `1 / sample_rate_hz` apart (the 1 s window
+    /// holds `round(sample_rate_hz)` samples, at least 1).
+    pub fn new(sample_rate_hz: f64) -> Result<Self, AnalysisError> {
+        let vdv = Vdv::new(sample_rate_hz)?;
+        let n = ((MTVV_INTEGRATION_S * sample_rate_hz).round() as usize).max(1);
+        Ok(Self {
+            dt_s: 1.0 / sample_rate_hz,
+            count: 0,
+            sum2: 0.0,
+            peak: 0.0,
+            vdv,
+            window: vec![0.0; n],
+            next: 0,
+            window_sum: 0.0,
+            max_window_sum: 0.0,
+        })
+    }
+
+    /// Add one weighted sample a_w (m/s^2).
+    #[inline]
+    pub fn push(&mut self, a_w: f64) {
+        let a2 = a_w * a_w;
+        self.count += 1;
+        self.sum2 += a2;
+        self.peak = self.peak.max(a_w.abs());
+        self.vdv.push(a_w);
+        self.window_sum += a2 - self.window[self.next];
+        self.window[self.next] = a2;
+        self.next += 1;
+        if self.next == self.window.len() {
+            // Once per window, sum afresh so that round-off cannot drift.
+            self.next = 0;
+            self.window_sum = self.window.iter().sum();
+        }
+        self.max_window_sum = self.max_window_sum.max(self.window_sum);
+    }
+
+    /// The measures so far.
+    pub fn summary(&self) -> ShockSummary {
+        let rms = if self.count == 0 {
+            0.0
+        } else {
+            (self.sum2 / self.count as f64).sqrt()
+        };
+        ShockSummary {
+            rms,
+            peak: self.peak,
+            crest_factor: (rms > 0.0).then(|| self.peak / rms),
+            mtvv: (self.max_window_sum * self.dt_s / MTVV_INTEGRATION_S).sqrt(),
+            vdv: self.vdv.value(),
+            duration_s: self.count as f64 * self.dt_s,
+        }
+    }
+}
+
+impl ShockSummary {
+    /// MTVV / a_w (ISO 2631-1 eq. 8); `None` for a zero signal.
+    pub fn mtvv_ratio(&self) -> Option<f64> {
+        (self.rms > 0.0).then(|| self.mtvv / self.rms)
+    }
+
+    /// VDV / (a_w T^(1/4)) (ISO 2631-1 eq. 9); `None` for a zero signal.
+    pub fn vdv_ratio(&self) -> Option<f64> {
+        (self.rms > 0.0 && self.duration_s > 0.0)
+            .then(|| self.vdv / (self.rms * self.duration_s.powf(0.25)))
+    }
+
+    /// Why the basic rms method is not valid for this signal (ISO 2631-1
+    /// §6.3: crest factor > 9, MTVV/a_w > 1.5 or VDV/(a_w T^1/4) > 1.75),
+    /// or `None` when it is.
+    pub fn rms_method_invalid(&self) -> Option<String> {
+        let mut why = Vec::new();
+        if let Some(c) = self.crest_factor.filter(|c| *c > CREST_FACTOR_LIMIT) {
+            why.push(format!("crest factor {c:.1} > {CREST_FACTOR_LIMIT}"));
+        }
+        if let Some(r) = self.mtvv_ratio().filter(|r| *r > MTVV_RATIO_LIMIT) {
+            why.push(format!("MTVV/a_w {r:.2} > {MTVV_RATIO_LIMIT}"));
+        }
+        if let Some(r) = self.vdv_ratio().filter(|r| *r > VDV_RATIO_LIMIT) {
+            why.push(format!("VDV/(a_w T^1/4) {r:.2} > {VDV_RATIO_LIMIT}"));
+        }
+        (!why.is_empty()).then(|| why.join(", "))
+    }
+
+    /// The comfort wording: the rms label of [`comfort_label`], or, where
+    /// the rms method is not valid, `not valid: <why>; see MTVV/VDV`.
+    pub fn comfort(&self) -> String {
+        match self.rms_method_invalid() {
+            Some(why) => format!("not valid: {why}; see MTVV/VDV"),
+            None => comfort_label(self.rms).to_string(),
+        }
+    }
+}
+
 /// ISO 2631-1 (C.2.3) comfort wording for a weighted rms (m/s^2). The
 /// standard's bands overlap (less than 0.315; 0.315-0.63; 0.5-1; 0.8-1.6;
 /// 1.25-2.5; more than 2); here each band runs up to its own upper limit, so the label changes

@@ -6,8 +6,9 @@ pub mod roughness;
 mod welch;
 
 pub use iso2631::{
-    comfort_label, vdv, weighted_rms, weighted_rms_from_psd, wk_magnitude, wk_response, Vdv,
-    WkFilter, COMFORT_BANDS,
+    comfort_label, vdv, weighted_rms, weighted_rms_from_psd, wk_magnitude, wk_response,
+    ShockSummary, Vdv, WeightedMeasures, WkFilter, COMFORT_BANDS, CREST_FACTOR_LIMIT,
+    MTVV_INTEGRATION_S, MTVV_RATIO_LIMIT, VDV_RATIO_LIMIT,
 };
 pub use rustfft::num_complex::Complex;
 pub use welch::{welch_psd, FrfEstimate, PsdEstimate, WelchFrf};

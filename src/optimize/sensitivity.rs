@@ -4,6 +4,14 @@
 //! effect in percent, `100 * (dR/dx * 1 mm) / R_nominal`, the linearized
 //! change for +1 mm relative to the nominal value.
 //!
+//! A range (max - min over the sweep) is not differentiable where the
+//! sweep point holding its max or min changes (a V-shaped kink), and there
+//! the central difference is the mean of two unrelated slopes. So each
+//! entry also keeps the two one-sided differences, `(R(x) - R(x - h)) / h`
+//! and `(R(x + h) - R(x)) / h` (the secants over each half step), and is
+//! flagged not differentiable when they disagree by more than
+//! [`KINK_REL_TOL`] of the larger plus [`KINK_ABS_TOL`] (see [`classify`]).
+//!
 //! Where `|R_nominal| < NEAR_ZERO` (the static toe and camber of the paper
 //! design are 0 by construction) the percentage is undefined and reported
 //! as `None`, not as a huge number.
@@ -19,17 +27,50 @@ use super::suspension::{variable_value, StudyError};
 /// Nominal values smaller than this (deg or mm) get no percentage.
 pub const NEAR_ZERO: f64 = 1e-3;
 
-/// The central-difference step: > 0 mm. The error's key is `step_mm`.
+/// The smallest step: the kinematic solver converges to ~1e-10 mm, so a
+/// response carries ~1e-10 deg of noise; over 1e-3 mm that is ~1e-7 deg/mm,
+/// far below the derivatives of interest (1e-4..1e-1 deg/mm). At 1e-12 mm
+/// the noise is the whole answer (-986 %).
+pub const MIN_STEP_MM: f64 = 1e-3;
+/// The largest step: the table is a linearization ("effect of +1 mm"),
+/// and hardpoint bounds are +-10 mm in the paper (Table 3 moves points by
+/// <= 9 mm); a difference over more than 10 mm is no longer a derivative.
+pub const MAX_STEP_MM: f64 = 10.0;
+
+/// Two one-sided differences agree (the response is differentiable there)
+/// when `|d+ - d-| <= KINK_REL_TOL * max(|d+|, |d-|) + KINK_ABS_TOL`.
+/// For a smooth response `d+ - d- = R'' h` (O(h)); 0.5 allows a curvature
+/// that changes the slope by half over one step, and a V-kink (slopes of
+/// opposite sign, `|d+ - d-| >= max(|d+|, |d-|)`) always fails.
+pub const KINK_REL_TOL: f64 = 0.5;
+/// Absolute floor of the agreement test, response unit per mm: slopes below
+/// it (both ~0, e.g. a static angle that does not depend on the variable)
+/// count as agreeing.
+pub const KINK_ABS_TOL: f64 = 1e-6;
+
+/// The central-difference step: MIN_STEP_MM..=MAX_STEP_MM (1e-3..10 mm).
+/// The error's key is `step_mm`.
 pub fn check_step(step_mm: f64) -> Result<f64, FieldError> {
-    if step_mm.is_finite() && step_mm > 0.0 {
+    if step_mm.is_finite() && (MIN_STEP_MM..=MAX_STEP_MM).contains(&step_mm) {
         Ok(step_mm)
     } else {
         Err(FieldError::new(
             "step_mm",
             step_mm.to_string(),
-            "a step > 0 mm",
+            format!(
+                "a step from {MIN_STEP_MM} to {MAX_STEP_MM} mm (smaller drowns the derivative in solver round-off, larger is no longer a derivative)"
+            ),
         ))
     }
+}
+
+/// The one-sided differences of `R(x - h), R(x), R(x + h)` and whether
+/// they agree: `(d-, d+, differentiable)`.
+pub fn classify(minus: f64, nominal: f64, plus: f64, h: f64) -> (f64, f64, bool) {
+    let dm = (nominal - minus) / h;
+    let dp = (plus - nominal) / h;
+    let ok = (dp - dm).abs() <= KINK_REL_TOL * dp.abs().max(dm.abs()) + KINK_ABS_TOL;
+    (dm, dp, ok)
 }
 
 /// The sensitivity of every response to every variable.
@@ -45,6 +86,14 @@ pub struct SensitivityTable {
     pub derivative_per_mm: Vec<Vec<f64>>,
     /// `effect_pct[variable][response]`; `None` where the nominal is ~0.
     pub effect_pct: Vec<Vec<Option<f64>>>,
+    /// The backward difference `(R(x) - R(x - h)) / h`, per mm.
+    pub derivative_minus_per_mm: Vec<Vec<f64>>,
+    /// The forward difference `(R(x + h) - R(x)) / h`, per mm.
+    pub derivative_plus_per_mm: Vec<Vec<f64>>,
+    /// `false` where the one-sided differences disagree ([`classify`]): a
+    /// kink, where the central value is the mean of two slopes and only the
+    /// one-sided values mean anything.
+    pub differentiable: Vec<Vec<bool>>,
     pub step_mm: f64,
 }
 
@@ -95,6 +144,9 @@ pub fn sensitivity(
     progress.start(variables.len() as u64, "sensitivity");
     let mut derivative_per_mm = Vec::with_capacity(variables.len());
     let mut effect_pct = Vec::with_capacity(variables.len());
+    let mut derivative_minus_per_mm = Vec::with_capacity(variables.len());
+    let mut derivative_plus_per_mm = Vec::with_capacity(variables.len());
+    let mut differentiable = Vec::with_capacity(variables.len());
     for (i, v) in variables.iter().enumerate() {
         let x0 = variable_value(design, v, i)?;
         let at = |offset: f64| -> Result<Vec<f64>, StudyError> {
@@ -120,8 +172,14 @@ pub fn sensitivity(
             .zip(&nominal)
             .map(|(di, n)| (n.abs() >= NEAR_ZERO).then(|| 100.0 * di / n))
             .collect();
+        let sided: Vec<(f64, f64, bool)> = (0..nominal.len())
+            .map(|j| classify(minus[j], nominal[j], plus[j], step_mm))
+            .collect();
         derivative_per_mm.push(d);
         effect_pct.push(e);
+        derivative_minus_per_mm.push(sided.iter().map(|s| s.0).collect());
+        derivative_plus_per_mm.push(sided.iter().map(|s| s.1).collect());
+        differentiable.push(sided.iter().map(|s| s.2).collect());
         progress.advance(1);
     }
     progress.finish();
@@ -131,6 +189,61 @@ pub fn sensitivity(
         nominal,
         derivative_per_mm,
         effect_pct,
+        derivative_minus_per_mm,
+        derivative_plus_per_mm,
+        differentiable,
         step_mm,
     })
+}
+
+impl SensitivityTable {
+    /// The effect in % of nominal of a derivative of row `i`, column `j`
+    /// (`None` where the nominal is ~0).
+    pub fn percent(&self, j: usize, derivative_per_mm: f64) -> Option<f64> {
+        let n = self.nominal[j];
+        (n.abs() >= NEAR_ZERO).then(|| 100.0 * derivative_per_mm / n)
+    }
+
+    /// How many entries are not differentiable.
+    pub fn kinks(&self) -> usize {
+        self.differentiable
+            .iter()
+            .flatten()
+            .filter(|ok| !**ok)
+            .count()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_v_kink_is_flagged_and_keeps_both_slopes() {
+        // R = |x| at x = 0, h = 0.5: R(-h) = R(h) = 0.5, so d- = -1, d+ = +1
+        // (the central difference would say 0).
+        let (dm, dp, ok) = classify(0.5, 0.0, 0.5, 0.5);
+        assert_eq!((dm, dp, ok), (-1.0, 1.0, false));
+    }
+
+    #[test]
+    fn a_smooth_curve_is_differentiable() {
+        // R = x^2 at x = 2, h = 0.5: d- = (4 - 2.25) / 0.5 = 3.5,
+        // d+ = (6.25 - 4) / 0.5 = 4.5; |d+ - d-| = 1 <= 0.5 * 4.5.
+        let (dm, dp, ok) = classify(2.25, 4.0, 6.25, 0.5);
+        assert!((dm - 3.5).abs() < 1e-12 && (dp - 4.5).abs() < 1e-12 && ok);
+        // A slope that vanishes on both sides (1e-9/mm) is no kink.
+        assert!(classify(1.0, 1.0 + 1e-10, 1.0 + 2e-10, 0.1).2);
+    }
+
+    #[test]
+    fn steps_outside_1e_3_to_10_mm_are_refused() {
+        for h in [1e-12, 9.9e-4, 10.01, 200.0, 0.0, -0.5, f64::NAN] {
+            let e = check_step(h).unwrap_err();
+            assert_eq!(e.key, "step_mm", "{h}");
+        }
+        for h in [1e-3, 0.5, 10.0] {
+            assert_eq!(check_step(h).unwrap(), h);
+        }
+    }
 }

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use crate::kinematics::SweepRange;
-use crate::optimize::sensitivity::{SensitivityTable, NEAR_ZERO};
+use crate::optimize::sensitivity::{SensitivityTable, KINK_REL_TOL, NEAR_ZERO};
 use crate::report::chart::heatmap::HeatMap;
 use crate::report::chart::Figure;
 use crate::report::output::Output;
@@ -17,21 +17,56 @@ pub const EFFECT_PNG: &str = "sensitivity.png";
 pub const DERIVATIVE_PNG: &str = "sensitivity_derivative.png";
 pub const TABLE_CSV: &str = "sensitivity.csv";
 
-/// sensitivity.csv: one row per (variable, response), the derivative per
-/// mm and the effect of +1 mm in % of the nominal value.
+/// sensitivity.csv: one row per (variable, response), the central
+/// derivative per mm and the effect of +1 mm in % of the nominal value,
+/// then the one-sided (backward, forward) derivatives and effects and
+/// whether the response is differentiable there (`false` at a kink: the
+/// one-sided values are the ones to read).
 pub fn table(t: &SensitivityTable) -> Table {
-    let mut table = Table::new(&["variable", "response", "derivative_per_mm", "effect_pct"]);
+    let mut table = Table::new(&[
+        "variable",
+        "response",
+        "derivative_per_mm",
+        "effect_pct",
+        "derivative_minus_per_mm",
+        "derivative_plus_per_mm",
+        "effect_minus_pct",
+        "effect_plus_pct",
+        "differentiable",
+    ]);
     for (i, v) in t.variables.iter().enumerate() {
         for (j, r) in t.responses.iter().enumerate() {
+            let (dm, dp) = (t.derivative_minus_per_mm[i][j], t.derivative_plus_per_mm[i][j]);
             table.rows.push(vec![
                 v.clone(),
                 r.name(),
                 csv_number(Some(t.derivative_per_mm[i][j])),
                 csv_number(t.effect_pct[i][j]),
+                csv_number(Some(dm)),
+                csv_number(Some(dp)),
+                csv_number(t.percent(j, dm)),
+                csv_number(t.percent(j, dp)),
+                t.differentiable[i][j].to_string(),
             ]);
         }
     }
     table
+}
+
+/// Why some entries carry a `*` (not differentiable); empty when none do.
+pub fn kink_note(t: &SensitivityTable) -> String {
+    let n = t.kinks();
+    if n == 0 {
+        return String::new();
+    }
+    format!(
+        "*: not differentiable ({n} of {}): the backward and forward differences over {} mm disagree \
+         by more than {}% (a range whose max or min changes sweep point), so the central value is the \
+         mean of two slopes; sensitivity.csv gives both (effect_minus_pct, effect_plus_pct)",
+        t.variables.len() * t.responses.len(),
+        t.step_mm,
+        100.0 * KINK_REL_TOL,
+    )
 }
 
 /// Why some effects are n/a (responses whose nominal value is about zero);
@@ -118,6 +153,16 @@ pub fn outputs(design_name: &str, t: &SensitivityTable) -> Vec<Output> {
     ]
 }
 
+/// `*` after a cell that is not differentiable, a space otherwise (so the
+/// columns stay aligned).
+fn mark(t: &SensitivityTable, i: usize, j: usize) -> &'static str {
+    if t.differentiable[i][j] {
+        " "
+    } else {
+        "*"
+    }
+}
+
 fn push_table(
     s: &mut String,
     t: &SensitivityTable,
@@ -167,17 +212,20 @@ pub fn summary(design_name: &str, bump: &SweepRange, t: &SensitivityTable, out: 
         &mut s,
         t,
         "Effect of +1 mm, % of the nominal value (as the paper's Table 2):",
-        |i, j| t.effect_pct[i][j].map_or("n/a".to_string(), |v| format!("{v:.2}")),
+        |i, j| {
+            t.effect_pct[i][j].map_or("n/a".to_string(), |v| format!("{v:.2}")) + mark(t, i, j)
+        },
     );
     push_table(
         &mut s,
         t,
         "Derivative per mm (deg/mm for angles):",
-        |i, j| format!("{:.5}", t.derivative_per_mm[i][j]),
+        |i, j| format!("{:.5}", t.derivative_per_mm[i][j]) + mark(t, i, j),
     );
-    let note = undefined_note(t);
-    if !note.is_empty() {
-        outln!(s, "{note}\n");
+    for note in [undefined_note(t), kink_note(t)] {
+        if !note.is_empty() {
+            outln!(s, "{note}\n");
+        }
     }
     for name in [TABLE_CSV, EFFECT_PNG, DERIVATIVE_PNG] {
         outln!(s, "wrote {}", out.join(name).display());

@@ -6,7 +6,7 @@
 //! one Welch segment and the plotted window: a 1-hour run does not hold
 //! the hour.
 
-use crate::analysis::{comfort_label, AnalysisError, RunningStats, Vdv, WelchFrf, WkFilter};
+use crate::analysis::{AnalysisError, RunningStats, WeightedMeasures, WelchFrf, WkFilter};
 use crate::kinematics::Axle;
 use crate::progress::Progress;
 use crate::road::{AxleInputs, RoadError};
@@ -103,8 +103,16 @@ pub struct SpeedResult {
     pub wk_rms_m_s2: Option<f64>,
     /// VDV of the Wk-weighted body acceleration (m/s^1.75).
     pub vdv_m_s1_75: Option<f64>,
-    /// ISO 2631-1 comfort wording of the Wk rms.
-    pub comfort: &'static str,
+    /// Crest factor of the Wk-weighted body acceleration, peak |a_w| / a_w
+    /// (ISO 2631-1 §6.2.1); `None` without the filter or for a zero signal.
+    pub crest_factor: Option<f64>,
+    /// MTVV of the Wk-weighted body acceleration (m/s^2): the maximum 1 s
+    /// running rms, linear integration (ISO 2631-1 eq. 4, §6.3.1).
+    pub mtvv_m_s2: Option<f64>,
+    /// ISO 2631-1 comfort wording of the Wk rms, or `not valid: ...` where
+    /// the basic rms method does not apply (crest factor > 9, MTVV/a_w >
+    /// 1.5 or VDV/(a_w T^1/4) > 1.75: shocks), or `undefined`.
+    pub comfort: String,
     /// Welch segments averaged.
     pub frf_segments: usize,
     /// frf.csv rows up to `frf.max_frequency_hz`.
@@ -269,8 +277,7 @@ pub fn run_speed_with<S: Stepper>(
     } else {
         None
     };
-    let mut wk_stats = RunningStats::new();
-    let mut vdv = Vdv::new(fs)?;
+    let mut weighted = WeightedMeasures::new(fs)?;
     let mut in_stats = vec![RunningStats::new(); n_in];
     let mut out_stats = vec![RunningStats::new(); n_out];
     let mut window = Vec::new();
@@ -303,9 +310,7 @@ pub fn run_speed_with<S: Stepper>(
         }
         welch.push(u[0], &[y[body], y[travel]]);
         if let Some(wk) = wk.as_mut() {
-            let aw = wk.process(y[body]);
-            wk_stats.push(aw);
-            vdv.push(aw);
+            weighted.push(wk.process(y[body]));
         }
         if k % every == 0 {
             let t = k as f64 * h;
@@ -330,7 +335,7 @@ pub fn run_speed_with<S: Stepper>(
         .iter()
         .map(|w| output_rms[w.tyre_force] / w.static_load_n)
         .collect();
-    let wk_rms = wk.as_ref().map(|_| wk_stats.rms());
+    let shock = wk.as_ref().map(|_| weighted.summary());
     let estimates = welch.finish()?;
     let input_delays_s = model.input_delays_s(speed_m_s);
     let (eb, et) = (&estimates[0], &estimates[1]);
@@ -364,9 +369,11 @@ pub fn run_speed_with<S: Stepper>(
             .iter()
             .map(|w| w.lift_off_steps as f64 / (steps + 1) as f64)
             .collect(),
-        wk_rms_m_s2: wk_rms,
-        vdv_m_s1_75: wk.as_ref().map(|_| vdv.value()),
-        comfort: wk_rms.map(comfort_label).unwrap_or("undefined"),
+        wk_rms_m_s2: shock.map(|m| m.rms),
+        vdv_m_s1_75: shock.map(|m| m.vdv),
+        crest_factor: shock.and_then(|m| m.crest_factor),
+        mtvv_m_s2: shock.map(|m| m.mtvv),
+        comfort: shock.map_or_else(|| "undefined".to_string(), |m| m.comfort()),
         frf_segments: eb.segments,
         frf,
         body_accel_window: window,

@@ -25,6 +25,8 @@ pub fn summary_header(model: ModelKind) -> Vec<&'static str> {
             "comfort",
             "tyre_lift_off_fraction_front",
             "tyre_lift_off_fraction_rear",
+            "crest_factor_body_accel",
+            "mtvv_body_accel_m_s2",
         ],
         ModelKind::QuarterCar => vec![
             "speed_kmh",
@@ -35,6 +37,8 @@ pub fn summary_header(model: ModelKind) -> Vec<&'static str> {
             "vdv_body_accel_m_s1_75",
             "comfort",
             "tyre_lift_off_fraction_front",
+            "crest_factor_body_accel",
+            "mtvv_body_accel_m_s2",
         ],
     }
 }
@@ -67,6 +71,9 @@ pub fn summary_row(model: ModelKind, r: &SpeedResult) -> Vec<String> {
     row.push(num(r.vdv_m_s1_75));
     row.push(r.comfort.to_string());
     row.extend(r.tyre_lift_off_fraction.iter().map(|f| csv_field(*f)));
+    // ISO 2631-1 §6.3: the shock measures beside the rms.
+    row.push(num(r.crest_factor));
+    row.push(num(r.mtvv_m_s2));
     row
 }
 
