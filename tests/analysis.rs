@@ -327,6 +327,7 @@ fn a_sines_crest_factor_is_sqrt2_and_its_mtvv_its_rms() {
     let vdv = (a.powi(4) * 10.0 * 3.0 / 8.0).powf(0.25);
     assert!((s.vdv - vdv).abs() < 1e-9, "{} {vdv}", s.vdv);
     assert_eq!(s.rms_method_invalid(), None);
+    assert_eq!(s.may_underestimate(), None);
     assert_eq!(s.comfort(), comfort_label(s.rms));
 }
 
@@ -351,9 +352,9 @@ fn an_isolated_pulse_is_a_shock_the_rms_method_underrates() {
     assert!((s.vdv - 1.6f64.powf(0.25)).abs() < 1e-12, "{}", s.vdv);
     assert!((s.vdv_ratio().unwrap() - 1.6f64.powf(0.25) / (0.2 * 10f64.powf(0.25))).abs() < 1e-9);
     let c = s.comfort();
-    assert!(
-        c.starts_with("not valid: crest factor 10.0 > 9") && c.contains("see MTVV/VDV"),
-        "{c}"
+    assert_eq!(
+        c,
+        "not valid: crest factor 10.0 > 9, MTVV/a_w 3.16 > 1.5, VDV/(a_w T^1/4) 3.16 > 1.75; see MTVV/VDV"
     );
     assert_eq!(comfort_label(s.rms), "not uncomfortable");
 }

@@ -4,7 +4,7 @@
 
 mod ride_support;
 
-use ride_support::Case;
+use ride_support::{Case, CLASS_C};
 use ridesim::kinematics::Axle;
 use ridesim::progress::NoProgress;
 use ridesim::simulate::run::{run_speed, run_speed_with, MemoryHistory, NoHistory};
@@ -392,4 +392,140 @@ fn tyre_lift_off_fraction_is_the_gaussian_tail_of_the_dynamic_tyre_force() {
     };
     let r = run_speed(&case.scenario(), 40.0, &mut NoHistory, &NoProgress).unwrap();
     assert_eq!(r.tyre_lift_off_fraction, vec![0.0]);
+}
+
+fn bump_case(start_m: f64) -> String {
+    format!("kind = \"bump\"\nheight_m = 0.05\nlength_m = 0.5\nstart_m = {start_m}")
+}
+
+#[test]
+fn a_bump_is_a_shock_the_rms_label_does_not_rate() {
+    // A 0.05 m, 0.5 m half-sine bump at 40 km/h in a 120 s run. The body's
+    // response decays with the body mode (zeta = c / (2 sqrt(k m)) = 0.36
+    // per quarter, omega = 8.2 rad/s: energy time constant 0.17 s) and the
+    // rear hit follows tau = 0.225 s later, so more than half of the
+    // weighted energy lies in one 1 s window: MTVV^2 * 1 s >= E / 2 and
+    // a_w^2 * 120 s = E give MTVV / a_w >= sqrt(60) = 7.7, far above
+    // ISO 2631-1's 1.5. The rms label must not be given.
+    let case = Case {
+        speeds_kmh: "[40.0]",
+        road: &bump_case(20.0),
+        ..Case::half_car()
+    };
+    let r = run_speed(&case.scenario(), 40.0, &mut NoHistory, &NoProgress).unwrap();
+    let (aw, mtvv) = (r.wk_rms_m_s2.unwrap(), r.mtvv_m_s2.unwrap());
+    assert!(mtvv / aw > 60f64.sqrt(), "{mtvv} / {aw}");
+    assert!(r.crest_factor.unwrap() > 9.0, "{:?}", r.crest_factor);
+    assert!(r.comfort.starts_with("not valid: crest factor"), "{}", r.comfort);
+    assert!(r.comfort.contains("see MTVV/VDV"));
+}
+
+#[test]
+fn a_random_road_keeps_the_rms_label() {
+    // Class C at 40 km/h: a Gaussian response. Over 120 000 samples the
+    // largest |a_w| of a Gaussian is about 4.5 sigma (crest factor 3..6 <=
+    // 9): the basic method applies and the label is the rms band's, and
+    // VDV / (a_w T^1/4) = (E[a^4] / sigma^4)^(1/4) = 3^(1/4) = 1.32 (< 1.75).
+    // (MTVV / a_w, the largest of 120 one-second rms estimates of a
+    // narrow-band response, lies near 1.5 and may qualify the label.)
+    let case = Case {
+        speeds_kmh: "[40.0]",
+        ..Case::half_car()
+    };
+    let r = run_speed(&case.scenario(), 40.0, &mut NoHistory, &NoProgress).unwrap();
+    let c = r.crest_factor.unwrap();
+    assert!((3.0..6.0).contains(&c), "{c}");
+    let aw = r.wk_rms_m_s2.unwrap();
+    let vdv_ratio = r.vdv_m_s1_75.unwrap() / (aw * 120f64.powf(0.25));
+    assert!((vdv_ratio - 3f64.powf(0.25)).abs() < 0.05, "{vdv_ratio}");
+    assert!(
+        r.comfort.starts_with(ridesim::analysis::comfort_label(aw)),
+        "{}",
+        r.comfort
+    );
+    assert!(!r.comfort.contains("not valid"));
+}
+
+fn refused(case: &Case) -> String {
+    ridesim::config::scenario::parse_scenario(&case.toml(), std::path::Path::new("t.toml"))
+        .unwrap_err()
+        .to_string()
+}
+
+#[test]
+fn a_road_grid_too_coarse_for_the_wheel_hop_is_refused() {
+    // Fastest mode: the wheel hop, sqrt((16000 + 160000) / 36) / 2 pi =
+    // 11.1 Hz. Ten road samples per period at 40 km/h (11.11 m/s) need
+    // dx <= 11.11 / (10 * 11.1) = 0.0999 m: 0.11 m and the 100 m are
+    // refused, naming road.spacing_m; 0.09 m passes.
+    for dx in ["0.11", "100.0"] {
+        let road = format!("{CLASS_C}\nspacing_m = {dx}");
+        let case = Case {
+            speeds_kmh: "[40.0]",
+            road: &road,
+            ..Case::quarter_car()
+        };
+        let e = refused(&case);
+        assert!(e.contains("road.spacing_m") && e.contains("fastest mode"), "{e}");
+    }
+    let road = format!("{CLASS_C}\nspacing_m = 0.09");
+    let case = Case {
+        speeds_kmh: "[40.0]",
+        road: &road,
+        ..Case::quarter_car()
+    };
+    case.scenario();
+}
+
+#[test]
+fn a_speed_whose_axle_delay_exceeds_the_run_is_refused() {
+    // tau = (a + b) / v = 2.5 m / v <= 120 s needs v >= 2.5 / 120 m/s =
+    // 0.075 km/h; the 1e-9 km/h (tau = 9e9 s) is refused.
+    for v in ["[1e-9]", "[0.07]"] {
+        let case = Case {
+            speeds_kmh: v,
+            ..Case::half_car()
+        };
+        let e = refused(&case);
+        assert!(e.contains("speeds_kmh") && e.contains(">= 0.075 km/h"), "{e}");
+    }
+}
+
+#[test]
+fn a_bump_the_wheels_never_meet_is_refused_or_warned() {
+    // 40 km/h for 10 s covers 111.1 m of road: a bump at 200 m is never
+    // met (refused, road.start_m); one at 110 m is met by the front wheel
+    // but not the rear one, 2.5 m behind (108.6 m): a warning.
+    let road = bump_case(200.0);
+    let case = Case {
+        speeds_kmh: "[40.0]",
+        duration_s: 10.0,
+        segment_s: 2.0,
+        road: &road,
+        ..Case::half_car()
+    };
+    let e = refused(&case);
+    assert!(e.contains("road.start_m") && e.contains("111.1"), "{e}");
+    let road = bump_case(-5.0);
+    let case = Case {
+        speeds_kmh: "[40.0]",
+        duration_s: 10.0,
+        segment_s: 2.0,
+        road: &road,
+        ..Case::half_car()
+    };
+    assert!(refused(&case).contains("behind"));
+    let road = bump_case(110.0);
+    let case = Case {
+        speeds_kmh: "[40.0]",
+        duration_s: 10.0,
+        segment_s: 2.0,
+        road: &road,
+        ..Case::half_car()
+    };
+    let w = case.scenario().warnings();
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(w[0].contains("rear wheel never reaches"), "{w:?}");
+    // The shipped-style class C case warns about nothing.
+    assert!(Case::half_car().scenario().warnings().is_empty());
 }

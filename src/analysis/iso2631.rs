@@ -358,13 +358,18 @@ impl ShockSummary {
     }
 
     /// Why the basic rms method is not valid for this signal (ISO 2631-1
-    /// §6.3: crest factor > 9, MTVV/a_w > 1.5 or VDV/(a_w T^1/4) > 1.75),
-    /// or `None` when it is.
+    /// §6.2.1, §6.3.1: a crest factor above 9), or `None` when it is.
     pub fn rms_method_invalid(&self) -> Option<String> {
+        self.crest_factor
+            .filter(|c| *c > CREST_FACTOR_LIMIT)
+            .map(|c| format!("crest factor {c:.1} > {CREST_FACTOR_LIMIT}"))
+    }
+
+    /// ISO 2631-1 §6.3.3's additional check: the ratios above which the
+    /// basic method may underestimate (MTVV/a_w > 1.5, VDV/(a_w T^1/4) >
+    /// 1.75), or `None` when neither is exceeded.
+    pub fn may_underestimate(&self) -> Option<String> {
         let mut why = Vec::new();
-        if let Some(c) = self.crest_factor.filter(|c| *c > CREST_FACTOR_LIMIT) {
-            why.push(format!("crest factor {c:.1} > {CREST_FACTOR_LIMIT}"));
-        }
         if let Some(r) = self.mtvv_ratio().filter(|r| *r > MTVV_RATIO_LIMIT) {
             why.push(format!("MTVV/a_w {r:.2} > {MTVV_RATIO_LIMIT}"));
         }
@@ -374,12 +379,20 @@ impl ShockSummary {
         (!why.is_empty()).then(|| why.join(", "))
     }
 
-    /// The comfort wording: the rms label of [`comfort_label`], or, where
-    /// the rms method is not valid, `not valid: <why>; see MTVV/VDV`.
+    /// The comfort wording: `not valid: <why>; see MTVV/VDV` where the rms
+    /// method does not apply (crest factor > 9, with any exceeded ratio);
+    /// else the rms label of [`comfort_label`], followed by
+    /// ` (may underestimate: <ratios>)` where §6.3.3's ratios are exceeded.
+    /// A stationary random road gives ratios near 1.5 (the largest of many
+    /// 1 s rms estimates of a narrow-band response), so the ratios alone
+    /// qualify the label rather than void it.
     pub fn comfort(&self) -> String {
-        match self.rms_method_invalid() {
-            Some(why) => format!("not valid: {why}; see MTVV/VDV"),
-            None => comfort_label(self.rms).to_string(),
+        let ratios = self.may_underestimate();
+        match (self.rms_method_invalid(), ratios) {
+            (Some(why), Some(r)) => format!("not valid: {why}, {r}; see MTVV/VDV"),
+            (Some(why), None) => format!("not valid: {why}; see MTVV/VDV"),
+            (None, Some(r)) => format!("{} (may underestimate: {r})", comfort_label(self.rms)),
+            (None, None) => comfort_label(self.rms).to_string(),
         }
     }
 }

@@ -65,6 +65,9 @@ pub fn run_loaded(
     out: &Path,
     quiet: bool,
 ) -> anyhow::Result<ScenarioOutcome> {
+    for w in scenario.warnings() {
+        eprintln!("warning: {}: {w}", file.display());
+    }
     let progress = TerminalProgress::new(quiet);
     let outcome = run_scenario(scenario, out, &progress)
         .with_context(|| format!("running {}", file.display()))?;

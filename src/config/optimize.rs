@@ -33,6 +33,19 @@ struct RawConfig {
     variables: Option<Vec<RawVariable>>,
     objectives: Option<Vec<RawObjective>>,
     sensitivity: Option<RawSensitivity>,
+    constraints: Option<RawConstraints>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawConstraints {
+    inner_points_inboard: Option<bool>,
+    min_link_length_mm: Option<f64>,
+    max_wheelbase_change_mm: Option<f64>,
+    max_caster_range_deg: Option<f64>,
+    max_kpi_range_deg: Option<f64>,
+    max_scrub_radius_mm: Option<f64>,
+    static_tolerance_deg: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -237,6 +250,27 @@ impl RawConfig {
                     })
                     .collect::<Result<_, _>>()?;
             }
+        }
+        if let Some(k) = self.constraints {
+            let l = &mut c.constraints;
+            if let Some(v) = k.inner_points_inboard {
+                l.inner_points_inboard = v;
+            }
+            for (value, slot) in [
+                (k.min_link_length_mm, &mut l.min_link_length_mm),
+                (k.max_wheelbase_change_mm, &mut l.max_wheelbase_change_mm),
+                (k.max_caster_range_deg, &mut l.max_caster_range_deg),
+                (k.max_kpi_range_deg, &mut l.max_kpi_range_deg),
+                (k.max_scrub_radius_mm, &mut l.max_scrub_radius_mm),
+                (k.static_tolerance_deg, &mut l.static_tolerance_deg),
+            ] {
+                if let Some(v) = value {
+                    *slot = v;
+                }
+            }
+            c.constraints
+                .validate()
+                .map_err(|e| e.within("constraints"))?;
         }
         // The engine's own checks (probabilities, ...), under the file's key names.
         c.settings

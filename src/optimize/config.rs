@@ -10,6 +10,7 @@ use crate::field::FieldError;
 use crate::kinematics::{Axis, Hardpoint, Hardpoints, SweepRange};
 
 use super::encoding::check_bits;
+use super::constraints::Constraints;
 use super::objectives::{default_sensitivity_responses, paper_objectives, ObjectiveSpec, Response};
 use super::settings::Settings;
 
@@ -203,6 +204,8 @@ pub struct StudyConfig {
     pub pick: Option<usize>,
     pub sensitivity_step_mm: f64,
     pub sensitivity_responses: Vec<Response>,
+    /// The structural and alignment limits every candidate must meet.
+    pub constraints: Constraints,
 }
 
 impl StudyConfig {
@@ -227,6 +230,7 @@ impl StudyConfig {
             pick: None,
             sensitivity_step_mm: DEFAULT_SENSITIVITY_STEP_MM,
             sensitivity_responses: default_sensitivity_responses(),
+            constraints: Constraints::paper(),
         }
     }
 }

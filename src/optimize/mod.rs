@@ -8,6 +8,7 @@
 //! found.
 
 pub mod config;
+pub mod constraints;
 pub mod encoding;
 pub mod engine;
 mod ga;

@@ -2,13 +2,15 @@
 //! variables are hardpoint coordinates, objectives are measures of the bump
 //! curves, each normalized by the original design's value, and a design is
 //! feasible when it assembles over the whole bump sweep and, on a front
-//! axle, the whole steer sweep.
+//! axle, the whole steer sweep, and meets the `[constraints]` limits
+//! ([`super::constraints`]).
 
 use crate::field::FieldError;
 use crate::kinematics::{Axle, BumpSweep, Design, KinematicsError, Linkage, SweepRange};
 use crate::progress::Progress;
 
 use super::config::{DesignVariable, StudyConfig, VariableSpec};
+use super::constraints::{static_alignment, Constraints};
 use super::encoding::{Encoding, Variable};
 use super::engine::{summary_objective, Individual, RunResult};
 use super::method::optimize;
@@ -49,7 +51,7 @@ pub enum StudyError {
     Undefined { response: String, design: String },
     #[error(transparent)]
     Optimize(#[from] OptimizeError),
-    #[error("no feasible design found in {evaluations} evaluations: every candidate failed to assemble over the sweeps; narrow the variable bounds")]
+    #[error("no feasible design found in {evaluations} evaluations: every candidate failed to assemble over the sweeps or broke a [constraints] limit; narrow the variable bounds or widen the limits")]
     NoFeasible { evaluations: usize },
 }
 
@@ -178,6 +180,19 @@ fn violation(e: &KinematicsError, bump_reach: f64, steer_reach: f64, in_steer: b
     }
 }
 
+/// A limit's value as written, for messages.
+fn constraint_value(c: &Constraints, key: &str) -> String {
+    match key {
+        "inner_points_inboard" => c.inner_points_inboard.to_string(),
+        "min_link_length_mm" => c.min_link_length_mm.to_string(),
+        "max_wheelbase_change_mm" => c.max_wheelbase_change_mm.to_string(),
+        "max_caster_range_deg" => c.max_caster_range_deg.to_string(),
+        "max_kpi_range_deg" => c.max_kpi_range_deg.to_string(),
+        "max_scrub_radius_mm" => c.max_scrub_radius_mm.to_string(),
+        _ => c.static_tolerance_deg.to_string(),
+    }
+}
+
 /// The raw (unnormalized) objective values of a bump sweep.
 fn raw_values(
     objectives: &[ObjectiveSpec],
@@ -204,6 +219,8 @@ pub struct SuspensionProblem {
     original_raw: Vec<f64>,
     bump_reach: f64,
     steer_reach: f64,
+    /// The original's static toe, camber, caster and KPI.
+    original_static: Vec<Option<f64>>,
 }
 
 impl SuspensionProblem {
@@ -252,6 +269,22 @@ impl SuspensionProblem {
                 design: design.name.clone(),
             }
         })?;
+        config
+            .constraints
+            .validate()
+            .map_err(|e| StudyError::Invalid(e.within("constraints")))?;
+        let original_static = static_alignment(&sweep);
+        let breaches = config.constraints.breaches(design, &sweep, &original_static);
+        if let Some(b) = breaches.first() {
+            return Err(StudyError::Invalid(FieldError::new(
+                format!("constraints.{}", b.key),
+                constraint_value(&config.constraints, b.key),
+                format!(
+                    "a limit the original design `{}` meets (it has {}; widen the limit)",
+                    design.name, b.found
+                ),
+            )));
+        }
         let normalizers = config
             .objectives
             .iter()
@@ -268,6 +301,7 @@ impl SuspensionProblem {
             original_raw,
             bump_reach: config.bump.min_mm.abs().max(config.bump.max_mm.abs()),
             steer_reach: config.steer.min_mm.abs().max(config.steer.max_mm.abs()),
+            original_static,
         })
     }
 
@@ -317,6 +351,13 @@ impl SuspensionProblem {
             linkage
                 .steer_sweep(&self.config.steer)
                 .map_err(|e| fail(e, true))?;
+        }
+        let breaches = self
+            .config
+            .constraints
+            .breaches(design, &sweep, &self.original_static);
+        if let Some(v) = Constraints::violation(&breaches) {
+            return Err(v);
         }
         raw_values(&self.config.objectives, &self.targets, &sweep)
             .ok_or_else(|| (3.0, "an objective is undefined for this design".to_string()))

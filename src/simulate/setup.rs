@@ -31,6 +31,12 @@ pub const MAX_STEPS_PER_SPEED: f64 = 1e9;
 pub const MAX_HISTORY_ROWS_PER_SPEED: f64 = 2e7;
 pub const MAX_SEGMENT_SAMPLES: f64 = 16_777_216.0;
 pub const MAX_DELAY_SAMPLES: f64 = 1e7;
+/// Road samples required per period of the model's fastest mode at each
+/// speed (`road.spacing_m <= v / (k f_fast)`): 10, as the step rule asks
+/// of time steps, so that a mode sees its input as a curve, not a
+/// staircase (the default 0.01 m grid allows 4 km/h on the paper car,
+/// whose fastest mode is the 11.1 Hz wheel hop).
+pub const ROAD_SAMPLES_PER_FASTEST_PERIOD: f64 = 10.0;
 
 /// Which ride model a scenario runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -171,7 +177,8 @@ impl RideSetup {
                 ),
             ));
         }
-        self.check_run_size()
+        self.check_run_size()?;
+        self.check_meaningful()
     }
 
     fn check_speeds(&self) -> Result<(), FieldError> {
@@ -292,6 +299,144 @@ impl RideSetup {
             }
         }
         Ok(())
+    }
+
+    /// The model's fastest mode (Hz): for the paper vehicles the wheel hop,
+    /// sqrt((k_s + k_t) / m_u) / 2 pi = 11.1 Hz.
+    fn fastest_mode_hz(&self) -> Option<f64> {
+        let ss = crate::vehicle::StateSpace::from_model(&self.vehicle.linear_model())?;
+        Some(ss.fastest_mode_rad_s() / (2.0 * std::f64::consts::PI))
+    }
+
+    /// The grid spacing the road must have at least at `speed_kmh`:
+    /// [`ROAD_SAMPLES_PER_FASTEST_PERIOD`] road samples per period of the
+    /// model's fastest mode, dx <= v / (k f_fast); `None` if the model has
+    /// no mode.
+    pub fn max_road_spacing_m(&self, speed_kmh: f64) -> Option<f64> {
+        let f = self.fastest_mode_hz()?;
+        (f > 0.0).then(|| speed_m_s(speed_kmh) / (ROAD_SAMPLES_PER_FASTEST_PERIOD * f))
+    }
+
+    /// Refuses runs whose numbers could not mean anything: a road grid too
+    /// coarse for the model at a speed (the road is a staircase the
+    /// vehicle's fastest mode sees as flat), an axle delay tau = (a+b)/v
+    /// longer than the run (the rear wheel never meets the front wheel's
+    /// road), and a bump or step the front wheel never meets during the run
+    /// (all outputs would be zero).
+    fn check_meaningful(&self) -> Result<(), FieldError> {
+        let speeds = || format!("{:?}", self.speeds_kmh);
+        for &v in &self.speeds_kmh {
+            if let Some(tau) = self.vehicle.delay_s(speed_m_s(v)) {
+                if tau > self.duration_s {
+                    let wheelbase = self.vehicle.wheelbase_m().unwrap_or(0.0);
+                    return Err(FieldError::new(
+                        "speeds_kmh",
+                        speeds(),
+                        format!(
+                            "speeds whose axle delay tau = (a+b)/v is at most duration_s = {} s, i.e. >= {} km/h ({v} km/h gives tau = {} s)",
+                            self.duration_s,
+                            significant(KMH_PER_M_S * wheelbase / self.duration_s),
+                            significant(tau)
+                        ),
+                    ));
+                }
+            }
+            if let Some(max) = self.max_road_spacing_m(v) {
+                if self.road_spacing_m > max {
+                    return Err(FieldError::new(
+                        "road.spacing_m",
+                        self.road_spacing_m.to_string(),
+                        format!(
+                            "<= {} m at {v} km/h: at least {ROAD_SAMPLES_PER_FASTEST_PERIOD} road samples per period of the model's fastest mode ({} Hz), dx <= v / ({ROAD_SAMPLES_PER_FASTEST_PERIOD} f)",
+                            significant(max),
+                            significant(self.fastest_mode_hz().unwrap_or(0.0))
+                        ),
+                    ));
+                }
+            }
+        }
+        if let Some((start, end)) = self.deterministic_span_m() {
+            let slowest = self.speeds_kmh.iter().copied().fold(f64::INFINITY, f64::min);
+            let reach = speed_m_s(slowest) * self.duration_s;
+            if start >= reach {
+                return Err(FieldError::new(
+                    "road.start_m",
+                    start.to_string(),
+                    format!(
+                        "< {} m: the front wheel covers v duration_s = {} m at {slowest} km/h, so the input would never be met",
+                        significant(reach),
+                        significant(reach)
+                    ),
+                ));
+            }
+            if end <= 0.0 {
+                return Err(FieldError::new(
+                    "road.start_m",
+                    start.to_string(),
+                    "an input ahead of the front wheel's start (x = 0): this one lies wholly behind it, so it would never be met",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Where a bump or step lies on the road, (start, end) in m (a step
+    /// ends at its start); `None` for a random or periodic road.
+    fn deterministic_span_m(&self) -> Option<(f64, f64)> {
+        match self.road {
+            RoadSpec::Bump {
+                start_m, length_m, ..
+            } => Some((start_m, start_m + length_m)),
+            RoadSpec::Step { start_m, .. } => Some((start_m, start_m)),
+            _ => None,
+        }
+    }
+
+    /// What is merely odd about a valid setup, one sentence each (the cli
+    /// prints them as `warning: ...`): a bump or step the rear wheel never
+    /// meets at some speed, a step the front wheel starts on (it is part of
+    /// the initial equilibrium), a bump covered by fewer than 4 road
+    /// samples, and a road grid too coarse for the FRF band (above
+    /// v / (2 dx) the road holds nothing, so the estimate there is noise).
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let dx = self.road_spacing_m;
+        if let Some((start, _)) = self.deterministic_span_m() {
+            if start <= 0.0 && matches!(self.road, RoadSpec::Step { .. }) {
+                out.push(format!(
+                    "road.start_m = {start}: the front wheel starts on the step, which the run takes as its initial equilibrium (no response)"
+                ));
+            }
+            if let Some(l) = self.vehicle.wheelbase_m() {
+                for &v in &self.speeds_kmh {
+                    let reach = speed_m_s(v) * self.duration_s - l;
+                    if start >= reach {
+                        out.push(format!(
+                            "at {v} km/h the rear wheel never reaches the input at road.start_m = {start} (it covers {} m of road in duration_s)",
+                            significant(reach.max(0.0))
+                        ));
+                    }
+                }
+            }
+        }
+        if let RoadSpec::Bump { length_m, .. } = self.road {
+            if length_m < 4.0 * dx {
+                out.push(format!(
+                    "road.length_m = {length_m}: the bump spans fewer than 4 samples of road.spacing_m = {dx} m, so its shape is lost"
+                ));
+            }
+        }
+        for &v in &self.speeds_kmh {
+            let f_road = speed_m_s(v) / (2.0 * dx);
+            if f_road < self.frf.max_frequency_hz {
+                out.push(format!(
+                    "at {v} km/h the road grid (spacing_m = {dx} m) holds no input above v / (2 dx) = {} Hz, below frf.max_frequency_hz = {} Hz: the FRF above it is noise",
+                    significant(f_road),
+                    self.frf.max_frequency_hz
+                ));
+            }
+        }
+        out
     }
 
     /// Number of simulation steps: duration_s / step_s.
