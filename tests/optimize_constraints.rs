@@ -124,7 +124,10 @@ fn an_original_that_breaks_a_limit_is_a_config_error() {
     let e = SuspensionProblem::new(&paper(), &c).unwrap_err();
     assert!(e.is_config_error());
     let m = e.to_string();
-    assert!(m.contains("constraints.max_kpi_range_deg = 0.5") && m.contains("1.001"), "{m}");
+    assert!(
+        m.contains("constraints.max_kpi_range_deg = 0.5") && m.contains("1.001"),
+        "{m}"
+    );
 }
 
 #[test]
@@ -150,9 +153,13 @@ fn the_constraints_table_is_read_and_checked() {
             "{e}"
         );
     }
-    let e = parse_study_config("[constraints]\nmax_toe = 1\n", "c.toml", std::path::Path::new("."))
-        .unwrap_err()
-        .to_string();
+    let e = parse_study_config(
+        "[constraints]\nmax_toe = 1\n",
+        "c.toml",
+        std::path::Path::new("."),
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("max_toe"), "{e}");
 }
 
@@ -185,7 +192,10 @@ fn wide_bounds_give_only_designs_within_the_limits_in_both_methods() {
             ] {
                 assert!(d.hardpoints[p].y > 0.0);
             }
-            let w = s.max(Quantity::WheelbaseChange).unwrap().abs()
+            let w = s
+                .max(Quantity::WheelbaseChange)
+                .unwrap()
+                .abs()
                 .max(s.min(Quantity::WheelbaseChange).unwrap().abs());
             assert!(w <= 5.0, "{w}");
             assert!(s.range(Quantity::Caster).unwrap() <= 1.0);

@@ -416,7 +416,11 @@ fn a_bump_is_a_shock_the_rms_label_does_not_rate() {
     let (aw, mtvv) = (r.wk_rms_m_s2.unwrap(), r.mtvv_m_s2.unwrap());
     assert!(mtvv / aw > 60f64.sqrt(), "{mtvv} / {aw}");
     assert!(r.crest_factor.unwrap() > 9.0, "{:?}", r.crest_factor);
-    assert!(r.comfort.starts_with("not valid: crest factor"), "{}", r.comfort);
+    assert!(
+        r.comfort.starts_with("not valid: crest factor"),
+        "{}",
+        r.comfort
+    );
     assert!(r.comfort.contains("see MTVV/VDV"));
 }
 
@@ -466,7 +470,10 @@ fn a_road_grid_too_coarse_for_the_wheel_hop_is_refused() {
             ..Case::quarter_car()
         };
         let e = refused(&case);
-        assert!(e.contains("road.spacing_m") && e.contains("fastest mode"), "{e}");
+        assert!(
+            e.contains("road.spacing_m") && e.contains("fastest mode"),
+            "{e}"
+        );
     }
     let road = format!("{CLASS_C}\nspacing_m = 0.09");
     let case = Case {
@@ -487,7 +494,10 @@ fn a_speed_whose_axle_delay_exceeds_the_run_is_refused() {
             ..Case::half_car()
         };
         let e = refused(&case);
-        assert!(e.contains("speeds_kmh") && e.contains(">= 0.075 km/h"), "{e}");
+        assert!(
+            e.contains("speeds_kmh") && e.contains(">= 0.075 km/h"),
+            "{e}"
+        );
     }
 }
 

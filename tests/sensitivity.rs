@@ -114,7 +114,10 @@ fn the_kink_is_flagged_with_both_one_sided_slopes() {
     let t = table(0.5);
     let (i, j) = (row(&t, "lower_front_pivot.z"), col(&t, "caster_range_deg"));
     assert!(!t.differentiable[i][j]);
-    let (dm, dp) = (t.derivative_minus_per_mm[i][j], t.derivative_plus_per_mm[i][j]);
+    let (dm, dp) = (
+        t.derivative_minus_per_mm[i][j],
+        t.derivative_plus_per_mm[i][j],
+    );
     assert!(dm < 0.0 && dp > 0.0, "{dm} {dp}");
     assert!((dm - (zero - minus) / 0.5).abs() < 1e-12);
     assert!((dp - (plus - zero) / 0.5).abs() < 1e-12);
@@ -167,7 +170,10 @@ fn steps_outside_the_stated_range_are_refused() {
             &NoProgress,
         );
         let e = r.unwrap_err().to_string();
-        assert!(e.contains("sensitivity.step_mm") && e.contains("10 mm"), "{e}");
+        assert!(
+            e.contains("sensitivity.step_mm") && e.contains("10 mm"),
+            "{e}"
+        );
     }
 }
 

@@ -9,8 +9,8 @@ use std::path::PathBuf;
 use crate::field::FieldError;
 use crate::kinematics::{Axis, Hardpoint, Hardpoints, SweepRange};
 
-use super::encoding::check_bits;
 use super::constraints::Constraints;
+use super::encoding::check_bits;
 use super::objectives::{default_sensitivity_responses, paper_objectives, ObjectiveSpec, Response};
 use super::settings::Settings;
 

@@ -174,7 +174,11 @@ impl Constraints {
                 if a.y <= 0.0 {
                     out.push(Breach {
                         key: "inner_points_inboard",
-                        found: format!("{} at y = {:.1} mm, not outboard of the centre line", inner.name(), a.y),
+                        found: format!(
+                            "{} at y = {:.1} mm, not outboard of the centre line",
+                            inner.name(),
+                            a.y
+                        ),
                         excess: 1.0 - a.y.min(0.0) / 100.0,
                     });
                 }
@@ -193,30 +197,53 @@ impl Constraints {
                 }
             }
         }
-        let abs_max = |q: Quantity| -> Option<f64> {
-            Some(sweep.max(q)?.abs().max(sweep.min(q)?.abs()))
-        };
+        let abs_max =
+            |q: Quantity| -> Option<f64> { Some(sweep.max(q)?.abs().max(sweep.min(q)?.abs())) };
         if let Some(w) = abs_max(Quantity::WheelbaseChange) {
             let l = self.max_wheelbase_change_mm;
-            over(&mut out, "max_wheelbase_change_mm", format!("wheelbase change {w:.2} mm > {l} mm"), w, l);
+            over(
+                &mut out,
+                "max_wheelbase_change_mm",
+                format!("wheelbase change {w:.2} mm > {l} mm"),
+                w,
+                l,
+            );
         }
         if let Some(r) = sweep.range(Quantity::Caster) {
             let l = self.max_caster_range_deg;
-            over(&mut out, "max_caster_range_deg", format!("caster range {r:.3} deg > {l} deg"), r, l);
+            over(
+                &mut out,
+                "max_caster_range_deg",
+                format!("caster range {r:.3} deg > {l} deg"),
+                r,
+                l,
+            );
         }
         if let Some(r) = sweep.range(Quantity::Kpi) {
             let l = self.max_kpi_range_deg;
-            over(&mut out, "max_kpi_range_deg", format!("KPI range {r:.3} deg > {l} deg"), r, l);
+            over(
+                &mut out,
+                "max_kpi_range_deg",
+                format!("KPI range {r:.3} deg > {l} deg"),
+                r,
+                l,
+            );
         }
         if let Some(s) = sweep.static_value(Quantity::ScrubRadius) {
             let l = self.max_scrub_radius_mm;
-            over(&mut out, "max_scrub_radius_mm", format!("scrub radius {s:.1} mm beyond +-{l} mm"), s.abs(), l);
+            over(
+                &mut out,
+                "max_scrub_radius_mm",
+                format!("scrub radius {s:.1} mm beyond +-{l} mm"),
+                s.abs(),
+                l,
+            );
         }
         for ((q, label), o) in STATIC.iter().zip(original_static) {
             if let (Some(v), Some(o)) = (sweep.static_value(*q), o) {
                 let (d, l) = ((v - o).abs(), self.static_tolerance_deg);
                 over(
-                &mut out,
+                    &mut out,
                     "static_tolerance_deg",
                     format!("static {label} {v:.3} deg, {d:.3} deg from the original's {o:.3}"),
                     d,

@@ -274,7 +274,9 @@ impl SuspensionProblem {
             .validate()
             .map_err(|e| StudyError::Invalid(e.within("constraints")))?;
         let original_static = static_alignment(&sweep);
-        let breaches = config.constraints.breaches(design, &sweep, &original_static);
+        let breaches = config
+            .constraints
+            .breaches(design, &sweep, &original_static);
         if let Some(b) = breaches.first() {
             return Err(StudyError::Invalid(FieldError::new(
                 format!("constraints.{}", b.key),

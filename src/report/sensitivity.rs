@@ -36,7 +36,10 @@ pub fn table(t: &SensitivityTable) -> Table {
     ]);
     for (i, v) in t.variables.iter().enumerate() {
         for (j, r) in t.responses.iter().enumerate() {
-            let (dm, dp) = (t.derivative_minus_per_mm[i][j], t.derivative_plus_per_mm[i][j]);
+            let (dm, dp) = (
+                t.derivative_minus_per_mm[i][j],
+                t.derivative_plus_per_mm[i][j],
+            );
             table.rows.push(vec![
                 v.clone(),
                 r.name(),
@@ -212,9 +215,7 @@ pub fn summary(design_name: &str, bump: &SweepRange, t: &SensitivityTable, out: 
         &mut s,
         t,
         "Effect of +1 mm, % of the nominal value (as the paper's Table 2):",
-        |i, j| {
-            t.effect_pct[i][j].map_or("n/a".to_string(), |v| format!("{v:.2}")) + mark(t, i, j)
-        },
+        |i, j| t.effect_pct[i][j].map_or("n/a".to_string(), |v| format!("{v:.2}")) + mark(t, i, j),
     );
     push_table(
         &mut s,

@@ -356,7 +356,11 @@ impl RideSetup {
             }
         }
         if let Some((start, end)) = self.deterministic_span_m() {
-            let slowest = self.speeds_kmh.iter().copied().fold(f64::INFINITY, f64::min);
+            let slowest = self
+                .speeds_kmh
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min);
             let reach = speed_m_s(slowest) * self.duration_s;
             if start >= reach {
                 return Err(FieldError::new(
