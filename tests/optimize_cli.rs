@@ -284,7 +284,8 @@ fn sensitivity_writes_the_table_and_heat_maps() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "variable,response,derivative_per_mm,effect_pct"
+        "variable,response,derivative_per_mm,effect_pct,derivative_minus_per_mm,\
+         derivative_plus_per_mm,effect_minus_pct,effect_plus_pct,differentiable"
     );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 10 * 8, "ten variables x eight responses");
@@ -293,7 +294,12 @@ fn sensitivity_writes_the_table_and_heat_maps() {
         .iter()
         .find(|r| r.starts_with("lower_front_pivot.z,toe_static_deg,"))
         .unwrap();
-    assert!(toe_static.ends_with(','), "{toe_static}");
+    let f: Vec<&str> = toe_static.split(',').collect();
+    // effect_pct, effect_minus_pct and effect_plus_pct empty; differentiable.
+    assert!(
+        f[3].is_empty() && f[6].is_empty() && f[7].is_empty() && f[8] == "true",
+        "{toe_static}"
+    );
     assert!(
         out.join("sensitivity.png").exists() && out.join("sensitivity_derivative.png").exists()
     );
@@ -406,8 +412,12 @@ fn sweep_errors_name_the_config_key_and_value() {
         ),
         "{err}"
     );
+    // A step outside 1e-3..10 mm is refused when the file is read.
     let err = fails_with_config("sensitivity", "[sensitivity]\nstep_mm = 1e6\n", &[]);
-    assert!(err.contains("[sensitivity] step_mm = 1000000: "), "{err}");
+    assert!(
+        err.contains("key `sensitivity.step_mm` = 1000000: expected a step from 0.001 to 10 mm"),
+        "{err}"
+    );
 }
 
 #[test]
