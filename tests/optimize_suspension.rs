@@ -132,7 +132,8 @@ fn same_seed_same_result_with_one_or_two_threads() {
 #[test]
 fn the_paper_scale_ga_beats_the_original_and_the_papers_design() {
     // Population 100 x 200 generations, seed 1 (the shipped setup).
-    // Measured: toe 1.2028 -> 0.0018 deg, camber 0.9066 -> 0.3110 deg;
+    // Measured (with the default [constraints]): toe 1.2028 -> 0.0012 deg,
+    // camber 0.9066 -> 0.3174 deg;
     // the paper's optimized design (as read, CONVENTIONS §3) has 2.5230
     // and 1.4322 deg in this model. Required: both ranges below half the
     // original's and below the paper design's.
