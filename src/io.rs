@@ -1,8 +1,12 @@
-//! File boundary: atomic writes, shared by every command that writes files.
+//! File boundary: atomic writes and staged output folders, shared by every
+//! command that writes files.
 //!
 //! Every output file is written to a temporary file in the destination
 //! folder and renamed into place, so a failed run never leaves a
-//! half-written file behind.
+//! half-written file behind. Every command's whole output folder is built
+//! in a hidden staging folder beside its destination ([`StagedDir`]) and
+//! swapped in only on success, so a folder never mixes two runs' files and
+//! a failed run leaves the previous folder as it was.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -22,6 +26,19 @@ pub enum IoError {
         path: PathBuf,
         error: std::io::Error,
     },
+    /// An existing destination ridesim will not replace.
+    #[error("{}: {reason}; give another --out or remove it", path.display())]
+    NotReplaceable { path: PathBuf, reason: String },
+    /// A run that would not fit on its file system.
+    #[error("{}: the run needs about {needed} bytes ({:.1} MB) but only {free} bytes ({:.1} MB) are free on its file system", path.display(), *needed as f64 / 1e6, *free as f64 / 1e6)]
+    NoSpace {
+        path: PathBuf,
+        needed: u64,
+        free: u64,
+    },
+    /// An input path that is not a regular file (a folder, a FIFO, a device).
+    #[error("{}: {what}: expected a regular file", path.display())]
+    NotAFile { path: PathBuf, what: &'static str },
 }
 
 impl IoError {
@@ -98,6 +115,344 @@ pub fn temp_path_for(path: &Path) -> Result<tempfile::TempPath, IoError> {
         .map(|e| format!(".{}", e.to_string_lossy()))
         .unwrap_or_default();
     Ok(temp_file_in(&dir, &suffix)?.into_temp_path())
+}
+
+/// Checks that `path` is a regular file (following symbolic links)
+/// without opening it: a FIFO or a device would block the open or be read
+/// forever, a folder cannot be read. A missing file passes, so the reader
+/// reports it as it does.
+pub fn ensure_regular_file(path: &Path) -> Result<(), IoError> {
+    let meta = match std::fs::metadata(path) {
+        Ok(m) => m,
+        Err(_) => return Ok(()),
+    };
+    if meta.is_file() {
+        return Ok(());
+    }
+    let what = if meta.is_dir() {
+        "is a folder"
+    } else {
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::FileTypeExt;
+            let t = meta.file_type();
+            if t.is_fifo() {
+                "is a FIFO (named pipe)"
+            } else if t.is_socket() {
+                "is a socket"
+            } else if t.is_char_device() || t.is_block_device() {
+                "is a device"
+            } else {
+                "is not a regular file"
+            }
+        }
+        #[cfg(not(unix))]
+        {
+            "is not a regular file"
+        }
+    };
+    Err(IoError::NotAFile {
+        path: path.to_path_buf(),
+        what,
+    })
+}
+
+/// Bytes free to an unprivileged user on the file system holding `path`
+/// (`statvfs`'s f_bavail); `None` where it cannot be told.
+pub fn free_bytes(path: &Path) -> Option<u64> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::ffi::OsStrExt;
+        let c = std::ffi::CString::new(path.as_os_str().as_bytes()).ok()?;
+        // SAFETY: `c` is a valid NUL-terminated path and `st` a plain-data
+        // out-parameter statvfs fills on success.
+        let mut st: libc::statvfs = unsafe { std::mem::zeroed() };
+        let rc = unsafe { libc::statvfs(c.as_ptr(), &mut st) };
+        if rc != 0 {
+            return None;
+        }
+        Some((st.f_bavail as u64).saturating_mul(st.f_frsize as u64))
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = path;
+        None
+    }
+}
+
+/// Refuses a run whose outputs (about `needed` bytes) would not fit in the
+/// space free where `path` lives.
+pub fn ensure_free_space(path: &Path, needed: u64) -> Result<(), IoError> {
+    match free_bytes(path) {
+        Some(free) if free < needed => Err(IoError::NoSpace {
+            path: path.to_path_buf(),
+            needed,
+            free,
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// File name extensions of what ridesim writes: an existing folder holding
+/// only such files (in any subfolders) is taken as an earlier output and
+/// may be replaced; anything else in it makes ridesim refuse, so that
+/// `--out .` or `--out ~` can never delete a user's files.
+pub const OUTPUT_EXTENSIONS: [&str; 3] = ["csv", "png", "toml"];
+
+/// Why the existing `dir` may not be replaced by a new output folder, if
+/// it may not.
+fn not_replaceable(dir: &Path) -> Option<String> {
+    let meta = match std::fs::symlink_metadata(dir) {
+        Ok(m) => m,
+        Err(_) => return None,
+    };
+    if !meta.is_dir() {
+        return Some("exists and is not a folder".to_string());
+    }
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let entries = match std::fs::read_dir(&d) {
+            Ok(e) => e,
+            Err(e) => return Some(format!("cannot be read ({e})")),
+        };
+        for entry in entries {
+            let entry = match entry {
+                Ok(e) => e,
+                Err(e) => return Some(format!("cannot be read ({e})")),
+            };
+            let path = entry.path();
+            let kind = match entry.file_type() {
+                Ok(t) => t,
+                Err(e) => return Some(format!("cannot be read ({e})")),
+            };
+            let ours = path
+                .extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| OUTPUT_EXTENSIONS.contains(&e));
+            if kind.is_dir() {
+                stack.push(path);
+            } else if !(kind.is_file() && ours) {
+                return Some(format!(
+                    "holds {}, which ridesim does not write (it replaces only a folder of its own outputs: {})",
+                    path.display(),
+                    OUTPUT_EXTENSIONS.map(|e| format!("*.{e}")).join(", ")
+                ));
+            }
+        }
+    }
+    None
+}
+
+/// A hidden folder beside `dest` named `.ridesim-<kind>-<dest name>-XXXXXX`,
+/// readable as the umask allows (not tempfile's private 0700: it becomes
+/// an output folder).
+fn hidden_dir_beside(dest: &Path, kind: &str) -> Result<tempfile::TempDir, IoError> {
+    let parent = parent_dir(dest);
+    let name = dest
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out".to_string());
+    let prefix = format!(".ridesim-{kind}-{name}-");
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(&prefix);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o777));
+    }
+    builder
+        .tempdir_in(&parent)
+        .map_err(|error| IoError::Folder {
+            path: parent.clone(),
+            error,
+        })
+}
+
+/// A command's output folder under construction: a hidden staging folder
+/// beside the destination (same parent, so the same file system), into
+/// which the command writes everything; [`StagedDir::commit`] swaps it in
+/// (the old folder is renamed aside, the new one renamed in, the old one
+/// removed), and dropping it uncommitted removes it, with the parent
+/// folders it created. Until the commit the old folder stays intact.
+#[derive(Debug)]
+pub struct StagedDir {
+    /// Where the folder goes (a symbolic link resolved to its target).
+    dest: PathBuf,
+    stage: Option<tempfile::TempDir>,
+    /// Folders created to hold the stage, deepest last; removed (if
+    /// empty) when the stage is dropped uncommitted.
+    created: Vec<PathBuf>,
+}
+
+impl StagedDir {
+    /// Creates the staging folder beside `dest`. Refuses, before anything
+    /// is written, a `dest` that exists but is not a folder of ridesim's
+    /// outputs.
+    pub fn beside(dest: &Path) -> Result<StagedDir, IoError> {
+        StagedDir::new(dest, None)
+    }
+
+    /// A staging folder beside `dest` for a command that writes only
+    /// `parts` of it (paths relative to `dest`; see
+    /// [`StagedDir::commit_parts`]). Refuses, before anything is written,
+    /// a part that exists but is not a folder of ridesim's outputs.
+    pub fn beside_parts(dest: &Path, parts: &[PathBuf]) -> Result<StagedDir, IoError> {
+        StagedDir::new(dest, Some(parts))
+    }
+
+    fn new(dest: &Path, parts: Option<&[PathBuf]>) -> Result<StagedDir, IoError> {
+        let dest = match std::fs::symlink_metadata(dest) {
+            Ok(m) if m.file_type().is_symlink() => {
+                std::fs::canonicalize(dest).map_err(|e| IoError::at(dest, e))?
+            }
+            _ => dest.to_path_buf(),
+        };
+        if dest.file_name().is_none() {
+            return Err(IoError::NotReplaceable {
+                path: dest,
+                reason: "is not a folder name ridesim can replace".to_string(),
+            });
+        }
+        match parts {
+            None => {
+                if let Some(reason) = not_replaceable(&dest) {
+                    return Err(IoError::NotReplaceable { path: dest, reason });
+                }
+            }
+            Some(parts) => {
+                if dest.exists() && !dest.is_dir() {
+                    return Err(IoError::NotReplaceable {
+                        path: dest,
+                        reason: "exists and is not a folder".to_string(),
+                    });
+                }
+                for part in parts {
+                    let path = dest.join(part);
+                    if let Some(reason) = not_replaceable(&path) {
+                        return Err(IoError::NotReplaceable { path, reason });
+                    }
+                }
+            }
+        }
+        let parent = parent_dir(&dest);
+        let mut created: Vec<PathBuf> = parent
+            .ancestors()
+            .take_while(|d| !d.as_os_str().is_empty() && !d.exists())
+            .map(Path::to_path_buf)
+            .collect();
+        created.reverse();
+        let mut staged = StagedDir {
+            dest,
+            stage: None,
+            created,
+        };
+        ensure_dir(&parent)?;
+        staged.stage = Some(hidden_dir_beside(&staged.dest, "stage")?);
+        Ok(staged)
+    }
+
+    /// The staging folder: write everything here.
+    pub fn path(&self) -> &Path {
+        self.stage.as_ref().map_or(&self.dest, |s| s.path())
+    }
+
+    /// The destination the staging folder becomes on commit.
+    pub fn dest(&self) -> &Path {
+        &self.dest
+    }
+
+    /// Swaps the staged folder in for the destination: the old folder (if
+    /// any) is renamed aside, the new one renamed onto the destination and
+    /// the old one removed. If the swap fails, the old folder is put back.
+    pub fn commit(mut self) -> Result<(), IoError> {
+        if let Some(reason) = not_replaceable(&self.dest) {
+            return Err(IoError::NotReplaceable {
+                path: self.dest.clone(),
+                reason,
+            });
+        }
+        let Some(stage) = self.stage.take() else {
+            return Ok(());
+        };
+        let old = if self.dest.exists() {
+            let aside = hidden_dir_beside(&self.dest, "old")?;
+            let old_path = aside.path().join("old");
+            std::fs::rename(&self.dest, &old_path).map_err(|e| IoError::at(&self.dest, e))?;
+            Some((aside, old_path))
+        } else {
+            None
+        };
+        let stage_path = stage.keep();
+        if let Err(e) = std::fs::rename(&stage_path, &self.dest) {
+            if let Some((_, old_path)) = &old {
+                let _ = std::fs::rename(old_path, &self.dest);
+            }
+            let _ = std::fs::remove_dir_all(&stage_path);
+            return Err(IoError::at(&self.dest, e));
+        }
+        self.created.clear();
+        // The old folder goes with its hidden container (dropped here).
+        drop(old);
+        Ok(())
+    }
+
+    /// Moves each of `parts` (paths relative to the staging folder) to the
+    /// same place below the destination, replacing what was there, and
+    /// removes the staging folder: for a command (the study) whose
+    /// destination holds other commands' folders too, so that only its own
+    /// folders are replaced. If a move fails, the parts moved so far are
+    /// put back as they were.
+    pub fn commit_parts(mut self, parts: &[PathBuf]) -> Result<(), IoError> {
+        let Some(stage) = self.stage.take() else {
+            return Ok(());
+        };
+        let aside = hidden_dir_beside(&self.dest, "old")?;
+        // (destination, where its old content went, if any).
+        let mut done: Vec<(PathBuf, Option<PathBuf>)> = Vec::new();
+        let result = (|| -> Result<(), IoError> {
+            for (i, part) in parts.iter().enumerate() {
+                let from = stage.path().join(part);
+                let to = self.dest.join(part);
+                if let Some(reason) = not_replaceable(&to) {
+                    return Err(IoError::NotReplaceable { path: to, reason });
+                }
+                ensure_dir(&parent_dir(&to))?;
+                let old = if to.exists() {
+                    let old = aside.path().join(i.to_string());
+                    std::fs::rename(&to, &old).map_err(|e| IoError::at(&to, e))?;
+                    Some(old)
+                } else {
+                    None
+                };
+                done.push((to.clone(), old));
+                std::fs::rename(&from, &to).map_err(|e| IoError::at(&to, e))?;
+            }
+            Ok(())
+        })();
+        if result.is_err() {
+            for (to, old) in done.iter().rev() {
+                let _ = std::fs::remove_dir_all(to);
+                if let Some(old) = old {
+                    let _ = std::fs::rename(old, to);
+                }
+            }
+        } else {
+            self.created.clear();
+        }
+        result
+    }
+}
+
+impl Drop for StagedDir {
+    fn drop(&mut self) {
+        if let Some(stage) = self.stage.take() {
+            drop(stage);
+        }
+        for dir in self.created.iter().rev() {
+            // Only empty folders go: remove_dir refuses anything else.
+            let _ = std::fs::remove_dir(dir);
+        }
+    }
 }
 
 #[cfg(test)]

@@ -102,7 +102,7 @@ fn default_run_writes_the_paper_outputs_with_the_issue_columns() {
     );
     assert_eq!(
         header(&d.join("frf.csv")),
-        "frequency_hz,body_accel_gain,body_accel_gain_analytic,travel_front_gain,travel_front_gain_analytic,coherence"
+        "frequency_hz,body_accel_gain_1_s2,body_accel_gain_analytic_1_s2,travel_front_gain_m_per_m,travel_front_gain_analytic_m_per_m,coherence"
     );
     // 120 s at 5 ms rows, plus the t = 0 row and the header.
     let rows = std::fs::read_to_string(d.join("time_history.csv"))

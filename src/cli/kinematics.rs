@@ -1,8 +1,9 @@
 //! `ridesim kinematics` and `ridesim compare`: bump and steer sweeps of
 //! design files, written as CSV and PNG, summarized as tables.
 //!
-//! Everything is computed before the first file is written, so a design
-//! that fails part-way leaves no output behind.
+//! Everything is computed before the first file is written, and the
+//! folder is built beside its destination and swapped in on success, so a
+//! design that fails part-way leaves no output behind.
 
 use std::path::PathBuf;
 
@@ -15,7 +16,9 @@ use ridesim::progress::Progress;
 use ridesim::report::kinematics::{
     comparison_outputs, comparison_summary, outputs, summary, Compared, DesignKinematics,
 };
-use ridesim::report::output::write_outputs;
+use ridesim::report::output::write_folder;
+
+use super::OutDir;
 
 fn parse_range(text: &str) -> Result<SweepRange, String> {
     text.parse::<SweepRange>().map_err(|e| e.to_string())
@@ -30,13 +33,18 @@ pub struct KinematicsArgs {
     #[arg(long, default_value = "-30:30:1", value_name = "MIN:MAX:STEP",
           value_parser = parse_range, allow_hyphen_values = true)]
     pub bump: SweepRange,
-    /// Rack travel sweep MIN:MAX:STEP, mm (+ = inner tie-rod points toward +y).
-    #[arg(long, default_value = "-30:30:2.5", value_name = "MIN:MAX:STEP",
+    /// Rack travel sweep MIN:MAX:STEP, mm (+ = inner tie-rod points toward
+    /// +y); front designs only [default: -30:30:2.5].
+    #[arg(long, value_name = "MIN:MAX:STEP",
           value_parser = parse_range, allow_hyphen_values = true)]
-    pub steer: SweepRange,
-    /// Output folder [default: results/kinematics/<design name>].
+    pub steer: Option<SweepRange>,
+    /// Output folder [default: results/kinematics/<design name>]; replaced
+    /// as a whole on success.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// No progress bar (kinematics draws none; taken as every command takes it).
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// Arguments of `ridesim compare`.
@@ -49,7 +57,7 @@ pub struct CompareArgs {
     #[arg(long, default_value = "-30:30:1", value_name = "MIN:MAX:STEP",
           value_parser = parse_range, allow_hyphen_values = true)]
     pub bump: SweepRange,
-    /// Output folder.
+    /// Output folder; replaced as a whole on success.
     #[arg(long, default_value = "results/compare")]
     pub out: PathBuf,
     /// No progress bar.
@@ -95,12 +103,18 @@ fn emit(text: &str) -> anyhow::Result<()> {
 
 /// `ridesim kinematics DESIGN`: bump.csv, steer.csv, PNGs and a table.
 pub fn run(args: KinematicsArgs) -> anyhow::Result<()> {
+    super::input_file(&args.design)?;
     let design = load_design(&args.design)?;
-    run_loaded(&design, &args)
+    let out = OutDir::direct(
+        args.out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("results/kinematics").join(&design.name)),
+    );
+    run_loaded(&design, &args, &out)
 }
 
-/// [`run`] on a design already loaded from `args.design`.
-pub fn run_loaded(design: &Design, args: &KinematicsArgs) -> anyhow::Result<()> {
+/// [`run`] on a design already loaded from `args.design`, written to `out`.
+pub fn run_loaded(design: &Design, args: &KinematicsArgs, out: &OutDir) -> anyhow::Result<()> {
     let solved = solve_design(
         design.clone(),
         args.design.display().to_string(),
@@ -108,13 +122,17 @@ pub fn run_loaded(design: &Design, args: &KinematicsArgs) -> anyhow::Result<()> 
     )?;
     let file = &solved.origin;
     let linkage = &solved.linkage;
-    let steer = match design.axle {
-        Axle::Front => Some(
+    let steer_range = args.steer.unwrap_or_else(SweepRange::default_steer);
+    let steer = match (design.axle, &args.steer) {
+        (Axle::Front, _) => Some(
             linkage
-                .steer_sweep(&args.steer)
-                .with_context(|| format!("{file}: steer sweep {}", args.steer))?,
+                .steer_sweep(&steer_range)
+                .with_context(|| format!("{file}: steer sweep {steer_range}"))?,
         ),
-        Axle::Rear => None,
+        (Axle::Rear, None) => None,
+        (Axle::Rear, Some(range)) => anyhow::bail!(
+            "--steer {range}: {file} is a rear design (axle = \"rear\"), which has no steering; leave out --steer"
+        ),
     };
     let pose_at = |t: f64| -> anyhow::Result<_> {
         let s = linkage
@@ -131,22 +149,18 @@ pub fn run_loaded(design: &Design, args: &KinematicsArgs) -> anyhow::Result<()> 
         (format!("full bump ({t_max} mm)"), pose_at(t_max)?),
         (format!("full rebound ({t_min} mm)"), pose_at(t_min)?),
     ];
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("results/kinematics").join(&design.name));
     let report = DesignKinematics {
         design,
         hardpoints: linkage.hardpoints(),
         bump_range: &args.bump,
         bump: &solved.bump,
-        steer_range: &args.steer,
+        steer_range: &steer_range,
         steer: steer.as_ref(),
         poses: &poses,
     };
     // Everything is computed; now write.
-    write_outputs(&out, &outputs(&report))?;
-    emit(&summary(&report, &out))
+    write_folder(&out.path, &outputs(&report))?;
+    emit(&summary(&report, &out.shown))
 }
 
 /// `ridesim compare DESIGN DESIGN...`: overlaid camber and toe curves
@@ -155,18 +169,26 @@ pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
     let designs = args
         .designs
         .iter()
-        .map(|path| Ok((path.display().to_string(), load_design(path)?)))
+        .map(|path| {
+            super::input_file(path)?;
+            Ok((path.display().to_string(), load_design(path)?))
+        })
         .collect::<anyhow::Result<Vec<_>>>()?;
-    run_compare_loaded(&designs, &args)
+    run_compare_loaded(&designs, &args, &OutDir::direct(args.out.clone()))
 }
 
-/// [`run_compare`] on designs already loaded, each with its file name.
-pub fn run_compare_loaded(designs: &[(String, Design)], args: &CompareArgs) -> anyhow::Result<()> {
+/// [`run_compare`] on designs already loaded, each with its file name,
+/// written to `out`.
+pub fn run_compare_loaded(
+    designs: &[(String, Design)],
+    args: &CompareArgs,
+    out: &OutDir,
+) -> anyhow::Result<()> {
     let progress = super::TerminalProgress::new(args.quiet);
     let solved = solve_designs(designs, &args.bump, &progress)?;
     let compared = compared(&solved);
-    write_outputs(&args.out, &comparison_outputs(&compared))?;
-    emit(&comparison_summary(&compared, &args.bump, &args.out))
+    write_folder(&out.path, &comparison_outputs(&compared))?;
+    emit(&comparison_summary(&compared, &args.bump, &out.shown))
 }
 
 /// Solves designs held in memory over the bump sweep `bump`, each with its

@@ -11,7 +11,56 @@ pub mod study;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
+
+/// A command's output folder: where it writes (`path`) and the folder its
+/// messages name (`shown`). The same for a command on its own; in the
+/// study, a place in the study's staging tree and its final place.
+#[derive(Debug, Clone)]
+pub struct OutDir {
+    pub path: PathBuf,
+    pub shown: PathBuf,
+}
+
+impl OutDir {
+    /// A folder written where it is shown.
+    pub fn direct(path: PathBuf) -> OutDir {
+        OutDir {
+            shown: path.clone(),
+            path,
+        }
+    }
+
+    /// `rel` below this folder.
+    pub fn join(&self, rel: impl AsRef<Path>) -> OutDir {
+        OutDir {
+            path: self.path.join(rel.as_ref()),
+            shown: self.shown.join(rel.as_ref()),
+        }
+    }
+
+    /// `p` (below `path`) as shown.
+    pub fn show(&self, p: &Path) -> PathBuf {
+        match p.strip_prefix(&self.path) {
+            Ok(rel) if rel.as_os_str().is_empty() => self.shown.clone(),
+            Ok(rel) => self.shown.join(rel),
+            Err(_) => p.to_path_buf(),
+        }
+    }
+}
+
+/// Refuses an input path that is not a regular file (a FIFO, a device, a
+/// folder) before anything opens it: opening a FIFO blocks until a writer
+/// comes, and no signal would end that wait cleanly.
+pub fn input_file(path: &Path) -> anyhow::Result<()> {
+    Ok(ridesim::io::ensure_regular_file(path)?)
+}
+
+/// Prints a warning on stderr, as every command does: `warning: ...`.
+pub fn warn(text: &str) {
+    eprintln!("warning: {text}");
+}
 
 /// Set by the first Ctrl-C / SIGTERM; long library loops see it through
 /// [`TerminalProgress`] and stop with an "interrupted" error.

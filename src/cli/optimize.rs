@@ -18,9 +18,9 @@ use ridesim::optimize::suspension::{coordinate, optimize_design, StudyError};
 use ridesim::report::optimize::{
     listed_files, method_label, outputs, summary, OptimizeReport, ShownDesign,
 };
-use ridesim::report::output::write_outputs;
+use ridesim::report::output::write_folder;
 
-use super::TerminalProgress;
+use super::{OutDir, TerminalProgress};
 
 #[derive(Args, Debug, Clone)]
 pub struct OptimizeArgs {
@@ -45,7 +45,8 @@ pub struct OptimizeArgs {
     /// NSGA-II: index into pareto.csv of the design written to optimized.toml.
     #[arg(long)]
     pub pick: Option<usize>,
-    /// Output folder; default results/optimize/<design name>.
+    /// Output folder; default results/optimize/<design name>; replaced as
+    /// a whole on success (no file of an earlier run is kept).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// No progress bar.
@@ -98,9 +99,13 @@ fn note_bounds_without_the_design(design: &Design, config: &StudyConfig, file: &
 }
 
 pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
+    super::input_file(&args.design)?;
     let design = load_design(&args.design)?;
     let mut config = match &args.config {
-        Some(p) => load_study_config(p)?,
+        Some(p) => {
+            super::input_file(p)?;
+            load_study_config(p)?
+        }
         None => StudyConfig::paper(),
     };
     if let Some(s) = args.seed {
@@ -119,13 +124,23 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
         };
     }
     if let Some(p) = args.pick {
+        if config.settings.method != Method::Nsga2 {
+            bail!(
+                "--pick {p}: only with --method nsga2 (the GA writes its single best design; there is no Pareto front to pick from)"
+            );
+        }
         config.pick = Some(p);
     }
     config
         .settings
         .validate(config.objectives.len())
         .map_err(|e| anyhow::anyhow!("command line: {e}"))?;
-    run_loaded(&design, &config, &[], &args)
+    let out = OutDir::direct(
+        args.out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("results/optimize").join(&design.name)),
+    );
+    run_loaded(&design, &config, &[], &args, &out)
 }
 
 /// The configuration's reference designs: those present are loaded (and
@@ -140,6 +155,7 @@ fn load_references(
         if let Some((_, d)) = loaded.iter().find(|(path, _)| *path == p.as_path()) {
             references.push((*d).clone());
         } else if p.exists() {
+            super::input_file(p)?;
             references.push(load_design(p)?);
         } else {
             eprintln!(
@@ -152,19 +168,16 @@ fn load_references(
 }
 
 /// [`run`] on a design and a configuration (with `args`' overrides
-/// applied) already loaded; reference designs found in `loaded` are not
-/// read again.
+/// applied) already loaded, written to `out`; reference designs found in
+/// `loaded` are not read again.
 pub fn run_loaded(
     design: &Design,
     config: &StudyConfig,
     loaded: &[(&Path, &Design)],
     args: &OptimizeArgs,
+    out: &OutDir,
 ) -> anyhow::Result<()> {
     let references = load_references(config, loaded)?;
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("results/optimize").join(&design.name));
 
     let progress = TerminalProgress::new(args.quiet);
     let started = Instant::now();
@@ -222,17 +235,17 @@ pub fn run_loaded(
         optimized_toml: design_to_toml(&o.design),
         elapsed_s,
     };
-    write_outputs(&out, &outputs(&report))?;
+    write_folder(&out.path, &outputs(&report))?;
 
     let (text, summary_objective) = summary(&report);
     print!("{text}");
     if summary_objective >= 1.0 {
-        eprintln!(
-            "warning: the written design's summary objective {summary_objective:.4} is not better than the original's (1): try more generations or a larger population"
-        );
+        super::warn(&format!(
+            "the written design's summary objective {summary_objective:.4} is not better than the original's (1): try more generations or a larger population"
+        ));
     }
     for f in listed_files(method) {
-        println!("wrote {}", out.join(f).display());
+        println!("wrote {}", out.shown.join(f).display());
     }
     Ok(())
 }

@@ -9,11 +9,11 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use clap::Args;
 use ridesim::config::scenario::{load_scenario_with, DesignOverrides};
-use ridesim::report::ride::text::run_table;
+use ridesim::report::ride::text::{run_table, run_warning};
 use ridesim::report::{run_scenario, ScenarioOutcome};
 use ridesim::simulate::RideSetup;
 
-use super::TerminalProgress;
+use super::{OutDir, TerminalProgress};
 
 /// Arguments of `ridesim run`.
 #[derive(Debug, Clone, Args)]
@@ -29,7 +29,8 @@ pub struct RunArgs {
     /// only for a design-coupled axle.
     #[arg(long, value_name = "FILE")]
     pub rear_design: Option<PathBuf>,
-    /// Output folder [default: results/<scenario name>].
+    /// Output folder [default: results/<scenario name>]; replaced as a
+    /// whole on success (no speed folder of an earlier run is kept).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// No progress bar.
@@ -38,8 +39,15 @@ pub struct RunArgs {
 }
 
 pub fn run(args: RunArgs) -> anyhow::Result<()> {
+    super::input_file(&args.scenario)?;
+    for design in [&args.front_design, &args.rear_design]
+        .into_iter()
+        .flatten()
+    {
+        super::input_file(design)?;
+    }
     let scenario = load(&args)?;
-    let out = args.out.clone().unwrap_or_else(|| default_out(&scenario));
+    let out = OutDir::direct(args.out.clone().unwrap_or_else(|| default_out(&scenario)));
     run_loaded(&scenario, &args.scenario, &out, args.quiet).map(|_| ())
 }
 
@@ -58,16 +66,21 @@ fn default_out(scenario: &RideSetup) -> PathBuf {
 }
 
 /// Runs a scenario already loaded from `file` into `out` and prints its
-/// summary; returns the outcome (for commands that compare runs).
+/// summary (its warning, if any, on stderr); returns the outcome, its
+/// files named as shown (for commands that compare runs).
 pub fn run_loaded(
     scenario: &RideSetup,
     file: &Path,
-    out: &Path,
+    out: &OutDir,
     quiet: bool,
 ) -> anyhow::Result<ScenarioOutcome> {
     let progress = TerminalProgress::new(quiet);
-    let outcome = run_scenario(scenario, out, &progress)
+    let mut outcome = run_scenario(scenario, &out.path, &progress)
         .with_context(|| format!("running {}", file.display()))?;
+    outcome.rebase(&out.path, &out.shown);
     print!("{}", run_table(scenario, &outcome));
+    if let Some(w) = run_warning(scenario, &outcome) {
+        super::warn(&w);
+    }
     Ok(outcome)
 }

@@ -10,10 +10,10 @@ use ridesim::config::optimize::load_study_config;
 use ridesim::kinematics::Design;
 use ridesim::optimize::config::StudyConfig;
 use ridesim::optimize::sensitivity::sensitivity;
-use ridesim::report::output::write_outputs;
+use ridesim::report::output::write_folder;
 use ridesim::report::sensitivity::{outputs, summary};
 
-use super::TerminalProgress;
+use super::{OutDir, TerminalProgress};
 
 #[derive(Args, Debug, Clone)]
 pub struct SensitivityArgs {
@@ -23,7 +23,8 @@ pub struct SensitivityArgs {
     /// default: the paper's ten variables and eight responses.
     #[arg(long)]
     pub config: Option<PathBuf>,
-    /// Output folder; default results/sensitivity/<design name>.
+    /// Output folder; default results/sensitivity/<design name>; replaced
+    /// as a whole on success.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// No progress bar.
@@ -32,20 +33,30 @@ pub struct SensitivityArgs {
 }
 
 pub fn run(args: SensitivityArgs) -> anyhow::Result<()> {
+    super::input_file(&args.design)?;
     let design = load_design(&args.design)?;
     let config = match &args.config {
-        Some(p) => load_study_config(p)?,
+        Some(p) => {
+            super::input_file(p)?;
+            load_study_config(p)?
+        }
         None => StudyConfig::paper(),
     };
-    run_loaded(&design, &config, &args)
+    let out = OutDir::direct(
+        args.out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("results/sensitivity").join(&design.name)),
+    );
+    run_loaded(&design, &config, &args, &out)
 }
 
 /// [`run`] on a design and configuration already loaded from the files
-/// `args` names.
+/// `args` names, written to `out`.
 pub fn run_loaded(
     design: &Design,
     config: &StudyConfig,
     args: &SensitivityArgs,
+    out: &OutDir,
 ) -> anyhow::Result<()> {
     let progress = TerminalProgress::new(args.quiet);
     let t = sensitivity(
@@ -57,11 +68,7 @@ pub fn run_loaded(
         &progress,
     )
     .map_err(|e| super::optimize::study_error(args.config.as_deref(), e))?;
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("results/sensitivity").join(&design.name));
-    write_outputs(&out, &outputs(&design.name, &t))?;
-    print!("{}", summary(&design.name, &config.bump, &t, &out));
+    write_folder(&out.path, &outputs(&design.name, &t))?;
+    print!("{}", summary(&design.name, &config.bump, &t, &out.shown));
     Ok(())
 }

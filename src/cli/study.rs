@@ -9,7 +9,12 @@
 //!
 //! Every input is loaded once, before anything is written (the GA design,
 //! which the study itself writes, once it exists), and the steps take the
-//! loaded values.
+//! loaded values. The steps write into one staging tree beside the output
+//! folder; only when every step has succeeded are the study's folders
+//! swapped in (each replacing its previous version as a whole; other
+//! folders below `--out`, such as other commands' runs, are left alone).
+//! A failure at any step leaves the previous results as they were and
+//! nothing new.
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -19,6 +24,7 @@ use clap::Args;
 use ridesim::config::design::load_design;
 use ridesim::config::optimize::load_study_config;
 use ridesim::config::scenario::{load_scenario, load_scenario_with, DesignOverrides};
+use ridesim::io::StagedDir;
 use ridesim::kinematics::{Design, SweepRange};
 use ridesim::report::ride::ScenarioOutcome;
 use ridesim::report::study::{design_comparison_text, write_design_comparison};
@@ -27,15 +33,19 @@ use ridesim::simulate::RideSetup;
 use super::kinematics::{CompareArgs, KinematicsArgs};
 use super::optimize::OptimizeArgs;
 use super::sensitivity::SensitivityArgs;
+use super::OutDir;
 
 /// Arguments of `ridesim study`.
 #[derive(Debug, Clone, Args)]
 pub struct StudyArgs {
-    /// The folder holding `designs/`, `optimize-paper.toml`, `paper.toml`
-    /// and `speed-sweep.toml`.
+    /// The folder holding `designs/` (paper-original.toml,
+    /// paper-optimized.toml), `optimize-paper.toml`, `paper.toml`,
+    /// `speed-sweep.toml` and `paper-coil.toml`.
     #[arg(long, default_value = "scenarios")]
     pub scenarios: PathBuf,
-    /// Output folder; each step writes to its own subfolder.
+    /// Output folder; each step writes to its own subfolder, and the
+    /// study's subfolders are replaced together, only once every step has
+    /// succeeded.
     #[arg(long, default_value = "results")]
     pub out: PathBuf,
     /// No progress bars.
@@ -94,6 +104,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         &speed_sweep,
         &paper_coil,
     ] {
+        super::input_file(needed)?;
         anyhow::ensure!(
             needed.is_file(),
             "{}: not found (the study needs the shipped scenarios; run it from the project folder or give --scenarios)",
@@ -112,15 +123,34 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     let original_design = load_design(&original)?;
     let coil_original = with_front_design(&coil_setup, &paper_coil, &original)?;
 
+    // The study's own folders below --out, each replaced as a whole.
+    let mut parts: Vec<PathBuf> = vec![
+        Path::new("kinematics").join(&original_design.name),
+        Path::new("kinematics").join(&paper_optimized_design.name),
+        PathBuf::from("compare"),
+        Path::new("sensitivity").join(&original_design.name),
+        Path::new("optimize").join(&original_design.name),
+        PathBuf::from(&paper_setup.name),
+        PathBuf::from(&speed_sweep_setup.name),
+        PathBuf::from("ride-designs"),
+    ];
+    let staged = StagedDir::beside_parts(&args.out, &parts)?;
+    let tree = OutDir {
+        path: staged.path().to_path_buf(),
+        shown: args.out.clone(),
+    };
+
     let kinematics = |design: &Design, path: &Path| -> anyhow::Result<()> {
         super::kinematics::run_loaded(
             design,
             &KinematicsArgs {
                 design: path.to_path_buf(),
                 bump: SweepRange::paper_bump(),
-                steer: SweepRange::default_steer(),
+                steer: None,
                 out: Some(args.out.join("kinematics").join(&design.name)),
+                quiet: args.quiet,
             },
+            &tree.join("kinematics").join(&design.name),
         )
     };
 
@@ -147,6 +177,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             out: args.out.join("compare"),
             quiet: args.quiet,
         },
+        &tree.join("compare"),
     )?;
 
     heading(3, "Hardpoint sensitivity (Table 2)");
@@ -159,10 +190,11 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             out: Some(args.out.join("sensitivity").join(&original_design.name)),
             quiet: args.quiet,
         },
+        &tree.join("sensitivity").join(&original_design.name),
     )?;
 
     heading(4, "GA optimization of the hardpoints (sections 3.1-3.2)");
-    let optimize_out = args.out.join("optimize").join(&original_design.name);
+    let optimize_out = tree.join("optimize").join(&original_design.name);
     super::optimize::run_loaded(
         &original_design,
         &config,
@@ -175,13 +207,19 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             generations: None,
             method: None,
             pick: None,
-            out: Some(optimize_out.clone()),
+            out: Some(optimize_out.shown.clone()),
             quiet: args.quiet,
         },
+        &optimize_out,
     )?;
-    let ga_file = optimize_out.join("optimized.toml");
+    // The GA design is read from the staging tree; every message and
+    // output names it at its final place.
+    let ga_staged = optimize_out.path.join("optimized.toml");
+    let ga_file = optimize_out.shown.join("optimized.toml");
     println!();
-    let ga_design = load_design(&ga_file)?;
+    let ga_design =
+        load_design(&ga_staged).with_context(|| format!("reading back {}", ga_file.display()))?;
+    parts.push(Path::new("kinematics").join(&ga_design.name));
     kinematics(&ga_design, &ga_file)
         .with_context(|| format!("kinematics of {}", ga_file.display()))?;
 
@@ -190,7 +228,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         "Half-car ride with the front-to-rear delay, 40 and 80 km/h (Figures 6-8)",
     );
     let ride = |setup: &RideSetup, file: &Path| -> anyhow::Result<ScenarioOutcome> {
-        super::run::run_loaded(setup, file, &args.out.join(&setup.name), args.quiet)
+        super::run::run_loaded(setup, file, &tree.join(&setup.name), args.quiet)
     };
     ride(&paper_setup, &paper)?;
 
@@ -201,7 +239,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         7,
         "Ride of the original, paper-optimized and GA designs (front coil-over of paper-coil.toml)",
     );
-    let designs_out = args.out.join("ride-designs");
+    let designs_out = tree.join("ride-designs");
     let mut runs = Vec::new();
     // The GA design's ride setup is loaded at its turn: its file is new.
     for (design, setup) in [
@@ -211,7 +249,13 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     ] {
         let setup = match setup {
             Some(setup) => setup,
-            None => with_front_design(&coil_setup, &paper_coil, &ga_file)?,
+            None => {
+                let mut setup = with_front_design(&coil_setup, &paper_coil, &ga_staged)?;
+                if let Some(d) = setup.front_design.as_mut() {
+                    d.design_file = ga_file.clone();
+                }
+                setup
+            }
         };
         let outcome = super::run::run_loaded(
             &setup,
@@ -224,11 +268,13 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     }
     let labelled: Vec<(String, &ScenarioOutcome)> =
         runs.iter().map(|(n, o)| (n.clone(), o)).collect();
-    let files = write_design_comparison(&designs_out, &labelled)?;
+    let files = write_design_comparison(&designs_out.path, &labelled)?;
     print!("{}", design_comparison_text(&labelled));
     for f in files {
-        println!("wrote {}", f.display());
+        println!("wrote {}", designs_out.show(&f).display());
     }
+    // Every step succeeded: swap the study's folders in.
+    staged.commit_parts(&parts)?;
 
     println!(
         "\nstudy done in {:.1} s: outputs below {}",

@@ -184,17 +184,55 @@ impl TryFrom<RawDesign> for Design {
     }
 }
 
-/// A TOML error of a design file: the parser's message, its line and,
-/// where the line is `key = ...`, the key, then what a design file holds.
-fn syntax_message(syntax: &TomlSyntax, e: &toml::de::Error) -> String {
+/// The key path (`hardpoints.lower_front_pivot`) of the statement holding
+/// line `line` (1-based) of `text`: the nearest `key = ...` line at or
+/// above it (a multi-line array's value lines name no key themselves),
+/// under the nearest `[table]` header above that. `None` when no key
+/// precedes the line within its table.
+fn key_path_at(text: &str, line: usize) -> Option<String> {
+    let lines: Vec<&str> = text.lines().take(line).collect();
+    let mut key = None;
+    for l in lines.iter().rev() {
+        let l = l.trim();
+        if l.starts_with('[') {
+            let header = l
+                .trim_start_matches('[')
+                .split(']')
+                .next()
+                .unwrap_or("")
+                .trim();
+            return key.map(|k: String| {
+                if header.is_empty() {
+                    k
+                } else {
+                    format!("{header}.{k}")
+                }
+            });
+        }
+        if key.is_none() {
+            if let Some((k, _)) = l.split_once('=') {
+                let k = k.trim().trim_matches('"');
+                let plain = !k.is_empty()
+                    && k.chars()
+                        .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'));
+                if plain && !l.starts_with('#') {
+                    key = Some(k.to_string());
+                }
+            }
+        }
+    }
+    key
+}
+
+/// A TOML error of a design file: the parser's message, its line and the
+/// key path of the statement there, then what a design file holds.
+fn syntax_message(text: &str, syntax: &TomlSyntax, e: &toml::de::Error) -> String {
     let mut msg = e.message().trim_end().to_string();
     if syntax.line > 0 {
         let line_no = syntax.line;
-        match syntax.source_line.split_once('=') {
-            Some((key, _)) if !key.trim().is_empty() && !key.trim().starts_with('[') => {
-                msg += &format!(" (line {line_no}, key `{}`)", key.trim());
-            }
-            _ => msg += &format!(" (line {line_no})"),
+        match key_path_at(text, line_no) {
+            Some(key) => msg += &format!(" (line {line_no}, key `{key}`)"),
+            None => msg += &format!(" (line {line_no})"),
         }
     }
     msg + "; expected the keys and values of docs/kinematics.md (name, description, axle, [hardpoints] points as [x, y, z] mm, [wheel] loaded_radius_mm, optional [spring] arm)"
@@ -205,7 +243,7 @@ fn syntax_message(syntax: &TomlSyntax, e: &toml::de::Error) -> String {
 pub fn parse_design(text: &str, source_name: &str) -> Result<Design, InputError> {
     let raw: RawDesign = parse_toml(text).map_err(|(syntax, e)| InputError::Parse {
         file: source_name.to_string(),
-        message: syntax_message(&syntax, &e),
+        message: syntax_message(text, &syntax, &e),
     })?;
     Design::try_from(raw).map_err(|field| InputError::invalid(source_name, field))
 }
@@ -280,6 +318,25 @@ mod tests {
     use super::*;
 
     const PAPER: &str = include_str!("../../scenarios/designs/paper-original.toml");
+
+    /// An overflowing coordinate (1e400 is past f64's 1.8e308) is named by
+    /// its full key path, also inside a multi-line array, whose value
+    /// lines hold no `key =` (before: no key there, or the bare key).
+    #[test]
+    fn an_overflowing_coordinate_names_its_key() {
+        let inline = PAPER.replace("[7.8, 555.2, 99.5]", "[7.8, 555.2, 1e400]");
+        let e = parse_design(&inline, "f.toml").unwrap_err().to_string();
+        assert!(e.contains("key `hardpoints.upper_ball_joint`"), "{e}");
+        let multi = PAPER.replace(
+            "[-10.2, 571.2, -129.3]",
+            "[\n  -10.2,\n  1e400,\n  -129.3,\n]",
+        );
+        let e = parse_design(&multi, "f.toml").unwrap_err().to_string();
+        assert!(e.contains("key `hardpoints.lower_ball_joint`"), "{e}");
+        let radius = PAPER.replace("loaded_radius_mm = 300.0", "loaded_radius_mm = 1e400");
+        let e = parse_design(&radius, "f.toml").unwrap_err().to_string();
+        assert!(e.contains("key `wheel.loaded_radius_mm`"), "{e}");
+    }
 
     #[test]
     fn paper_design_parses_with_table1_values() {

@@ -22,8 +22,17 @@ pub enum SweepError {
     NonFinite { min: f64, max: f64, step: f64 },
     #[error("sweep {min}:{max}:{step}: step {step} mm: expected a step > 0 mm")]
     Step { min: f64, max: f64, step: f64 },
-    #[error("sweep {min}:{max}:{step}: expected MIN <= MAX")]
+    #[error("sweep {min}:{max}:{step}: expected MIN < MAX")]
     Order { min: f64, max: f64, step: f64 },
+    #[error("sweep {min}:{max}:{step}: MIN = MAX is a single point; expected MIN < MAX (a sweep needs at least two points)")]
+    SinglePoint { min: f64, max: f64, step: f64 },
+    #[error("sweep {min}:{max}:{step}: step {step} mm does not end the grid at MAX {max} mm (MAX - MIN = {span} mm is not a whole number of steps); expected a step that divides MAX - MIN")]
+    Uneven {
+        min: f64,
+        max: f64,
+        step: f64,
+        span: f64,
+    },
     #[error("sweep {min}:{max}:{step}: {count} points, expected at most {MAX_SWEEP_POINTS}")]
     TooMany {
         min: f64,
@@ -42,8 +51,9 @@ pub struct SweepRange {
 }
 
 impl SweepRange {
-    /// A checked range: finite numbers, step > 0, min <= max, at most
-    /// [`MAX_SWEEP_POINTS`] points.
+    /// A checked range: finite numbers, step > 0, min < max, a step that
+    /// divides max - min (so the grid ends exactly at max, never short of
+    /// it), at most [`MAX_SWEEP_POINTS`] points.
     pub fn new(min_mm: f64, max_mm: f64, step_mm: f64) -> Result<SweepRange, SweepError> {
         let (min, max, step) = (min_mm, max_mm, step_mm);
         if !(min.is_finite() && max.is_finite() && step.is_finite()) {
@@ -54,6 +64,19 @@ impl SweepRange {
         }
         if min > max {
             return Err(SweepError::Order { min, max, step });
+        }
+        if min == max {
+            return Err(SweepError::SinglePoint { min, max, step });
+        }
+        let steps = (max - min) / step;
+        // Whole within round-off of the decimal inputs (e.g. 0.1 steps).
+        if (steps - steps.round()).abs() > 1e-9 * steps.max(1.0) {
+            return Err(SweepError::Uneven {
+                min,
+                max,
+                step,
+                span: max - min,
+            });
         }
         let count = ((max - min) / step + 1e-9).floor() + 1.0;
         if !(count <= MAX_SWEEP_POINTS as f64) {
@@ -522,6 +545,30 @@ pub fn steer_sweep(design: &Design, range: &SweepRange) -> Result<SteerSweep, Ki
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// -30:30:100 once gave one point (-30) with MAX ignored, and 0:0:1 a
+    /// one-point "sweep" whose ranges are all 0 (every design optimal):
+    /// both are refused; steps that divide the span pass, decimal ones too.
+    #[test]
+    fn a_sweep_must_end_at_max_and_have_two_points() {
+        for bad in ["-30:30:100", "-30:30:7", "0:0:1", "5:5:0.5"] {
+            assert!(bad.parse::<SweepRange>().is_err(), "{bad}");
+        }
+        let e = "-30:30:100".parse::<SweepRange>().unwrap_err().to_string();
+        assert!(e.contains("does not end the grid at MAX 30 mm"), "{e}");
+        let e = "0:0:1".parse::<SweepRange>().unwrap_err().to_string();
+        assert!(e.contains("single point"), "{e}");
+        for (good, n, last) in [
+            ("-30:30:1", 61, 30.0),
+            ("-30:30:2.5", 25, 30.0),
+            ("-30:30:60", 2, 30.0),
+            ("0:0.3:0.1", 4, 0.3),
+        ] {
+            let r: SweepRange = good.parse().unwrap();
+            assert_eq!(r.len(), n, "{good}");
+            assert_eq!(*r.values().last().unwrap(), last, "{good}");
+        }
+    }
 
     #[test]
     fn parses_and_rejects_ranges() {

@@ -16,7 +16,7 @@ use crate::report::chart::{Figure, LegendPosition, LineChart, LineStyle, Panels,
 use crate::report::kinematics::{comparison_outputs, Compared};
 use crate::report::output::Output;
 use crate::report::table::{csv_number, Table};
-use crate::report::text::outln;
+use crate::report::text::{fixed, outln};
 
 /// A design shown in compare.png, pareto.png and the ranges table: its
 /// label and bump sweep. The first is the original, the last the optimized.
@@ -324,7 +324,7 @@ fn push_ranges(t: &mut String, shown: &[ShownDesign], bump: &SweepRange) {
         for q in SHOWN_RANGES {
             t.push_str(&format!(
                 "  {:>16}",
-                s.sweep.range(q).map_or("-".into(), |v| format!("{v:.4}"))
+                s.sweep.range(q).map_or("-".into(), |v| fixed(v, 4))
             ));
         }
         outln!(t);
@@ -377,11 +377,18 @@ pub fn summary(r: &OptimizeReport) -> (String, f64) {
     {
         outln!(
             t,
-            "  {:<24} {raw:.4} (original {orig:.4}) -> {n:.4}",
-            ob.name()
+            "  {:<24} {} (original {}) -> {}",
+            ob.name(),
+            fixed(*raw, 4),
+            fixed(*orig, 4),
+            fixed(*n, 4)
         );
     }
     let summary = run.summary(&norm);
-    outln!(t, "  summary objective (weighted mean): {summary:.4}\n");
+    outln!(
+        t,
+        "  summary objective (weighted mean): {}\n",
+        fixed(summary, 4)
+    );
     (t, summary)
 }

@@ -1,9 +1,11 @@
 //! A command's output files as data ([`Output`]: a name and its content),
-//! and their writing, each file atomically.
+//! and their writing: each file atomically, and a command's whole folder
+//! staged beside its destination and swapped in on success
+//! ([`write_folder`]).
 
 use std::path::{Path, PathBuf};
 
-use crate::io::{write_atomic, IoError};
+use crate::io::{write_atomic, IoError, StagedDir};
 use crate::report::chart::{Figure, PlotError};
 use crate::report::table::Table;
 use crate::simulate::RunError;
@@ -115,4 +117,16 @@ pub fn find<'a>(outputs: &'a [Output], name: &str) -> Option<&'a Output> {
 /// returns the paths written.
 pub fn write_outputs(dir: &Path, outputs: &[Output]) -> Result<Vec<PathBuf>, ReportError> {
     outputs.iter().map(|o| o.write(dir)).collect()
+}
+
+/// Writes `outputs` as the whole folder `dest`: into a staging folder
+/// beside it ([`StagedDir`]), swapped in for `dest` only once every file is
+/// written. The folder then holds this run's files and nothing else (no
+/// file of an earlier run survives), and a failure leaves the previous
+/// folder as it was and nothing new. Returns the paths below `dest`.
+pub fn write_folder(dest: &Path, outputs: &[Output]) -> Result<Vec<PathBuf>, ReportError> {
+    let staged = StagedDir::beside(dest)?;
+    write_outputs(staged.path(), outputs)?;
+    staged.commit()?;
+    Ok(outputs.iter().map(|o| dest.join(&o.name)).collect())
 }

@@ -40,10 +40,20 @@ impl Table {
     }
 }
 
+/// Magnitudes below this are written as 0 by [`csv_number`]: its columns
+/// are in mm, degrees, ratios or normalized objectives, so 1e-10 of their
+/// unit (0.1 pm, 1e-10 deg) is far below any tolerance a design is built
+/// to, and far above the round-off the solver leaves on a zero
+/// (~1e-14, which printed as `0.0000000000000222`).
+pub const CSV_ZERO_BELOW: f64 = 1e-10;
+
 /// Formats one CSV field: numbers with enough digits to round-trip,
-/// `None` as an empty field (the kinematics and optimization tables).
+/// magnitudes below [`CSV_ZERO_BELOW`] (round-off noise) and negative zero
+/// as `0`, `None` as an empty field (the kinematics, sensitivity and
+/// optimization tables).
 pub fn csv_number(value: Option<f64>) -> String {
     match value {
+        Some(v) if v.abs() < CSV_ZERO_BELOW => "0".to_string(),
         Some(v) => format!("{v}"),
         None => String::new(),
     }
@@ -87,6 +97,19 @@ mod tests {
         assert_eq!(csv_field(0.0), "0");
         assert_eq!(csv_field(f64::NAN), "");
         assert_eq!(csv_field(-7.77e-16), "-7.77e-16");
+    }
+
+    /// Solver round-off on a zero (static toe 2.22e-14 deg) once printed as
+    /// `0.0000000000000222`, and -0.0 as `-0`; both are written as 0,
+    /// while small real values keep every digit.
+    #[test]
+    fn round_off_noise_and_negative_zero_print_as_zero() {
+        assert_eq!(csv_number(Some(2.22e-14)), "0");
+        assert_eq!(csv_number(Some(-1.19e-15)), "0");
+        assert_eq!(csv_number(Some(-0.0)), "0");
+        assert_eq!(csv_number(Some(0.0056)), "0.0056");
+        assert_eq!(csv_number(Some(-2.5e-6)), "-0.0000025");
+        assert_eq!(csv_number(Some(1.5)), "1.5");
     }
 
     #[test]

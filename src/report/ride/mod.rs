@@ -8,9 +8,8 @@
 //! speed sees the same road in space and the files are byte-identical
 //! whatever the thread count. The simulation is `simulate::run::run_speed`;
 //! this module only gives each speed its time-history file and writes the
-//! rest from the results. Every file is written to a temporary file and
-//! renamed into place; the time histories are renamed only once every
-//! speed has finished.
+//! rest from the results. The whole folder is built beside its
+//! destination and swapped in only on success (see [`run_scenario`]).
 
 pub mod charts;
 pub mod history;
@@ -23,7 +22,7 @@ use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 
-use crate::io::{ensure_dir, temp_file_in, IoError};
+use crate::io::{ensure_dir, ensure_free_space, temp_file_in, IoError, StagedDir};
 use crate::progress::Progress;
 use crate::report::chart::{Figure, LineChart, Panels};
 use crate::report::output::{Output, ReportError};
@@ -54,35 +53,57 @@ const PANEL_SIZE: (u32, u32) = (800, 520);
 /// Size of a three-panel report against speed (comfort.png, compare.png).
 pub const SPEED_REPORT_SIZE: (u32, u32) = (2100, 650);
 
-/// Runs every speed of `scenario` and writes its files below `out_dir`.
-/// On failure nothing is left: temporary files are removed, and so are the
-/// folders this run created (when they are empty).
+/// Runs every speed of `scenario` and writes its files as the folder
+/// `out_dir`: built in a staging folder beside it and swapped in only on
+/// success ([`crate::io::StagedDir`]), so the folder holds this run's
+/// speeds and nothing of an earlier run, and a failure leaves the previous
+/// folder untouched and nothing new. A run whose time histories would not
+/// fit in the free space of `out_dir`'s file system is refused before it
+/// starts.
 pub fn run_scenario(
     scenario: &RideSetup,
     out_dir: &Path,
     progress: &dyn Progress,
 ) -> Result<ScenarioOutcome, ReportError> {
-    // The folders that do not exist yet, deepest last.
-    let mut new_dirs: Vec<PathBuf> = out_dir
-        .ancestors()
-        .take_while(|d| !d.as_os_str().is_empty() && !d.exists())
-        .map(Path::to_path_buf)
-        .collect();
-    new_dirs.reverse();
-    for &v in &scenario.speeds_kmh {
-        let dir = out_dir.join(speed_folder_name(v));
-        if !dir.exists() {
-            new_dirs.push(dir);
+    let staged = StagedDir::beside(out_dir)?;
+    ensure_free_space(staged.path(), estimated_bytes(scenario))?;
+    let mut outcome = run_scenario_into(scenario, staged.path(), progress)?;
+    let stage = staged.path().to_path_buf();
+    staged.commit()?;
+    outcome.rebase(&stage, out_dir);
+    Ok(outcome)
+}
+
+/// Bytes per time-history field, a generous bound on the text of one
+/// number and its separator (`-0.0123456789012345,`).
+const HISTORY_BYTES_PER_FIELD: f64 = 24.0;
+
+/// About how many bytes a run writes: its time histories (rows x fields
+/// x [`HISTORY_BYTES_PER_FIELD`]) and 1 MB per speed for the FRF table and
+/// the plots; the free-space check compares this with the space free.
+pub fn estimated_bytes(scenario: &RideSetup) -> u64 {
+    let model = scenario.vehicle.linear_model();
+    let fields = 1 + model.input_names().len() + model.output_names().len();
+    let rows = (scenario.steps() / scenario.output_every()) as f64 + 1.0;
+    let per_speed = rows * fields as f64 * HISTORY_BYTES_PER_FIELD + 1e6;
+    (per_speed * scenario.speeds_kmh.len() as f64 + 1e6) as u64
+}
+
+impl ScenarioOutcome {
+    /// The same outcome with its folder and files named below `to`
+    /// instead of `from` (a run written into a staging folder, shown at
+    /// its final place).
+    pub fn rebase(&mut self, from: &Path, to: &Path) {
+        let moved = |p: &Path| match p.strip_prefix(from) {
+            Ok(rel) if rel.as_os_str().is_empty() => to.to_path_buf(),
+            Ok(rel) => to.join(rel),
+            Err(_) => p.to_path_buf(),
+        };
+        self.out_dir = moved(&self.out_dir);
+        for f in &mut self.files {
+            *f = moved(f);
         }
     }
-    let result = run_scenario_into(scenario, out_dir, progress);
-    if result.is_err() {
-        for dir in new_dirs.iter().rev() {
-            // Only empty folders go: remove_dir refuses anything else.
-            let _ = std::fs::remove_dir(dir);
-        }
-    }
-    result
 }
 
 /// A speed's folder and its time history, written to a temporary file.

@@ -143,10 +143,10 @@ pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
 /// Header of frf.csv.
 pub const FRF_HEADER: [&str; 6] = [
     "frequency_hz",
-    "body_accel_gain",
-    "body_accel_gain_analytic",
-    "travel_front_gain",
-    "travel_front_gain_analytic",
+    "body_accel_gain_1_s2",
+    "body_accel_gain_analytic_1_s2",
+    "travel_front_gain_m_per_m",
+    "travel_front_gain_analytic_m_per_m",
     "coherence",
 ];
 

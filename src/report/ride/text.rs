@@ -10,8 +10,8 @@ use super::tables::axles;
 use super::ScenarioOutcome;
 
 /// The printed summary: per speed tau, rms body acceleration, rms travels,
-/// rms dynamic tyre load over static, and the ISO 2631-1 comfort measures;
-/// a warning per axle and speed whose tyre load falls below zero.
+/// rms dynamic tyre load over static, and the ISO 2631-1 comfort measures
+/// (the tyre lift-off warning is [`run_warning`], for stderr).
 pub fn run_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
     let mut t = format!(
         "{} ({}, {}, {} s at {} s steps) -> {}\n",
@@ -66,7 +66,16 @@ pub fn run_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
         ];
         t.push_str(&line(cols.each_ref().map(|c| c.as_str())));
     }
-    let axle_names: &[&str] = if half { &["front", "rear"] } else { &["the"] };
+    t
+}
+
+/// The run's one warning, if a tyre's load falls below zero at some
+/// speed: every such speed and axle with its fraction of the time, in one
+/// line (without the `warning:` prefix the command line adds).
+pub fn run_warning(s: &RideSetup, o: &ScenarioOutcome) -> Option<String> {
+    let half = s.model == ModelKind::HalfCar;
+    let axle_names: &[&str] = if half { &["front", "rear"] } else { &["tyre"] };
+    let mut cases = Vec::new();
     for r in &o.speeds {
         for (axle, fraction) in axle_names.iter().zip(&r.tyre_lift_off_fraction) {
             if *fraction > 0.0 {
@@ -76,14 +85,18 @@ pub fn run_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
                 } else {
                     format!("{pct:.1e}")
                 };
-                t.push_str(&format!(
-                    "warning: at {} km/h {axle} tyre load falls below zero {pct} % of the time: a real tyre would leave the road, the linear model does not hold there\n",
-                    r.speed_kmh,
-                ));
+                cases.push(format!("{} km/h {axle} {pct} %", r.speed_kmh));
             }
         }
     }
-    t
+    if cases.is_empty() {
+        return None;
+    }
+    Some(format!(
+        "{}: tyre load falls below zero part of the time ({}): a real tyre would leave the road; the linear model does not hold there",
+        s.name,
+        cases.join(", ")
+    ))
 }
 
 /// One line per axle when a design gives an axle's wheel rates: the design,
