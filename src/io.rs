@@ -181,11 +181,11 @@ pub fn free_bytes(path: &Path) -> Option<u64> {
 }
 
 /// Refuses a run whose outputs (about `needed` bytes) would not fit in the
-/// space free where `path` lives.
-pub fn ensure_free_space(path: &Path, needed: u64) -> Result<(), IoError> {
-    match free_bytes(path) {
+/// space free where `probe` lives (the error names `shown`).
+pub fn ensure_free_space(probe: &Path, shown: &Path, needed: u64) -> Result<(), IoError> {
+    match free_bytes(probe) {
         Some(free) if free < needed => Err(IoError::NoSpace {
-            path: path.to_path_buf(),
+            path: shown.to_path_buf(),
             needed,
             free,
         }),

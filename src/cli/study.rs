@@ -139,139 +139,150 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         path: staged.path().to_path_buf(),
         shown: args.out.clone(),
     };
+    // The steps, into the staging tree; their errors name the staging
+    // tree, so they are given the folder the user named instead.
+    let steps = (|| -> anyhow::Result<()> {
+        let kinematics = |design: &Design, path: &Path| -> anyhow::Result<()> {
+            super::kinematics::run_loaded(
+                design,
+                &KinematicsArgs {
+                    design: path.to_path_buf(),
+                    bump: SweepRange::paper_bump(),
+                    steer: None,
+                    out: Some(args.out.join("kinematics").join(&design.name)),
+                    quiet: args.quiet,
+                },
+                &tree.join("kinematics").join(&design.name),
+            )
+        };
 
-    let kinematics = |design: &Design, path: &Path| -> anyhow::Result<()> {
-        super::kinematics::run_loaded(
-            design,
-            &KinematicsArgs {
-                design: path.to_path_buf(),
+        heading(
+            1,
+            "Kinematics of the paper's designs (Table 1; Table 3 applied)",
+        );
+        kinematics(&original_design, &original)?;
+        println!();
+        kinematics(&paper_optimized_design, &paper_optimized)?;
+
+        heading(2, "Original against paper-optimized (Figures 9-10)");
+        super::kinematics::run_compare_loaded(
+            &[
+                (original.display().to_string(), original_design.clone()),
+                (
+                    paper_optimized.display().to_string(),
+                    paper_optimized_design.clone(),
+                ),
+            ],
+            &CompareArgs {
+                designs: vec![original.clone(), paper_optimized.clone()],
                 bump: SweepRange::paper_bump(),
-                steer: None,
-                out: Some(args.out.join("kinematics").join(&design.name)),
+                out: args.out.join("compare"),
                 quiet: args.quiet,
             },
-            &tree.join("kinematics").join(&design.name),
-        )
-    };
+            &tree.join("compare"),
+        )?;
 
-    heading(
-        1,
-        "Kinematics of the paper's designs (Table 1; Table 3 applied)",
-    );
-    kinematics(&original_design, &original)?;
-    println!();
-    kinematics(&paper_optimized_design, &paper_optimized)?;
+        heading(3, "Hardpoint sensitivity (Table 2)");
+        super::sensitivity::run_loaded(
+            &original_design,
+            &config,
+            &SensitivityArgs {
+                design: original.clone(),
+                config: Some(optimize_config.clone()),
+                out: Some(args.out.join("sensitivity").join(&original_design.name)),
+                quiet: args.quiet,
+            },
+            &tree.join("sensitivity").join(&original_design.name),
+        )?;
 
-    heading(2, "Original against paper-optimized (Figures 9-10)");
-    super::kinematics::run_compare_loaded(
-        &[
-            (original.display().to_string(), original_design.clone()),
-            (
-                paper_optimized.display().to_string(),
-                paper_optimized_design.clone(),
-            ),
-        ],
-        &CompareArgs {
-            designs: vec![original.clone(), paper_optimized.clone()],
-            bump: SweepRange::paper_bump(),
-            out: args.out.join("compare"),
-            quiet: args.quiet,
-        },
-        &tree.join("compare"),
-    )?;
+        heading(4, "GA optimization of the hardpoints (sections 3.1-3.2)");
+        let optimize_out = tree.join("optimize").join(&original_design.name);
+        super::optimize::run_loaded(
+            &original_design,
+            &config,
+            &[(&paper_optimized, &paper_optimized_design)],
+            &OptimizeArgs {
+                design: original.clone(),
+                config: Some(optimize_config),
+                seed: None,
+                population: None,
+                generations: None,
+                method: None,
+                pick: None,
+                out: Some(optimize_out.shown.clone()),
+                quiet: args.quiet,
+            },
+            &optimize_out,
+        )?;
+        // The GA design is read from the staging tree; every message and
+        // output names it at its final place.
+        let ga_staged = optimize_out.path.join("optimized.toml");
+        let ga_file = optimize_out.shown.join("optimized.toml");
+        println!();
+        let ga_design = load_design(&ga_staged)
+            .with_context(|| format!("reading back {}", ga_file.display()))?;
+        parts.push(Path::new("kinematics").join(&ga_design.name));
+        kinematics(&ga_design, &ga_file)
+            .with_context(|| format!("kinematics of {}", ga_file.display()))?;
 
-    heading(3, "Hardpoint sensitivity (Table 2)");
-    super::sensitivity::run_loaded(
-        &original_design,
-        &config,
-        &SensitivityArgs {
-            design: original.clone(),
-            config: Some(optimize_config.clone()),
-            out: Some(args.out.join("sensitivity").join(&original_design.name)),
-            quiet: args.quiet,
-        },
-        &tree.join("sensitivity").join(&original_design.name),
-    )?;
+        heading(
+            5,
+            "Half-car ride with the front-to-rear delay, 40 and 80 km/h (Figures 6-8)",
+        );
+        let ride = |setup: &RideSetup, file: &Path| -> anyhow::Result<ScenarioOutcome> {
+            super::run::run_loaded(setup, file, &tree.join(&setup.name), args.quiet)
+        };
+        ride(&paper_setup, &paper)?;
 
-    heading(4, "GA optimization of the hardpoints (sections 3.1-3.2)");
-    let optimize_out = tree.join("optimize").join(&original_design.name);
-    super::optimize::run_loaded(
-        &original_design,
-        &config,
-        &[(&paper_optimized, &paper_optimized_design)],
-        &OptimizeArgs {
-            design: original.clone(),
-            config: Some(optimize_config),
-            seed: None,
-            population: None,
-            generations: None,
-            method: None,
-            pick: None,
-            out: Some(optimize_out.shown.clone()),
-            quiet: args.quiet,
-        },
-        &optimize_out,
-    )?;
-    // The GA design is read from the staging tree; every message and
-    // output names it at its final place.
-    let ga_staged = optimize_out.path.join("optimized.toml");
-    let ga_file = optimize_out.shown.join("optimized.toml");
-    println!();
-    let ga_design =
-        load_design(&ga_staged).with_context(|| format!("reading back {}", ga_file.display()))?;
-    parts.push(Path::new("kinematics").join(&ga_design.name));
-    kinematics(&ga_design, &ga_file)
-        .with_context(|| format!("kinematics of {}", ga_file.display()))?;
+        heading(6, "Ride-comfort report against speed, 20-140 km/h");
+        ride(&speed_sweep_setup, &speed_sweep)?;
 
-    heading(
-        5,
-        "Half-car ride with the front-to-rear delay, 40 and 80 km/h (Figures 6-8)",
-    );
-    let ride = |setup: &RideSetup, file: &Path| -> anyhow::Result<ScenarioOutcome> {
-        super::run::run_loaded(setup, file, &tree.join(&setup.name), args.quiet)
-    };
-    ride(&paper_setup, &paper)?;
-
-    heading(6, "Ride-comfort report against speed, 20-140 km/h");
-    ride(&speed_sweep_setup, &speed_sweep)?;
-
-    heading(
+        heading(
         7,
         "Ride of the original, paper-optimized and GA designs (front coil-over of paper-coil.toml)",
     );
-    let designs_out = tree.join("ride-designs");
-    let mut runs = Vec::new();
-    // The GA design's ride setup is loaded at its turn: its file is new.
-    for (design, setup) in [
-        (&original_design, Some(coil_original)),
-        (&paper_optimized_design, Some(coil_paper_optimized)),
-        (&ga_design, None),
-    ] {
-        let setup = match setup {
-            Some(setup) => setup,
-            None => {
-                let mut setup = with_front_design(&coil_setup, &paper_coil, &ga_staged)?;
-                if let Some(d) = setup.front_design.as_mut() {
-                    d.design_file = ga_file.clone();
+        let designs_out = tree.join("ride-designs");
+        let mut runs = Vec::new();
+        // The GA design's ride setup is loaded at its turn: its file is new.
+        for (design, setup) in [
+            (&original_design, Some(coil_original)),
+            (&paper_optimized_design, Some(coil_paper_optimized)),
+            (&ga_design, None),
+        ] {
+            let setup = match setup {
+                Some(setup) => setup,
+                None => {
+                    let mut setup = with_front_design(&coil_setup, &paper_coil, &ga_staged)?;
+                    if let Some(d) = setup.front_design.as_mut() {
+                        d.design_file = ga_file.clone();
+                    }
+                    setup
                 }
-                setup
-            }
-        };
-        let outcome = super::run::run_loaded(
-            &setup,
-            &paper_coil,
-            &designs_out.join(&design.name),
-            args.quiet,
-        )?;
-        runs.push((design.name.clone(), outcome));
-        println!();
-    }
-    let labelled: Vec<(String, &ScenarioOutcome)> =
-        runs.iter().map(|(n, o)| (n.clone(), o)).collect();
-    let files = write_design_comparison(&designs_out.path, &labelled)?;
-    print!("{}", design_comparison_text(&labelled));
-    for f in files {
-        println!("wrote {}", designs_out.show(&f).display());
+            };
+            let outcome = super::run::run_loaded(
+                &setup,
+                &paper_coil,
+                &designs_out.join(&design.name),
+                args.quiet,
+            )?;
+            runs.push((design.name.clone(), outcome));
+            println!();
+        }
+        let labelled: Vec<(String, &ScenarioOutcome)> =
+            runs.iter().map(|(n, o)| (n.clone(), o)).collect();
+        let files = write_design_comparison(&designs_out.path, &labelled)?;
+        print!("{}", design_comparison_text(&labelled));
+        for f in files {
+            println!("wrote {}", designs_out.show(&f).display());
+        }
+        Ok(())
+    })();
+    if let Err(e) = steps {
+        let stage = staged.path().display().to_string();
+        anyhow::bail!(
+            "{}",
+            format!("{e:#}").replace(&stage, &args.out.display().to_string())
+        );
     }
     // Every step succeeded: swap the study's folders in.
     staged.commit_parts(&parts)?;

@@ -28,6 +28,76 @@ pub enum ReportError {
     },
     #[error(transparent)]
     Run(#[from] RunError),
+    /// A file of a staged folder that could not be written, named at its
+    /// final place, with the cause in one line.
+    #[error("{}: cannot write: {reason}", path.display())]
+    Write { path: PathBuf, reason: String },
+}
+
+/// The one-line cause of a write failure: the operating system's message
+/// where the error chain carries one (e.g. "No space left on device (os
+/// error 28)", also when a PNG encoder wraps it in its own types), else
+/// the error's first line.
+fn write_reason(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut chain = Vec::new();
+    let mut cur: Option<&(dyn std::error::Error + 'static)> = Some(e);
+    while let Some(err) = cur {
+        if let Some(io) = err.downcast_ref::<std::io::Error>() {
+            if io.raw_os_error().is_some() {
+                return io.to_string();
+            }
+        }
+        chain.push(err.to_string());
+        cur = err.source();
+    }
+    let text = chain.join(": ");
+    if let Some(i) = text.find("(os error ") {
+        let digits: String = text[i + 10..]
+            .chars()
+            .take_while(char::is_ascii_digit)
+            .collect();
+        if let Ok(code) = digits.parse::<i32>() {
+            return std::io::Error::from_raw_os_error(code).to_string();
+        }
+    }
+    text.lines().next().unwrap_or("").to_string()
+}
+
+impl ReportError {
+    /// This error with the staging folder `stage` named as `dest` (its
+    /// final place) and a write failure reduced to one line naming the
+    /// file `file` (relative to `dest`) when given. A simulation error
+    /// is passed on as is.
+    pub fn at_dest(self, stage: &Path, dest: &Path, file: Option<&Path>) -> ReportError {
+        let rebase = |p: &Path| match p.strip_prefix(stage) {
+            Ok(rel) => dest.join(rel),
+            Err(_) => p.to_path_buf(),
+        };
+        let stage_text = stage.display().to_string();
+        let dest_text = dest.display().to_string();
+        match self {
+            ReportError::Run(_) => self,
+            ReportError::Write { path, reason } => ReportError::Write {
+                path: rebase(&path),
+                reason: reason.replace(&stage_text, &dest_text),
+            },
+            ReportError::Io(IoError::Io { path, error }) => ReportError::Write {
+                path: rebase(&path),
+                reason: error.to_string(),
+            },
+            ReportError::Io(IoError::Folder { path, error }) => ReportError::Write {
+                path: rebase(&path),
+                reason: error.to_string(),
+            },
+            other => {
+                let reason = write_reason(&other).replace(&stage_text, &dest_text);
+                ReportError::Write {
+                    path: file.map_or_else(|| dest.to_path_buf(), |f| dest.join(f)),
+                    reason,
+                }
+            }
+        }
+    }
 }
 
 /// What goes into one file.
@@ -126,7 +196,10 @@ pub fn write_outputs(dir: &Path, outputs: &[Output]) -> Result<Vec<PathBuf>, Rep
 /// folder as it was and nothing new. Returns the paths below `dest`.
 pub fn write_folder(dest: &Path, outputs: &[Output]) -> Result<Vec<PathBuf>, ReportError> {
     let staged = StagedDir::beside(dest)?;
-    write_outputs(staged.path(), outputs)?;
+    for o in outputs {
+        o.write(staged.path())
+            .map_err(|e| e.at_dest(staged.path(), dest, Some(&o.name)))?;
+    }
     staged.commit()?;
     Ok(outputs.iter().map(|o| dest.join(&o.name)).collect())
 }

@@ -66,8 +66,9 @@ pub fn run_scenario(
     progress: &dyn Progress,
 ) -> Result<ScenarioOutcome, ReportError> {
     let staged = StagedDir::beside(out_dir)?;
-    ensure_free_space(staged.path(), estimated_bytes(scenario))?;
-    let mut outcome = run_scenario_into(scenario, staged.path(), progress)?;
+    ensure_free_space(staged.path(), out_dir, estimated_bytes(scenario))?;
+    let mut outcome = run_scenario_into(scenario, staged.path(), progress)
+        .map_err(|e| e.at_dest(staged.path(), out_dir, None))?;
     let stage = staged.path().to_path_buf();
     staged.commit()?;
     outcome.rebase(&stage, out_dir);
@@ -153,7 +154,10 @@ fn run_scenario_into(
     let jobs = outputs(scenario, &all);
     let written = jobs
         .par_iter()
-        .map(|o| o.write(out_dir))
+        .map(|o| {
+            o.write(out_dir)
+                .map_err(|e| e.at_dest(out_dir, out_dir, Some(&o.name)))
+        })
         .collect::<Result<Vec<PathBuf>, ReportError>>()?;
 
     let mut files: Vec<PathBuf> = Vec::new();
