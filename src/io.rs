@@ -499,4 +499,86 @@ mod tests {
         assert!(r.is_err());
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
     }
+
+    /// The staged folder replaces the old one whole on commit (no old file
+    /// survives); dropped uncommitted, it leaves the old folder as it was,
+    /// and no hidden folder remains either way.
+    #[test]
+    fn a_staged_folder_replaces_whole_or_not_at_all() {
+        let dir = tempfile::tempdir().unwrap();
+        let dest = dir.path().join("a/b/out");
+        // Dropped uncommitted: the parents it created go too.
+        {
+            let s = StagedDir::beside(&dest).unwrap();
+            write_atomic(&s.path().join("x.csv"), b"1").unwrap();
+        }
+        assert!(!dir.path().join("a").exists());
+        write_atomic(&dest.join("old.csv"), b"old").unwrap();
+        {
+            let s = StagedDir::beside(&dest).unwrap();
+            write_atomic(&s.path().join("new.csv"), b"new").unwrap();
+        }
+        assert!(dest.join("old.csv").exists() && !dest.join("new.csv").exists());
+        let s = StagedDir::beside(&dest).unwrap();
+        write_atomic(&s.path().join("new.csv"), b"new").unwrap();
+        s.commit().unwrap();
+        let names: Vec<_> = std::fs::read_dir(&dest)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names, vec![std::ffi::OsString::from("new.csv")]);
+        assert_eq!(
+            std::fs::read_dir(dest.parent().unwrap()).unwrap().count(),
+            1
+        );
+    }
+
+    /// A folder holding anything ridesim does not write is never replaced.
+    #[test]
+    fn a_folder_of_other_files_is_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("notes.txt"), b"mine").unwrap();
+        let e = StagedDir::beside(dir.path()).unwrap_err().to_string();
+        assert!(e.contains("notes.txt"), "{e}");
+        assert!(StagedDir::beside(Path::new(".")).is_err());
+    }
+
+    /// Parts replace only themselves: a sibling folder stays.
+    #[test]
+    fn committed_parts_leave_other_folders_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        let dest = dir.path().join("results");
+        write_atomic(&dest.join("README.md"), b"keep").unwrap();
+        write_atomic(&dest.join("paper/old.csv"), b"old").unwrap();
+        let parts = [PathBuf::from("paper"), PathBuf::from("k/x")];
+        let s = StagedDir::beside_parts(&dest, &parts).unwrap();
+        write_atomic(&s.path().join("paper/new.csv"), b"new").unwrap();
+        write_atomic(&s.path().join("k/x/a.csv"), b"a").unwrap();
+        s.commit_parts(&parts).unwrap();
+        assert!(dest.join("README.md").exists());
+        assert!(!dest.join("paper/old.csv").exists() && dest.join("paper/new.csv").exists());
+        assert!(dest.join("k/x/a.csv").exists());
+        assert_eq!(
+            std::fs::read_dir(dir.path()).unwrap().count(),
+            1,
+            "no hidden folder left"
+        );
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_fifo_is_not_a_regular_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("f.toml");
+        let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+        // SAFETY: a valid path; mkfifo only creates the node.
+        if unsafe { libc::mkfifo(c.as_ptr(), 0o600) } != 0 {
+            eprintln!("skipped: mkfifo not permitted here");
+            return;
+        }
+        let e = ensure_regular_file(&fifo).unwrap_err().to_string();
+        assert!(e.contains("is a FIFO"), "{e}");
+        assert!(ensure_regular_file(&dir.path().join("missing.toml")).is_ok());
+        assert!(ensure_regular_file(dir.path()).is_err());
+    }
 }

@@ -219,10 +219,7 @@ fn bad_sweeps_and_lock_up_fail_without_output() {
         &["kinematics", paper, "--bump", "0:30:0"],
         &["--bump", "step 0 mm", "> 0"],
     );
-    fails(
-        &["kinematics", paper, "--bump", "30:-30:1"],
-        &["MIN <= MAX"],
-    );
+    fails(&["kinematics", paper, "--bump", "30:-30:1"], &["MIN < MAX"]);
     fails(&["kinematics", paper, "--steer", "0:nan:1"], &["finite"]);
     fails(
         &["kinematics", paper, "--bump", "-30:30"],

@@ -113,12 +113,23 @@ fn an_interrupted_run_removes_its_temporary_files_and_folders() {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    // Wait until the speed folders (with their temporary files) exist.
+    // Wait until the speed folders (with their temporary files) exist in
+    // the run's staging folder beside `out`.
+    let staged_speed = || {
+        std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .any(|p| {
+                p.file_name()
+                    .is_some_and(|n| n.to_string_lossy().starts_with(".ridesim-stage-out-"))
+                    && p.join("80kmh").exists()
+            })
+    };
     let started = std::time::Instant::now();
-    while !out.join("80kmh").exists() && started.elapsed().as_secs() < 20 {
+    while !staged_speed() && started.elapsed().as_secs() < 20 {
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
-    assert!(out.join("80kmh").exists(), "the run started writing");
+    assert!(staged_speed(), "the run started writing");
     std::thread::sleep(std::time::Duration::from_millis(200));
     // SAFETY: sending a signal to our own child process.
     unsafe {
@@ -129,4 +140,13 @@ fn an_interrupted_run_removes_its_temporary_files_and_folders() {
     assert_eq!(o.status.code(), Some(130), "{stderr}");
     assert!(stderr.contains("interrupted"), "{stderr}");
     assert!(!out.exists(), "no folder or temporary file left: {stderr}");
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(
+        left,
+        vec![std::ffi::OsString::from("s.toml")],
+        "no staging folder left"
+    );
 }

@@ -582,9 +582,12 @@ mod tests {
         assert_eq!(r.len(), 25);
         // 0.1 steps: 0, 0.1, ..., 1.0 is 11 points despite rounding.
         assert_eq!("0:1:0.1".parse::<SweepRange>().unwrap().len(), 11);
-        // A step that does not divide the span stops at or below MAX.
-        let v = "0:10:3".parse::<SweepRange>().unwrap().values();
-        assert_eq!(v, vec![0.0, 3.0, 6.0, 9.0]);
+        // A step that does not divide the span would stop short of MAX
+        // (0, 3, 6, 9 for 0:10:3): refused.
+        assert!(matches!(
+            "0:10:3".parse::<SweepRange>(),
+            Err(SweepError::Uneven { .. })
+        ));
         assert!(matches!(
             "0:1:0".parse::<SweepRange>(),
             Err(SweepError::Step { .. })
