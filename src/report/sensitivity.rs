@@ -10,7 +10,7 @@ use crate::report::chart::heatmap::HeatMap;
 use crate::report::chart::Figure;
 use crate::report::output::Output;
 use crate::report::table::{csv_number, Table};
-use crate::report::text::outln;
+use crate::report::text::{fixed, outln};
 
 /// File names of the heat maps.
 pub const EFFECT_PNG: &str = "sensitivity.png";
@@ -208,20 +208,20 @@ pub fn summary(design_name: &str, bump: &SweepRange, t: &SensitivityTable, out: 
     );
     s.push_str("nominal:");
     for (r, n) in t.responses.iter().zip(&t.nominal) {
-        s.push_str(&format!("  {} = {:.4}", r.name(), n));
+        s.push_str(&format!("  {} = {}", r.name(), fixed(*n, 4)));
     }
     s.push_str("\n\n");
     push_table(
         &mut s,
         t,
         "Effect of +1 mm, % of the nominal value (as the paper's Table 2):",
-        |i, j| t.effect_pct[i][j].map_or("n/a".to_string(), |v| format!("{v:.2}")) + mark(t, i, j),
+        |i, j| t.effect_pct[i][j].map_or("n/a".to_string(), |v| fixed(v, 2)) + mark(t, i, j),
     );
     push_table(
         &mut s,
         t,
         "Derivative per mm (deg/mm for angles):",
-        |i, j| format!("{:.5}", t.derivative_per_mm[i][j]) + mark(t, i, j),
+        |i, j| fixed(t.derivative_per_mm[i][j], 5) + mark(t, i, j),
     );
     for note in [undefined_note(t), kink_note(t)] {
         if !note.is_empty() {
