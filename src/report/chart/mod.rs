@@ -265,26 +265,92 @@ fn fitted_range(values: impl Iterator<Item = f64>, log: bool) -> Option<(f64, f6
         let pad = ((h - l) * 0.05).max(0.05);
         return Some((10f64.powf(l - pad), 10f64.powf(h + pad)));
     }
-    let span = hi - lo;
-    let pad = if span > 0.0 {
-        span * 0.05
-    } else {
-        (lo.abs() * 0.05).max(1e-3)
-    };
+    if is_degenerate(lo, hi) {
+        return Some(widened(lo, hi));
+    }
+    let pad = (hi - lo) * 0.05;
     Some((lo - pad, hi + pad))
 }
 
-/// An axis tick label: at most six decimals, trailing zeros dropped, no
-/// "-0" (tick positions like -1e-17 are round-off of 0); scientific
-/// notation for other very small or large magnitudes.
+/// Below this span (absolute, and relative to the values' magnitude) a
+/// linear axis range is a constant: round-off of one value, or one point.
+pub const MIN_SPAN: f64 = 1e-6;
+
+fn is_degenerate(lo: f64, hi: f64) -> bool {
+    let magnitude = lo.abs().max(hi.abs());
+    !(hi - lo >= MIN_SPAN * magnitude.max(1.0))
+}
+
+/// A constant's axis: 5 % of its magnitude either side, at least 1e-3
+/// (so that a constant series sits mid-height with short tick labels).
+fn widened(lo: f64, hi: f64) -> (f64, f64) {
+    let mid = 0.5 * (lo + hi);
+    let half = (mid.abs() * 0.05).max(1e-3);
+    (mid - half, mid + half)
+}
+
+/// A drawable axis range: a linear range below [`MIN_SPAN`] is widened as
+/// in [`widened`]; a log range must be positive and increasing (else a
+/// decade either side of its top).
+fn drawable_range((lo, hi): (f64, f64), log: bool) -> (f64, f64) {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return if log { (0.1, 10.0) } else { (0.0, 1.0) };
+    }
+    if log {
+        if lo > 0.0 && hi > lo * (1.0 + 1e-9) {
+            (lo, hi)
+        } else {
+            let top = if hi > 0.0 { hi } else { 1.0 };
+            (top / 10.0, top * 10.0)
+        }
+    } else if is_degenerate(lo, hi) {
+        widened(lo, hi)
+    } else {
+        (lo, hi)
+    }
+}
+
+/// The ticks of a log axis from `lo` to `hi`: labelled ones at each
+/// decade (1, 2 and 5 times a decade when fewer than two decades lie in
+/// the range), unlabelled grid lines at 2..9 times each decade.
+pub fn log_ticks(lo: f64, hi: f64) -> (Vec<f64>, Vec<f64>) {
+    let (k0, k1) = (lo.log10().floor() as i32 - 1, hi.log10().ceil() as i32 + 1);
+    let within = |v: f64| v >= lo * (1.0 - 1e-9) && v <= hi * (1.0 + 1e-9);
+    let decade = |k: i32, m: f64| format!("{m}e{k}").parse::<f64>().unwrap_or(f64::NAN);
+    let mut bold: Vec<f64> = (k0..=k1)
+        .map(|k| decade(k, 1.0))
+        .filter(|v| within(*v))
+        .collect();
+    if bold.len() < 2 {
+        bold = (k0..=k1)
+            .flat_map(|k| [1.0, 2.0, 5.0].map(|m| decade(k, m)))
+            .filter(|v| within(*v))
+            .collect();
+    }
+    let light = (k0..=k1)
+        .flat_map(|k| (1..=9).map(move |m| (k, m as f64)))
+        .map(|(k, m)| decade(k, m))
+        .filter(|v| within(*v))
+        .collect();
+    (bold, light)
+}
+
+/// An axis tick label: the value rounded to 9 significant digits (tick
+/// positions are sums of steps, e.g. 6.0000000001e-4 for 6e-4), then at
+/// most six decimals, trailing zeros dropped, no "-0" (tick positions like
+/// -1e-17 are round-off of 0); the shortest scientific notation for other
+/// very small or large magnitudes.
 pub fn tick_label(v: f64) -> String {
-    let a = v.abs();
-    if a < 1e-9 {
+    if !v.is_finite() {
+        return v.to_string();
+    }
+    if v.abs() < 1e-9 {
         return "0".to_string();
     }
+    let v: f64 = format!("{v:.8e}").parse().unwrap_or(v);
+    let a = v.abs();
     if !(1e-3..1e6).contains(&a) {
-        let s = format!("{v:e}");
-        return s;
+        return format!("{v:e}");
     }
     let s = format!("{v:.6}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
@@ -308,7 +374,8 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
             )
         })
         .unwrap_or((0.0, 1.0));
-    let mut y_range = chart
+    let x_range = drawable_range(x_range, chart.log_x);
+    let y_range = chart
         .y_range
         .or_else(|| {
             fitted_range(
@@ -320,6 +387,8 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
             )
         })
         .unwrap_or((0.0, 1.0));
+    let y_range = drawable_range(y_range, chart.log_y);
+    let mut y_range = y_range;
     let (w, h) = area.dim_in_pixel();
     if chart.equal_aspect && !chart.log_x && !chart.log_y {
         // Widen y so that one data unit is the same number of pixels on both axes.
@@ -375,19 +444,153 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
     }
     let (x0, x1) = x_range;
     let (y0, y1) = y_range;
+    // Log axes get their ticks at the decades (see [`log_ticks`]).
+    let log_x = || {
+        let (bold, light) = log_ticks(x0, x1);
+        (x0..x1)
+            .log_scale()
+            .with_key_points(bold)
+            .with_light_points(light)
+    };
+    let log_y = || {
+        let (bold, light) = log_ticks(y0, y1);
+        (y0..y1)
+            .log_scale()
+            .with_key_points(bold)
+            .with_light_points(light)
+    };
     match (chart.log_x, chart.log_y) {
         (false, false) => finish!(builder
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(|x| e(&x))?),
         (true, false) => finish!(builder
-            .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
+            .build_cartesian_2d(log_x(), y0..y1)
             .map_err(|x| e(&x))?),
         (false, true) => finish!(builder
-            .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+            .build_cartesian_2d(x0..x1, log_y())
             .map_err(|x| e(&x))?),
         (true, true) => finish!(builder
-            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+            .build_cartesian_2d(log_x(), log_y())
             .map_err(|x| e(&x))?),
+    }
+    Ok(())
+}
+
+/// The dash pattern of [`LineStyle::Dashed`]: pixels on, pixels off.
+const DASH_PX: (f64, f64) = (10.0, 6.0);
+
+/// A pixel point (f64, relative to the plotting area).
+type Px = (f64, f64);
+
+/// `a`-`b` clipped to the rectangle 0..w x 0..h (Liang-Barsky); `None`
+/// when it lies outside.
+fn clip_segment(a: Px, b: Px, w: f64, h: f64) -> Option<(Px, Px)> {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+    for (p, q) in [(-dx, a.0), (dx, w - a.0), (-dy, a.1), (dy, h - a.1)] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+        }
+    }
+    (t0 <= t1).then(|| {
+        (
+            (a.0 + t0 * dx, a.1 + t0 * dy),
+            (a.0 + t1 * dx, a.1 + t1 * dy),
+        )
+    })
+}
+
+/// The pieces of a polyline to stroke: the whole line, or its dashes.
+fn strokes(points: &[Px], dashed: bool) -> Vec<Vec<Px>> {
+    if !dashed {
+        return vec![points.to_vec()];
+    }
+    let mut out = Vec::new();
+    let mut current: Vec<Px> = Vec::new();
+    // Position within the pattern, and whether the pen is down.
+    let (mut left, mut on) = (DASH_PX.0, true);
+    for w in points.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let len = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
+        let mut t = 0.0;
+        if on && current.is_empty() {
+            current.push(a);
+        }
+        while len - t > left {
+            t += left;
+            let p = (a.0 + (b.0 - a.0) * t / len, a.1 + (b.1 - a.1) * t / len);
+            if on {
+                current.push(p);
+                out.push(std::mem::take(&mut current));
+                left = DASH_PX.1;
+            } else {
+                current.push(p);
+                left = DASH_PX.0;
+            }
+            on = !on;
+        }
+        left -= len - t;
+        if on {
+            current.push(b);
+        }
+    }
+    if current.len() >= 2 {
+        out.push(current);
+    }
+    out
+}
+
+/// Strokes a polyline of pixel points onto the plotting area (`w` x `h`
+/// pixels), clipped to it. Each segment is drawn on its own (a band of
+/// the stroke width) with round joins, so a join can never reach past its
+/// two points: plotters' thick paths are one mitred polygon, which at a
+/// deep notch (a near-reversal of direction) or at two points on the same
+/// pixel spikes far beyond the data.
+fn stroke_polyline<'a>(
+    area: &DrawingArea<BitMapBackend<'a>, Shift>,
+    points: &[Px],
+    colour: RGBColor,
+    width: u32,
+    dashed: bool,
+) -> Result<(), DrawingAreaErrorKind<<BitMapBackend<'a> as DrawingBackend>::ErrorType>> {
+    let (w, h) = area.dim_in_pixel();
+    let (w, h) = (w as f64, h as f64);
+    let half = width as f64 / 2.0;
+    let px = |p: Px| (p.0.round() as i32, p.1.round() as i32);
+    let inside = |p: Px| p.0 >= 0.0 && p.0 <= w && p.1 >= 0.0 && p.1 <= h;
+    for stroke in strokes(points, dashed) {
+        for (i, seg) in stroke.windows(2).enumerate() {
+            let Some((a, b)) = clip_segment(seg[0], seg[1], w, h) else {
+                continue;
+            };
+            let len = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
+            if width <= 1 || len < 1e-9 {
+                area.draw(&PathElement::new(vec![px(a), px(b)], colour))?;
+            } else {
+                let (nx, ny) = (-(b.1 - a.1) / len * half, (b.0 - a.0) / len * half);
+                let band = vec![
+                    px((a.0 + nx, a.1 + ny)),
+                    px((b.0 + nx, b.1 + ny)),
+                    px((b.0 - nx, b.1 - ny)),
+                    px((a.0 - nx, a.1 - ny)),
+                ];
+                area.draw(&Polygon::new(band, colour.filled()))?;
+            }
+            // A round join at the segment's far end, inside the plot.
+            if width >= 2 && i + 2 < stroke.len() && inside(seg[1]) {
+                let r = (half - 0.5).max(0.5).round() as i32;
+                area.draw(&Circle::new(px(seg[1]), r, colour.filled()))?;
+            }
+        }
     }
     Ok(())
 }
@@ -400,9 +603,10 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
+    let area = ctx.plotting_area().strip_coord_spec();
+    let base = area.get_base_pixel();
     for (i, s) in chart.series.iter().enumerate() {
         let color = PALETTE[s.color.unwrap_or(i) % PALETTE.len()];
-        let stroke = ShapeStyle::from(&color).stroke_width(s.width.max(1));
         let pts: Vec<(f64, f64)> = s
             .points
             .iter()
@@ -414,23 +618,37 @@ where
                     && (!chart.log_y || *y > 0.0)
             })
             .collect();
-        if s.style == LineStyle::LineMarkers {
-            ctx.draw_series(pts.iter().map(|p| Circle::new(*p, 3, color.filled())))?;
+        // Pixel positions, relative to the plotting area, repeats dropped.
+        let mut pixels: Vec<Px> = Vec::with_capacity(pts.len());
+        for p in &pts {
+            let (x, y) = ctx.backend_coord(p);
+            let q = ((x - base.0) as f64, (y - base.1) as f64);
+            if pixels.last() != Some(&q) {
+                pixels.push(q);
+            }
         }
-        let anno = match s.style {
-            LineStyle::Solid | LineStyle::LineMarkers => {
-                ctx.draw_series(LineSeries::new(pts.clone(), stroke))?
+        // A single point is drawn as a marker whatever the style: a line
+        // through one point would draw nothing.
+        let markers =
+            matches!(s.style, LineStyle::Markers | LineStyle::LineMarkers) || pixels.len() == 1;
+        if s.style != LineStyle::Markers && pixels.len() >= 2 {
+            let dashed = s.style == LineStyle::Dashed;
+            stroke_polyline(&area, &pixels, color, s.width.max(1), dashed)?;
+        }
+        if markers {
+            let (w, h) = area.dim_in_pixel();
+            for p in pixels
+                .iter()
+                .filter(|p| p.0 >= 0.0 && p.1 >= 0.0 && p.0 <= w as f64 && p.1 <= h as f64)
+            {
+                area.draw(&Circle::new((p.0 as i32, p.1 as i32), 3, color.filled()))?;
             }
-            LineStyle::Dashed => {
-                ctx.draw_series(DashedLineSeries::new(pts.clone(), 10, 6, stroke))?
-            }
-            LineStyle::Markers => {
-                ctx.draw_series(pts.iter().map(|p| Circle::new(*p, 3, color.filled())))?
-            }
-        };
+        }
         if !s.label.is_empty() {
             let w = s.width.max(1);
             let marker = s.style == LineStyle::Markers;
+            let dashed = s.style == LineStyle::Dashed;
+            let anno = ctx.draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?;
             anno.label(s.label.clone()).legend(move |(x, y)| {
                 let line_style = if marker {
                     ShapeStyle::from(&color).stroke_width(0)
@@ -438,8 +656,20 @@ where
                     ShapeStyle::from(&color).stroke_width(w)
                 };
                 let radius = if marker { 4 } else { 0 };
+                // The key shows the dash pattern too: two dashes and a gap.
+                let path = if dashed {
+                    vec![(0, 0), (9, 0)]
+                } else {
+                    vec![(0, 0), (22, 0)]
+                };
+                let second = if dashed {
+                    vec![(14, 0), (23, 0)]
+                } else {
+                    vec![(0, 0), (22, 0)]
+                };
                 EmptyElement::at((x, y))
-                    + PathElement::new(vec![(0, 0), (22, 0)], line_style)
+                    + PathElement::new(path, line_style)
+                    + PathElement::new(second, line_style)
                     + Circle::new((11, 0), radius, color.filled())
             });
         }
@@ -571,8 +801,141 @@ mod tests {
     }
 
     #[test]
+    fn tick_labels_are_rounded_before_formatting() {
+        // Tick positions are sums of steps: 3 x 2e-4 is 6.000000000000001e-4
+        // in binary, which printed as "6.000000000000001e-4".
+        assert_eq!(tick_label(3.0 * 2e-4), "6e-4");
+        assert_eq!(tick_label(6.0000000001e-4), "6e-4");
+        assert_eq!(tick_label(0.1 + 0.2), "0.3");
+        assert_eq!(tick_label(-2.9999999999), "-3");
+        assert_eq!(tick_label(1.0e7 + 1e-3), "1e7");
+        assert_eq!(tick_label(12.5), "12.5");
+    }
+
+    #[test]
+    fn degenerate_ranges_get_a_minimum_span() {
+        // One point, or a constant up to round-off: the axis is 5 % of the
+        // value either side (at least 1e-3), not a span of 1e-16.
+        assert_eq!(
+            fitted_range([0.375].into_iter(), false),
+            Some(widened(0.375, 0.375))
+        );
+        let (lo, hi) = fitted_range([6e-4, 6e-4 + 1e-16].into_iter(), false).unwrap();
+        assert!((lo - (6e-4 - 1e-3)).abs() < 1e-12 && (hi - (6e-4 + 1e-3)).abs() < 1e-12);
+        let (lo, hi) = fitted_range([-30.0].into_iter(), false).unwrap();
+        assert!((lo + 31.5).abs() < 1e-12 && (hi + 28.5).abs() < 1e-12);
+        // A fixed range that collapsed (e.g. 0 .. 1.1 x 0) is widened too,
+        // and a log range must be positive and increasing.
+        assert_eq!(drawable_range((0.0, 0.0), false), (-1e-3, 1e-3));
+        assert_eq!(drawable_range((5.0, 5.0), true), (0.5, 50.0));
+        assert_eq!(drawable_range((0.2, 3.0), false), (0.2, 3.0));
+        // A real, small variation keeps its range.
+        assert_eq!(
+            fitted_range([0.0, 0.01].into_iter(), false),
+            Some((-0.0005, 0.0105))
+        );
+    }
+
+    #[test]
+    fn log_axes_label_each_decade_once() {
+        let (bold, light) = log_ticks(0.1, 30.0);
+        assert_eq!(bold, [0.1, 1.0, 10.0]);
+        assert_eq!(light.len(), 9 + 9 + 3, "0.1..0.9, 1..9, 10, 20, 30");
+        let labels: Vec<String> = bold.iter().map(|v| tick_label(*v)).collect();
+        assert_eq!(labels, ["0.1", "1", "10"]);
+        assert_eq!(log_ticks(0.05, 1200.0).0, [0.1, 1.0, 10.0, 100.0, 1000.0]);
+        // Less than two decades: 1, 2 and 5 times the decade.
+        assert_eq!(log_ticks(0.15, 0.9).0, [0.2, 0.5]);
+    }
+
+    #[test]
+    fn a_one_point_series_is_drawn_as_a_marker() {
+        let chart = LineChart::new("one point", "x (mm)", "y (deg)")
+            .with_series(Series::new("p", vec![(-30.0, 0.375)]));
+        let img = draw_and_decode(&chart);
+        let dots = pixels_of(&img, PALETTE[0]);
+        // The legend key (22 x 2 px) and a marker of radius 3 (about 29 px).
+        assert!(dots.len() > 44 + 20, "{} pixels", dots.len());
+        // The marker sits mid-plot: the axis is centred on the point.
+        // (the legend is in the upper right corner, the marker mid-width).
+        let rows: Vec<u32> = dots
+            .iter()
+            .filter(|p| p.0 > 400 && p.0 < 700)
+            .map(|p| p.1)
+            .collect();
+        assert!(!rows.is_empty(), "no marker mid-width");
+        let mid = median(rows) as f64;
+        let plot_mid = 12.0 + 30.0 + (CHART_SIZE.1 as f64 - 24.0 - 30.0 - 66.0) / 2.0;
+        assert!(
+            (mid - plot_mid).abs() < 25.0,
+            "marker at row {mid}, plot mid {plot_mid}"
+        );
+    }
+
+    #[test]
     fn log_axis_range_ignores_non_positive() {
         let r = fitted_range([0.0, -1.0, 1.0, 100.0].into_iter(), true).unwrap();
         assert!(r.0 > 0.0 && r.0 < 1.0 && r.1 > 100.0);
+    }
+}
+
+#[cfg(test)]
+mod raster_tests {
+    use super::*;
+
+    fn draw(chart: &LineChart) -> image::RgbImage {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("chart.png");
+        write_line_chart(chart, &path).unwrap();
+        image::open(&path).unwrap().to_rgb8()
+    }
+
+    /// The topmost and bottommost rows holding a pixel of `colour`.
+    fn rows_of(img: &image::RgbImage, colour: RGBColor) -> Option<(u32, u32)> {
+        img.enumerate_pixels()
+            .filter(|(_, _, p)| p.0 == [colour.0, colour.1, colour.2])
+            .fold(None, |acc, (_, y, _)| match acc {
+                None => Some((y, y)),
+                Some((a, b)) => Some((a.min(y), b.max(y))),
+            })
+    }
+
+    /// A gain with deep notches every 2.9 Hz, sampled at 0.1 Hz as the
+    /// Welch estimate is: the notch bins fall to 1e-3 of the peaks.
+    fn notched() -> Vec<(f64, f64)> {
+        (1..=300)
+            .map(|i| {
+                let f = i as f64 * 0.1;
+                (
+                    f,
+                    100.0 * (std::f64::consts::PI * f / 2.9).sin().abs() + 0.1,
+                )
+            })
+            .collect()
+    }
+
+    #[test]
+    fn thick_lines_never_rise_above_the_data_at_deep_notches() {
+        let pts = notched();
+        let top = pts.iter().map(|p| p.1).fold(0.0, f64::max);
+        for (log, width) in [(true, 2), (true, 3), (false, 2)] {
+            let mut chart = LineChart::new("", "f (Hz)", "gain (-)");
+            chart.log_x = log;
+            chart.log_y = log;
+            chart.x_range = Some((0.1, 30.0));
+            chart.y_range = Some((0.05, 1000.0));
+            let mut flat = chart.clone();
+            chart.series.push(Series::new("", pts.clone()).width(width));
+            flat.series
+                .push(Series::new("", vec![(0.1, top), (30.0, top)]).width(1));
+            let (data_top, _) = rows_of(&draw(&chart), PALETTE[0]).unwrap();
+            let (max_row, _) = rows_of(&draw(&flat), PALETTE[0]).unwrap();
+            // A stroke may reach half its width above the largest value.
+            assert!(
+                data_top + width / 2 + 1 >= max_row,
+                "log {log}, width {width}: line drawn up to row {data_top}, \
+                 the data's maximum is at row {max_row}"
+            );
+        }
     }
 }
