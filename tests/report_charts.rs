@@ -16,8 +16,11 @@ use ridesim::optimize::suspension::optimize_design;
 use ridesim::progress::NoProgress;
 use ridesim::report::chart::{Figure, LegendPosition, LineChart, LineStyle, Series};
 use ridesim::report::output::find;
-use ridesim::report::ride::charts::{frf_chart, speed_report_charts, time_chart, FrfKind};
-use ridesim::report::ride::MAX_OVERLAID_SPEEDS;
+use ridesim::report::ride::charts::{
+    coherence_chart, frf_cells, frf_chart, scenario_title, speed_report_charts, time_chart,
+    time_charts, FrfKind,
+};
+use ridesim::report::ride::{FRF_HEIGHTS, MAX_ONE_COLUMN_SPEEDS};
 use ridesim::simulate::run::NoHistory;
 use ridesim::simulate::{run_speed, RideSetup, SpeedResult};
 use ridesim::vehicle::Channel;
@@ -226,8 +229,9 @@ fn linkage_views_draw_each_pose_at_equal_scale() {
     );
     assert_eq!(side.x_label, "x (mm, rearward)");
     // Per pose: two arms, upright, tie rod, spin axis, wheel, spring, and
-    // the contact point; the pose's label on its first series only.
-    assert_eq!(front.series.len(), 2 * 8);
+    // the contact point; the pose's label on its first series only; then
+    // the ground line.
+    assert_eq!(front.series.len(), 2 * 8 + 1);
     let named: Vec<&str> = labels(front)
         .into_iter()
         .filter(|l| !l.is_empty())
@@ -250,9 +254,38 @@ fn linkage_views_draw_each_pose_at_equal_scale() {
         1e-6
     ));
     // The second pose is dashed, in its own colour.
-    assert!(front.series[8..]
+    assert!(front.series[8..16]
         .iter()
         .all(|s| s.color == Some(1) && s.style != LineStyle::Solid));
+    // The ground: a grey line through the design's contact point, across
+    // the view; the members named on the design pose (the spindle, a stub
+    // inside the wheel, is not).
+    let k = poses[0].1.contact_point;
+    for view in [front, side] {
+        let ground = view.series.last().unwrap();
+        let xr = view.x_range.unwrap();
+        assert_eq!(ground.points, [(xr.0, k.z), (xr.1, k.z)]);
+        assert_eq!(ground.color, Some(7));
+        let notes: Vec<&str> = view.notes.iter().map(|n| n.text.as_str()).collect();
+        assert_eq!(
+            notes,
+            [
+                "lower arm",
+                "upper arm",
+                "upright",
+                "tie rod",
+                "wheel",
+                "spring",
+                "ground (design ride height)"
+            ]
+        );
+    }
+    // The tie rod's name sits at its middle (front view: y, z).
+    use ridesim::kinematics::Hardpoint;
+    let design = &poses[0].1;
+    let mid = (design[Hardpoint::TieRodInner] + design[Hardpoint::TieRodOuter]) / 2.0;
+    let tie = &front.notes[3];
+    assert!(close(tie.x, mid.y, 1e-9) && close(tie.y, mid.z, 1e-9));
     // Equal scale: the ranges have the plot area's aspect ratio (the panel
     // less 110 px each way) and hold every point.
     for view in [front, side] {
@@ -260,9 +293,29 @@ fn linkage_views_draw_each_pose_at_equal_scale() {
         let (xr, yr) = (view.x_range.unwrap(), view.y_range.unwrap());
         let ratio = (LINKAGE_PANEL_PX.0 as f64 - 110.0) / (LINKAGE_PANEL_PX.1 as f64 - 110.0);
         assert!(close((xr.1 - xr.0) / (yr.1 - yr.0), ratio, 1e-9));
-        let (x0, x1, y0, y1) = extent(view);
+        let mut drawing = view.clone();
+        drawing.series.pop(); // the ground spans the view
+        let (x0, x1, y0, y1) = extent(&drawing);
         assert!(xr.0 < x0 && x1 < xr.1 && yr.0 < y0 && y1 < yr.1);
     }
+}
+
+#[test]
+fn linkage_poses_are_captioned_by_the_sign_of_their_travel() {
+    use ridesim::report::kinematics::{pose_label, pose_travels};
+    // CONVENTIONS: + travel is bump (the wheel up towards the body).
+    assert_eq!(pose_label(30.0), "bump +30 mm");
+    assert_eq!(pose_label(-30.0), "rebound -30 mm");
+    assert_eq!(pose_label(0.0), "design (0 mm)");
+    assert_eq!(
+        pose_travels(&SweepRange::paper_bump().values()),
+        [30.0, -30.0]
+    );
+    // A sweep wholly in bump has no rebound pose (it was captioned
+    // "full rebound (10 mm)" for its +10 mm end).
+    assert_eq!(pose_travels(&[10.0, 30.0, 50.0]), [50.0]);
+    assert_eq!(pose_travels(&[-50.0, -10.0]), [-10.0, -50.0][1..]);
+    assert!(pose_travels(&[0.0]).is_empty());
 }
 
 #[test]
@@ -353,28 +406,52 @@ fn ride_charts_show_each_speed_with_its_delay_gains_and_comfort_bands() {
     let (setup, results) = short_run("[40.0, 80.0]");
     let all: Vec<&SpeedResult> = results.iter().collect();
 
-    // Time history (Figure 6): the first 10 s, one series per speed,
-    // labelled with tau = (a + b) / v.
-    let time = time_chart(&setup, &all);
+    // Time history (Figure 6): one panel per speed, the first 10 s,
+    // labelled with tau = (a + b) / v and the run's rms (the summary's).
+    let times = time_charts(&setup, &all);
+    assert_eq!(times.len(), 2);
+    let time = &times[0];
     assert_eq!(time.x_label, "time (s)");
     assert_eq!(time.y_label, "body acceleration (m/s²)");
     assert_eq!(time.x_range, Some((0.0, 10.0)));
+    for (c, r) in times.iter().zip(&results) {
+        let rms = r.output_rms_of(Channel::BodyAccel).unwrap();
+        let tau = 2.5 / (r.speed_kmh / 3.6);
+        assert_eq!(
+            labels(c),
+            [format!(
+                "{} km/h (tau = {tau:.4} s), rms {rms:.3} m/s²",
+                r.speed_kmh
+            )]
+        );
+        assert_eq!(c.series[0].points, r.body_accel_window);
+    }
     assert_eq!(
-        labels(&time),
-        ["40 km/h (tau = 0.2250 s)", "80 km/h (tau = 0.1125 s)"]
+        labels(&times[0])[0].split(", rms").next(),
+        Some("40 km/h (tau = 0.2250 s)")
     );
-    assert_eq!(time.series[1].points, results[1].body_accel_window);
     let last_t = time.series[0].points.last().unwrap().0;
     assert!(last_t <= 10.0 && last_t > 9.9, "{last_t}");
+    // One y range for every speed, symmetric about 0, holding both.
+    let shared = times[0].y_range.unwrap();
+    assert_eq!(times[1].y_range, Some(shared));
+    assert_eq!(shared.0, -shared.1);
+    for c in &times {
+        let (_, _, lo, hi) = extent(c);
+        assert!(shared.0 < lo && hi < shared.1, "{shared:?} vs {lo}..{hi}");
+    }
+    assert_eq!(time_chart(&setup, &results[0]).series, times[0].series);
 
     // FRF (Figures 7-8): log axes from the decade below the second Welch
     // bin (2 / 10 s = 0.2 Hz) to max_frequency_hz.
-    let frf = frf_chart(&setup, &all[..1], FrfKind::BodyAccel);
+    let frf = frf_chart(&setup, &results[0], FrfKind::BodyAccel);
     assert!(frf.log_x && frf.log_y);
     assert_eq!(frf.x_label, "frequency (Hz)");
     assert_eq!(frf.y_label, "gain |z'' / q_f| (1/s²)");
     assert_eq!(frf.x_range, Some((0.1, 30.0)));
+    // The estimate / analytic key is in the legend, not only the title.
     assert_eq!(labels(&frf), ["Welch H1 estimate", "analytic (with delay)"]);
+    assert_eq!(frf.series[0].style, LineStyle::Solid);
     assert_eq!(frf.series[1].style, LineStyle::Dashed);
     let analytic = &frf.series[1].points;
     assert!(close(analytic[0].0, 0.2, 1e-9), "{:?}", analytic[0]);
@@ -391,16 +468,43 @@ fn ride_charts_show_each_speed_with_its_delay_gains_and_comfort_bands() {
         .map(|r| (r.frequency_hz, r.body_accel_gain))
         .collect();
     assert_eq!(frf.series[0].points, estimate);
-    // Overlaid speeds: a solid and a dashed curve per speed, in its colour.
-    let both = frf_chart(&setup, &all, FrfKind::Travel);
-    assert_eq!(labels(&both), ["40 km/h", "", "80 km/h", ""]);
-    assert_eq!(both.series[3].color, Some(1));
-    assert_eq!(both.y_label, "gain |travel / q_f| (m/m)");
+    // Per speed its FRF over its coherence; the FRFs on one y range, so
+    // the 40 km/h curve is not hidden under the 80 km/h one.
+    let cells = frf_cells(&setup, &all, FrfKind::Travel);
+    assert_eq!(cells.len(), 2 * FRF_HEIGHTS.len());
+    assert_eq!(cells[0].y_label, "gain |travel / q_f| (m/m)");
+    assert!(cells[0].title.contains("40 km/h") && cells[2].title.contains("80 km/h"));
+    assert_eq!(cells[0].y_range, cells[2].y_range);
+    for c in [&cells[0], &cells[2]] {
+        let (lo, hi) = c.y_range.unwrap();
+        let (_, _, dlo, dhi) = extent(c);
+        assert!(lo < dlo && dhi < hi);
+    }
+    // Coherence: 0..1 on the FRF's frequency axis, from the FRF rows.
+    let coh = &cells[1];
+    assert_eq!(coh.y_label, "coherence (-)");
+    assert!(coh.log_x && !coh.log_y);
+    assert_eq!(coh.x_range, frf.x_range);
+    let (c0, c1) = coh.y_range.unwrap();
+    assert!(c0 == 0.0 && (1.0..1.1).contains(&c1));
+    let travel_coherence: Vec<(f64, f64)> = results[0]
+        .frf
+        .iter()
+        .filter(|r| r.frequency_hz >= 0.2 * 0.999)
+        .map(|r| (r.frequency_hz, r.travel_front_coherence))
+        .collect();
+    assert_eq!(coh.series[0].points, travel_coherence);
+    assert!(travel_coherence
+        .iter()
+        .all(|p| (0.0..=1.0 + 1e-9).contains(&p.1)));
+    let body_coh = coherence_chart(&setup, &results[1], FrfKind::BodyAccel);
+    assert_eq!(body_coh.series[0].points[0].1, results[1].frf[1].coherence);
 
     // The comfort report against speed: accelerations with the ISO 2631-1
     // bands up to the first above the data, travels in mm, tyre loads.
     let charts = speed_report_charts(&setup, &all);
     assert_eq!(charts.len(), 3);
+    assert_eq!(scenario_title(&setup), "short", "no design coupled");
     let accel = &charts[0];
     assert_eq!(
         accel.title,
@@ -460,10 +564,11 @@ fn ride_charts_show_each_speed_with_its_delay_gains_and_comfort_bands() {
 
 #[test]
 fn many_speeds_get_a_panel_each_on_one_y_range() {
+    use ridesim::report::chart::Stacked;
     use ridesim::report::ride::outputs;
     let (setup, results) = short_run("[20.0, 40.0, 60.0, 80.0, 100.0]");
     let all: Vec<&SpeedResult> = results.iter().collect();
-    assert!(all.len() > MAX_OVERLAID_SPEEDS);
+    assert!(all.len() > MAX_ONE_COLUMN_SPEEDS);
     let out = outputs(&setup, &all);
     let names: Vec<String> = out.iter().map(|o| o.name.display().to_string()).collect();
     assert_eq!(names.len(), 5 * 4 + 3 + 2);
@@ -477,18 +582,46 @@ fn many_speeds_get_a_panel_each_on_one_y_range() {
         ]
     );
     assert_eq!(names[names.len() - 2..], ["comfort.png", "summary.csv"]);
-    let Some(Figure::Panels(p)) = find(&out, "frf_body_accel.png").unwrap().as_figure() else {
-        panic!("panels expected");
+    let stacked = |name: &str| -> Stacked {
+        match find(&out, name).unwrap().as_figure() {
+            Some(Figure::Stacked(s)) => s.clone(),
+            _ => panic!("{name}: stacked panels expected"),
+        }
     };
-    assert_eq!(p.charts.len(), 5);
-    assert_eq!((p.columns, p.size_px), (3, (3 * 800, 2 * 520)));
+    // Five speeds: a grid of three columns of FRF-over-coherence cells.
+    let p = stacked("frf_body_accel.png");
+    assert_eq!(p.charts.len(), 5 * 2);
+    assert_eq!(p.heights, FRF_HEIGHTS);
+    assert_eq!(p.columns, 3);
     let shared = p.charts[0].y_range.unwrap();
-    assert!(p.charts.iter().all(|c| c.y_range == Some(shared)));
+    let frfs: Vec<&LineChart> = p.charts.iter().step_by(2).collect();
+    assert!(frfs.iter().all(|c| c.y_range == Some(shared)));
     // The shared range holds every speed's plotted gains.
-    for c in &p.charts {
+    for c in &frfs {
         let (_, _, lo, hi) = extent(c);
         assert!(shared.0 < lo && hi < shared.1, "{shared:?} vs {lo}..{hi}");
     }
+    assert!(p
+        .charts
+        .iter()
+        .skip(1)
+        .step_by(2)
+        .all(|c| c.y_label == "coherence (-)"));
+    // Each speed's own FRF figure has the same y range as in the grid.
+    let own = stacked("40kmh/frf_body_accel.png");
+    assert_eq!((own.charts.len(), own.columns), (2, 1));
+    assert_eq!(own.charts[0].y_range, Some(shared));
+    assert_eq!(own.charts[0].series, p.charts[2].series);
+    // The time histories: one panel per speed on one range, each speed's
+    // own body_accel.png on that range too.
+    let time = stacked("body_accel.png");
+    assert_eq!(time.charts.len(), 5);
+    let t_range = time.charts[0].y_range;
+    assert!(time.charts.iter().all(|c| c.y_range == t_range));
+    let Some(Figure::Chart(t40)) = find(&out, "40kmh/body_accel.png").unwrap().as_figure() else {
+        panic!("one chart expected");
+    };
+    assert_eq!(t40.y_range, t_range);
     let summary = find(&out, "summary.csv").unwrap().as_table().unwrap();
     assert_eq!(summary.rows.len(), 5);
     assert_eq!(
@@ -634,4 +767,114 @@ fn convergence_and_pareto_charts_show_the_run() {
     assert!(text.contains(&format!(
         "summary objective (weighted mean): {summary_objective:.4}"
     )));
+}
+
+#[test]
+fn ride_titles_name_the_coupled_design() {
+    // paper-coil couples the front axle to a design: every ride chart says
+    // which (the study runs it once per design).
+    let path = manifest().join("scenarios/paper-coil.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let coil = parse_scenario(&text, &path).unwrap();
+    let name = &coil.front_design.as_ref().unwrap().design_name;
+    let expected = format!("paper-coil (front design {name})");
+    assert_eq!(scenario_title(&coil), expected);
+    let (_, results) = short_run("[40.0, 80.0]");
+    let all: Vec<&SpeedResult> = results.iter().collect();
+    let mut titles: Vec<String> = speed_report_charts(&coil, &all)
+        .into_iter()
+        .map(|c| c.title)
+        .collect();
+    titles.extend(time_charts(&coil, &all).into_iter().map(|c| c.title));
+    for kind in [FrfKind::BodyAccel, FrfKind::Travel] {
+        titles.extend(frf_cells(&coil, &all, kind).into_iter().map(|c| c.title));
+    }
+    assert_eq!(titles.len(), 3 + 2 + 2 * 4);
+    for t in &titles {
+        assert!(t.starts_with(&expected), "{t}");
+    }
+}
+
+#[test]
+fn design_comparison_shows_changes_from_the_reference() {
+    use ridesim::report::ride::ScenarioOutcome;
+    use ridesim::report::study::{design_comparison_figure, design_delta_table};
+    let (_, results) = short_run("[40.0, 80.0]");
+    // The second design: the same run with every measure 10 % higher, the
+    // third 5 % lower; the changes must read +10 % and -5 %.
+    let scaled = |k: f64| -> Vec<SpeedResult> {
+        results
+            .iter()
+            .map(|r| {
+                let mut r = r.clone();
+                r.wk_rms_m_s2 = r.wk_rms_m_s2.map(|v| v * k);
+                r.tyre_load_ratio.iter_mut().for_each(|v| *v *= k);
+                r.output_rms.iter_mut().for_each(|v| *v *= k);
+                r
+            })
+            .collect()
+    };
+    let outcome = |speeds: Vec<SpeedResult>| ScenarioOutcome {
+        out_dir: PathBuf::new(),
+        speeds,
+        files: Vec::new(),
+    };
+    let (a, b, c) = (
+        outcome(results.clone()),
+        outcome(scaled(1.1)),
+        outcome(scaled(0.95)),
+    );
+    let runs = vec![
+        ("ref".to_string(), &a),
+        ("up".to_string(), &b),
+        ("down".to_string(), &c),
+    ];
+    let t = design_delta_table(&runs);
+    assert_eq!(
+        t.header,
+        [
+            "design",
+            "reference_design",
+            "speed_kmh",
+            "rms_body_accel_change_pct",
+            "wk_rms_body_accel_change_pct",
+            "rms_travel_front_change_pct",
+            "rms_tyre_load_over_static_front_change_pct"
+        ]
+    );
+    assert_eq!(t.rows.len(), 3 * 2);
+    for (row, pct) in t.rows.iter().zip([0.0, 0.0, 10.0, 10.0, -5.0, -5.0]) {
+        assert_eq!(row[1], "ref");
+        for v in &row[3..] {
+            let v: f64 = v.parse().unwrap();
+            assert!(close(v, pct, 1e-9), "{row:?}");
+        }
+    }
+    let fig = design_comparison_figure(&runs);
+    assert_eq!(fig.charts.len(), 3);
+    let wk = &fig.charts[0];
+    assert_eq!(wk.y_label, "change from the reference (%)");
+    assert!(wk.title.ends_with("change from ref"), "{}", wk.title);
+    assert_eq!(wk.x_ticks, Some(vec![40.0, 80.0]));
+    // The reference: its zero line, its absolute values in the legend.
+    let reference = &wk.series[0];
+    assert!(reference.points.iter().all(|p| p.1 == 0.0));
+    let v40 = results[0].wk_rms_m_s2.unwrap();
+    assert!(
+        reference
+            .label
+            .starts_with(&format!("ref (reference, m/s²): {v40:.3} at 40 km/h, ")),
+        "{}",
+        reference.label
+    );
+    // The others as bars, in %.
+    assert_eq!(labels(wk)[1..], ["up", "down"]);
+    for (s, pct) in wk.series[1..].iter().zip([10.0, -5.0]) {
+        assert_eq!(s.style, LineStyle::Bars);
+        assert_eq!(s.points.len(), 2);
+        assert!(s.points.iter().all(|p| close(p.1, pct, 1e-9)));
+    }
+    assert_eq!(wk.series[1].points[1].0, 80.0);
+    let (lo, hi) = wk.y_range.unwrap();
+    assert!(lo < -5.0 && hi > 10.0);
 }

@@ -13,7 +13,8 @@ use ridesim::config::design::load_design;
 use ridesim::kinematics::{Axle, BumpSweep, Design, Linkage, SweepRange};
 use ridesim::progress::Progress;
 use ridesim::report::kinematics::{
-    comparison_outputs, comparison_summary, outputs, summary, Compared, DesignKinematics,
+    comparison_outputs, comparison_summary, outputs, pose_label, pose_travels, summary, Compared,
+    DesignKinematics,
 };
 use ridesim::report::output::write_outputs;
 
@@ -122,15 +123,10 @@ pub fn run_loaded(design: &Design, args: &KinematicsArgs) -> anyhow::Result<()> 
             .with_context(|| format!("{file}: pose at travel {t} mm"))?;
         Ok(linkage.pose(&s))
     };
-    let (t_min, t_max) = (
-        args.bump.values()[0],
-        *args.bump.values().last().unwrap_or(&args.bump.max_mm),
-    );
-    let poses = [
-        ("design".to_string(), linkage.pose(&linkage.design_state())),
-        (format!("full bump ({t_max} mm)"), pose_at(t_max)?),
-        (format!("full rebound ({t_min} mm)"), pose_at(t_min)?),
-    ];
+    let mut poses = vec![("design".to_string(), linkage.pose(&linkage.design_state()))];
+    for t in pose_travels(&args.bump.values()) {
+        poses.push((pose_label(t), pose_at(t)?));
+    }
     let out = args
         .out
         .clone()

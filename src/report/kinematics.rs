@@ -196,6 +196,34 @@ pub fn steer_figure(name: &str, steer: &SteerSweep) -> Panels {
     }
 }
 
+/// The caption of a pose at `travel_mm` of wheel travel (+ is bump, see
+/// CONVENTIONS): "design (0 mm)", "bump +30 mm", "rebound -30 mm".
+pub fn pose_label(travel_mm: f64) -> String {
+    if travel_mm > 0.0 {
+        format!("bump +{travel_mm} mm")
+    } else if travel_mm < 0.0 {
+        format!("rebound {travel_mm} mm")
+    } else {
+        "design (0 mm)".to_string()
+    }
+}
+
+/// The travels drawn besides the design pose in linkage.png: the sweep's
+/// largest bump and its largest rebound, each when the sweep reaches it
+/// (a sweep of 10..50 mm has no rebound pose), in that order.
+pub fn pose_travels(sweep: &[f64]) -> Vec<f64> {
+    let max = sweep.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let min = sweep.iter().copied().fold(f64::INFINITY, f64::min);
+    let mut out = Vec::new();
+    if max > 0.0 {
+        out.push(max);
+    }
+    if min < 0.0 {
+        out.push(min);
+    }
+    out
+}
+
 /// linkage.png: the front and side views of `poses`, side by side.
 pub fn linkage_figure(
     name: &str,

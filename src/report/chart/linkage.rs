@@ -6,7 +6,10 @@
 
 use nalgebra::Vector3;
 
-use super::{LegendPosition, LineChart, LineStyle, Series};
+use super::{LegendPosition, LineChart, LineStyle, Note, Series};
+
+/// Palette index of the ground line (grey).
+pub const GROUND_COLOUR: usize = 7;
 use crate::kinematics::{Hardpoint, Hardpoints, Pose};
 
 type V3 = Vector3<f64>;
@@ -25,23 +28,54 @@ fn wheel_outline(h: &V3, s: &V3, r: f64) -> Vec<V3> {
         .collect()
 }
 
-/// The segments of one pose: arms, upright, tie rod, spin axis, spring
-/// and the wheel outline.
-fn segments(hp: &Hardpoints, p: &Pose, radius: f64) -> Vec<Vec<V3>> {
+/// The members of a pose, drawn one by one, with their names.
+pub const MEMBERS: [&str; 7] = [
+    "lower arm",
+    "upper arm",
+    "upright",
+    "tie rod",
+    "spindle",
+    "wheel",
+    "spring",
+];
+
+/// The segments of one pose, each with its member's name (see
+/// [`MEMBERS`]): arms, upright, tie rod, spin axis, wheel outline and
+/// spring (when the design has one).
+fn segments(hp: &Hardpoints, p: &Pose, radius: f64) -> Vec<(&'static str, Vec<V3>)> {
     use Hardpoint::*;
     let (b, e, g) = (p[LowerBallJoint], p[UpperBallJoint], p[TieRodOuter]);
     let mut out = vec![
-        vec![hp[LowerFrontPivot], b, hp[LowerRearPivot]],
-        vec![hp[UpperFrontPivot], e, hp[UpperRearPivot]],
-        vec![b, e, g, b],
-        vec![p[TieRodInner], g],
-        vec![p[SpindlePoint], p[WheelCenter]],
-        wheel_outline(&p[WheelCenter], &p.spin_axis, radius),
+        (MEMBERS[0], vec![hp[LowerFrontPivot], b, hp[LowerRearPivot]]),
+        (MEMBERS[1], vec![hp[UpperFrontPivot], e, hp[UpperRearPivot]]),
+        (MEMBERS[2], vec![b, e, g, b]),
+        (MEMBERS[3], vec![p[TieRodInner], g]),
+        (MEMBERS[4], vec![p[SpindlePoint], p[WheelCenter]]),
+        (
+            MEMBERS[5],
+            wheel_outline(&p[WheelCenter], &p.spin_axis, radius),
+        ),
     ];
     if let (Some(l), Some(u)) = (p.points.get(SpringLower), hp.get(SpringUpper)) {
-        out.push(vec![*l, *u]);
+        out.push((MEMBERS[6], vec![*l, *u]));
     }
     out
+}
+
+/// Where a member's name goes: the middle of a link, the middle of an
+/// arm's inner pivots and its ball joint, the wheel's top.
+fn note_anchor(name: &str, seg: &[V3]) -> V3 {
+    match seg.len() {
+        3 if name.ends_with("arm") => (seg[0] + seg[2]) * 0.25 + seg[1] * 0.5,
+        n if n > 8 => seg
+            .iter()
+            .copied()
+            .fold(seg[0], |a, p| if p.z > a.z { p } else { a }),
+        _ => {
+            let sum = seg.iter().fold(V3::zeros(), |a, p| a + p);
+            sum / seg.len() as f64
+        }
+    }
 }
 
 /// Axis ranges around all points of `chart` with the same mm per pixel on
@@ -98,7 +132,7 @@ pub fn linkage_views(
         } else {
             LineStyle::Dashed
         };
-        for (i, seg) in segments(hp, pose, radius_mm).iter().enumerate() {
+        for (i, (member, seg)) in segments(hp, pose, radius_mm).iter().enumerate() {
             let name = if i == 0 {
                 label.to_string()
             } else {
@@ -114,6 +148,22 @@ pub fn linkage_views(
                     .color(n)
                     .style(style),
             );
+            // The members are named on the first pose (the design), except
+            // the spindle (a short stub inside the wheel).
+            if n == 0 && *member != "spindle" {
+                let a = note_anchor(member, seg);
+                let text = member.to_string();
+                front.notes.push(Note {
+                    x: a.y,
+                    y: a.z,
+                    text: text.clone(),
+                });
+                side.notes.push(Note {
+                    x: a.x,
+                    y: a.z,
+                    text,
+                });
+            }
         }
         // The contact point.
         let k = pose.contact_point;
@@ -132,6 +182,26 @@ pub fn linkage_views(
         equal_scale_ranges(chart, panel_px);
         chart.equal_aspect = true;
         chart.legend = LegendPosition::UpperLeft;
+    }
+    // The ground: a line through the design pose's contact point, across
+    // the view (drawn after the ranges are fitted, so it does not widen
+    // them).
+    if let Some((_, design)) = poses.first() {
+        let k = design.contact_point;
+        for chart in [&mut front, &mut side] {
+            if let Some((x0, x1)) = chart.x_range {
+                chart.series.push(
+                    Series::new("", vec![(x0, k.z), (x1, k.z)])
+                        .color(GROUND_COLOUR)
+                        .width(2),
+                );
+                chart.notes.push(Note {
+                    x: x0 + 0.02 * (x1 - x0),
+                    y: k.z,
+                    text: "ground (design ride height)".into(),
+                });
+            }
+        }
     }
     [front, side]
 }

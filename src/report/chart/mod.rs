@@ -68,10 +68,14 @@ pub enum LineStyle {
     Markers,
     /// A line with a marker at each point.
     LineMarkers,
+    /// A bar from 0 to each point's y. The bar series of a chart are
+    /// grouped: at each x, side by side in series order, together 80 % of
+    /// the smallest spacing of their x values.
+    Bars,
 }
 
 /// One curve of a chart.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Series {
     pub label: String,
     pub points: Vec<(f64, f64)>,
@@ -134,6 +138,20 @@ pub struct LineChart {
     pub legend: LegendPosition,
     /// Keep x and y at the same scale (for drawings of geometry).
     pub equal_aspect: bool,
+    /// Text written into the plot at data positions (x, y): names of the
+    /// parts of a drawing.
+    pub notes: Vec<Note>,
+    /// Labelled ticks on a linear x axis (e.g. at each speed of a bar
+    /// chart); `None` = chosen by the axis.
+    pub x_ticks: Option<Vec<f64>>,
+}
+
+/// A text in the plot, its top left corner at data position (x, y).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Note {
+    pub x: f64,
+    pub y: f64,
+    pub text: String,
 }
 
 impl LineChart {
@@ -153,6 +171,8 @@ impl LineChart {
             y_range: None,
             legend: LegendPosition::UpperRight,
             equal_aspect: false,
+            notes: Vec::new(),
+            x_ticks: None,
         }
     }
 
@@ -174,12 +194,27 @@ pub struct Panels {
     pub size_px: (u32, u32),
 }
 
+/// Cells of stacked charts in a grid of `columns` columns, drawn into one
+/// image of `size_px` pixels: e.g. per speed an FRF with its coherence
+/// under it.
+#[derive(Debug, Clone)]
+pub struct Stacked {
+    /// Cell by cell, each cell's charts top to bottom: cell `k` is
+    /// `charts[k * heights.len()..(k + 1) * heights.len()]`.
+    pub charts: Vec<LineChart>,
+    /// The relative heights of the charts of a cell.
+    pub heights: Vec<u32>,
+    pub columns: usize,
+    pub size_px: (u32, u32),
+}
+
 /// Everything that becomes one PNG.
 #[derive(Debug, Clone)]
 pub enum Figure {
     /// One chart of [`CHART_SIZE`].
     Chart(LineChart),
     Panels(Panels),
+    Stacked(Stacked),
     HeatMap(HeatMap),
 }
 
@@ -189,6 +224,7 @@ impl Figure {
         match self {
             Figure::Chart(c) => write_line_chart(c, path),
             Figure::Panels(p) => write_panels(&p.charts, p.columns, p.size_px, path),
+            Figure::Stacked(s) => write_stacked(s, path),
             Figure::HeatMap(h) => heatmap::write_heatmap(h, path),
         }
     }
@@ -198,6 +234,7 @@ impl Figure {
         match self {
             Figure::Chart(c) => std::slice::from_ref(c),
             Figure::Panels(p) => &p.charts,
+            Figure::Stacked(s) => &s.charts,
             Figure::HeatMap(_) => &[],
         }
     }
@@ -216,6 +253,20 @@ pub fn write_panels(
     size: (u32, u32),
     path: &Path,
 ) -> Result<(), PlotError> {
+    write_stacked(
+        &Stacked {
+            charts: charts.to_vec(),
+            heights: vec![1],
+            columns,
+            size_px: size,
+        },
+        path,
+    )
+}
+
+/// Draws a [`Stacked`] figure to a PNG at `path` (atomically).
+pub fn write_stacked(figure: &Stacked, path: &Path) -> Result<(), PlotError> {
+    let (charts, columns, size) = (&figure.charts, figure.columns, figure.size_px);
     register_font();
     let name = path.display().to_string();
     if charts.is_empty() {
@@ -233,8 +284,27 @@ pub fn write_panels(
         };
         root.fill(&WHITE).map_err(|e| draw_err(&e))?;
         let columns = columns.max(1);
-        let rows = charts.len().div_ceil(columns);
-        let areas = root.split_evenly((rows, columns));
+        let per_cell = figure.heights.len().max(1);
+        let rows = charts.len().div_ceil(per_cell).div_ceil(columns);
+        let total: u32 = figure.heights.iter().sum::<u32>().max(1);
+        let mut areas = Vec::new();
+        for cell in root.split_evenly((rows, columns)) {
+            if per_cell == 1 {
+                areas.push(cell);
+                continue;
+            }
+            // Breakpoints between the cell's charts, in pixels.
+            let h = cell.dim_in_pixel().1;
+            let mut acc = 0;
+            let breaks: Vec<i32> = figure.heights[..per_cell - 1]
+                .iter()
+                .map(|w| {
+                    acc += w;
+                    (h as u64 * acc as u64 / total as u64) as i32
+                })
+                .collect();
+            areas.extend(cell.split_by_breakpoints([] as [i32; 0], breaks));
+        }
         for (chart, area) in charts.iter().zip(areas.iter()) {
             draw_chart(chart, area).map_err(|m| PlotError::Draw {
                 path: name.clone(),
@@ -401,8 +471,18 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
             y_range = (mid - needed / 2.0, mid + needed / 2.0);
         }
     }
-    let title_size = (h as f64 * 0.045).clamp(18.0, 30.0) as u32;
-    let label_size = (h as f64 * 0.035).clamp(15.0, 24.0) as u32;
+    // The title's size follows the panel's height, shrunk (to 13 px at
+    // least) so that a long title fits the width: plotters' Noto Sans
+    // averages under 0.4 of the font size per character.
+    let chars = chart.title.chars().count().max(1) as f64;
+    let fit = (w as f64 - 24.0) / (0.4 * chars);
+    let title_size = (h as f64 * 0.045).clamp(18.0, 30.0).min(fit).max(13.0) as u32;
+    // Tick and axis labels sized by the panel's width too, so that the
+    // short panels of a stack (a coherence under its FRF) keep the same
+    // label areas, and their plots line up with the tall ones.
+    let label_size = (h.max(w * 13 / 20) as f64 * 0.035).clamp(15.0, 24.0) as u32;
+    // About one y tick label per 45 px of height (plotters' 10 at most).
+    let y_labels = (h as usize / 45).clamp(3, 10);
     let mut builder = ChartBuilder::on(area);
     builder
         .caption(&chart.title, (FONT, title_size).into_font())
@@ -414,6 +494,7 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
         ($ctx:expr) => {{
             let mut ctx = $ctx;
             ctx.configure_mesh()
+                .y_labels(y_labels)
                 .x_label_formatter(&|v| tick_label(*v))
                 .y_label_formatter(&|v| tick_label(*v))
                 .x_desc(&chart.x_label)
@@ -425,6 +506,14 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
                 .draw()
                 .map_err(|x| e(&x))?;
             draw_series_into(&mut ctx, chart).map_err(|x| e(&x))?;
+            let note_font = (FONT, label_size).into_font().color(&RGBColor(60, 60, 60));
+            ctx.draw_series(
+                chart
+                    .notes
+                    .iter()
+                    .map(|n| Text::new(n.text.clone(), (n.x, n.y), note_font.clone())),
+            )
+            .map_err(|x| e(&x))?;
             if chart.series.iter().any(|s| !s.label.is_empty()) {
                 let pos = match chart.legend {
                     LegendPosition::UpperLeft => SeriesLabelPosition::UpperLeft,
@@ -460,6 +549,12 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
             .with_light_points(light)
     };
     match (chart.log_x, chart.log_y) {
+        (false, false) if chart.x_ticks.is_some() => {
+            let ticks = chart.x_ticks.clone().unwrap_or_default();
+            finish!(builder
+                .build_cartesian_2d(FixedTicks::new(x0..x1, ticks), y0..y1)
+                .map_err(|x| e(&x))?)
+        }
         (false, false) => finish!(builder
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(|x| e(&x))?),
@@ -474,6 +569,73 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
             .map_err(|x| e(&x))?),
     }
     Ok(())
+}
+
+/// A linear f64 axis with the given ticks (plotters' own fixed-tick
+/// wrapper keeps the linear axis' formatting, which the mesh's label
+/// formatter does not accept).
+struct FixedTicks {
+    inner: plotters::coord::types::RangedCoordf64,
+    ticks: Vec<f64>,
+}
+
+impl FixedTicks {
+    fn new(range: std::ops::Range<f64>, ticks: Vec<f64>) -> Self {
+        let (a, b) = (range.start, range.end);
+        let ticks = ticks
+            .into_iter()
+            .filter(|t| *t >= a.min(b) && *t <= a.max(b))
+            .collect();
+        FixedTicks {
+            inner: range.into(),
+            ticks,
+        }
+    }
+}
+
+impl Ranged for FixedTicks {
+    type FormatOption = plotters::coord::ranged1d::DefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.inner.map(value, limit)
+    }
+
+    fn key_points<Hint: plotters::coord::ranged1d::KeyPointHint>(&self, _hint: Hint) -> Vec<f64> {
+        self.ticks.clone()
+    }
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.inner.range()
+    }
+}
+
+/// The width of a group of bars (80 % of the smallest spacing of the bar
+/// series' x values; with one x, 40 % of the x axis) and the number of bar
+/// series.
+fn bar_layout(chart: &LineChart) -> (f64, f64) {
+    let bars: Vec<&Series> = chart
+        .series
+        .iter()
+        .filter(|s| s.style == LineStyle::Bars)
+        .collect();
+    let mut xs: Vec<f64> = bars
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.0))
+        .filter(|x| x.is_finite())
+        .collect();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup();
+    let spacing = xs
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::INFINITY, f64::min);
+    let spacing = if spacing.is_finite() {
+        spacing
+    } else {
+        chart.x_range.map(|(a, b)| (b - a) * 0.5).unwrap_or(1.0)
+    };
+    (0.8 * spacing, bars.len().max(1) as f64)
 }
 
 /// The dash pattern of [`LineStyle::Dashed`]: pixels on, pixels off.
@@ -605,6 +767,7 @@ where
 {
     let area = ctx.plotting_area().strip_coord_spec();
     let base = area.get_base_pixel();
+    let bars = bar_layout(chart);
     for (i, s) in chart.series.iter().enumerate() {
         let color = PALETTE[s.color.unwrap_or(i) % PALETTE.len()];
         let pts: Vec<(f64, f64)> = s
@@ -629,9 +792,20 @@ where
         }
         // A single point is drawn as a marker whatever the style: a line
         // through one point would draw nothing.
-        let markers =
-            matches!(s.style, LineStyle::Markers | LineStyle::LineMarkers) || pixels.len() == 1;
-        if s.style != LineStyle::Markers && pixels.len() >= 2 {
+        let markers = matches!(s.style, LineStyle::Markers | LineStyle::LineMarkers)
+            || (pixels.len() == 1 && s.style != LineStyle::Bars);
+        if s.style == LineStyle::Bars {
+            let k = chart.series[..i]
+                .iter()
+                .filter(|t| t.style == LineStyle::Bars)
+                .count() as f64;
+            let (group, n) = bars;
+            let w = group / n;
+            ctx.draw_series(pts.iter().map(|&(x, y)| {
+                let x0 = x - group / 2.0 + k * w;
+                Rectangle::new([(x0, 0.0), (x0 + w * 0.92, y)], color.filled())
+            }))?;
+        } else if s.style != LineStyle::Markers && pixels.len() >= 2 {
             let dashed = s.style == LineStyle::Dashed;
             stroke_polyline(&area, &pixels, color, s.width.max(1), dashed)?;
         }
@@ -649,6 +823,12 @@ where
             let marker = s.style == LineStyle::Markers;
             let dashed = s.style == LineStyle::Dashed;
             let anno = ctx.draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?;
+            if s.style == LineStyle::Bars {
+                anno.label(s.label.clone()).legend(move |(x, y)| {
+                    Rectangle::new([(x + 4, y - 7), (x + 18, y + 7)], color.filled())
+                });
+                continue;
+            }
             anno.label(s.label.clone()).legend(move |(x, y)| {
                 let line_style = if marker {
                     ShapeStyle::from(&color).stroke_width(0)

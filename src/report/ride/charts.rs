@@ -43,6 +43,24 @@ pub fn share_y_range(charts: &mut [LineChart]) {
     }
 }
 
+/// The scenario's name, with the designs coupled to its axles, e.g.
+/// "paper-coil (front design paper-original-ga)": runs of one scenario
+/// with different designs must say which they show.
+pub fn scenario_title(s: &RideSetup) -> String {
+    let designs: Vec<String> = [("front", &s.front_design), ("rear", &s.rear_design)]
+        .iter()
+        .filter_map(|(axle, d)| {
+            d.as_ref()
+                .map(|d| format!("{axle} design {}", d.design_name))
+        })
+        .collect();
+    if designs.is_empty() {
+        s.name.clone()
+    } else {
+        format!("{} ({})", s.name, designs.join(", "))
+    }
+}
+
 /// "CG body acceleration" (half car) or "Body acceleration".
 fn body_accel_name(model: ModelKind) -> &'static str {
     match model {
@@ -65,7 +83,7 @@ pub fn speed_report_charts(scenario: &RideSetup, results: &[&SpeedResult]) -> Ve
     let mut accel = LineChart::new(
         format!(
             "{}: {} ({})",
-            scenario.name,
+            scenario_title(scenario),
             body_accel_name(scenario.model),
             scenario.road_description()
         ),
@@ -129,10 +147,17 @@ pub fn speed_report_charts(scenario: &RideSetup, results: &[&SpeedResult]) -> Ve
     }
     accel.y_range = Some((0.0, top.max(below) * 1.08));
 
-    let mut travel = LineChart::new("Suspension travel", "speed (km/h)", "travel (mm rms)");
+    let mut travel = LineChart::new(
+        format!("{}: suspension travel", scenario_title(scenario)),
+        "speed (km/h)",
+        "travel (mm rms)",
+    );
     travel.legend = LegendPosition::UpperLeft;
     let mut tyre = LineChart::new(
-        "Road holding: dynamic tyre load",
+        format!(
+            "{}: road holding, dynamic tyre load",
+            scenario_title(scenario)
+        ),
         "speed (km/h)",
         "rms dynamic tyre load / static load (-)",
     );
@@ -172,36 +197,46 @@ fn speed_label(r: &SpeedResult) -> String {
     }
 }
 
-/// The body-acceleration time history over the first seconds (Figure 6),
-/// one series per speed.
-pub fn time_chart(scenario: &RideSetup, results: &[&SpeedResult]) -> LineChart {
+/// The time-history chart of one speed (a panel of Figure 6): the body
+/// acceleration over the first seconds, labelled with the speed, its delay
+/// and the rms over the whole run.
+pub fn time_chart(scenario: &RideSetup, r: &SpeedResult) -> LineChart {
     let window = PLOT_WINDOW_S.min(scenario.duration_s);
     let what = body_accel_name(scenario.model);
-    let title = if results.len() == 1 {
-        format!(
-            "{what}, {}: first {window} s of {} s ({})",
-            speed_label(results[0]),
-            scenario.duration_s,
-            scenario.road_description()
-        )
-    } else {
-        format!(
-            "{what}: first {window} s of {} s ({})",
-            scenario.duration_s,
-            scenario.road_description()
-        )
-    };
+    let title = format!(
+        "{}: {what}, {} km/h, first {window} s of {} s ({})",
+        scenario_title(scenario),
+        r.speed_kmh,
+        scenario.duration_s,
+        scenario.road_description()
+    );
     let mut chart = LineChart::new(title, "time (s)", "body acceleration (m/s²)");
     chart.x_range = Some((0.0, window));
     chart.legend = LegendPosition::UpperRight;
-    for (i, r) in results.iter().enumerate() {
-        chart.series.push(
-            Series::new(speed_label(r), r.body_accel_window.clone())
-                .color(i)
-                .width(1),
-        );
-    }
+    let label = match body_accel_rms(r) {
+        Some(rms) => format!("{}, rms {rms:.3} m/s²", speed_label(r)),
+        None => speed_label(r),
+    };
+    chart.series.push(
+        Series::new(label, r.body_accel_window.clone())
+            .color(0)
+            .width(1),
+    );
     chart
+}
+
+/// The time-history charts of every speed, on one y range (symmetric
+/// about zero, so that the panels compare at a glance).
+pub fn time_charts(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<LineChart> {
+    let mut charts: Vec<LineChart> = results.iter().map(|r| time_chart(scenario, r)).collect();
+    share_y_range(&mut charts);
+    for c in &mut charts {
+        if let Some((lo, hi)) = c.y_range {
+            let m = lo.abs().max(hi.abs());
+            c.y_range = Some((-m, m));
+        }
+    }
+    charts
 }
 
 /// Which gain an FRF chart shows.
@@ -213,22 +248,27 @@ pub enum FrfKind {
     Travel,
 }
 
-/// FRF estimate (solid) and analytic (dashed) on a log frequency axis.
-pub fn frf_chart(scenario: &RideSetup, results: &[&SpeedResult], kind: FrfKind) -> LineChart {
+/// The first frequency drawn (the second Welch bin: the first is all
+/// leakage) and the axis range, from the decade below it to
+/// max_frequency_hz.
+fn frf_axis(scenario: &RideSetup) -> (f64, (f64, f64)) {
+    let f_lo = (2.0 / scenario.frf.segment_s).max(0.1);
+    let axis_lo = 10f64.powf(f_lo.log10().floor());
+    (f_lo, (axis_lo, scenario.frf.max_frequency_hz))
+}
+
+/// The FRF chart of one speed (a panel of Figures 7-8): the Welch H1
+/// estimate (solid) and the analytic gain (dashed) on log axes.
+pub fn frf_chart(scenario: &RideSetup, r: &SpeedResult, kind: FrfKind) -> LineChart {
     let (what, y_label) = match kind {
         FrfKind::BodyAccel => (
-            "Body acceleration / front road input",
+            "body acceleration / front road input",
             "gain |z'' / q_f| (1/s²)",
         ),
         FrfKind::Travel => (
-            "Front suspension travel / front road input",
+            "front suspension travel / front road input",
             "gain |travel / q_f| (m/m)",
         ),
-    };
-    let title = if results.len() == 1 {
-        format!("{what}, {}", speed_label(results[0]))
-    } else {
-        format!("{what} (solid: Welch H1, dashed: analytic)")
     };
     // Welch H1 assumes a stationary broadband input; say so on the legend
     // when the road is a bump, step or sine.
@@ -240,16 +280,14 @@ pub fn frf_chart(scenario: &RideSetup, results: &[&SpeedResult], kind: FrfKind) 
     } else {
         ""
     };
+    let title = format!("{}: {what}, {}", scenario_title(scenario), speed_label(r));
     let mut chart = LineChart::new(title, "frequency (Hz)", y_label);
     chart.log_x = true;
     chart.log_y = true;
-    // From the second Welch bin (the first is all leakage), on an axis
-    // starting at a decade so the log ticks stay legible.
-    let f_lo = (2.0 / scenario.frf.segment_s).max(0.1);
-    let axis_lo = 10f64.powf(f_lo.log10().floor());
-    chart.x_range = Some((axis_lo, scenario.frf.max_frequency_hz));
+    let (f_lo, x_range) = frf_axis(scenario);
+    chart.x_range = Some(x_range);
     chart.legend = LegendPosition::LowerRight;
-    let pick = |r: &SpeedResult, analytic: bool| -> Vec<(f64, f64)> {
+    let pick = |analytic: bool| -> Vec<(f64, f64)> {
         r.frf
             .iter()
             .filter(|f| f.frequency_hz >= f_lo * 0.999)
@@ -264,24 +302,63 @@ pub fn frf_chart(scenario: &RideSetup, results: &[&SpeedResult], kind: FrfKind) 
             })
             .collect()
     };
-    for (i, r) in results.iter().enumerate() {
-        let (est_label, ana_label) = if results.len() == 1 {
-            (
-                format!("Welch H1 estimate{note}"),
-                "analytic (with delay)".to_string(),
-            )
-        } else {
-            (format!("{} km/h{note}", r.speed_kmh), String::new())
-        };
-        chart
-            .series
-            .push(Series::new(est_label, pick(r, false)).color(i).width(2));
-        chart.series.push(
-            Series::new(ana_label, pick(r, true))
-                .color(if results.len() == 1 { 1 } else { i })
-                .style(LineStyle::Dashed)
-                .width(2),
-        );
-    }
+    chart.series.push(
+        Series::new(format!("Welch H1 estimate{note}"), pick(false))
+            .color(0)
+            .width(2),
+    );
+    chart.series.push(
+        Series::new("analytic (with delay)", pick(true))
+            .color(1)
+            .style(LineStyle::Dashed)
+            .width(2),
+    );
     chart
+}
+
+/// The coherence of one speed's FRF estimate with the front road input
+/// (the panel under its FRF): 0..1 on the FRF's frequency axis.
+pub fn coherence_chart(scenario: &RideSetup, r: &SpeedResult, kind: FrfKind) -> LineChart {
+    let (f_lo, x_range) = frf_axis(scenario);
+    let mut chart = LineChart::new(
+        format!(
+            "{}: coherence with q_f, {} km/h",
+            scenario_title(scenario),
+            r.speed_kmh
+        ),
+        "frequency (Hz)",
+        "coherence (-)",
+    );
+    chart.log_x = true;
+    chart.x_range = Some(x_range);
+    chart.y_range = Some((0.0, 1.05));
+    chart.legend = LegendPosition::LowerLeft;
+    let points = r
+        .frf
+        .iter()
+        .filter(|f| f.frequency_hz >= f_lo * 0.999)
+        .map(|f| {
+            let c = match kind {
+                FrfKind::BodyAccel => f.coherence,
+                FrfKind::Travel => f.travel_front_coherence,
+            };
+            (f.frequency_hz, c)
+        })
+        .collect();
+    chart.series.push(Series::new("", points).color(2).width(2));
+    chart
+}
+
+/// Per speed, its FRF chart and its coherence under it, the FRF charts of
+/// all speeds on one y range: `[frf, coherence]` per speed, in order.
+pub fn frf_cells(scenario: &RideSetup, results: &[&SpeedResult], kind: FrfKind) -> Vec<LineChart> {
+    let mut frfs: Vec<LineChart> = results
+        .iter()
+        .map(|r| frf_chart(scenario, r, kind))
+        .collect();
+    share_y_range(&mut frfs);
+    frfs.into_iter()
+        .zip(results)
+        .flat_map(|(f, r)| [f, coherence_chart(scenario, r, kind)])
+        .collect()
 }

@@ -1,8 +1,8 @@
 //! A scenario's files: per speed `DIR/<v>kmh/` with time_history.csv,
-//! frf.csv, body_accel.png, frf_body_accel.png, frf_travel.png; in `DIR`
-//! the speeds overlaid (body_accel.png, frf_body_accel.png,
-//! frf_travel.png: the seed paper's Figures 6-8), comfort.png (two or more
-//! speeds) and summary.csv.
+//! frf.csv, body_accel.png, frf_body_accel.png, frf_travel.png (each FRF
+//! over its coherence); in `DIR` the speeds in stacked panels on one y
+//! range (body_accel.png, frf_body_accel.png, frf_travel.png: the seed
+//! paper's Figures 6-8), comfort.png (two or more speeds) and summary.csv.
 //!
 //! Speeds run in parallel (rayon), each from the scenario's seed, so every
 //! speed sees the same road in space and the files are byte-identical
@@ -25,13 +25,13 @@ use rayon::prelude::*;
 
 use crate::io::{ensure_dir, temp_file_in, IoError};
 use crate::progress::Progress;
-use crate::report::chart::{Figure, LineChart, Panels};
+use crate::report::chart::{Figure, LineChart, Panels, Stacked};
 use crate::report::output::{Output, ReportError};
 use crate::simulate::run::{run_speed, SpeedResult};
 use crate::simulate::setup::speed_folder_name;
 use crate::simulate::RideSetup;
 
-use charts::{frf_chart, share_y_range, speed_report_charts, time_chart, FrfKind};
+use charts::{frf_cells, speed_report_charts, time_charts, FrfKind};
 use history::CsvHistory;
 use tables::{frf_table, summary_table};
 
@@ -44,12 +44,20 @@ pub struct ScenarioOutcome {
     pub files: Vec<PathBuf>,
 }
 
-/// Up to this many speeds are overlaid in one chart; more get a panel each.
-pub const MAX_OVERLAID_SPEEDS: usize = 4;
+/// Up to this many speeds are stacked in one column (one panel, or one
+/// FRF and its coherence, per speed); more fill a grid.
+pub const MAX_ONE_COLUMN_SPEEDS: usize = 4;
 
-/// Columns and panel size of the per-speed panel grids.
-const PANEL_COLUMNS: usize = 3;
-const PANEL_SIZE: (u32, u32) = (800, 520);
+/// Columns of the grid for more than [`MAX_ONE_COLUMN_SPEEDS`] speeds.
+pub const GRID_COLUMNS: usize = 3;
+
+/// Pixel size of one speed's time-history panel.
+pub const TIME_PANEL_PX: (u32, u32) = (1000, 400);
+
+/// Pixel size of one speed's FRF cell: the FRF over its coherence, in
+/// heights 5 : 2.
+pub const FRF_CELL_PX: (u32, u32) = (1000, 770);
+pub const FRF_HEIGHTS: [u32; 2] = [5, 2];
 
 /// Size of a three-panel report against speed (comfort.png, compare.png).
 pub const SPEED_REPORT_SIZE: (u32, u32) = (2100, 650);
@@ -153,58 +161,66 @@ fn run_scenario_into(
     })
 }
 
-/// A grid of one panel per speed, sharing one y range, for more speeds
-/// than [`MAX_OVERLAID_SPEEDS`].
-fn speed_panels(results: &[&SpeedResult], chart: impl Fn(&SpeedResult) -> LineChart) -> Figure {
-    let mut charts: Vec<LineChart> = results.iter().map(|r| chart(r)).collect();
-    share_y_range(&mut charts);
-    let rows = charts.len().div_ceil(PANEL_COLUMNS) as u32;
-    Figure::Panels(Panels {
+/// The cells of `charts` (`heights.len()` charts each, one cell per
+/// speed) stacked in one column for up to [`MAX_ONE_COLUMN_SPEEDS`]
+/// speeds, else in a grid of [`GRID_COLUMNS`] columns; each cell
+/// `cell_px` pixels.
+fn speed_stack(charts: Vec<LineChart>, heights: Vec<u32>, cell_px: (u32, u32)) -> Figure {
+    let cells = charts.len() / heights.len().max(1);
+    let columns = if cells <= MAX_ONE_COLUMN_SPEEDS {
+        1
+    } else {
+        GRID_COLUMNS
+    };
+    let rows = cells.div_ceil(columns) as u32;
+    Figure::Stacked(Stacked {
         charts,
-        columns: PANEL_COLUMNS,
-        size_px: (PANEL_SIZE.0 * PANEL_COLUMNS as u32, PANEL_SIZE.1 * rows),
+        heights,
+        columns,
+        size_px: (cell_px.0 * columns as u32, cell_px.1 * rows),
     })
 }
 
 /// Every file of a run but the time histories, named relative to the
 /// scenario's folder, in order: per speed frf.csv and its three charts,
-/// then the speeds overlaid (or in panels), comfort.png (two or more
-/// speeds) and summary.csv.
+/// then the speeds stacked (the seed paper's Figures 6-8), comfort.png
+/// (two or more speeds) and summary.csv. Every speed's charts of one kind
+/// share one y range, in its own folder and in the stack.
 pub fn outputs(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<Output> {
     let mut out = Vec::new();
-    for r in results {
+    let time = time_charts(scenario, results);
+    let body = frf_cells(scenario, results, FrfKind::BodyAccel);
+    let travel = frf_cells(scenario, results, FrfKind::Travel);
+    for (i, r) in results.iter().enumerate() {
         let dir = PathBuf::from(speed_folder_name(r.speed_kmh));
         out.push(Output::table(dir.join("frf.csv"), frf_table(r)));
         out.push(Output::figure(
             dir.join("body_accel.png"),
-            Figure::Chart(time_chart(scenario, &[r])),
+            Figure::Chart(time[i].clone()),
         ));
-        out.push(Output::figure(
-            dir.join("frf_body_accel.png"),
-            Figure::Chart(frf_chart(scenario, &[r], FrfKind::BodyAccel)),
-        ));
-        out.push(Output::figure(
-            dir.join("frf_travel.png"),
-            Figure::Chart(frf_chart(scenario, &[r], FrfKind::Travel)),
-        ));
+        for (name, cells) in [("frf_body_accel.png", &body), ("frf_travel.png", &travel)] {
+            out.push(Output::figure(
+                dir.join(name),
+                speed_stack(
+                    cells[2 * i..2 * i + 2].to_vec(),
+                    FRF_HEIGHTS.to_vec(),
+                    FRF_CELL_PX,
+                ),
+            ));
+        }
     }
-    let (time, body, travel) = if results.len() <= MAX_OVERLAID_SPEEDS {
-        (
-            Figure::Chart(time_chart(scenario, results)),
-            Figure::Chart(frf_chart(scenario, results, FrfKind::BodyAccel)),
-            Figure::Chart(frf_chart(scenario, results, FrfKind::Travel)),
-        )
-    } else {
-        // Too many speeds to overlay legibly: one panel per speed.
-        (
-            speed_panels(results, |r| time_chart(scenario, &[r])),
-            speed_panels(results, |r| frf_chart(scenario, &[r], FrfKind::BodyAccel)),
-            speed_panels(results, |r| frf_chart(scenario, &[r], FrfKind::Travel)),
-        )
-    };
-    out.push(Output::figure("body_accel.png", time));
-    out.push(Output::figure("frf_body_accel.png", body));
-    out.push(Output::figure("frf_travel.png", travel));
+    out.push(Output::figure(
+        "body_accel.png",
+        speed_stack(time, vec![1], TIME_PANEL_PX),
+    ));
+    out.push(Output::figure(
+        "frf_body_accel.png",
+        speed_stack(body, FRF_HEIGHTS.to_vec(), FRF_CELL_PX),
+    ));
+    out.push(Output::figure(
+        "frf_travel.png",
+        speed_stack(travel, FRF_HEIGHTS.to_vec(), FRF_CELL_PX),
+    ));
     if results.len() >= 2 {
         out.push(Output::figure(
             "comfort.png",
