@@ -348,7 +348,8 @@ pub const MIN_SPAN: f64 = 1e-6;
 
 fn is_degenerate(lo: f64, hi: f64) -> bool {
     let magnitude = lo.abs().max(hi.abs());
-    !(hi - lo >= MIN_SPAN * magnitude.max(1.0))
+    let span = hi - lo;
+    span.is_nan() || span < MIN_SPAN * magnitude.max(1.0)
 }
 
 /// A constant's axis: 5 % of its magnitude either side, at least 1e-3
@@ -663,12 +664,10 @@ fn clip_segment(a: Px, b: Px, w: f64, h: f64) -> Option<(Px, Px)> {
             }
         }
     }
-    (t0 <= t1).then(|| {
-        (
-            (a.0 + t0 * dx, a.1 + t0 * dy),
-            (a.0 + t1 * dx, a.1 + t1 * dy),
-        )
-    })
+    (t0 <= t1).then_some((
+        (a.0 + t0 * dx, a.1 + t0 * dy),
+        (a.0 + t1 * dx, a.1 + t1 * dy),
+    ))
 }
 
 /// The pieces of a polyline to stroke: the whole line, or its dashes.
