@@ -5,8 +5,10 @@
 //! [`heatmap::HeatMap`], together a [`Figure`]) by the report modules that own the
 //! numbers, and drawn here. Files are written atomically.
 
+pub mod axes;
 pub mod heatmap;
 pub mod linkage;
+pub mod raster;
 
 use std::path::Path;
 use std::sync::Once;
@@ -16,7 +18,10 @@ use plotters::prelude::*;
 use plotters::style::FontStyle;
 
 use crate::io::{temp_path_for, IoError};
+use axes::{drawable_range, fitted_range, FixedTicks};
+pub use axes::{log_ticks, tick_label, MIN_SPAN};
 use heatmap::HeatMap;
+use raster::draw_series_into;
 
 /// The font family name every chart uses.
 pub const FONT: &str = "sans-serif";
@@ -68,10 +73,14 @@ pub enum LineStyle {
     Markers,
     /// A line with a marker at each point.
     LineMarkers,
+    /// A bar from 0 to each point's y. The bar series of a chart are
+    /// grouped: at each x, side by side in series order, together 80 % of
+    /// the smallest spacing of their x values.
+    Bars,
 }
 
 /// One curve of a chart.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Series {
     pub label: String,
     pub points: Vec<(f64, f64)>,
@@ -134,6 +143,20 @@ pub struct LineChart {
     pub legend: LegendPosition,
     /// Keep x and y at the same scale (for drawings of geometry).
     pub equal_aspect: bool,
+    /// Text written into the plot at data positions (x, y): names of the
+    /// parts of a drawing.
+    pub notes: Vec<Note>,
+    /// Labelled ticks on a linear x axis (e.g. at each speed of a bar
+    /// chart); `None` = chosen by the axis.
+    pub x_ticks: Option<Vec<f64>>,
+}
+
+/// A text in the plot, its top left corner at data position (x, y).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Note {
+    pub x: f64,
+    pub y: f64,
+    pub text: String,
 }
 
 impl LineChart {
@@ -153,6 +176,8 @@ impl LineChart {
             y_range: None,
             legend: LegendPosition::UpperRight,
             equal_aspect: false,
+            notes: Vec::new(),
+            x_ticks: None,
         }
     }
 
@@ -174,12 +199,27 @@ pub struct Panels {
     pub size_px: (u32, u32),
 }
 
+/// Cells of stacked charts in a grid of `columns` columns, drawn into one
+/// image of `size_px` pixels: e.g. per speed an FRF with its coherence
+/// under it.
+#[derive(Debug, Clone)]
+pub struct Stacked {
+    /// Cell by cell, each cell's charts top to bottom: cell `k` is
+    /// `charts[k * heights.len()..(k + 1) * heights.len()]`.
+    pub charts: Vec<LineChart>,
+    /// The relative heights of the charts of a cell.
+    pub heights: Vec<u32>,
+    pub columns: usize,
+    pub size_px: (u32, u32),
+}
+
 /// Everything that becomes one PNG.
 #[derive(Debug, Clone)]
 pub enum Figure {
     /// One chart of [`CHART_SIZE`].
     Chart(LineChart),
     Panels(Panels),
+    Stacked(Stacked),
     HeatMap(HeatMap),
 }
 
@@ -189,6 +229,7 @@ impl Figure {
         match self {
             Figure::Chart(c) => write_line_chart(c, path),
             Figure::Panels(p) => write_panels(&p.charts, p.columns, p.size_px, path),
+            Figure::Stacked(s) => write_stacked(s, path),
             Figure::HeatMap(h) => heatmap::write_heatmap(h, path),
         }
     }
@@ -198,6 +239,7 @@ impl Figure {
         match self {
             Figure::Chart(c) => std::slice::from_ref(c),
             Figure::Panels(p) => &p.charts,
+            Figure::Stacked(s) => &s.charts,
             Figure::HeatMap(_) => &[],
         }
     }
@@ -216,6 +258,20 @@ pub fn write_panels(
     size: (u32, u32),
     path: &Path,
 ) -> Result<(), PlotError> {
+    write_stacked(
+        &Stacked {
+            charts: charts.to_vec(),
+            heights: vec![1],
+            columns,
+            size_px: size,
+        },
+        path,
+    )
+}
+
+/// Draws a [`Stacked`] figure to a PNG at `path` (atomically).
+pub fn write_stacked(figure: &Stacked, path: &Path) -> Result<(), PlotError> {
+    let (charts, columns, size) = (&figure.charts, figure.columns, figure.size_px);
     register_font();
     let name = path.display().to_string();
     if charts.is_empty() {
@@ -233,8 +289,27 @@ pub fn write_panels(
         };
         root.fill(&WHITE).map_err(|e| draw_err(&e))?;
         let columns = columns.max(1);
-        let rows = charts.len().div_ceil(columns);
-        let areas = root.split_evenly((rows, columns));
+        let per_cell = figure.heights.len().max(1);
+        let rows = charts.len().div_ceil(per_cell).div_ceil(columns);
+        let total: u32 = figure.heights.iter().sum::<u32>().max(1);
+        let mut areas = Vec::new();
+        for cell in root.split_evenly((rows, columns)) {
+            if per_cell == 1 {
+                areas.push(cell);
+                continue;
+            }
+            // Breakpoints between the cell's charts, in pixels.
+            let h = cell.dim_in_pixel().1;
+            let mut acc = 0;
+            let breaks: Vec<i32> = figure.heights[..per_cell - 1]
+                .iter()
+                .map(|w| {
+                    acc += w;
+                    (h as u64 * acc as u64 / total as u64) as i32
+                })
+                .collect();
+            areas.extend(cell.split_by_breakpoints([] as [i32; 0], breaks));
+        }
         for (chart, area) in charts.iter().zip(areas.iter()) {
             draw_chart(chart, area).map_err(|m| PlotError::Draw {
                 path: name.clone(),
@@ -247,52 +322,6 @@ pub fn write_panels(
         .map_err(|e| IoError::at(path, e.error))
         .map_err(PlotError::from)?;
     Ok(())
-}
-
-/// The data range of all series along one axis, padded by 5 %; positive
-/// values only on a log axis.
-fn fitted_range(values: impl Iterator<Item = f64>, log: bool) -> Option<(f64, f64)> {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in values.filter(|v| v.is_finite() && (!log || *v > 0.0)) {
-        lo = lo.min(v);
-        hi = hi.max(v);
-    }
-    if !lo.is_finite() {
-        return None;
-    }
-    if log {
-        let (l, h) = (lo.log10(), hi.log10());
-        let pad = ((h - l) * 0.05).max(0.05);
-        return Some((10f64.powf(l - pad), 10f64.powf(h + pad)));
-    }
-    let span = hi - lo;
-    let pad = if span > 0.0 {
-        span * 0.05
-    } else {
-        (lo.abs() * 0.05).max(1e-3)
-    };
-    Some((lo - pad, hi + pad))
-}
-
-/// An axis tick label: at most six decimals, trailing zeros dropped, no
-/// "-0" (tick positions like -1e-17 are round-off of 0); scientific
-/// notation for other very small or large magnitudes.
-pub fn tick_label(v: f64) -> String {
-    let a = v.abs();
-    if a < 1e-9 {
-        return "0".to_string();
-    }
-    if !(1e-3..1e6).contains(&a) {
-        let s = format!("{v:e}");
-        return s;
-    }
-    let s = format!("{v:.6}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" || s.is_empty() {
-        "0".to_string()
-    } else {
-        s.to_string()
-    }
 }
 
 fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Result<(), String> {
@@ -308,7 +337,8 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
             )
         })
         .unwrap_or((0.0, 1.0));
-    let mut y_range = chart
+    let x_range = drawable_range(x_range, chart.log_x);
+    let y_range = chart
         .y_range
         .or_else(|| {
             fitted_range(
@@ -320,6 +350,8 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
             )
         })
         .unwrap_or((0.0, 1.0));
+    let y_range = drawable_range(y_range, chart.log_y);
+    let mut y_range = y_range;
     let (w, h) = area.dim_in_pixel();
     if chart.equal_aspect && !chart.log_x && !chart.log_y {
         // Widen y so that one data unit is the same number of pixels on both axes.
@@ -332,8 +364,18 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
             y_range = (mid - needed / 2.0, mid + needed / 2.0);
         }
     }
-    let title_size = (h as f64 * 0.045).clamp(18.0, 30.0) as u32;
-    let label_size = (h as f64 * 0.035).clamp(15.0, 24.0) as u32;
+    // The title's size follows the panel's height, shrunk (to 13 px at
+    // least) so that a long title fits the width: plotters' Noto Sans
+    // averages under 0.4 of the font size per character.
+    let chars = chart.title.chars().count().max(1) as f64;
+    let fit = (w as f64 - 24.0) / (0.4 * chars);
+    let title_size = (h as f64 * 0.045).clamp(18.0, 30.0).min(fit).max(13.0) as u32;
+    // Tick and axis labels sized by the panel's width too, so that the
+    // short panels of a stack (a coherence under its FRF) keep the same
+    // label areas, and their plots line up with the tall ones.
+    let label_size = (h.max(w * 13 / 20) as f64 * 0.035).clamp(15.0, 24.0) as u32;
+    // About one y tick label per 45 px of height (plotters' 10 at most).
+    let y_labels = (h as usize / 45).clamp(3, 10);
     let mut builder = ChartBuilder::on(area);
     builder
         .caption(&chart.title, (FONT, title_size).into_font())
@@ -345,6 +387,7 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
         ($ctx:expr) => {{
             let mut ctx = $ctx;
             ctx.configure_mesh()
+                .y_labels(y_labels)
                 .x_label_formatter(&|v| tick_label(*v))
                 .y_label_formatter(&|v| tick_label(*v))
                 .x_desc(&chart.x_label)
@@ -356,6 +399,14 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
                 .draw()
                 .map_err(|x| e(&x))?;
             draw_series_into(&mut ctx, chart).map_err(|x| e(&x))?;
+            let note_font = (FONT, label_size).into_font().color(&RGBColor(60, 60, 60));
+            ctx.draw_series(
+                chart
+                    .notes
+                    .iter()
+                    .map(|n| Text::new(n.text.clone(), (n.x, n.y), note_font.clone())),
+            )
+            .map_err(|x| e(&x))?;
             if chart.series.iter().any(|s| !s.label.is_empty()) {
                 let pos = match chart.legend {
                     LegendPosition::UpperLeft => SeriesLabelPosition::UpperLeft,
@@ -375,74 +426,40 @@ fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Re
     }
     let (x0, x1) = x_range;
     let (y0, y1) = y_range;
+    // Log axes get their ticks at the decades (see [`log_ticks`]).
+    let log_x = || {
+        let (bold, light) = log_ticks(x0, x1);
+        (x0..x1)
+            .log_scale()
+            .with_key_points(bold)
+            .with_light_points(light)
+    };
+    let log_y = || {
+        let (bold, light) = log_ticks(y0, y1);
+        (y0..y1)
+            .log_scale()
+            .with_key_points(bold)
+            .with_light_points(light)
+    };
     match (chart.log_x, chart.log_y) {
+        (false, false) if chart.x_ticks.is_some() => {
+            let ticks = chart.x_ticks.clone().unwrap_or_default();
+            finish!(builder
+                .build_cartesian_2d(FixedTicks::new(x0..x1, ticks), y0..y1)
+                .map_err(|x| e(&x))?)
+        }
         (false, false) => finish!(builder
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(|x| e(&x))?),
         (true, false) => finish!(builder
-            .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
+            .build_cartesian_2d(log_x(), y0..y1)
             .map_err(|x| e(&x))?),
         (false, true) => finish!(builder
-            .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+            .build_cartesian_2d(x0..x1, log_y())
             .map_err(|x| e(&x))?),
         (true, true) => finish!(builder
-            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+            .build_cartesian_2d(log_x(), log_y())
             .map_err(|x| e(&x))?),
-    }
-    Ok(())
-}
-
-fn draw_series_into<'a, X, Y>(
-    ctx: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>,
-    chart: &LineChart,
-) -> Result<(), DrawingAreaErrorKind<<BitMapBackend<'a> as DrawingBackend>::ErrorType>>
-where
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    for (i, s) in chart.series.iter().enumerate() {
-        let color = PALETTE[s.color.unwrap_or(i) % PALETTE.len()];
-        let stroke = ShapeStyle::from(&color).stroke_width(s.width.max(1));
-        let pts: Vec<(f64, f64)> = s
-            .points
-            .iter()
-            .copied()
-            .filter(|(x, y)| {
-                x.is_finite()
-                    && y.is_finite()
-                    && (!chart.log_x || *x > 0.0)
-                    && (!chart.log_y || *y > 0.0)
-            })
-            .collect();
-        if s.style == LineStyle::LineMarkers {
-            ctx.draw_series(pts.iter().map(|p| Circle::new(*p, 3, color.filled())))?;
-        }
-        let anno = match s.style {
-            LineStyle::Solid | LineStyle::LineMarkers => {
-                ctx.draw_series(LineSeries::new(pts.clone(), stroke))?
-            }
-            LineStyle::Dashed => {
-                ctx.draw_series(DashedLineSeries::new(pts.clone(), 10, 6, stroke))?
-            }
-            LineStyle::Markers => {
-                ctx.draw_series(pts.iter().map(|p| Circle::new(*p, 3, color.filled())))?
-            }
-        };
-        if !s.label.is_empty() {
-            let w = s.width.max(1);
-            let marker = s.style == LineStyle::Markers;
-            anno.label(s.label.clone()).legend(move |(x, y)| {
-                let line_style = if marker {
-                    ShapeStyle::from(&color).stroke_width(0)
-                } else {
-                    ShapeStyle::from(&color).stroke_width(w)
-                };
-                let radius = if marker { 4 } else { 0 };
-                EmptyElement::at((x, y))
-                    + PathElement::new(vec![(0, 0), (22, 0)], line_style)
-                    + Circle::new((11, 0), radius, color.filled())
-            });
-        }
     }
     Ok(())
 }
@@ -568,6 +585,78 @@ mod tests {
         assert_eq!(tick_label(-0.0000001), "-1e-7");
         assert_eq!(tick_label(20.0), "20");
         assert_eq!(tick_label(0.0025), "0.0025");
+    }
+
+    #[test]
+    fn tick_labels_are_rounded_before_formatting() {
+        // Tick positions are sums of steps: 3 x 2e-4 is 6.000000000000001e-4
+        // in binary, which printed as "6.000000000000001e-4".
+        assert_eq!(tick_label(3.0 * 2e-4), "6e-4");
+        assert_eq!(tick_label(6.0000000001e-4), "6e-4");
+        assert_eq!(tick_label(0.1 + 0.2), "0.3");
+        assert_eq!(tick_label(-2.9999999999), "-3");
+        assert_eq!(tick_label(1.0e7 + 1e-3), "1e7");
+        assert_eq!(tick_label(12.5), "12.5");
+    }
+
+    #[test]
+    fn degenerate_ranges_get_a_minimum_span() {
+        // One point, or a constant up to round-off: the axis is 5 % of the
+        // value either side (at least 1e-3), not a span of 1e-16.
+        assert_eq!(
+            fitted_range([0.375].into_iter(), false),
+            Some(axes::widened(0.375, 0.375))
+        );
+        let (lo, hi) = fitted_range([6e-4, 6e-4 + 1e-16].into_iter(), false).unwrap();
+        assert!((lo - (6e-4 - 1e-3)).abs() < 1e-12 && (hi - (6e-4 + 1e-3)).abs() < 1e-12);
+        let (lo, hi) = fitted_range([-30.0].into_iter(), false).unwrap();
+        assert!((lo + 31.5).abs() < 1e-12 && (hi + 28.5).abs() < 1e-12);
+        // A fixed range that collapsed (e.g. 0 .. 1.1 x 0) is widened too,
+        // and a log range must be positive and increasing.
+        assert_eq!(drawable_range((0.0, 0.0), false), (-1e-3, 1e-3));
+        assert_eq!(drawable_range((5.0, 5.0), true), (0.5, 50.0));
+        assert_eq!(drawable_range((0.2, 3.0), false), (0.2, 3.0));
+        // A real, small variation keeps its range.
+        assert_eq!(
+            fitted_range([0.0, 0.01].into_iter(), false),
+            Some((-0.0005, 0.0105))
+        );
+    }
+
+    #[test]
+    fn log_axes_label_each_decade_once() {
+        let (bold, light) = log_ticks(0.1, 30.0);
+        assert_eq!(bold, [0.1, 1.0, 10.0]);
+        assert_eq!(light.len(), 9 + 9 + 3, "0.1..0.9, 1..9, 10, 20, 30");
+        let labels: Vec<String> = bold.iter().map(|v| tick_label(*v)).collect();
+        assert_eq!(labels, ["0.1", "1", "10"]);
+        assert_eq!(log_ticks(0.05, 1200.0).0, [0.1, 1.0, 10.0, 100.0, 1000.0]);
+        // Less than two decades: 1, 2 and 5 times the decade.
+        assert_eq!(log_ticks(0.15, 0.9).0, [0.2, 0.5]);
+    }
+
+    #[test]
+    fn a_one_point_series_is_drawn_as_a_marker() {
+        let chart = LineChart::new("one point", "x (mm)", "y (deg)")
+            .with_series(Series::new("p", vec![(-30.0, 0.375)]));
+        let img = draw_and_decode(&chart);
+        let dots = pixels_of(&img, PALETTE[0]);
+        // The legend key (22 x 2 px) and a marker of radius 3 (about 29 px).
+        assert!(dots.len() > 44 + 20, "{} pixels", dots.len());
+        // The marker sits mid-plot: the axis is centred on the point.
+        // (the legend is in the upper right corner, the marker mid-width).
+        let rows: Vec<u32> = dots
+            .iter()
+            .filter(|p| p.0 > 400 && p.0 < 700)
+            .map(|p| p.1)
+            .collect();
+        assert!(!rows.is_empty(), "no marker mid-width");
+        let mid = median(rows) as f64;
+        let plot_mid = 12.0 + 30.0 + (CHART_SIZE.1 as f64 - 24.0 - 30.0 - 66.0) / 2.0;
+        assert!(
+            (mid - plot_mid).abs() < 25.0,
+            "marker at row {mid}, plot mid {plot_mid}"
+        );
     }
 
     #[test]
