@@ -91,6 +91,14 @@ pub enum ScenarioError {
         key: String,
         value: String,
         design_error: Box<InputError>,
+    },    /// The road file `[road] file` names cannot be used; `error` names
+    /// the road file and where in it.
+    #[error("{file}: {key} = {value}: {error}")]
+    RoadFile {
+        file: String,
+        key: String,
+        value: String,
+        error: String,
     },
 }
 
@@ -334,6 +342,7 @@ impl Source<'_> {
             .as_ref()
             .ok_or_else(|| self.missing("road", "a [road] table with kind = ..."))?;
         let road = self.road(&road.value)?;
+        let road_spec = self.resolve_road(road.spec)?;
         let frf = raw.frf.as_ref().ok_or_else(|| {
             self.missing("frf", "a [frf] table with segment_s and max_frequency_hz")
         })?;
@@ -360,7 +369,7 @@ impl Source<'_> {
             step_s,
             output_step_s,
             seed,
-            road: road.spec,
+            road: road_spec,
             road_spacing_m: road.spacing_m,
             frf,
             front_design,

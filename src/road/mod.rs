@@ -22,7 +22,7 @@ pub use iso8608::{
     iso8608_class_gd_n0_m3, iso8608_psd_m3, iso8608_stationary_rms_m, Iso8608Road, ISO8608_CLASSES,
     ISO8608_N00_CYCLE_PER_M, ISO8608_N0_CYCLE_PER_M,
 };
-pub use spec::{RoadSpec, RoadTable, DEFAULT_SPACING_M};
+pub use spec::{MeasuredRoad, RoadSpec, RoadTable, DEFAULT_SPACING_M};
 
 use crate::field::FieldError;
 

@@ -6,8 +6,10 @@ use super::{
     iso8608_class_gd_n0_m3, require_finite, require_positive, BandLimitedWhiteNoiseRoad,
     HalfSineBump, Iso8608Road, ProfileGenerator, RoadError, Sine, Step,
 };
+use super::profile::{Profile, ProfileRoad};
 use crate::field::FieldError;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 fn default_sample_time_s() -> f64 {
     0.01
@@ -79,6 +81,105 @@ pub enum RoadSpec {
     /// Step of `height_m` at `start_m`.
     #[serde(rename = "step")]
     Step { height_m: f64, start_m: f64 },
+    /// An ASAM OpenCRG surface file (`file` relative to the scenario's
+    /// folder), driven along the track v = `lateral_offset_m` (+ left,
+    /// default 0), the rear axle starting at u = `start_u_m` (default the
+    /// file's first u). The grammar only: the scenario loader reads the
+    /// file and hands the run a [`RoadSpec::Measured`] road.
+    #[serde(rename = "opencrg")]
+    OpenCrg {
+        file: String,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        lateral_offset_m: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        start_u_m: Option<f64>,
+    },
+    /// A measured profile CSV (`distance_m`, `elevation_m` or
+    /// `elevation_mm`; `file` relative to the scenario's folder), the rear
+    /// axle starting at its first distance. The grammar only, as
+    /// [`RoadSpec::OpenCrg`].
+    #[serde(rename = "profile")]
+    Profile { file: String },
+    /// A road read from a file (an OpenCRG track or a profile CSV): the
+    /// data the loader hands over for [`RoadSpec::OpenCrg`] and
+    /// [`RoadSpec::Profile`]. Not a `kind` of the grammar.
+    #[serde(skip)]
+    Measured(MeasuredRoad),
+}
+
+/// A road read from a file, as data (CONVENTIONS §8): one wheel track's
+/// profile and where the rear axle stands on it at t = 0 (u0); the front
+/// axle stands at u0 + a + b.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeasuredRoad {
+    /// `"opencrg"` or `"profile"`: the kind it was read as.
+    pub kind: &'static str,
+    /// The file as the scenario names it (for messages and descriptions).
+    pub file: String,
+    /// The track's lateral position v (m, + left) on an OpenCRG surface.
+    pub lateral_offset_m: Option<f64>,
+    /// The track's elevation against distance u (m).
+    pub profile: Arc<Profile>,
+    /// u0: the rear axle's position at t = 0 (m).
+    pub start_u_m: f64,
+}
+
+impl MeasuredRoad {
+    /// The road key that names where the run starts, for messages.
+    fn start_key(&self) -> &'static str {
+        if self.kind == "opencrg" {
+            "road.start_u_m"
+        } else {
+            "road.file"
+        }
+    }
+
+    /// Checks that a run with axles `wheelbase_m` apart driving
+    /// `distance_m` stays on the road: u0 >= the road's start and
+    /// u0 + wheelbase + distance <= its end. The error states the road's
+    /// length and the distance the run needs.
+    pub fn check_run(&self, wheelbase_m: f64, distance_m: f64, what: &str) -> Result<(), FieldError> {
+        let p = &self.profile;
+        let u0 = self.start_u_m;
+        let tol = 1e-9 * p.length_m().max(1.0);
+        if !u0.is_finite() || u0 < p.start_m() - tol || u0 >= p.end_m() {
+            return Err(FieldError::new(
+                self.start_key(),
+                u0.to_string(),
+                format!(
+                    "a start position on the road of {}: u from {} m to {} m",
+                    self.file,
+                    p.start_m(),
+                    p.end_m()
+                ),
+            ));
+        }
+        let needed = wheelbase_m + distance_m;
+        if u0 + needed > p.end_m() + tol {
+            return Err(FieldError::new(
+                "road.file",
+                format!("{:?}", self.file),
+                format!(
+                    "a road long enough for the run: {what} needs {} m from u0 = {} m (the axles' {} m plus {} m driven), the road is {} m long (u from {} m to {} m, {} m left after u0)",
+                    fmt_m(needed),
+                    u0,
+                    fmt_m(wheelbase_m),
+                    fmt_m(distance_m),
+                    fmt_m(p.length_m()),
+                    p.start_m(),
+                    p.end_m(),
+                    fmt_m(p.end_m() - u0)
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A distance for messages, to the millimetre.
+fn fmt_m(x: f64) -> String {
+    let r = (x * 1000.0).round() / 1000.0;
+    format!("{r}")
 }
 
 impl RoadSpec {
@@ -98,6 +199,9 @@ impl RoadSpec {
             RoadSpec::Bump { .. } => "bump",
             RoadSpec::Step { .. } => "step",
             RoadSpec::Sine { .. } => "sine",
+            RoadSpec::OpenCrg { .. } => "opencrg",
+            RoadSpec::Profile { .. } => "profile",
+            RoadSpec::Measured(m) => m.kind,
         }
     }
 
@@ -166,7 +270,78 @@ impl RoadSpec {
                 require_positive("wavelength_m", *wavelength_m)?;
                 Ok(())
             }
+            RoadSpec::OpenCrg { .. } | RoadSpec::Profile { .. } => Err(self.file_kind_error()),
+            RoadSpec::Measured(m) => {
+                require_finite("start_u_m", m.start_u_m)?;
+                Ok(())
+            }
         }
+    }
+
+    /// A file kind used before its file was read.
+    fn file_kind_error(&self) -> RoadError {
+        RoadError::Ambiguous(format!(
+            "kind = \"{}\" reads a file: load the scenario through its loader, which reads it",
+            self.kind()
+        ))
+    }
+
+    /// Whether the road is a random one (ISO 8608, band-limited noise) or
+    /// read from a file, for which an ISO 8608 class fit means something;
+    /// not for the deterministic bump, step and sine.
+    pub fn is_random_or_measured(&self) -> bool {
+        !matches!(
+            self,
+            RoadSpec::Bump { .. } | RoadSpec::Step { .. } | RoadSpec::Sine { .. }
+        )
+    }
+
+    /// The generator the run reads through the axle delay line, whose
+    /// grid index 0 is the front axle at t = 0: [`RoadSpec::generator`],
+    /// except a measured road, which there stands at u0 + `wheelbase_m`
+    /// (the rear axle at u0, CONVENTIONS §8).
+    pub fn axle_generator(
+        &self,
+        speed_m_s: f64,
+        spacing_m: f64,
+        seed: u64,
+        wheelbase_m: f64,
+    ) -> Result<Box<dyn ProfileGenerator>, RoadError> {
+        match self {
+            RoadSpec::Measured(m) => {
+                require_positive("spacing_m", spacing_m)?;
+                require_finite("wheelbase_m", wheelbase_m)?;
+                Ok(Box::new(ProfileRoad::new(
+                    (*m.profile).clone(),
+                    m.start_u_m + wheelbase_m,
+                    spacing_m,
+                )?))
+            }
+            _ => self.generator(speed_m_s, spacing_m, seed),
+        }
+    }
+
+    /// The front wheel's road over a run, as the run reads it: the
+    /// samples at x = 0, dx, .., `distance_m` (front axle positions) of
+    /// [`RoadSpec::axle_generator`], started where the axle delay line
+    /// starts it (ceil((a + b)/dx) + 1 samples behind x = 0), so a random
+    /// road's samples are the very ones the run drove over.
+    pub fn front_track(
+        &self,
+        speed_m_s: f64,
+        spacing_m: f64,
+        seed: u64,
+        wheelbase_m: f64,
+        distance_m: f64,
+    ) -> Result<Vec<f64>, RoadError> {
+        let mut g = self.axle_generator(speed_m_s, spacing_m, seed, wheelbase_m)?;
+        let behind = (wheelbase_m / spacing_m).ceil() as i64 + 1;
+        g.start_at_index(-behind);
+        for _ in 0..behind {
+            g.next_sample();
+        }
+        let n = (distance_m / spacing_m).floor() as usize + 1;
+        Ok((0..n).map(|_| g.next_sample()).collect())
     }
 
     /// The generator of this road on a grid of `spacing_m`. `speed_m_s` is
@@ -210,6 +385,12 @@ impl RoadSpec {
                 amplitude_m,
                 wavelength_m,
             } => Box::new(Sine::new(*amplitude_m, *wavelength_m, spacing_m)?),
+            RoadSpec::OpenCrg { .. } | RoadSpec::Profile { .. } => return Err(self.file_kind_error()),
+            RoadSpec::Measured(m) => Box::new(ProfileRoad::new(
+                (*m.profile).clone(),
+                m.start_u_m,
+                spacing_m,
+            )?),
         })
     }
 }

@@ -247,13 +247,15 @@ pub fn run_speed_with<S: Stepper>(
     let steps = scenario.steps();
     let every = scenario.output_every();
     let delay_s = scenario.vehicle.delay_s(speed_m_s);
-    let generator = scenario
-        .road
-        .generator(speed_m_s, scenario.road_spacing_m, scenario.seed)?;
-    let mut axles = AxleInputs::new(
-        generator,
-        behind_front_axle_m.iter().copied().fold(0.0, f64::max),
+    // Grid index 0 is the front axle at t = 0 (a measured road's u0 + a + b).
+    let wheelbase_m = behind_front_axle_m.iter().copied().fold(0.0, f64::max);
+    let generator = scenario.road.axle_generator(
+        speed_m_s,
+        scenario.road_spacing_m,
+        scenario.seed,
+        wheelbase_m,
     )?;
+    let mut axles = AxleInputs::new(generator, wheelbase_m)?;
 
     let mut u = vec![0.0f64; n_in];
     axles.try_at_wheels(0.0, &behind_front_axle_m, &mut u)?;

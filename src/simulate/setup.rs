@@ -158,6 +158,7 @@ impl RideSetup {
                     )
                 })?;
         }
+        self.check_road_length()?;
         self.frf
             .validate(self.step_s)
             .map_err(|e| e.within("frf"))?;
@@ -194,6 +195,23 @@ impl RideSetup {
             folders.push(f);
         }
         Ok(())
+    }
+
+    /// A road read from a file is long enough for the run at its fastest
+    /// speed: the rear axle at u0, the front at u0 + a + b, then v T
+    /// driven (CONVENTIONS §8).
+    fn check_road_length(&self) -> Result<(), FieldError> {
+        let RoadSpec::Measured(m) = &self.road else {
+            return Ok(());
+        };
+        let wheelbase_m = self.vehicle.wheelbase_m().unwrap_or(0.0);
+        let v_max = self.speeds_kmh.iter().copied().fold(0.0, f64::max);
+        let driven = speed_m_s(v_max) * self.duration_s;
+        m.check_run(
+            wheelbase_m,
+            driven,
+            &format!("the run at {v_max} km/h for {} s", self.duration_s),
+        )
     }
 
     /// The duration and the history row interval are whole steps.
@@ -333,6 +351,12 @@ impl RideSetup {
                 amplitude_m,
                 wavelength_m,
             } => format!("sine {amplitude_m} m, wavelength {wavelength_m} m"),
+            RoadSpec::OpenCrg { file, .. } => format!("OpenCRG {file}"),
+            RoadSpec::Profile { file } => format!("profile {file}"),
+            RoadSpec::Measured(m) => match m.lateral_offset_m {
+                Some(v) => format!("OpenCRG {} at v = {v} m", m.file),
+                None => format!("profile {}", m.file),
+            },
         }
     }
 }

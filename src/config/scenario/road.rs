@@ -1,7 +1,12 @@
 //! The `[road]` table, read through its grammar [`RoadTable`]: the kind,
 //! the kind's keys, their types, and the keys the kind requires.
 
-use crate::road::{RoadSpec, RoadTable};
+use std::path::Path;
+use std::sync::Arc;
+
+use crate::config::crg::read_crg;
+use crate::config::profile::read_profile_csv;
+use crate::road::{MeasuredRoad, RoadSpec, RoadTable};
 
 use super::raw::{kind_keys_of, kinds_of, read_entries, GrammarError, Scalar};
 use super::{ScenarioError, Source};
@@ -20,12 +25,16 @@ fn road_expected(kind: &str, key: &str) -> &'static str {
         (_, "start_m") => "where the bump starts, in m along the road",
         (_, "amplitude_m") => "the amplitude in m",
         (_, "wavelength_m") => "the wavelength > 0 in m",
+        ("opencrg", "file") => "an OpenCRG file (.crg), relative to the scenario's folder",
+        (_, "file") => "a profile CSV (distance_m, elevation_m or elevation_mm), relative to the scenario's folder",
+        (_, "lateral_offset_m") => "the wheel track's lateral position v in m (+ left of the reference line), default 0",
+        (_, "start_u_m") => "the rear axle's start position u0 in m along the reference line, default the file's first u",
         _ => "the road grid spacing > 0 in m, e.g. 0.01",
     }
 }
 
 /// The `[road]` keys whose value is a string; every other is a number.
-const ROAD_TEXT_KEYS: [&str; 1] = ["class"];
+const ROAD_TEXT_KEYS: [&str; 2] = ["class", "file"];
 
 impl Source<'_> {
     /// The `[road]` table: its kind, the kind's keys as the grammar
@@ -122,5 +131,54 @@ impl Source<'_> {
             }
         }
         Ok(road)
+    }
+
+    /// A road kind that reads a file (`opencrg`, `profile`) resolved into
+    /// the data the run drives over ([`RoadSpec::Measured`]): the file
+    /// read relative to the scenario's folder, the OpenCRG track taken at
+    /// `lateral_offset_m`, u0 defaulting to the road's first u. Every other
+    /// kind is returned as it is. Errors name the scenario, the key, the
+    /// value and the road file's own error.
+    pub(super) fn resolve_road(&self, spec: RoadSpec) -> Result<RoadSpec, ScenarioError> {
+        let (kind, file, lateral_offset_m, start_u_m) = match &spec {
+            RoadSpec::OpenCrg {
+                file,
+                lateral_offset_m,
+                start_u_m,
+            } => ("opencrg", file.clone(), *lateral_offset_m, *start_u_m),
+            RoadSpec::Profile { file } => ("profile", file.clone(), None, None),
+            _ => return Ok(spec),
+        };
+        for (key, value) in [
+            ("road.lateral_offset_m", lateral_offset_m),
+            ("road.start_u_m", start_u_m),
+        ] {
+            if let Some(x) = value.filter(|x| !x.is_finite()) {
+                return Err(self.invalid(key, x.to_string(), road_expected(kind, &key[5..])));
+            }
+        }
+        let path = self.path.parent().unwrap_or(Path::new("")).join(&file);
+        let file_error = |error: String| ScenarioError::RoadFile {
+            file: self.file.clone(),
+            key: "road.file".into(),
+            value: format!("{file:?}"),
+            error,
+        };
+        let profile = if kind == "opencrg" {
+            let surface = read_crg(&path).map_err(|e| file_error(e.to_string()))?;
+            let v = lateral_offset_m.unwrap_or(0.0);
+            surface.track(v).map_err(|e| {
+                file_error(format!("{}: {}", path.display(), e.within("road")))
+            })?
+        } else {
+            read_profile_csv(&path).map_err(|e| file_error(e.to_string()))?
+        };
+        Ok(RoadSpec::Measured(MeasuredRoad {
+            kind,
+            file,
+            lateral_offset_m: (kind == "opencrg").then(|| lateral_offset_m.unwrap_or(0.0)),
+            start_u_m: start_u_m.unwrap_or(profile.start_m()),
+            profile: Arc::new(profile),
+        }))
     }
 }

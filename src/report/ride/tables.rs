@@ -123,10 +123,12 @@ pub fn design_fields(scenario: &RideSetup) -> Vec<String> {
     fields
 }
 
-/// summary.csv: one row per speed, the design columns appended.
+/// summary.csv: one row per speed, the design columns appended, then the
+/// [`ROAD_COLUMNS`].
 pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
     let mut header = summary_header(scenario.model);
     header.extend(design_columns(scenario));
+    header.extend(ROAD_COLUMNS);
     let mut t = Table::new(&header);
     let design = design_fields(scenario);
     t.rows = results
@@ -134,10 +136,51 @@ pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
         .map(|r| {
             let mut row = summary_row(scenario.model, r);
             row.extend(design.iter().cloned());
+            row.extend(road_fields(scenario, r.speed_kmh));
             row
         })
         .collect();
     t
+}
+
+/// The last columns of summary.csv: the IRI (m/km) and the fitted ISO
+/// 8608 class of the road the front wheel drove over the run
+/// (CONVENTIONS §8).
+pub const ROAD_COLUMNS: [&str; 2] = ["iri_front_m_per_km", "iso8608_class_front"];
+
+/// Front-track samples at most taken for [`road_fields`] (100 km at 1 cm).
+pub const MAX_ROAD_SAMPLES: f64 = 1e7;
+
+/// The [`ROAD_COLUMNS`] fields of one speed: the front wheel's road over
+/// the run (0 to v T, the very samples the run read, [`RoadSpec::front_track`],
+/// at most the first [`MAX_ROAD_SAMPLES`]); the class only for a random or
+/// measured road (a bump, step or sine has no ISO 8608 class: empty);
+/// each empty where the run is too short for the measure (IRI: more than
+/// its 0.25 m base; class: 64 samples).
+///
+/// [`RoadSpec::front_track`]: crate::road::RoadSpec::front_track
+pub fn road_fields(scenario: &RideSetup, speed_kmh: f64) -> [String; 2] {
+    let dx = scenario.road_spacing_m;
+    let v = crate::simulate::speed_m_s(speed_kmh);
+    let distance_m = (v * scenario.duration_s).min(MAX_ROAD_SAMPLES * dx);
+    let wheelbase_m = scenario.vehicle.wheelbase_m().unwrap_or(0.0);
+    let Ok(z) = scenario
+        .road
+        .front_track(v, dx, scenario.seed, wheelbase_m, distance_m)
+    else {
+        return Default::default();
+    };
+    let iri = crate::analysis::roughness::iri(&z, dx)
+        .map(|i| csv_field(i.iri_m_per_km))
+        .unwrap_or_default();
+    let class = if scenario.road.is_random_or_measured() {
+        crate::analysis::roughness::fit_iso8608(&z, dx)
+            .map(|f| f.class.to_string())
+            .unwrap_or_default()
+    } else {
+        String::new()
+    };
+    [iri, class]
 }
 
 /// Header of frf.csv.
