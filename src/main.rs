@@ -31,6 +31,8 @@ enum Command {
     Study(cli::study::StudyArgs),
     /// Simulate a ride scenario (quarter or half car, with the front-to-rear delay) at each of its speeds.
     Run(cli::run::RunArgs),
+    /// Road roughness (IRI, ISO 8608 class) of an OpenCRG file, a profile CSV or a scenario's road.
+    Road(cli::road::RoadArgs),
 }
 
 /// Restores the default SIGPIPE action, so that `ridesim ... | head` ends
@@ -64,6 +66,7 @@ fn main() -> ExitCode {
         Command::Sensitivity(a) => cli::sensitivity::run(a),
         Command::Optimize(a) => cli::optimize::run(a),
         Command::Run(a) => cli::run::run(a),
+        Command::Road(a) => cli::road::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -5,6 +5,7 @@
 
 pub mod kinematics;
 pub mod optimize;
+pub mod road;
 pub mod run;
 pub mod sensitivity;
 pub mod study;

@@ -13,6 +13,7 @@ pub mod kinematics;
 pub mod optimize;
 pub mod output;
 pub mod ride;
+pub mod road;
 pub mod sensitivity;
 pub mod study;
 pub mod table;

@@ -8,6 +8,7 @@
 //! buffer so the rear wheel reads the profile a + b behind the front one.
 
 mod axle;
+pub mod cobblestone;
 mod band_limited;
 mod deterministic;
 mod iso8608;

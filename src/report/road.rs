@@ -1,0 +1,348 @@
+//! `ridesim road`'s outputs (docs/roads.md): the roughness of each wheel
+//! track of a road (CONVENTIONS §8) as roughness.csv, the displacement PSD
+//! against the ISO 8608 class lines (psd.png) and the elevation profile
+//! (profile.png), built as data, and the printed table.
+
+use std::path::Path;
+
+use crate::analysis::roughness::{road_roughness, RoadRoughness, ISO8608_FIT_BAND_CYCLE_PER_M};
+use crate::analysis::AnalysisError;
+use crate::report::chart::{
+    Figure, LegendPosition, LineChart, LineStyle, Panels, Series, CHART_SIZE,
+};
+use crate::report::output::Output;
+use crate::report::table::{csv_field, Table};
+use crate::report::text::outln;
+use crate::road::{ISO8608_CLASSES, ISO8608_N0_CYCLE_PER_M};
+
+/// One wheel track of a road, uniformly sampled, with its roughness.
+#[derive(Debug, Clone)]
+pub struct RoadTrack {
+    /// The track's name in the table and the legends (e.g. `left v=+0.75m`).
+    pub name: String,
+    /// Distance of the first sample (m).
+    pub start_m: f64,
+    /// Sample spacing (m).
+    pub spacing_m: f64,
+    /// Elevation samples (m).
+    pub elevation_m: Vec<f64>,
+    pub roughness: RoadRoughness,
+}
+
+impl RoadTrack {
+    /// The track `name` sampled every `spacing_m` from `start_m`, its IRI,
+    /// rms and ISO 8608 class fit computed ([`road_roughness`]).
+    pub fn new(
+        name: impl Into<String>,
+        start_m: f64,
+        spacing_m: f64,
+        elevation_m: Vec<f64>,
+    ) -> Result<RoadTrack, AnalysisError> {
+        let roughness = road_roughness(&elevation_m, spacing_m)?;
+        Ok(RoadTrack {
+            name: name.into(),
+            start_m,
+            spacing_m,
+            elevation_m,
+            roughness,
+        })
+    }
+}
+
+/// Columns of roughness.csv.
+pub const ROUGHNESS_HEADER: [&str; 6] = [
+    "track",
+    "length_m",
+    "rms_elevation_mm",
+    "iri_m_per_km",
+    "gd_n0_m3",
+    "iso8608_class",
+];
+
+/// roughness.csv: one row per track.
+pub fn roughness_table(tracks: &[RoadTrack]) -> Table {
+    let mut t = Table::new(&ROUGHNESS_HEADER);
+    t.rows = tracks
+        .iter()
+        .map(|tr| {
+            let r = &tr.roughness;
+            vec![
+                tr.name.clone(),
+                csv_field(r.length_m),
+                csv_field(1e3 * r.rms_elevation_m),
+                csv_field(r.iri_m_per_km),
+                csv_field(r.iso8608.gd_n0_m3),
+                r.iso8608.class.to_string(),
+            ]
+        })
+        .collect();
+    t
+}
+
+/// Colour of a track's PSD and fit (past the eight class colours).
+const TRACK_COLOUR: usize = 9;
+
+/// G_d(n) = G_d(n0) (n / n0)^-2 at the ends of the fit band.
+fn class_line(gd_n0_m3: f64) -> Vec<(f64, f64)> {
+    let (lo, hi) = ISO8608_FIT_BAND_CYCLE_PER_M;
+    [lo, hi]
+        .iter()
+        .map(|&n| (n, gd_n0_m3 * (n / ISO8608_N0_CYCLE_PER_M).powi(-2)))
+        .collect()
+}
+
+/// One track's PSD chart: the eight ISO 8608 class lines (H at the top of
+/// the legend, as on the chart), the track's third-octave band PSD (the
+/// fit's data) and its fitted line, log-log over the fit band
+/// 0.011-2.83 cycle/m.
+pub fn psd_chart(track: &RoadTrack) -> LineChart {
+    let fit = &track.roughness.iso8608;
+    let mut chart = LineChart::new(
+        format!("Displacement PSD, {} (ISO 8608 class {})", track.name, fit.class),
+        "spatial frequency n (cycle/m)",
+        "displacement PSD G_d (m^3)",
+    );
+    chart.log_x = true;
+    chart.log_y = true;
+    chart.legend = LegendPosition::LowerLeft;
+    for (i, (class, gd)) in ISO8608_CLASSES.iter().enumerate().rev() {
+        chart.series.push(
+            Series::new(
+                format!("class {class}: G_d(n0) = {:.0}e-6 m^3", gd * 1e6),
+                class_line(*gd),
+            )
+            .color(i)
+            .style(LineStyle::Dashed)
+            .width(1),
+        );
+    }
+    let band: Vec<(f64, f64)> = fit
+        .band_centre_cycle_per_m
+        .iter()
+        .copied()
+        .zip(fit.band_psd_m3.iter().copied())
+        .collect();
+    chart.series.push(
+        Series::new(format!("{}: third-octave band PSD", track.name), band)
+            .color(TRACK_COLOUR)
+            .style(LineStyle::LineMarkers)
+            .width(3),
+    );
+    chart.series.push(
+        Series::new(
+            format!(
+                "fit: G_d(n0) = {:.1}e-6 m^3 (n/n0)^-2, class {}",
+                fit.gd_n0_m3 * 1e6,
+                fit.class
+            ),
+            class_line(fit.gd_n0_m3),
+        )
+        .color(TRACK_COLOUR)
+        .width(2),
+    );
+    let (lo, hi) = ISO8608_FIT_BAND_CYCLE_PER_M;
+    chart.x_range = Some((0.01, 3.0));
+    // Class A's line at 2.83 cycle/m to class H's at 0.011, and the data.
+    let mut y_lo = ISO8608_CLASSES[0].1 * (hi / ISO8608_N0_CYCLE_PER_M).powi(-2);
+    let mut y_hi = ISO8608_CLASSES[ISO8608_CLASSES.len() - 1].1
+        * (lo / ISO8608_N0_CYCLE_PER_M).powi(-2);
+    for &g in fit.band_psd_m3.iter().filter(|g| **g > 0.0) {
+        y_lo = y_lo.min(g);
+        y_hi = y_hi.max(g);
+    }
+    chart.y_range = Some((y_lo / 2.0, y_hi * 2.0));
+    chart
+}
+
+/// At most this many points per profile curve: longer tracks are drawn as
+/// the min and max of each of this many / 2 stretches (every peak kept).
+pub const MAX_PROFILE_POINTS: usize = 20_000;
+
+/// The points (distance m, elevation mm) of a track for the profile chart.
+fn profile_points(track: &RoadTrack) -> Vec<(f64, f64)> {
+    let z = &track.elevation_m;
+    let at = |k: usize| (track.start_m + k as f64 * track.spacing_m, 1e3 * z[k]);
+    if z.len() <= MAX_PROFILE_POINTS {
+        return (0..z.len()).map(at).collect();
+    }
+    let buckets = MAX_PROFILE_POINTS / 2;
+    let mut points = Vec::with_capacity(MAX_PROFILE_POINTS);
+    for b in 0..buckets {
+        let (i0, i1) = (b * z.len() / buckets, (b + 1) * z.len() / buckets);
+        let (mut lo, mut hi) = (i0, i0);
+        for k in i0..i1 {
+            if z[k] < z[lo] {
+                lo = k;
+            }
+            if z[k] > z[hi] {
+                hi = k;
+            }
+        }
+        points.push(at(lo.min(hi)));
+        points.push(at(lo.max(hi)));
+    }
+    points
+}
+
+/// profile.png: each track's elevation (mm) against distance (m).
+pub fn profile_chart(source: &str, tracks: &[RoadTrack]) -> LineChart {
+    let mut chart = LineChart::new(
+        format!("Road profile, {source}"),
+        "distance along the road u (m)",
+        "elevation (mm)",
+    );
+    for (i, t) in tracks.iter().enumerate() {
+        chart.series.push(
+            Series::new(t.name.clone(), profile_points(t))
+                .color(i)
+                .width(1),
+        );
+    }
+    chart
+}
+
+/// psd.png: one chart for one track, side-by-side panels for several.
+pub fn psd_figure(tracks: &[RoadTrack]) -> Figure {
+    if tracks.len() == 1 {
+        return Figure::Chart(psd_chart(&tracks[0]));
+    }
+    Figure::Panels(Panels {
+        charts: tracks.iter().map(psd_chart).collect(),
+        columns: tracks.len(),
+        size_px: (CHART_SIZE.0 * tracks.len() as u32, CHART_SIZE.1),
+    })
+}
+
+/// The files of `ridesim road`: roughness.csv, psd.png, profile.png.
+pub fn outputs(source: &str, tracks: &[RoadTrack]) -> Vec<Output> {
+    vec![
+        Output::table("roughness.csv", roughness_table(tracks)),
+        Output::figure("psd.png", psd_figure(tracks)).drawing("drawing the road PSD chart"),
+        Output::figure("profile.png", Figure::Chart(profile_chart(source, tracks)))
+            .drawing("drawing the road profile chart"),
+    ]
+}
+
+/// The printed table: what was analysed, one line per track, the files.
+pub fn summary(source: &str, note: &str, tracks: &[RoadTrack], out: &Path) -> String {
+    let mut s = String::new();
+    outln!(s, "Road roughness of {source}");
+    if !note.is_empty() {
+        outln!(s, "{note}");
+    }
+    outln!(
+        s,
+        "{:<24} {:>10} {:>10} {:>10} {:>12} {:>6}",
+        "track",
+        "length m",
+        "rms mm",
+        "IRI m/km",
+        "Gd(n0) 1e-6",
+        "class"
+    );
+    for t in tracks {
+        let r = &t.roughness;
+        outln!(
+            s,
+            "{:<24} {:>10.2} {:>10.3} {:>10.3} {:>12.1} {:>6}",
+            t.name,
+            r.length_m,
+            1e3 * r.rms_elevation_m,
+            r.iri_m_per_km,
+            1e6 * r.iso8608.gd_n0_m3,
+            r.iso8608.class
+        );
+    }
+    outln!(
+        s,
+        "IRI: ASTM E1926 golden car at 80 km/h; class: ISO 8608 fit of G_d(n0) (n/n0)^-2 over 0.011-2.83 cycle/m."
+    );
+    outln!(s, "Wrote {}/{{roughness.csv, psd.png, profile.png}}", out.display());
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sine_track(name: &str, amplitude_m: f64, wavelength_m: f64, length_m: f64) -> RoadTrack {
+        let dx = 0.01;
+        let n = (length_m / dx).round() as usize + 1;
+        let z = (0..n)
+            .map(|k| amplitude_m * (std::f64::consts::TAU * k as f64 * dx / wavelength_m).sin())
+            .collect();
+        RoadTrack::new(name, 0.0, dx, z).unwrap()
+    }
+
+    #[test]
+    fn table_has_the_issue_columns_in_mm_and_m_per_km() {
+        let t = sine_track("profile", 0.002, 2.0, 500.0);
+        let table = roughness_table(&[t]);
+        assert_eq!(table.header, ROUGHNESS_HEADER);
+        assert_eq!(table.column("track").unwrap(), ["profile"]);
+        assert_eq!(table.column("length_m").unwrap(), ["500"]);
+        // rms of a 2 mm sine over whole periods: 2 / sqrt 2 mm.
+        let rms: f64 = table.column("rms_elevation_mm").unwrap()[0].parse().unwrap();
+        assert!((rms - 2.0 / 2f64.sqrt()).abs() < 1e-3, "{rms}");
+        // CHECK-VALUES: IRI of the 2 m, 2 mm sine is 5.964 m/km.
+        let iri: f64 = table.column("iri_m_per_km").unwrap()[0].parse().unwrap();
+        assert!((iri - 5.964).abs() < 5e-3, "{iri}");
+    }
+
+    #[test]
+    fn psd_chart_shows_the_eight_class_lines_the_bands_and_the_fit() {
+        let t = sine_track("centre v=0m", 0.01, 5.0, 200.0);
+        let c = psd_chart(&t);
+        assert!(c.log_x && c.log_y);
+        assert_eq!(c.x_label, "spatial frequency n (cycle/m)");
+        assert_eq!(c.y_label, "displacement PSD G_d (m^3)");
+        assert_eq!(c.series.len(), 10);
+        let labels: Vec<&str> = c.series.iter().map(|s| s.label.as_str()).collect();
+        assert_eq!(labels[0], "class H: G_d(n0) = 262144e-6 m^3");
+        assert_eq!(labels[5], "class C: G_d(n0) = 256e-6 m^3");
+        assert_eq!(labels[7], "class A: G_d(n0) = 16e-6 m^3");
+        assert_eq!(labels[8], "centre v=0m: third-octave band PSD");
+        assert!(labels[9].starts_with("fit: G_d(n0) = "));
+        // Each class line: G_d(n0) at n0 = 0.1 on the (n/n0)^-2 line, over
+        // the fit band 0.011-2.83 cycle/m.
+        let c_line = &c.series[5].points;
+        assert_eq!(c_line[0].0, 0.011);
+        assert!((c_line[0].1 - 256e-6 * (0.11f64).powi(-2)).abs() < 1e-12);
+        assert_eq!(c_line[1].0, 2.0 * std::f64::consts::SQRT_2);
+        // The y range holds every class line and every band value.
+        let (lo, hi) = c.y_range.unwrap();
+        for s in &c.series {
+            for &(_, y) in &s.points {
+                assert!(y >= lo && y <= hi, "{y} outside {lo}..{hi}");
+            }
+        }
+        assert_eq!(c.x_range, Some((0.01, 3.0)));
+    }
+
+    #[test]
+    fn profile_chart_in_mm_and_metres_and_envelope_keeps_peaks() {
+        let t = sine_track("left", 0.003, 1.0, 300.0);
+        assert!(t.elevation_m.len() > MAX_PROFILE_POINTS);
+        let c = profile_chart("road.csv", &[t]);
+        assert_eq!(c.x_label, "distance along the road u (m)");
+        assert_eq!(c.y_label, "elevation (mm)");
+        let p = &c.series[0].points;
+        assert_eq!(p.len(), MAX_PROFILE_POINTS);
+        let max = p.iter().map(|q| q.1).fold(f64::MIN, f64::max);
+        let min = p.iter().map(|q| q.1).fold(f64::MAX, f64::min);
+        assert!((max - 3.0).abs() < 1e-9 && (min + 3.0).abs() < 1e-9);
+        assert!(p.windows(2).all(|w| w[1].0 >= w[0].0));
+        assert!(p.last().unwrap().0 > 299.9);
+    }
+
+    #[test]
+    fn several_tracks_are_panels_one_is_a_chart() {
+        let a = sine_track("a", 0.01, 5.0, 100.0);
+        let b = sine_track("b", 0.01, 5.0, 100.0);
+        assert!(matches!(psd_figure(&[a.clone()]), Figure::Chart(_)));
+        match psd_figure(&[a, b]) {
+            Figure::Panels(p) => assert_eq!(p.charts.len(), 2),
+            _ => panic!("panels expected"),
+        }
+    }
+}
