@@ -99,7 +99,7 @@ fn csv_columns(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
 fn a_crg_scenario_delays_the_rear_by_tau_and_starts_in_equilibrium() {
     let dir = tempfile::tempdir().unwrap();
     write_test_crg(dir.path(), 40.0);
-    let file = scenario(dir.path(), 36.0, 2.0, "start_u_m = 6.0");
+    let file = scenario(dir.path(), 36.0, 2.0, "start_u_m = 7.0");
     let out = dir.path().join("out");
     let o = ridesim()
         .args(["run", "--quiet", "--out"])
@@ -119,7 +119,7 @@ fn a_crg_scenario_delays_the_rear_by_tau_and_starts_in_equilibrium() {
             .collect::<Vec<f64>>()
     };
     let (t, qf, qr) = (col("t_s"), col("road_front_m"), col("road_rear_m"));
-    // 36 km/h = 10 m/s: the rear at u0 = 6 m, the front at 6 + 2.5 m; tau = 0.25 s.
+    // 36 km/h = 10 m/s: the rear at u0 = 7 m, the front at 7 + 2.5 m; tau = 0.25 s.
     let v = 10.0;
     let tau = 2.5 / v;
     // Every position the run reads lies on a node of the 1 cm grid (10 m/s
@@ -128,8 +128,8 @@ fn a_crg_scenario_delays_the_rear_by_tau_and_starts_in_equilibrium() {
     let tol = 1e-9;
     for (k, &tk) in t.iter().enumerate() {
         // Front reads z(u0 + a + b + v t), the rear z(u0 + v t).
-        assert!((qf[k] - z_of(8.5 + v * tk)).abs() < tol, "front at t = {tk}");
-        assert!((qr[k] - z_of(6.0 + v * tk)).abs() < tol, "rear at t = {tk}");
+        assert!((qf[k] - z_of(9.5 + v * tk)).abs() < tol, "front at t = {tk}");
+        assert!((qr[k] - z_of(7.0 + v * tk)).abs() < tol, "rear at t = {tk}");
         // The rear is the front delayed by tau (one sample = 1 ms = 1 cm).
         if tk >= tau {
             let j = k - (tau / 0.001).round() as usize;
@@ -387,10 +387,12 @@ fn summary_road_columns_iri_only_for_deterministic_roads() {
     let text = std::fs::read_to_string(repo("scenarios/paper.toml"))
         .unwrap()
         .replace("kind = \"iso8608\"", "kind = \"sine\"\namplitude_m = 0.002\nwavelength_m = 2.0")
-        .replace("class = \"C\"", "");
+        .replace("class = \"C\"", "")
+        .replace("duration_s = 120.0", "duration_s = 22.5");
     let setup = ridesim::config::scenario::parse_scenario(&text, Path::new("s.toml")).unwrap();
     let fields = ridesim::report::ride::tables::road_fields(&setup, 80.0);
-    // 80 km/h x 120 s = 2667 m of the 2 m, 2 mm sine: the check value 5.964.
+    // 80 km/h x 22.5 s = 500 m of the 2 m, 2 mm sine from x = 0 at 1 cm:
+    // the CHECK-VALUES profile, IRI 5.964 m/km.
     let iri: f64 = fields[0].parse().unwrap();
     assert!((iri - 5.964).abs() < 0.01, "{iri}");
     assert_eq!(fields[1], "");
