@@ -128,7 +128,10 @@ fn a_crg_scenario_delays_the_rear_by_tau_and_starts_in_equilibrium() {
     let tol = 1e-9;
     for (k, &tk) in t.iter().enumerate() {
         // Front reads z(u0 + a + b + v t), the rear z(u0 + v t).
-        assert!((qf[k] - z_of(9.5 + v * tk)).abs() < tol, "front at t = {tk}");
+        assert!(
+            (qf[k] - z_of(9.5 + v * tk)).abs() < tol,
+            "front at t = {tk}"
+        );
         assert!((qr[k] - z_of(7.0 + v * tk)).abs() < tol, "rear at t = {tk}");
         // The rear is the front delayed by tau (one sample = 1 ms = 1 cm).
         if tk >= tau {
@@ -168,7 +171,10 @@ fn a_run_past_the_end_of_the_road_is_refused_with_the_lengths() {
     // Before the road's start: refused naming start_u_m.
     let file = scenario(dir.path(), 36.0, 1.0, "start_u_m = 4.0");
     let e = load_scenario(&file).unwrap_err().to_string();
-    assert!(e.contains("road.start_u_m = 4") && e.contains("5 m to 25 m"), "{e}");
+    assert!(
+        e.contains("road.start_u_m = 4") && e.contains("5 m to 25 m"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -184,7 +190,10 @@ fn bad_road_files_in_a_scenario_are_clear_errors() {
     // Corrupt file.
     std::fs::write(dir.path().join("test.crg"), b"garbage\n").unwrap();
     let e = load_scenario(&file).unwrap_err().to_string();
-    assert!(e.contains("road.file = \"test.crg\"") && e.contains("test.crg:"), "{e}");
+    assert!(
+        e.contains("road.file = \"test.crg\"") && e.contains("test.crg:"),
+        "{e}"
+    );
     // Unsupported feature: a file reference.
     std::fs::write(
         dir.path().join("test.crg"),
@@ -197,14 +206,20 @@ fn bad_road_files_in_a_scenario_are_clear_errors() {
     write_test_crg(dir.path(), 20.0);
     let file = scenario(dir.path(), 36.0, 1.0, "lateral_offset_m = 2.0");
     let e = load_scenario(&file).unwrap_err().to_string();
-    assert!(e.contains("road.lateral_offset_m = 2") && e.contains("-1 to 1 m"), "{e}");
+    assert!(
+        e.contains("road.lateral_offset_m = 2") && e.contains("-1 to 1 m"),
+        "{e}"
+    );
     let file = scenario(dir.path(), 36.0, 1.0, "lateral_offset_m = nan");
     let e = load_scenario(&file).unwrap_err().to_string();
     assert!(e.contains("road.lateral_offset_m = NaN"), "{e}");
     // Unknown key of the kind.
     let file = scenario(dir.path(), 36.0, 1.0, "class = \"C\"");
     let e = load_scenario(&file).unwrap_err().to_string();
-    assert!(e.contains("unknown key `road.class`") && e.contains("lateral_offset_m"), "{e}");
+    assert!(
+        e.contains("unknown key `road.class`") && e.contains("lateral_offset_m"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -266,12 +281,25 @@ fn road_command_on_a_sine_profile_gives_the_check_value_iri() {
     let dir = tempfile::tempdir().unwrap();
     let csv = sine_csv(dir.path(), 2.0, 2.0);
     let out = dir.path().join("out");
-    let o = ridesim().arg("road").arg(&csv).arg("--out").arg(&out).output().unwrap();
+    let o = ridesim()
+        .arg("road")
+        .arg(&csv)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (header, rows) = csv_columns(&out.join("roughness.csv"));
     assert_eq!(
         header,
-        ["track", "length_m", "rms_elevation_mm", "iri_m_per_km", "gd_n0_m3", "iso8608_class"]
+        [
+            "track",
+            "length_m",
+            "rms_elevation_mm",
+            "iri_m_per_km",
+            "gd_n0_m3",
+            "iso8608_class"
+        ]
     );
     assert_eq!(rows.len(), 1);
     // CHECK-VALUES "IRI": the 500 m sine of 2 m and 2 mm: 5.964 m/km.
@@ -294,7 +322,13 @@ fn road_command_on_a_class_c_scenario_gives_class_c() {
     let file = dir.path().join("paper.toml");
     std::fs::write(&file, text).unwrap();
     let out = dir.path().join("out");
-    let o = ridesim().arg("road").arg(&file).arg("--out").arg(&out).output().unwrap();
+    let o = ridesim()
+        .arg("road")
+        .arg(&file)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (_, rows) = csv_columns(&out.join("roughness.csv"));
     // 40 km/h x 90 s = 1 km of the class C road (G_d(n0) = 256e-6 m^3).
@@ -310,7 +344,13 @@ fn road_command_on_a_crg_takes_the_wheel_paths_or_the_asked_track() {
     let dir = tempfile::tempdir().unwrap();
     let crg = write_test_crg(dir.path(), 40.0);
     let out = dir.path().join("out");
-    let o = ridesim().arg("road").arg(&crg).arg("--out").arg(&out).output().unwrap();
+    let o = ridesim()
+        .arg("road")
+        .arg(&crg)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (_, rows) = csv_columns(&out.join("roughness.csv"));
     let names: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
@@ -343,8 +383,16 @@ fn road_command_refuses_bad_files_and_writes_nothing() {
         (&bad_csv, &[], "bad.csv: line 3"),
         (&bad_crg, &[], "bad.crg"),
         (&dir.path().join("missing.crg"), &[], "missing.crg"),
-        (&other, &[], "expected an OpenCRG file (.crg), a profile CSV (.csv) or a scenario (.toml)"),
-        (&bad_csv, &["--lateral-offset", "1"], "--lateral-offset applies to an OpenCRG"),
+        (
+            &other,
+            &[],
+            "expected an OpenCRG file (.crg), a profile CSV (.csv) or a scenario (.toml)",
+        ),
+        (
+            &bad_csv,
+            &["--lateral-offset", "1"],
+            "--lateral-offset applies to an OpenCRG",
+        ),
     ];
     for (file, extra, expected) in cases {
         let o = ridesim()
@@ -377,7 +425,10 @@ fn a_crg_track_off_the_road_is_refused() {
         .unwrap();
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("test.crg") && err.contains("-1 to 1 m"), "{err}");
+    assert!(
+        err.contains("test.crg") && err.contains("-1 to 1 m"),
+        "{err}"
+    );
     assert!(!out.exists());
 }
 
@@ -386,7 +437,10 @@ fn summary_road_columns_iri_only_for_deterministic_roads() {
     // A sine road: IRI only (a deterministic input has no ISO 8608 class).
     let text = std::fs::read_to_string(repo("scenarios/paper.toml"))
         .unwrap()
-        .replace("kind = \"iso8608\"", "kind = \"sine\"\namplitude_m = 0.002\nwavelength_m = 2.0")
+        .replace(
+            "kind = \"iso8608\"",
+            "kind = \"sine\"\namplitude_m = 0.002\nwavelength_m = 2.0",
+        )
         .replace("class = \"C\"", "")
         .replace("duration_s = 120.0", "duration_s = 22.5");
     let setup = ridesim::config::scenario::parse_scenario(&text, Path::new("s.toml")).unwrap();
@@ -399,7 +453,9 @@ fn summary_road_columns_iri_only_for_deterministic_roads() {
     // The front track of a generated road is the run's own: the same
     // samples at every call, and x = 0 is grid index 0 of the ISO road.
     let road = RoadSpec::iso_class("C");
-    let a = road.front_track(speed_m_s(40.0), 0.01, 3, 2.5, 10.0).unwrap();
+    let a = road
+        .front_track(speed_m_s(40.0), 0.01, 3, 2.5, 10.0)
+        .unwrap();
     let mut g = road.generator(speed_m_s(40.0), 0.01, 3).unwrap();
     g.start_at_index(0);
     let b: Vec<f64> = (0..a.len()).map(|_| g.next_sample()).collect();

@@ -140,7 +140,7 @@ fn scenario_track(file: &Path) -> anyhow::Result<(Vec<RoadTrack>, String)> {
     let track = RoadTrack::new("front", 0.0, dx, z)
         .with_context(|| format!("{shown}: the roughness of the road over the run"))?;
     let note = format!(
-        "{}: the front wheel's road at {v_kmh} km/h over {} s ({} m), sampled every {dx} m",
+        "{}: the front wheel's road at {v_kmh} km/h over {} s ({:.2} m), sampled every {dx} m",
         setup.road_description(),
         setup.duration_s,
         distance_m

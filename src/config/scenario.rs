@@ -91,7 +91,8 @@ pub enum ScenarioError {
         key: String,
         value: String,
         design_error: Box<InputError>,
-    },    /// The road file `[road] file` names cannot be used; `error` names
+    },
+    /// The road file `[road] file` names cannot be used; `error` names
     /// the road file and where in it.
     #[error("{file}: {key} = {value}: {error}")]
     RoadFile {

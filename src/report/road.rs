@@ -79,15 +79,25 @@ pub fn roughness_table(tracks: &[RoadTrack]) -> Table {
     t
 }
 
-/// Colour of a track's PSD and fit (past the eight class colours).
-const TRACK_COLOUR: usize = 9;
+/// Colours of a track's band PSD and of its fit (past the eight class
+/// colours).
+const BAND_COLOUR: usize = 8;
+const FIT_COLOUR: usize = 9;
 
-/// G_d(n) = G_d(n0) (n / n0)^-2 at the ends of the fit band.
+/// The PSD chart's unit, 1e-6 m^3 (ISO 8608 tabulates G_d(n0) in it).
+const PSD_UNIT_M3: f64 = 1e-6;
+
+/// G_d(n) = G_d(n0) (n / n0)^-2 at the ends of the fit band, in 1e-6 m^3.
 fn class_line(gd_n0_m3: f64) -> Vec<(f64, f64)> {
     let (lo, hi) = ISO8608_FIT_BAND_CYCLE_PER_M;
     [lo, hi]
         .iter()
-        .map(|&n| (n, gd_n0_m3 * (n / ISO8608_N0_CYCLE_PER_M).powi(-2)))
+        .map(|&n| {
+            (
+                n,
+                gd_n0_m3 * (n / ISO8608_N0_CYCLE_PER_M).powi(-2) / PSD_UNIT_M3,
+            )
+        })
         .collect()
 }
 
@@ -98,13 +108,17 @@ fn class_line(gd_n0_m3: f64) -> Vec<(f64, f64)> {
 pub fn psd_chart(track: &RoadTrack) -> LineChart {
     let fit = &track.roughness.iso8608;
     let mut chart = LineChart::new(
-        format!("Displacement PSD, {} (ISO 8608 class {})", track.name, fit.class),
+        format!(
+            "Displacement PSD, {} (ISO 8608 class {})",
+            track.name, fit.class
+        ),
         "spatial frequency n (cycle/m)",
-        "displacement PSD G_d (m^3)",
+        "displacement PSD G_d (1e-6 m^3)",
     );
     chart.log_x = true;
     chart.log_y = true;
-    chart.legend = LegendPosition::LowerLeft;
+    // Above class H's line at high n the chart is empty: the legend goes there.
+    chart.legend = LegendPosition::UpperRight;
     for (i, (class, gd)) in ISO8608_CLASSES.iter().enumerate().rev() {
         chart.series.push(
             Series::new(
@@ -120,11 +134,11 @@ pub fn psd_chart(track: &RoadTrack) -> LineChart {
         .band_centre_cycle_per_m
         .iter()
         .copied()
-        .zip(fit.band_psd_m3.iter().copied())
+        .zip(fit.band_psd_m3.iter().map(|g| g / PSD_UNIT_M3))
         .collect();
     chart.series.push(
         Series::new(format!("{}: third-octave band PSD", track.name), band)
-            .color(TRACK_COLOUR)
+            .color(BAND_COLOUR)
             .style(LineStyle::LineMarkers)
             .width(3),
     );
@@ -137,20 +151,30 @@ pub fn psd_chart(track: &RoadTrack) -> LineChart {
             ),
             class_line(fit.gd_n0_m3),
         )
-        .color(TRACK_COLOUR)
+        .color(FIT_COLOUR)
         .width(2),
     );
     let (lo, hi) = ISO8608_FIT_BAND_CYCLE_PER_M;
     chart.x_range = Some((0.01, 3.0));
     // Class A's line at 2.83 cycle/m to class H's at 0.011, and the data.
-    let mut y_lo = ISO8608_CLASSES[0].1 * (hi / ISO8608_N0_CYCLE_PER_M).powi(-2);
+    let mut y_lo = ISO8608_CLASSES[0].1 * (hi / ISO8608_N0_CYCLE_PER_M).powi(-2) / PSD_UNIT_M3;
     let mut y_hi = ISO8608_CLASSES[ISO8608_CLASSES.len() - 1].1
-        * (lo / ISO8608_N0_CYCLE_PER_M).powi(-2);
-    for &g in fit.band_psd_m3.iter().filter(|g| **g > 0.0) {
+        * (lo / ISO8608_N0_CYCLE_PER_M).powi(-2)
+        / PSD_UNIT_M3;
+    for g in fit
+        .band_psd_m3
+        .iter()
+        .map(|g| g / PSD_UNIT_M3)
+        .filter(|g| *g > 0.0)
+    {
         y_lo = y_lo.min(g);
         y_hi = y_hi.max(g);
     }
-    chart.y_range = Some((y_lo / 2.0, y_hi * 2.0));
+    // Whole decades, so that the log ticks stay legible.
+    chart.y_range = Some((
+        10f64.powf(y_lo.log10().floor()),
+        10f64.powf(y_hi.log10().ceil()),
+    ));
     chart
 }
 
@@ -201,15 +225,16 @@ pub fn profile_chart(source: &str, tracks: &[RoadTrack]) -> LineChart {
     chart
 }
 
-/// psd.png: one chart for one track, side-by-side panels for several.
+/// psd.png: one chart for one track, panels one above the other for
+/// several.
 pub fn psd_figure(tracks: &[RoadTrack]) -> Figure {
     if tracks.len() == 1 {
         return Figure::Chart(psd_chart(&tracks[0]));
     }
     Figure::Panels(Panels {
         charts: tracks.iter().map(psd_chart).collect(),
-        columns: tracks.len(),
-        size_px: (CHART_SIZE.0 * tracks.len() as u32, CHART_SIZE.1),
+        columns: 1,
+        size_px: (CHART_SIZE.0, CHART_SIZE.1 * tracks.len() as u32),
     })
 }
 
@@ -257,7 +282,11 @@ pub fn summary(source: &str, note: &str, tracks: &[RoadTrack], out: &Path) -> St
         s,
         "IRI: ASTM E1926 golden car at 80 km/h; class: ISO 8608 fit of G_d(n0) (n/n0)^-2 over 0.011-2.83 cycle/m."
     );
-    outln!(s, "Wrote {}/{{roughness.csv, psd.png, profile.png}}", out.display());
+    outln!(
+        s,
+        "Wrote {}/{{roughness.csv, psd.png, profile.png}}",
+        out.display()
+    );
     s
 }
 
@@ -282,7 +311,9 @@ mod tests {
         assert_eq!(table.column("track").unwrap(), ["profile"]);
         assert_eq!(table.column("length_m").unwrap(), ["500"]);
         // rms of a 2 mm sine over whole periods: 2 / sqrt 2 mm.
-        let rms: f64 = table.column("rms_elevation_mm").unwrap()[0].parse().unwrap();
+        let rms: f64 = table.column("rms_elevation_mm").unwrap()[0]
+            .parse()
+            .unwrap();
         assert!((rms - 2.0 / 2f64.sqrt()).abs() < 1e-3, "{rms}");
         // CHECK-VALUES: IRI of the 2 m, 2 mm sine is 5.964 m/km.
         let iri: f64 = table.column("iri_m_per_km").unwrap()[0].parse().unwrap();
@@ -295,7 +326,7 @@ mod tests {
         let c = psd_chart(&t);
         assert!(c.log_x && c.log_y);
         assert_eq!(c.x_label, "spatial frequency n (cycle/m)");
-        assert_eq!(c.y_label, "displacement PSD G_d (m^3)");
+        assert_eq!(c.y_label, "displacement PSD G_d (1e-6 m^3)");
         assert_eq!(c.series.len(), 10);
         let labels: Vec<&str> = c.series.iter().map(|s| s.label.as_str()).collect();
         assert_eq!(labels[0], "class H: G_d(n0) = 262144e-6 m^3");
@@ -307,7 +338,7 @@ mod tests {
         // the fit band 0.011-2.83 cycle/m.
         let c_line = &c.series[5].points;
         assert_eq!(c_line[0].0, 0.011);
-        assert!((c_line[0].1 - 256e-6 * (0.11f64).powi(-2)).abs() < 1e-12);
+        assert!((c_line[0].1 - 256.0 * (0.11f64).powi(-2)).abs() < 1e-9);
         assert_eq!(c_line[1].0, 2.0 * std::f64::consts::SQRT_2);
         // The y range holds every class line and every band value.
         let (lo, hi) = c.y_range.unwrap();

@@ -8,8 +8,8 @@
 //! buffer so the rear wheel reads the profile a + b behind the front one.
 
 mod axle;
-pub mod cobblestone;
 mod band_limited;
+pub mod cobblestone;
 mod deterministic;
 mod iso8608;
 pub mod profile;

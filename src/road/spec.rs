@@ -2,11 +2,11 @@
 //! form of [`RoadTable`] (the road kind with its parameters, and the grid
 //! spacing) is the one grammar of that table.
 
+use super::profile::{Profile, ProfileRoad};
 use super::{
     iso8608_class_gd_n0_m3, require_finite, require_positive, BandLimitedWhiteNoiseRoad,
     HalfSineBump, Iso8608Road, ProfileGenerator, RoadError, Sine, Step,
 };
-use super::profile::{Profile, ProfileRoad};
 use crate::field::FieldError;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -138,7 +138,12 @@ impl MeasuredRoad {
     /// `distance_m` stays on the road: u0 >= the road's start and
     /// u0 + wheelbase + distance <= its end. The error states the road's
     /// length and the distance the run needs.
-    pub fn check_run(&self, wheelbase_m: f64, distance_m: f64, what: &str) -> Result<(), FieldError> {
+    pub fn check_run(
+        &self,
+        wheelbase_m: f64,
+        distance_m: f64,
+        what: &str,
+    ) -> Result<(), FieldError> {
         let p = &self.profile;
         let u0 = self.start_u_m;
         let tol = 1e-9 * p.length_m().max(1.0);
@@ -385,7 +390,9 @@ impl RoadSpec {
                 amplitude_m,
                 wavelength_m,
             } => Box::new(Sine::new(*amplitude_m, *wavelength_m, spacing_m)?),
-            RoadSpec::OpenCrg { .. } | RoadSpec::Profile { .. } => return Err(self.file_kind_error()),
+            RoadSpec::OpenCrg { .. } | RoadSpec::Profile { .. } => {
+                return Err(self.file_kind_error())
+            }
             RoadSpec::Measured(m) => Box::new(ProfileRoad::new(
                 (*m.profile).clone(),
                 m.start_u_m,

@@ -167,9 +167,9 @@ impl Source<'_> {
         let profile = if kind == "opencrg" {
             let surface = read_crg(&path).map_err(|e| file_error(e.to_string()))?;
             let v = lateral_offset_m.unwrap_or(0.0);
-            surface.track(v).map_err(|e| {
-                file_error(format!("{}: {}", path.display(), e.within("road")))
-            })?
+            surface
+                .track(v)
+                .map_err(|e| file_error(format!("{}: {}", path.display(), e.within("road"))))?
         } else {
             read_profile_csv(&path).map_err(|e| file_error(e.to_string()))?
         };
