@@ -164,7 +164,7 @@ fn quarter_car_leaves_out_the_rear_and_pitch_columns() {
     );
     assert_eq!(
         header(&out.path().join("summary.csv")),
-        "speed_kmh,rms_body_accel_m_s2,rms_travel_front_m,rms_tyre_load_over_static_front,wk_rms_body_accel_m_s2,vdv_body_accel_m_s1_75,comfort,tyre_lift_off_fraction_front"
+        "speed_kmh,rms_body_accel_m_s2,rms_travel_front_m,rms_tyre_load_over_static_front,wk_rms_body_accel_m_s2,vdv_body_accel_m_s1_75,comfort,tyre_lift_off_fraction_front,iri_front_m_per_km,iso8608_class_front"
     );
 }
 

@@ -277,6 +277,32 @@ fn sine_csv(dir: &Path, amplitude_mm: f64, wavelength_m: f64) -> PathBuf {
 }
 
 #[test]
+fn a_profile_scenario_drives_the_csv_from_its_first_distance() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = sine_csv(dir.path(), 2.0, 2.0);
+    assert!(csv.ends_with("sine.csv"));
+    let file = scenario(dir.path(), 36.0, 1.0, "")
+        .to_string_lossy()
+        .into_owned();
+    let text = std::fs::read_to_string(&file).unwrap().replace(
+        "kind = \"opencrg\"\nfile = \"test.crg\"",
+        "kind = \"profile\"\nfile = \"sine.csv\"",
+    );
+    std::fs::write(&file, text).unwrap();
+    let setup = load_scenario(Path::new(&file)).unwrap();
+    let RoadSpec::Measured(m) = &setup.road else {
+        panic!("a measured road: {:?}", setup.road.kind());
+    };
+    assert_eq!((m.kind, m.start_u_m), ("profile", 0.0));
+    assert_eq!(m.profile.length_m(), 500.0);
+    // The run's grid 0 is the front axle at u0 + a + b = 2.5 m.
+    let mut g = setup.road.axle_generator(10.0, 0.01, 1, 2.5).unwrap();
+    g.start_at_index(0);
+    let expected = 0.002 * (std::f64::consts::TAU * 2.5 / 2.0).sin();
+    assert!((g.next_sample() - expected).abs() < 1e-12);
+}
+
+#[test]
 fn road_command_on_a_sine_profile_gives_the_check_value_iri() {
     let dir = tempfile::tempdir().unwrap();
     let csv = sine_csv(dir.path(), 2.0, 2.0);

@@ -334,12 +334,13 @@ mod tests {
         assert_eq!(labels[7], "class A: G_d(n0) = 16e-6 m^3");
         assert_eq!(labels[8], "centre v=0m: third-octave band PSD");
         assert!(labels[9].starts_with("fit: G_d(n0) = "));
-        // Each class line: G_d(n0) at n0 = 0.1 on the (n/n0)^-2 line, over
-        // the fit band 0.011-2.83 cycle/m.
+        // Each class line: G_d(n0) (in 1e-6 m^3) at n0 = 0.1 on the
+        // (n/n0)^-2 line, over
+        // the fit band 2^-6.5 .. 2^1.5 cycle/m.
         let c_line = &c.series[5].points;
-        assert_eq!(c_line[0].0, 0.011);
-        assert!((c_line[0].1 - 256.0 * (0.11f64).powi(-2)).abs() < 1e-9);
-        assert_eq!(c_line[1].0, 2.0 * std::f64::consts::SQRT_2);
+        let (lo, hi) = (2f64.powf(-6.5), 2f64.powf(1.5));
+        assert!((c_line[0].0 - lo).abs() < 1e-15 && (c_line[1].0 - hi).abs() < 1e-15);
+        assert!((c_line[0].1 - 256.0 * (lo / 0.1).powi(-2)).abs() < 1e-9);
         // The y range holds every class line and every band value.
         let (lo, hi) = c.y_range.unwrap();
         for s in &c.series {

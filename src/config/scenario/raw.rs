@@ -216,12 +216,18 @@ mod tests {
                 "band-limited-white-noise",
                 "bump",
                 "sine",
-                "step"
+                "step",
+                "opencrg",
+                "profile"
             ]
         );
         assert_eq!(
             kind_keys_of::<RoadSpec>("kind", "iso8608"),
             ["class", "gd_n0_m3"]
+        );
+        assert_eq!(
+            kind_keys_of::<RoadSpec>("kind", "opencrg"),
+            ["file", "lateral_offset_m", "start_u_m"]
         );
         let sine = |keys: &[&'static str]| {
             let mut entries = vec![("kind", Scalar::Text("sine".into()))];

@@ -123,27 +123,28 @@ pub fn design_fields(scenario: &RideSetup) -> Vec<String> {
     fields
 }
 
-/// summary.csv: one row per speed, the design columns appended, then the
-/// [`ROAD_COLUMNS`].
+/// summary.csv: one row per speed, the [`ROAD_COLUMNS`] appended, then
+/// the design columns (those of a design-coupled axle only, last so that
+/// a coupled run's table extends an uncoupled one's).
 pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
     let mut header = summary_header(scenario.model);
-    header.extend(design_columns(scenario));
     header.extend(ROAD_COLUMNS);
+    header.extend(design_columns(scenario));
     let mut t = Table::new(&header);
     let design = design_fields(scenario);
     t.rows = results
         .iter()
         .map(|r| {
             let mut row = summary_row(scenario.model, r);
-            row.extend(design.iter().cloned());
             row.extend(road_fields(scenario, r.speed_kmh));
+            row.extend(design.iter().cloned());
             row
         })
         .collect();
     t
 }
 
-/// The last columns of summary.csv: the IRI (m/km) and the fitted ISO
+/// The columns of summary.csv after the ride measures: the IRI (m/km) and the fitted ISO
 /// 8608 class of the road the front wheel drove over the run
 /// (CONVENTIONS §8).
 pub const ROAD_COLUMNS: [&str; 2] = ["iri_front_m_per_km", "iso8608_class_front"];
