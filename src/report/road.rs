@@ -371,7 +371,10 @@ mod tests {
     fn several_tracks_are_panels_one_is_a_chart() {
         let a = sine_track("a", 0.01, 5.0, 100.0);
         let b = sine_track("b", 0.01, 5.0, 100.0);
-        assert!(matches!(psd_figure(std::slice::from_ref(&a)), Figure::Chart(_)));
+        assert!(matches!(
+            psd_figure(std::slice::from_ref(&a)),
+            Figure::Chart(_)
+        ));
         match psd_figure(&[a, b]) {
             Figure::Panels(p) => assert_eq!(p.charts.len(), 2),
             _ => panic!("panels expected"),
