@@ -37,6 +37,27 @@ impl FieldError {
     }
 }
 
+/// The one rule for a name that becomes an output folder and is drawn in
+/// chart titles (a scenario's, a design's): ASCII letters, digits, `-`,
+/// `_`, `.`, not starting with `.`. A path separator or `..` would leave
+/// the output folder, and a character outside the embedded font would be
+/// drawn as a box.
+pub fn check_folder_name(key: &str, name: &str) -> Result<(), FieldError> {
+    if name.is_empty()
+        || name.starts_with('.')
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
+    {
+        return Err(FieldError::new(
+            key,
+            format!("{name:?}"),
+            "a folder-safe name: letters, digits, '-', '_', '.' (not starting with '.')",
+        ));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -49,5 +70,17 @@ mod tests {
             "vehicle.front.tyre_rate_n_per_m = -1: expected > 0 in N/m"
         );
         assert_eq!(FieldError::new("a", "1", "b").within("").key, "a");
+    }
+
+    #[test]
+    fn folder_names_are_ascii_and_stay_inside_the_folder() {
+        for ok in ["paper-original", "paper_original.v2", "A1"] {
+            assert!(check_folder_name("name", ok).is_ok(), "{ok}");
+        }
+        for bad in ["", ".hidden", "..", "a/b", "a\\b", "Ω-design", "two words"] {
+            let e = check_folder_name("name", bad).unwrap_err();
+            assert_eq!(e.key, "name");
+            assert!(e.expected.starts_with("a folder-safe name"), "{bad}");
+        }
     }
 }

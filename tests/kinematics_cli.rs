@@ -348,3 +348,24 @@ fn compare_labels_designs_of_the_same_name_by_their_file() {
         .iter()
         .all(|r| r[0] == "paper-original" || r[0] == "paper-optimized"));
 }
+
+/// A design name becomes the output folder and is drawn in chart titles:
+/// a character outside the embedded font (drawn as a box) or a path
+/// separator is refused, naming the key (issue: names rendered as boxes).
+#[test]
+fn design_names_outside_the_font_or_folder_rules_are_refused() {
+    let original =
+        std::fs::read_to_string(project_dir().join("scenarios/designs/paper-original.toml"))
+            .unwrap();
+    let dir = temp_dir();
+    for bad in ["Ω-design", "front left", "../escape"] {
+        let text = original.replace("name = \"paper-original\"", &format!("name = {:?}", bad));
+        assert_ne!(text, original, "the name line was replaced");
+        let path = dir.path().join("bad_name.toml");
+        std::fs::write(&path, text).unwrap();
+        fails(
+            &["kinematics", path.to_str().unwrap()],
+            &["bad_name.toml", "name", "a folder-safe name"],
+        );
+    }
+}

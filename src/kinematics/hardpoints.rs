@@ -223,20 +223,7 @@ impl Design {
 
     fn check(&self) -> Result<(), FieldError> {
         use Hardpoint::*;
-        if self.name.trim().is_empty()
-            || self
-                .name
-                .chars()
-                .any(|c| c == '/' || c == '\\' || c.is_control())
-            || self.name == "."
-            || self.name == ".."
-        {
-            return Err(FieldError::new(
-                "name",
-                format!("{:?}", self.name),
-                "a non-empty name without path separators (it names the output folder)",
-            ));
-        }
+        crate::field::check_folder_name("name", &self.name)?;
         let hp = &self.hardpoints;
         for (point, p) in hp.iter() {
             if !p.iter().all(|c| c.is_finite()) {

@@ -510,22 +510,9 @@ impl RideSetup {
     }
 }
 
-/// A name usable as a folder: letters, digits, `-`, `_`, `.`, not starting
-/// with `.` (the run writes below `results/<name>`).
+/// A name usable as a folder (the run writes below `results/<name>`).
 fn check_name(name: &str) -> Result<(), FieldError> {
-    if name.is_empty()
-        || name.starts_with('.')
-        || !name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
-    {
-        return Err(FieldError::new(
-            "name",
-            format!("{name:?}"),
-            "a folder-safe name: letters, digits, '-', '_', '.' (not starting with '.')",
-        ));
-    }
-    Ok(())
+    crate::field::check_folder_name("name", name)
 }
 
 /// `value` is a whole multiple (>= 1) of `step` within rounding.
