@@ -9,27 +9,9 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::{project_dir, ridesim, temp_dir};
+use common::{project_dir, ridesim, temp_dir, tree};
 
 const ORIGINAL: &str = "scenarios/designs/paper-original.toml";
-
-/// Every file below `dir`, relative, sorted (hidden ones included).
-fn tree(dir: &Path) -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                out.push(p.strip_prefix(dir).unwrap().to_path_buf());
-            }
-        }
-    }
-    out.sort();
-    out
-}
 
 /// Names in `dir` that start with `.ridesim-` (staging or old folders).
 fn leftovers(dir: &Path) -> Vec<String> {

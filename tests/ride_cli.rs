@@ -4,9 +4,9 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use common::{project_dir, ridesim, temp_dir};
+use common::{project_dir, ridesim, temp_dir, tree};
 use ridesim::config::scenario::load_scenario;
 
 fn header(path: &Path) -> String {
@@ -16,24 +16,6 @@ fn header(path: &Path) -> String {
         .next()
         .unwrap()
         .to_string()
-}
-
-/// Every file below `dir`, relative, sorted.
-fn tree(dir: &Path) -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                out.push(p.strip_prefix(dir).unwrap().to_path_buf());
-            }
-        }
-    }
-    out.sort();
-    out
 }
 
 #[test]

@@ -83,6 +83,15 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(
     text: &str,
 ) -> Result<T, (TomlSyntax, toml::de::Error)> {
     toml::from_str(text).map_err(|e: toml::de::Error| {
+        // The parser's message, first line only (it spans several with a caret).
+        let message = e
+            .message()
+            .trim()
+            .lines()
+            .next()
+            .unwrap_or("")
+            .trim()
+            .to_string();
         let syntax = match e.span() {
             Some(span) => {
                 let mut start = span.start.min(text.len());
@@ -99,28 +108,14 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(
                     line,
                     column,
                     source_line: text.lines().nth(line - 1).unwrap_or("").trim().to_string(),
-                    message: e
-                        .message()
-                        .trim()
-                        .lines()
-                        .next()
-                        .unwrap_or("")
-                        .trim()
-                        .to_string(),
+                    message,
                 }
             }
             None => TomlSyntax {
                 line: 0,
                 column: 0,
                 source_line: String::new(),
-                message: e
-                    .message()
-                    .trim()
-                    .lines()
-                    .next()
-                    .unwrap_or("")
-                    .trim()
-                    .to_string(),
+                message,
             },
         };
         (syntax, e)
