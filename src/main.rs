@@ -33,6 +33,8 @@ enum Command {
     Run(cli::run::RunArgs),
     /// Road roughness (IRI, ISO 8608 class) of an OpenCRG file, a profile CSV or a scenario's road.
     Road(cli::road::RoadArgs),
+    /// The study's results folder as one self-contained HTML page (report.html).
+    Report(cli::report::ReportArgs),
 }
 
 /// Restores the default SIGPIPE action, so that `ridesim ... | head` ends
@@ -67,6 +69,7 @@ fn main() -> ExitCode {
         Command::Optimize(a) => cli::optimize::run(a),
         Command::Run(a) => cli::run::run(a),
         Command::Road(a) => cli::road::run(a),
+        Command::Report(a) => cli::report::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

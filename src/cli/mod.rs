@@ -5,6 +5,7 @@
 
 pub mod kinematics;
 pub mod optimize;
+pub mod report;
 pub mod road;
 pub mod run;
 pub mod sensitivity;

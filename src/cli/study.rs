@@ -286,6 +286,10 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     }
     // Every step succeeded: swap the study's folders in.
     staged.commit_parts(&parts)?;
+    // The page of the whole study, from the folders just swapped in.
+    let page = args.out.join("report.html");
+    super::report::write_report(&args.out, s, Some(config.settings.seed), &page)?;
+    println!("wrote {}", page.display());
 
     println!(
         "\nstudy done in {:.1} s: outputs below {}",

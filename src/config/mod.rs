@@ -6,6 +6,7 @@ pub mod crg;
 pub mod design;
 pub mod optimize;
 pub mod profile;
+pub mod results;
 pub mod scenario;
 
 use crate::field::FieldError;

@@ -9,6 +9,7 @@
 //! `io`; never `config` or the command line.
 
 pub mod chart;
+pub mod html;
 pub mod kinematics;
 pub mod optimize;
 pub mod output;

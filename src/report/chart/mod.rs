@@ -9,6 +9,7 @@ pub mod axes;
 pub mod heatmap;
 pub mod linkage;
 pub mod raster;
+pub mod svg;
 
 use std::path::Path;
 use std::sync::Once;
@@ -324,7 +325,10 @@ pub fn write_stacked(figure: &Stacked, path: &Path) -> Result<(), PlotError> {
     Ok(())
 }
 
-fn draw_chart(chart: &LineChart, area: &DrawingArea<BitMapBackend, Shift>) -> Result<(), String> {
+pub(crate) fn draw_chart<DB: DrawingBackend>(
+    chart: &LineChart,
+    area: &DrawingArea<DB, Shift>,
+) -> Result<(), String> {
     let x_range = chart
         .x_range
         .or_else(|| {

@@ -110,13 +110,13 @@ fn strokes(points: &[Px], dashed: bool) -> Vec<Vec<Px>> {
 /// two points: plotters' thick paths are one mitred polygon, which at a
 /// deep notch (a near-reversal of direction) or at two points on the same
 /// pixel spikes far beyond the data.
-fn stroke_polyline<'a>(
-    area: &DrawingArea<BitMapBackend<'a>, Shift>,
+fn stroke_polyline<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
     points: &[Px],
     colour: RGBColor,
     width: u32,
     dashed: bool,
-) -> Result<(), DrawingAreaErrorKind<<BitMapBackend<'a> as DrawingBackend>::ErrorType>> {
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let (w, h) = area.dim_in_pixel();
     let (w, h) = (w as f64, h as f64);
     let half = width as f64 / 2.0;
@@ -150,10 +150,10 @@ fn stroke_polyline<'a>(
     Ok(())
 }
 
-pub(crate) fn draw_series_into<'a, X, Y>(
-    ctx: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>,
+pub(crate) fn draw_series_into<'a, DB: DrawingBackend + 'a, X, Y>(
+    ctx: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     chart: &LineChart,
-) -> Result<(), DrawingAreaErrorKind<<BitMapBackend<'a> as DrawingBackend>::ErrorType>>
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
 where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,

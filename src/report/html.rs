@@ -1,0 +1,517 @@
+//! The study as one self-contained HTML page: its tables, each number as
+//! the results folder's CSV holds it (to 4 significant digits), and its
+//! charts as inline SVG drawn by the same code as the PNGs
+//! ([`super::chart::svg`]). Inline CSS, no script, no reference to
+//! anything outside the page; sections break onto new pages in print.
+//!
+//! The page is built from data: the CSV files as [`Table`]s of text cells
+//! (read by the command line through `config::results`) and the designs.
+//! A section whose files are absent says which, and the rest is rendered.
+
+mod ride;
+
+use std::fmt::Write as _;
+
+use crate::kinematics::{Design, Hardpoint};
+
+use super::chart::svg::line_chart_svg;
+use super::chart::{LegendPosition, LineChart, PlotError, Series};
+
+/// One CSV file's header and rows, as text cells.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Table {
+    pub headers: Vec<String>,
+    pub rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    /// The index of column `name`.
+    pub fn col(&self, name: &str) -> Option<usize> {
+        self.headers.iter().position(|h| h == name)
+    }
+
+    /// Column `name` as numbers (unparseable cells are NaN); empty when absent.
+    pub fn numbers(&self, name: &str) -> Vec<f64> {
+        match self.col(name) {
+            Some(i) => self
+                .rows
+                .iter()
+                .map(|r| r.get(i).and_then(|c| c.parse().ok()).unwrap_or(f64::NAN))
+                .collect(),
+            None => Vec::new(),
+        }
+    }
+
+    /// Points (x, y) of two columns, non-finite pairs dropped.
+    pub fn xy(&self, x: &str, y: &str, scale: f64) -> Vec<(f64, f64)> {
+        self.numbers(x)
+            .into_iter()
+            .zip(self.numbers(y))
+            .filter(|(a, b)| a.is_finite() && b.is_finite())
+            .map(|(a, b)| (a, b * scale))
+            .collect()
+    }
+}
+
+/// One speed of a ride run: its folder name (e.g. `40kmh`) and files.
+#[derive(Debug, Clone, Default)]
+pub struct SpeedFiles {
+    pub name: String,
+    pub time_history: Option<Table>,
+    pub frf: Option<Table>,
+}
+
+/// Everything the page shows; `None` / empty = not in the results folder.
+#[derive(Debug, Clone, Default)]
+pub struct ReportInput {
+    /// The header's lines.
+    pub version: String,
+    pub command: String,
+    pub seed: Option<u64>,
+    pub date: String,
+    /// paper-original, paper-optimized, then the GA design(s).
+    pub designs: Vec<Design>,
+    /// Each design's `kinematics/<design>/bump.csv`.
+    pub bump: Vec<(String, Table)>,
+    pub sensitivity: Option<Table>,
+    pub convergence: Option<Table>,
+    pub pareto: Option<Table>,
+    /// `paper/summary.csv` and its speeds' folders.
+    pub paper_summary: Option<Table>,
+    pub paper_speeds: Vec<SpeedFiles>,
+    pub speed_sweep: Option<Table>,
+    pub ride_compare: Option<Table>,
+    pub ride_delta: Option<Table>,
+}
+
+/// The chart size in the page (pixels of the SVG's own coordinates; the
+/// CSS scales it to the column width).
+pub const CHART_SIZE: (u32, u32) = (900, 460);
+
+/// A number as the page shows it: 4 significant digits (scientific below
+/// 1e-3 and from 1e6), so that it equals its CSV value to that precision;
+/// text is escaped.
+pub fn fmt_cell(cell: &str) -> String {
+    if cell.parse::<i64>().is_ok() {
+        return escape(cell);
+    }
+    match cell.parse::<f64>() {
+        Ok(v) if v.is_finite() => fmt_num(v),
+        _ => escape(cell),
+    }
+}
+
+/// `v` to 4 significant digits.
+pub fn fmt_num(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    if !(1e-3..1e6).contains(&a) {
+        return format!("{v:.3e}");
+    }
+    let mag = a.log10().floor() as i32;
+    let decimals = (3 - mag).max(0) as usize;
+    format!("{v:.decimals$}")
+}
+
+/// HTML-escapes `s`.
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// A CSV column name as a table heading with its unit, from the unit
+/// suffix the CSV columns carry (`_m_s2`, `_deg`, ...).
+pub fn heading(col: &str) -> String {
+    const UNITS: [(&str, &str); 17] = [
+        ("_m_s1_75", "m/s^1.75"),
+        ("_m_s2", "m/s²"),
+        ("_rad_s2", "rad/s²"),
+        ("_m_per_km", "m/km"),
+        ("_per_mm", "1/mm"),
+        ("_change_pct", "%"),
+        ("_pct", "%"),
+        ("_kmh", "km/h"),
+        ("_deg", "°"),
+        ("_mm", "mm"),
+        ("_hz", "Hz"),
+        ("_s", "s"),
+        ("_m", "m"),
+        ("_n", "N"),
+        ("_over_static_front", "ratio to static"),
+        ("_over_static_rear", "ratio to static"),
+        ("_fraction_front", "fraction of time"),
+    ];
+    for (suffix, unit) in UNITS {
+        if let Some(stem) = col.strip_suffix(suffix) {
+            let extra = match suffix {
+                "_over_static_front" | "_fraction_front" => " front",
+                "_over_static_rear" => " rear",
+                _ => "",
+            };
+            return format!("{}{extra} ({unit})", stem.replace('_', " "));
+        }
+    }
+    if col.ends_with("_fraction_rear") {
+        return format!(
+            "{} rear (fraction of time)",
+            col.trim_end_matches("_fraction_rear").replace('_', " ")
+        );
+    }
+    col.replace('_', " ")
+}
+
+/// An HTML table of the named columns of `t` (all rows), with `id`; each
+/// cell carries its CSV column in `data-col`, so a reader (or a test) can
+/// match it to the file.
+pub fn csv_table(id: &str, caption: &str, t: &Table, cols: &[&str]) -> String {
+    let cols: Vec<(&str, usize)> = cols
+        .iter()
+        .filter_map(|c| t.col(c).map(|i| (*c, i)))
+        .collect();
+    let mut s = format!(
+        "<div class=\"scroll\"><table id=\"{id}\"><caption>{}</caption><thead><tr>",
+        escape(caption)
+    );
+    for (c, _) in &cols {
+        let _ = write!(s, "<th>{}</th>", escape(&heading(c)));
+    }
+    s.push_str("</tr></thead><tbody>");
+    for row in &t.rows {
+        s.push_str("<tr>");
+        for (c, i) in &cols {
+            let cell = row.get(*i).map(String::as_str).unwrap_or("");
+            let _ = write!(s, "<td data-col=\"{c}\">{}</td>", fmt_cell(cell));
+        }
+        s.push_str("</tr>");
+    }
+    s.push_str("</tbody></table></div>\n");
+    s
+}
+
+/// A note that a section's file is not in the results folder.
+pub fn missing(what: &str) -> String {
+    format!(
+        "<p class=\"missing\">Missing: <code>{}</code> is not in this results folder; this part is not shown.</p>\n",
+        escape(what)
+    )
+}
+
+/// A chart as an inline SVG figure.
+pub fn figure(chart: &LineChart) -> Result<String, PlotError> {
+    let svg = line_chart_svg(chart, CHART_SIZE)?;
+    // The XML prolog is not needed (nor allowed) inside HTML.
+    let svg = match svg.find("<svg") {
+        Some(i) => &svg[i..],
+        None => &svg[..],
+    };
+    Ok(format!("<figure>{svg}</figure>\n"))
+}
+
+const CSS: &str = "
+body{font-family:sans-serif;margin:0 auto;padding:0 16px;max-width:1200px;color:#222;line-height:1.4}
+header{border-bottom:2px solid #444;margin-bottom:1em}
+h1{font-size:1.6em}h2{font-size:1.3em;border-bottom:1px solid #bbb;margin-top:1.6em}
+table{border-collapse:collapse;margin:0.6em 0;font-size:0.85em}
+th,td{border:1px solid #ccc;padding:2px 6px;text-align:right}
+th{background:#eee}td:first-child,th:first-child{text-align:left}
+caption{text-align:left;font-weight:bold;padding:4px 0}
+.scroll{overflow-x:auto;max-width:100%}
+figure{margin:0.6em 0}
+svg{max-width:100%;height:auto;display:block}
+.grid{display:grid;grid-template-columns:repeat(auto-fit,minmax(420px,1fr));gap:8px}
+.missing{background:#fff3cd;border:1px solid #e0c060;padding:6px}
+.finding{background:#eef4ff;border-left:4px solid #4a7bd0;padding:6px 10px}
+@media (max-width:700px){.grid{grid-template-columns:1fr}body{padding:0 6px}}
+@media print{section{break-before:page}section:first-of-type{break-before:auto}figure,table{break-inside:avoid}.scroll{overflow:visible}}
+";
+
+/// The whole page.
+pub fn render(input: &ReportInput) -> Result<String, PlotError> {
+    let mut s = String::from("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>ridesim study report</title>\n<style>");
+    s.push_str(CSS);
+    s.push_str("</style></head><body>\n<header><h1>ridesim: the ride-comfort study</h1>\n<p>");
+    let _ = write!(
+        s,
+        "ridesim {} &middot; command <code>{}</code> &middot; seed {} &middot; date {} (UTC)",
+        escape(&input.version),
+        escape(&input.command),
+        input
+            .seed
+            .map(|v| v.to_string())
+            .unwrap_or_else(|| "unknown (no optimization config)".into()),
+        escape(&input.date)
+    );
+    s.push_str("</p></header>\n");
+    s.push_str(&designs_section(input));
+    s.push_str(&kinematics_section(input)?);
+    s.push_str(&sensitivity_section(input));
+    s.push_str(&optimization_section(input)?);
+    s.push_str(&ride::ride_section(input)?);
+    s.push_str(&ride::speed_section(input)?);
+    s.push_str(&ride::designs_ride_section(input));
+    s.push_str(&ride::road_section(input));
+    s.push_str(&ride::headline_section(input));
+    s.push_str("</body></html>\n");
+    Ok(s)
+}
+
+fn designs_section(input: &ReportInput) -> String {
+    let mut s = String::from("<section id=\"designs\"><h2>1. The designs</h2>\n");
+    if input.designs.is_empty() {
+        s.push_str(&missing("the design files"));
+        s.push_str("</section>\n");
+        return s;
+    }
+    s.push_str("<p>Hardpoints of the front-right corner in mm (x rearward, y outboard, z up; origin on the vehicle centre line). &Delta; is each design's change from the first.</p>\n");
+    s.push_str("<div class=\"scroll\"><table id=\"hardpoints\"><caption>Hardpoints (mm)</caption><thead><tr><th>point</th><th>axis</th>");
+    for d in &input.designs {
+        let _ = write!(s, "<th>{} (mm)</th>", escape(&d.name));
+    }
+    for d in input.designs.iter().skip(1) {
+        let _ = write!(s, "<th>&Delta; {} (mm)</th>", escape(&d.name));
+    }
+    s.push_str("</tr></thead><tbody>");
+    let base = &input.designs[0];
+    for p in Hardpoint::ALL {
+        let Some(b) = base.hardpoints.get(p) else {
+            continue;
+        };
+        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+            let _ = write!(s, "<tr><td>{}</td><td>{axis}</td>", p.name());
+            for d in &input.designs {
+                let v = d.hardpoints.get(p).map(|v| v[k]);
+                let _ = write!(
+                    s,
+                    "<td>{}</td>",
+                    v.map(fmt_num).unwrap_or_else(|| "-".into())
+                );
+            }
+            for d in input.designs.iter().skip(1) {
+                let dv = d.hardpoints.get(p).map(|v| v[k] - b[k]);
+                let text = match dv {
+                    Some(x) if x.abs() < 1e-9 => String::new(),
+                    Some(x) => format!("<b>{}</b>", fmt_num(x)),
+                    None => "-".into(),
+                };
+                let _ = write!(s, "<td>{text}</td>");
+            }
+            s.push_str("</tr>");
+        }
+    }
+    s.push_str("</tbody></table></div>\n</section>\n");
+    s
+}
+
+/// The bump-sweep quantities shown: CSV column, chart title, axis label.
+const KINEMATIC: [(&str, &str, &str); 6] = [
+    ("camber_deg", "Camber against travel", "camber (deg)"),
+    ("toe_deg", "Toe against travel", "toe (deg)"),
+    ("caster_deg", "Caster against travel", "caster (deg)"),
+    ("kpi_deg", "KPI against travel", "KPI (deg)"),
+    (
+        "roll_center_height_ground_mm",
+        "Roll-centre height against travel",
+        "roll-centre height above ground (mm)",
+    ),
+    (
+        "half_track_change_mm",
+        "Half-track change against travel",
+        "half-track change (mm)",
+    ),
+];
+
+/// (min, max) of the finite values.
+pub fn min_max(v: &[f64]) -> Option<(f64, f64)> {
+    v.iter().filter(|x| x.is_finite()).fold(None, |acc, &x| {
+        Some(match acc {
+            None => (x, x),
+            Some((a, b)) => (a.min(x), b.max(x)),
+        })
+    })
+}
+
+fn kinematics_section(input: &ReportInput) -> Result<String, PlotError> {
+    let mut s = String::from("<section id=\"kinematics\"><h2>2. Kinematics over bump</h2>\n");
+    if input.bump.is_empty() {
+        s.push_str(&missing("kinematics/<design>/bump.csv"));
+        s.push_str("</section>\n");
+        return Ok(s);
+    }
+    s.push_str("<div class=\"grid\">");
+    for (col, title, label) in KINEMATIC {
+        let mut chart = LineChart::new(title, "travel (mm)", label);
+        chart.legend = LegendPosition::UpperLeft;
+        for (i, (name, t)) in input.bump.iter().enumerate() {
+            chart
+                .series
+                .push(Series::new(name.clone(), t.xy("travel_mm", col, 1.0)).color(i));
+        }
+        s.push_str(&figure(&chart)?);
+    }
+    s.push_str("</div>\n<div class=\"scroll\"><table id=\"ranges\"><caption>Ranges over the sweep (max - min of bump.csv)</caption><thead><tr><th>design</th><th>quantity</th><th>min</th><th>max</th><th>range</th></tr></thead><tbody>");
+    for (name, t) in &input.bump {
+        for (col, _, _) in KINEMATIC {
+            if let Some((lo, hi)) = min_max(&t.numbers(col)) {
+                let _ = write!(
+                    s,
+                    "<tr><td>{}</td><td data-col=\"{col}\">{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                    escape(name),
+                    escape(&heading(col)),
+                    fmt_num(lo),
+                    fmt_num(hi),
+                    fmt_num(hi - lo)
+                );
+            }
+        }
+    }
+    s.push_str("</tbody></table></div>\n</section>\n");
+    Ok(s)
+}
+
+/// A heat-map colour for `v` against the largest magnitude `max`: blue
+/// for negative, red for positive, white at zero.
+fn heat(v: f64, max: f64) -> String {
+    let f = if max > 0.0 {
+        (v.abs() / max).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let k = (255.0 - 150.0 * f).round() as u8;
+    if v >= 0.0 {
+        format!("rgb(255,{k},{k})")
+    } else {
+        format!("rgb({k},{k},255)")
+    }
+}
+
+fn sensitivity_section(input: &ReportInput) -> String {
+    let mut s = String::from(
+        "<section id=\"sensitivity\"><h2>3. Hardpoint sensitivity (the paper's Table 2)</h2>\n",
+    );
+    let Some(t) = &input.sensitivity else {
+        s.push_str(&missing("sensitivity/<design>/sensitivity.csv"));
+        s.push_str("</section>\n");
+        return s;
+    };
+    let (Some(vi), Some(ri), Some(ei)) =
+        (t.col("variable"), t.col("response"), t.col("effect_pct"))
+    else {
+        s.push_str(&missing(
+            "the variable, response and effect_pct columns of sensitivity.csv",
+        ));
+        s.push_str("</section>\n");
+        return s;
+    };
+    let mut vars: Vec<&str> = Vec::new();
+    let mut resps: Vec<&str> = Vec::new();
+    for r in &t.rows {
+        let (v, q) = (r[vi].as_str(), r[ri].as_str());
+        if !vars.contains(&v) {
+            vars.push(v);
+        }
+        if !resps.contains(&q) {
+            resps.push(q);
+        }
+    }
+    let max = t
+        .numbers("effect_pct")
+        .iter()
+        .filter(|x| x.is_finite())
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    s.push_str("<p>Effect of each design variable on each response, in % of the response per 1 % of the variable's range (effect_pct of sensitivity.csv); the colour grows with the magnitude (red +, blue -); n/a where the response does not change over the step (no effect in % of a zero change).</p>\n");
+    s.push_str("<div class=\"scroll\"><table id=\"sensitivity-table\"><caption>Effect (%)</caption><thead><tr><th>variable</th>");
+    for q in &resps {
+        let _ = write!(s, "<th>{} (%)</th>", escape(q));
+    }
+    s.push_str("</tr></thead><tbody>");
+    for v in &vars {
+        let _ = write!(s, "<tr><td>{}</td>", escape(v));
+        for q in &resps {
+            let cell = t
+                .rows
+                .iter()
+                .find(|r| r[vi] == *v && r[ri] == *q)
+                .map(|r| r[ei].as_str());
+            match cell {
+                Some(c) => {
+                    let x: f64 = c.parse().unwrap_or(f64::NAN);
+                    let bg = if x.is_finite() {
+                        heat(x, max)
+                    } else {
+                        "#f4f4f4".into()
+                    };
+                    let text = if c.is_empty() {
+                        "n/a".into()
+                    } else {
+                        fmt_cell(c)
+                    };
+                    let _ = write!(
+                        s,
+                        "<td data-col=\"effect_pct\" style=\"background:{bg}\">{text}</td>"
+                    );
+                }
+                None => s.push_str("<td>-</td>"),
+            }
+        }
+        s.push_str("</tr>");
+    }
+    s.push_str("</tbody></table></div>\n</section>\n");
+    s
+}
+
+fn optimization_section(input: &ReportInput) -> Result<String, PlotError> {
+    let mut s = String::from("<section id=\"optimization\"><h2>4. Optimization</h2>\n");
+    match &input.convergence {
+        None => s.push_str(&missing("optimize/<design>/convergence.csv")),
+        Some(t) => {
+            let mut chart = LineChart::new(
+                "GA convergence",
+                "generation",
+                "objective (weighted, dimensionless)",
+            );
+            for (i, (col, label)) in [
+                ("best_objective", "best of generation"),
+                ("mean_objective", "mean of generation"),
+                ("best_so_far_objective", "best so far"),
+            ]
+            .iter()
+            .enumerate()
+            {
+                chart
+                    .series
+                    .push(Series::new(*label, t.xy("generation", col, 1.0)).color(i));
+            }
+            s.push_str(&figure(&chart)?);
+            let last = Table {
+                headers: t.headers.clone(),
+                rows: t.rows.last().cloned().into_iter().collect(),
+            };
+            s.push_str(&csv_table(
+                "convergence-last",
+                "Last generation (convergence.csv)",
+                &last,
+                &[
+                    "generation",
+                    "unique_evaluations",
+                    "feasible",
+                    "best_objective",
+                    "mean_objective",
+                    "best_so_far_objective",
+                ],
+            ));
+        }
+    }
+    match &input.pareto {
+        Some(t) => {
+            let cols: Vec<&str> = t.headers.iter().map(String::as_str).collect();
+            s.push_str(&csv_table("pareto", "Pareto front (pareto.csv)", t, &cols));
+        }
+        None => s.push_str("<p class=\"missing\">No <code>pareto.csv</code>: the study runs the paper's GA only, so there is no NSGA-II front here. README's \"What the study finds\" gives GA against NSGA-II: for the same 20,000 evaluations NSGA-II reached a larger hypervolume on all five seeds tried (run <code>ridesim optimize --method nsga2</code>).</p>\n"),
+    }
+    s.push_str("</section>\n");
+    Ok(s)
+}

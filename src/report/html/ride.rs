@@ -1,0 +1,353 @@
+//! The ride sections of the page: 40 and 80 km/h, comfort against speed,
+//! the designs in ride, the road, and the paper's headline beside ours.
+
+use std::fmt::Write as _;
+
+use super::super::chart::{LegendPosition, LineChart, LineStyle, PlotError, Series};
+use super::{csv_table, escape, figure, fmt_num, min_max, missing, ReportInput, Table};
+
+/// At most this many points per series in an SVG time history.
+pub const MAX_POINTS: usize = 2000;
+
+/// `points` reduced to at most [`MAX_POINTS`]: the minimum and the maximum
+/// of each of `MAX_POINTS / 2` consecutive buckets, in time order, so that
+/// the peaks stay.
+pub fn decimate(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    if points.len() <= MAX_POINTS {
+        return points.to_vec();
+    }
+    let buckets = MAX_POINTS / 2;
+    let size = points.len().div_ceil(buckets);
+    let mut out = Vec::with_capacity(MAX_POINTS);
+    for chunk in points.chunks(size) {
+        let lo = chunk.iter().min_by(|a, b| a.1.total_cmp(&b.1));
+        let hi = chunk.iter().max_by(|a, b| a.1.total_cmp(&b.1));
+        if let (Some(&lo), Some(&hi)) = (lo, hi) {
+            if lo.0 <= hi.0 {
+                out.extend([lo, hi]);
+            } else {
+                out.extend([hi, lo]);
+            }
+        }
+    }
+    out
+}
+
+/// The summary columns shown for the ride runs.
+const SUMMARY: [&str; 12] = [
+    "speed_kmh",
+    "tau_s",
+    "rms_body_accel_m_s2",
+    "wk_rms_body_accel_m_s2",
+    "vdv_body_accel_m_s1_75",
+    "rms_pitch_accel_rad_s2",
+    "rms_travel_front_m",
+    "rms_travel_rear_m",
+    "rms_tyre_load_over_static_front",
+    "rms_tyre_load_over_static_rear",
+    "tyre_lift_off_fraction_front",
+    "comfort",
+];
+
+pub(super) fn ride_section(input: &ReportInput) -> Result<String, PlotError> {
+    let mut s = String::from(
+        "<section id=\"ride\"><h2>5. Ride at 40 and 80 km/h (half car, ISO 8608 class C)</h2>\n",
+    );
+    match &input.paper_summary {
+        Some(t) => s.push_str(&csv_table("ride-summary", "paper/summary.csv", t, &SUMMARY)),
+        None => s.push_str(&missing("paper/summary.csv")),
+    }
+    if input.paper_speeds.is_empty() {
+        s.push_str(&missing("paper/<speed>/time_history.csv and frf.csv"));
+    }
+    for sp in &input.paper_speeds {
+        let _ = write!(s, "<h3>{}</h3>\n<div class=\"grid\">", escape(&sp.name));
+        match &sp.time_history {
+            Some(t) => {
+                let pts = decimate(&t.xy("t_s", "body_accel_m_s2", 1.0));
+                let mut c = LineChart::new(
+                    format!("Body acceleration, {}", sp.name),
+                    "time (s)",
+                    "body acceleration (m/s²)",
+                );
+                c.series
+                    .push(Series::new("body (min/max per bucket)", pts).width(1));
+                s.push_str(&figure(&c)?);
+            }
+            None => s.push_str(&missing(&format!("paper/{}/time_history.csv", sp.name))),
+        }
+        match &sp.frf {
+            Some(t) => {
+                let mut c = LineChart::new(
+                    format!("Body-acceleration FRF, {}", sp.name),
+                    "frequency (Hz)",
+                    "|H| body accel / front road (1/s²)",
+                );
+                c.log_x = true;
+                c.log_y = true;
+                c.legend = LegendPosition::LowerRight;
+                c.series.push(
+                    Series::new(
+                        "Welch H1 estimate",
+                        t.xy("frequency_hz", "body_accel_gain_1_s2", 1.0),
+                    )
+                    .color(0),
+                );
+                c.series.push(
+                    Series::new(
+                        "analytic",
+                        t.xy("frequency_hz", "body_accel_gain_analytic_1_s2", 1.0),
+                    )
+                    .color(3)
+                    .style(LineStyle::Dashed),
+                );
+                s.push_str(&figure(&c)?);
+            }
+            None => s.push_str(&missing(&format!("paper/{}/frf.csv", sp.name))),
+        }
+        s.push_str("</div>\n");
+    }
+    s.push_str("</section>\n");
+    Ok(s)
+}
+
+/// ISO 2631-1 Annex C comfort band limits (m/s², Wk-weighted rms).
+pub const ISO_BANDS: [f64; 5] = [0.315, 0.63, 1.0, 1.6, 2.5];
+
+pub(super) fn speed_section(input: &ReportInput) -> Result<String, PlotError> {
+    let mut s =
+        String::from("<section id=\"speed\"><h2>6. Comfort against speed (ISO 2631-1)</h2>\n");
+    let Some(t) = &input.speed_sweep else {
+        s.push_str(&missing("speed-sweep/summary.csv"));
+        s.push_str("</section>\n");
+        return Ok(s);
+    };
+    let speeds = t.numbers("speed_kmh");
+    let (lo, hi) = min_max(&speeds).unwrap_or((0.0, 1.0));
+    let mut c = LineChart::new(
+        "Comfort against speed",
+        "speed (km/h)",
+        "acceleration (m/s²)",
+    );
+    c.legend = LegendPosition::UpperLeft;
+    c.series.push(
+        Series::new(
+            "Wk-weighted rms",
+            t.xy("speed_kmh", "wk_rms_body_accel_m_s2", 1.0),
+        )
+        .color(0)
+        .style(LineStyle::LineMarkers),
+    );
+    c.series.push(
+        Series::new(
+            "unweighted rms",
+            t.xy("speed_kmh", "rms_body_accel_m_s2", 1.0),
+        )
+        .color(1)
+        .style(LineStyle::LineMarkers),
+    );
+    let top = min_max(&t.numbers("rms_body_accel_m_s2"))
+        .map(|m| m.1)
+        .unwrap_or(1.0);
+    for (i, b) in ISO_BANDS.iter().enumerate() {
+        if *b <= top * 1.3 || i == 0 {
+            let label = if i == 0 {
+                "ISO 2631-1 band limits 0.315/0.63/1.0/1.6/2.5"
+            } else {
+                ""
+            };
+            c.series.push(
+                Series::new(label, vec![(lo, *b), (hi, *b)])
+                    .color(7)
+                    .style(LineStyle::Dashed)
+                    .width(1),
+            );
+        }
+    }
+    s.push_str("<div class=\"grid\">");
+    s.push_str(&figure(&c)?);
+    let mut c = LineChart::new(
+        "Travel and dynamic tyre load against speed",
+        "speed (km/h)",
+        "rms travel (mm); rms tyre load / static (%)",
+    );
+    c.legend = LegendPosition::UpperLeft;
+    c.series.push(
+        Series::new(
+            "travel front (mm)",
+            t.xy("speed_kmh", "rms_travel_front_m", 1000.0),
+        )
+        .color(0)
+        .style(LineStyle::LineMarkers),
+    );
+    c.series.push(
+        Series::new(
+            "travel rear (mm)",
+            t.xy("speed_kmh", "rms_travel_rear_m", 1000.0),
+        )
+        .color(1)
+        .style(LineStyle::LineMarkers),
+    );
+    c.series.push(
+        Series::new(
+            "tyre load front (%)",
+            t.xy("speed_kmh", "rms_tyre_load_over_static_front", 100.0),
+        )
+        .color(2)
+        .style(LineStyle::LineMarkers),
+    );
+    c.series.push(
+        Series::new(
+            "tyre load rear (%)",
+            t.xy("speed_kmh", "rms_tyre_load_over_static_rear", 100.0),
+        )
+        .color(3)
+        .style(LineStyle::LineMarkers),
+    );
+    s.push_str(&figure(&c)?);
+    s.push_str("</div>\n<p>ISO 2631-1 comfort wording by Wk-weighted rms: below 0.315 not uncomfortable; 0.315-0.63 a little uncomfortable; 0.5-1.0 fairly uncomfortable; 0.8-1.6 uncomfortable; 1.25-2.5 very uncomfortable; above 2 extremely uncomfortable (m/s²).</p>\n");
+    let mut cols = SUMMARY.to_vec();
+    cols.insert(11, "tyre_lift_off_fraction_rear");
+    s.push_str(&csv_table(
+        "speed-summary",
+        "speed-sweep/summary.csv",
+        t,
+        &cols,
+    ));
+    s.push_str("</section>\n");
+    Ok(s)
+}
+
+pub(super) fn designs_ride_section(input: &ReportInput) -> String {
+    let mut s = String::from("<section id=\"designs-ride\"><h2>7. The designs in ride (front coil-over of paper-coil.toml)</h2>\n");
+    match &input.ride_compare {
+        Some(t) => s.push_str(&csv_table(
+            "ride-compare",
+            "ride-designs/compare.csv",
+            t,
+            &[
+                "design",
+                "speed_kmh",
+                "rms_body_accel_m_s2",
+                "wk_rms_body_accel_m_s2",
+                "rms_travel_front_m",
+                "rms_tyre_load_over_static_front",
+                "comfort",
+            ],
+        )),
+        None => s.push_str(&missing("ride-designs/compare.csv")),
+    }
+    match &input.ride_delta {
+        Some(t) => s.push_str(&csv_table(
+            "ride-delta",
+            "ride-designs/compare_delta.csv: change from the reference design",
+            t,
+            &[
+                "design",
+                "reference_design",
+                "speed_kmh",
+                "rms_body_accel_change_pct",
+                "wk_rms_body_accel_change_pct",
+                "rms_travel_front_change_pct",
+                "rms_tyre_load_over_static_front_change_pct",
+            ],
+        )),
+        None => s.push_str(&missing("ride-designs/compare_delta.csv")),
+    }
+    s.push_str("<p>Not shown: the alignment change in ride, and bump-stop contact (the ride model has no bump stop); compare.csv does not hold them. Tyre lift-off per speed is in each design's <code>ride-designs/&lt;design&gt;/summary.csv</code> and, for the original car, in the tables of sections 5 and 6.</p>\n</section>\n");
+    s
+}
+
+pub(super) fn road_section(input: &ReportInput) -> String {
+    let mut s = String::from("<section id=\"road\"><h2>8. The road</h2>\n<p>The IRI (ASTM E1926) and the fitted ISO 8608 class of the road the front wheel drove, from each run's summary.csv. The road's PSD against the ISO 8608 classes is drawn by <code>ridesim road</code> (psd.png); it is not repeated here.</p>\n");
+    let mut any = false;
+    for (id, name, t) in [
+        ("road-paper", "paper/summary.csv", &input.paper_summary),
+        ("road-speed", "speed-sweep/summary.csv", &input.speed_sweep),
+    ] {
+        match t {
+            Some(t) if t.col("iri_front_m_per_km").is_some() => {
+                any = true;
+                s.push_str(&csv_table(
+                    id,
+                    name,
+                    t,
+                    &["speed_kmh", "iri_front_m_per_km", "iso8608_class_front"],
+                ));
+            }
+            _ => {}
+        }
+    }
+    if !any {
+        s.push_str(&missing(
+            "the iri_front_m_per_km / iso8608_class_front columns of a summary.csv",
+        ));
+    }
+    s.push_str("</section>\n");
+    s
+}
+
+/// The paper's reported ranges (deg): camber and toe, original -> optimized.
+pub const PAPER_HEADLINE: [(&str, f64, f64); 2] =
+    [("camber_deg", 1.152, 1.05), ("toe_deg", 1.036, 0.944)];
+
+fn range_of(t: &Table, col: &str) -> Option<f64> {
+    min_max(&t.numbers(col)).map(|(a, b)| b - a)
+}
+
+pub(super) fn headline_section(input: &ReportInput) -> String {
+    let mut s =
+        String::from("<section id=\"headline\"><h2>9. The paper's headline beside ours</h2>\n");
+    if input.bump.is_empty() {
+        s.push_str(&missing("kinematics/<design>/bump.csv"));
+        s.push_str("</section>\n");
+        return s;
+    }
+    s.push_str("<div class=\"scroll\"><table id=\"headline-table\"><caption>Range over bump -30..+30 mm (deg)</caption><thead><tr><th>quantity</th><th>paper original (deg)</th><th>paper optimized (deg)</th>");
+    for (name, _) in &input.bump {
+        let _ = write!(s, "<th>ours: {} (deg)</th>", escape(name));
+    }
+    s.push_str("</tr></thead><tbody>");
+    for (col, orig, opt) in PAPER_HEADLINE {
+        let _ = write!(
+            s,
+            "<tr><td>{}</td><td>{}</td><td>{}</td>",
+            super::heading(col),
+            fmt_num(orig),
+            fmt_num(opt)
+        );
+        for (_, t) in &input.bump {
+            let _ = write!(
+                s,
+                "<td>{}</td>",
+                range_of(t, col).map(fmt_num).unwrap_or_else(|| "-".into())
+            );
+        }
+        s.push_str("</tr>");
+    }
+    s.push_str("</tbody></table></div>\n<p class=\"finding\"><b>The paper's headline is not reproduced.</b> The paper reports camber 1.152° &rarr; 1.05° and toe 1.036° &rarr; 0.944°. Our reading of its data gives the ranges above, and nothing was tuned to match. Table 3's tie-rod end z_G = -75 lies 25 mm above Table 1's -100 (Table 3's own \"original\" is -80); that change alone raises the toe range from 1.20° to 2.04°. docs/kinematics.md and docs/optimize.md give the details. The GA's design beats both paper designs on the paper's two objectives (camber and toe range); its caster range grows because those objectives ignore caster.</p>\n</section>\n");
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimation_keeps_at_most_2000_points_and_the_peaks() {
+        // 24001 samples of a sine with one spike: the min/max of each
+        // bucket keep the spike and the sine's extremes exactly.
+        let mut pts: Vec<(f64, f64)> = (0..24_001)
+            .map(|i| (i as f64 * 0.005, (i as f64 * 0.01).sin()))
+            .collect();
+        pts[12_345].1 = 7.0;
+        let d = decimate(&pts);
+        assert!(d.len() <= MAX_POINTS, "{}", d.len());
+        assert!(d.contains(&pts[12_345]));
+        let lo = d.iter().map(|p| p.1).fold(f64::MAX, f64::min);
+        let lo_all = pts.iter().map(|p| p.1).fold(f64::MAX, f64::min);
+        assert_eq!(lo, lo_all);
+        assert!(d.windows(2).all(|w| w[0].0 <= w[1].0), "time order");
+        assert_eq!(decimate(&pts[..100]), pts[..100].to_vec());
+    }
+}

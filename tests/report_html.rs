@@ -1,0 +1,341 @@
+//! The study's HTML page (`ridesim report`, and `ridesim study`'s
+//! results/report.html): every table cell equals the CSV value it came
+//! from (to the 4 significant digits the page shows), the page refers to
+//! nothing outside itself, a partial results folder renders with a note
+//! of what is missing, and headless Chromium renders and prints it.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+fn bin() -> &'static str {
+    env!("CARGO_BIN_EXE_ridesim")
+}
+
+fn project() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// One study run, shared by the tests: (its temp dir, results folder).
+fn study() -> &'static (tempfile::TempDir, PathBuf) {
+    static STUDY: OnceLock<(tempfile::TempDir, PathBuf)> = OnceLock::new();
+    STUDY.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("results");
+        let st = Command::new(bin())
+            .current_dir(project())
+            .args(["study", "--quiet", "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            st.status.success(),
+            "{}",
+            String::from_utf8_lossy(&st.stderr)
+        );
+        (dir, out)
+    })
+}
+
+fn page() -> String {
+    std::fs::read_to_string(study().1.join("report.html")).unwrap()
+}
+
+/// The CSV file as (headers, rows).
+fn csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut r = csv::Reader::from_path(path).unwrap();
+    let h = r.headers().unwrap().iter().map(str::to_string).collect();
+    let rows = r
+        .records()
+        .map(|x| x.unwrap().iter().map(str::to_string).collect())
+        .collect();
+    (h, rows)
+}
+
+/// The rows of the page's table `id`, each as (data-col, cell text).
+fn table_cells(html: &str, id: &str) -> Vec<Vec<(String, String)>> {
+    let start = html
+        .find(&format!("<table id=\"{id}\">"))
+        .unwrap_or_else(|| panic!("no table {id}"));
+    let end = start + html[start..].find("</table>").unwrap();
+    let body = &html[start..end];
+    let body = &body[body.find("<tbody>").unwrap()..];
+    body.split("<tr>")
+        .skip(1)
+        .map(|row| {
+            row.split("<td")
+                .skip(1)
+                .filter_map(|td| {
+                    let col = td.strip_prefix(" data-col=\"")?;
+                    let (col, rest) = col.split_once('"')?;
+                    let text = &rest[rest.find('>')? + 1..rest.find("</td>")?];
+                    Some((col.to_string(), text.to_string()))
+                })
+                .collect()
+        })
+        .collect()
+}
+
+fn unescape(s: &str) -> String {
+    s.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&amp;", "&")
+}
+
+/// A shown cell against its CSV value: equal as numbers to the 4
+/// significant digits shown (half a unit of the 4th digit), or equal text.
+fn assert_cell(shown: &str, csv: &str, what: &str) {
+    match (shown.parse::<f64>(), csv.parse::<f64>()) {
+        (Ok(a), Ok(b)) => assert!(
+            (a - b).abs() <= 5e-4 * b.abs() + 1e-300,
+            "{what}: shown {shown}, csv {csv}"
+        ),
+        _ => assert_eq!(unescape(shown), csv, "{what}"),
+    }
+}
+
+/// Every cell of table `id` equals its CSV value, row by row, and every row is shown.
+fn check_table(html: &str, id: &str, file: &Path) -> usize {
+    let (h, rows) = csv(file);
+    let shown = table_cells(html, id);
+    assert_eq!(shown.len(), rows.len(), "{id}: rows of {}", file.display());
+    let mut n = 0;
+    for (srow, crow) in shown.iter().zip(&rows) {
+        assert!(!srow.is_empty(), "{id}: an empty row");
+        for (col, text) in srow {
+            let i = h.iter().position(|x| x == col).unwrap();
+            assert_cell(text, &crow[i], &format!("{id} {col}"));
+            n += 1;
+        }
+    }
+    n
+}
+
+#[test]
+fn every_table_number_equals_its_csv() {
+    let html = page();
+    let r = &study().1;
+    let mut n = 0;
+    n += check_table(&html, "ride-summary", &r.join("paper/summary.csv"));
+    n += check_table(&html, "speed-summary", &r.join("speed-sweep/summary.csv"));
+    n += check_table(&html, "ride-compare", &r.join("ride-designs/compare.csv"));
+    n += check_table(
+        &html,
+        "ride-delta",
+        &r.join("ride-designs/compare_delta.csv"),
+    );
+    n += check_table(&html, "road-paper", &r.join("paper/summary.csv"));
+    n += check_table(&html, "road-speed", &r.join("speed-sweep/summary.csv"));
+    // 2 speeds x 12 + 13 speeds x 13 + 6 x 7 + 6 x 7 + 2 x 3 + 13 x 3 cells.
+    assert_eq!(n, 24 + 169 + 42 + 42 + 6 + 39);
+    // The last convergence row.
+    let (h, rows) = csv(&r.join("optimize/paper-original/convergence.csv"));
+    let last = rows.last().unwrap();
+    for (col, text) in &table_cells(&html, "convergence-last")[0] {
+        assert_cell(text, &last[h.iter().position(|x| x == col).unwrap()], col);
+    }
+    // The sensitivity table's cells, in (variable, response) order of the file.
+    let (h, rows) = csv(&r.join("sensitivity/paper-original/sensitivity.csv"));
+    let ei = h.iter().position(|x| x == "effect_pct").unwrap();
+    let cells: Vec<String> = table_cells(&html, "sensitivity-table")
+        .into_iter()
+        .flatten()
+        .map(|c| c.1)
+        .collect();
+    assert_eq!(cells.len(), rows.len());
+    let mut sorted: Vec<&Vec<String>> = rows.iter().collect();
+    let var_order: Vec<&str> = {
+        let mut v: Vec<&str> = Vec::new();
+        rows.iter().for_each(|r| {
+            if !v.contains(&r[0].as_str()) {
+                v.push(&r[0])
+            }
+        });
+        v
+    };
+    let resp_order: Vec<&str> = {
+        let mut v: Vec<&str> = Vec::new();
+        rows.iter().for_each(|r| {
+            if !v.contains(&r[1].as_str()) {
+                v.push(&r[1])
+            }
+        });
+        v
+    };
+    sorted.sort_by_key(|r| {
+        (
+            var_order.iter().position(|v| *v == r[0]),
+            resp_order.iter().position(|v| *v == r[1]),
+        )
+    });
+    for (cell, row) in cells.iter().zip(sorted) {
+        let expected = if row[ei].is_empty() { "n/a" } else { &row[ei] };
+        assert_cell(cell, expected, "effect_pct");
+    }
+}
+
+#[test]
+fn ranges_and_headline_equal_bump_csv() {
+    let html = page();
+    let r = &study().1;
+    let (h, rows) = csv(&r.join("kinematics/paper-original/bump.csv"));
+    let i = h.iter().position(|x| x == "camber_deg").unwrap();
+    let v: Vec<f64> = rows.iter().map(|r| r[i].parse().unwrap()).collect();
+    let range =
+        v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min);
+    // README's measured camber range of paper-original: 0.907 deg.
+    assert!((range - 0.907).abs() < 5e-4, "{range}");
+    assert!(
+        html.contains("<td>0.9066</td>"),
+        "camber range 0.9066 shown"
+    );
+    // The paper's headline numbers, as reported.
+    for t in [
+        "<td>1.152</td>",
+        "<td>1.050</td>",
+        "<td>1.036</td>",
+        "<td>0.9440</td>",
+    ] {
+        assert!(html.contains(t), "{t}");
+    }
+    assert!(html.contains("not reproduced"));
+}
+
+#[test]
+fn page_refers_to_nothing_outside_itself() {
+    let html = page().to_lowercase();
+    for bad in [
+        "href=", "src=", "url(", "<script", "<link", "@import", "<img", "<iframe",
+    ] {
+        assert!(!html.contains(bad), "page contains {bad}");
+    }
+    // Its SVGs are inline; text uses a generic family, never a font file.
+    assert!(html.matches("<svg").count() >= 12);
+    assert!(!html.contains("@font-face"));
+    // The header: version, command, seed, date.
+    let html = page();
+    assert!(html.contains(&format!("ridesim {}", env!("CARGO_PKG_VERSION"))));
+    assert!(html.contains("seed 1"));
+    assert!(html.contains(" study "));
+}
+
+#[test]
+fn time_histories_are_decimated() {
+    // 4 time histories of 24001 rows (120 s at 5 ms) drawn whole would be
+    // 4 x 24000 segments of about 90 bytes each (some 8.6 MB); decimated
+    // to 2000 points each, the whole page stays under 3 MB.
+    let len = page().len();
+    assert!(len < 3_000_000, "{len} bytes");
+}
+
+#[test]
+fn a_partial_results_folder_says_what_is_missing() {
+    let dir = tempfile::tempdir().unwrap();
+    let results = dir.path().join("results");
+    let st = Command::new(bin())
+        .current_dir(project())
+        .args(["run", "scenarios/paper.toml", "--quiet", "--out"])
+        .arg(results.join("paper"))
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let out = dir.path().join("page.html");
+    let st = Command::new(bin())
+        .current_dir(project())
+        .arg("report")
+        .arg(&results)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let html = std::fs::read_to_string(&out).unwrap();
+    check_table(&html, "ride-summary", &results.join("paper/summary.csv"));
+    for what in [
+        "kinematics/&lt;design&gt;/bump.csv",
+        "sensitivity/&lt;design&gt;/sensitivity.csv",
+        "optimize/&lt;design&gt;/convergence.csv",
+        "speed-sweep/summary.csv",
+        "ride-designs/compare.csv",
+    ] {
+        assert!(
+            html.contains(&format!("Missing: <code>{what}</code>")),
+            "{what}"
+        );
+    }
+    // Nothing written for a folder that does not exist.
+    let st = Command::new(bin())
+        .current_dir(project())
+        .args(["report", "/nonexistent-results", "--out"])
+        .arg(dir.path().join("x.html"))
+        .output()
+        .unwrap();
+    assert!(!st.status.success());
+    assert!(String::from_utf8_lossy(&st.stderr).contains("/nonexistent-results"));
+    assert!(!dir.path().join("x.html").exists());
+}
+
+#[test]
+fn chromium_renders_and_prints_the_page() {
+    let chromium = Path::new("/usr/bin/chromium");
+    if !chromium.exists() {
+        println!("skipped: chromium not installed");
+        return;
+    }
+    let page = study().1.join("report.html");
+    let dir = tempfile::tempdir().unwrap();
+    let shot = dir.path().join("shot.png");
+    let pdf = dir.path().join("page.pdf");
+    let url = format!("file://{}", page.display());
+    for target in [
+        format!("--screenshot={}", shot.display()),
+        format!("--print-to-pdf={}", pdf.display()),
+    ] {
+        let profile = tempfile::tempdir().unwrap();
+        let st = Command::new(chromium)
+            .args([
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-quic",
+                "--no-first-run",
+                "--disable-background-networking",
+                "--disable-component-update",
+                "--disable-sync",
+                "--window-size=1280,4000",
+            ])
+            .arg(format!("--user-data-dir={}", profile.path().display()))
+            .arg(&target)
+            .arg(&url)
+            .output()
+            .unwrap();
+        assert!(
+            st.status.success(),
+            "{}",
+            String::from_utf8_lossy(&st.stderr)
+        );
+    }
+    let img = image::open(&shot).unwrap().to_rgb8();
+    assert_eq!(img.dimensions(), (1280, 4000));
+    // Not blank: a good share of the pixels are not white.
+    let ink = img.pixels().filter(|p| p.0 != [255, 255, 255]).count();
+    assert!(ink > 1280 * 4000 / 50, "{ink} non-white pixels");
+    let bytes = std::fs::read(&pdf).unwrap();
+    assert!(bytes.starts_with(b"%PDF"));
+    // One page per section at least (print breaks before each).
+    let pages = bytes.windows(10).filter(|w| w == b"/Type /Pag").count();
+    assert!(
+        pages >= 9 || bytes.len() > 200_000,
+        "{pages} pages, {} bytes",
+        bytes.len()
+    );
+}
