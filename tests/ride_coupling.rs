@@ -1,6 +1,6 @@
 //! The ride model coupled to the kinematics: an axle's wheel rates from a
-//! design's motion ratio and its coil-over's own rates (k_w = k_coil MR^2,
-//! c_w = c_damper MR^2), `ridesim run --front-design`, scenarios/paper-coil.toml
+//! design's motion ratio and its coil-over's own rates (k_w = k_coil MR^2 +
+//! F_s0 dMR/ds, c_w = c_damper MR^2), `ridesim run --front-design`, scenarios/paper-coil.toml
 //! reproducing scenarios/paper.toml, and broken couplings failing clearly
 //! with nothing written.
 
@@ -56,6 +56,29 @@ fn spring_length_rate(design_file: &str) -> f64 {
     (length(h) - length(-h)) / (2.0 * h)
 }
 
+/// dMR/d(travel) at the design position (per m) from the second central
+/// difference of the spring length over +-1 mm: MR = -dL/dt, so dMR/dt =
+/// -(L(h) - 2 L(0) + L(-h)) / h^2 (error h^2/12 times the fourth derivative of L, ~6e-5 relative).
+fn motion_ratio_slope_per_m(design_file: &str) -> f64 {
+    let design = load_design(manifest().join(design_file)).unwrap();
+    let linkage = Linkage::new(&design).unwrap();
+    let length = |t: f64| {
+        let s = linkage.solve(t, 0.0).unwrap();
+        linkage.bump_point(&s).spring_travel_mm.unwrap()
+    };
+    -(length(1.0) - 2.0 * length(0.0) + length(-1.0)) * 1e3
+}
+
+/// The paper half car's front static sprung load W = M g b / (a + b) (N).
+const FRONT_LOAD_N: f64 = 480.0 * 9.80665 * 1.3 / 2.5;
+
+/// The full wheel rate of CONVENTIONS §7 from the finite differences:
+/// k_coil (dL/dt)^2 + (W / MR) dMR/dt.
+fn full_wheel_rate(k_coil: f64, design: &str) -> f64 {
+    let dl = spring_length_rate(design);
+    k_coil * dl * dl + FRONT_LOAD_N / (-dl) * motion_ratio_slope_per_m(design)
+}
+
 /// summary.csv as (header, rows of fields).
 fn summary(dir: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     let text = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
@@ -71,9 +94,11 @@ fn column(header: &[String], rows: &[Vec<String>], name: &str) -> Vec<String> {
 }
 
 /// Virtual work: a spring force F_s = k_coil (L0 - L) and the wheel force
-/// F_w do the same work, F_w dt = F_s (-dL), so k_w = dF_w/dt at t = 0 =
-/// k_coil (dL/dt)^2 (the same for the damper with velocities). The
-/// scenario's wheel rates must equal that, for both shipped designs.
+/// F_w do the same work, F_w dt = F_s (-dL), so F_w = MR F_s and k_w =
+/// dF_w/dt at t = 0 = k_coil (dL/dt)^2 + F_s0 dMR/dt, F_s0 = W / MR (the
+/// damper: c_damper (dL/dt)^2). The scenario's wheel rates must equal
+/// that, for both shipped designs (1e-6: the second difference's error
+/// on the 145 N/m geometric term).
 #[test]
 fn wheel_rates_equal_finite_difference_virtual_work() {
     let s = coil_scenario(None);
@@ -82,26 +107,30 @@ fn wheel_rates_equal_finite_difference_virtual_work() {
         let s = coil_scenario(Some(design));
         let (k, c) = front_rates(&s);
         let dl = spring_length_rate(design);
-        let k_fd = coil.coil_spring_rate_n_per_m * dl * dl;
+        let k_fd = full_wheel_rate(coil.coil_spring_rate_n_per_m, design);
         let c_fd = coil.damper_rate_n_s_per_m * dl * dl;
-        assert!((k / k_fd - 1.0).abs() < 1e-7, "{design}: k {k} vs {k_fd}");
+        assert!((k / k_fd - 1.0).abs() < 1e-6, "{design}: k {k} vs {k_fd}");
         assert!((c / c_fd - 1.0).abs() < 1e-7, "{design}: c {c} vs {c_fd}");
         let d = s.front_design.as_ref().unwrap();
         assert!((d.rates.motion_ratio + dl).abs() < 1e-7, "MR = -dL/dt");
     }
 }
 
-/// paper-coil.toml's coil-over rates are 16000 / MR0^2 and 1400 / MR0^2:
-/// with the original design they give Table 4's wheel rates, and the rear
-/// axle keeps its direct 16000 N/m, 1400 N s/m.
+/// paper-coil.toml's coil-over rates are (16000 - 145.475) / MR0^2 and
+/// 1400 / MR0^2 (CHECK-VALUES: k_coil = 28557.65 N/m): with the original
+/// design they give Table 4's wheel rates, and the rear axle keeps its
+/// direct 16000 N/m, 1400 N s/m.
 #[test]
 fn paper_coil_with_the_original_design_gives_table_4_wheel_rates() {
     let s = coil_scenario(None);
     let (k, c) = front_rates(&s);
     assert!((k / 16000.0 - 1.0).abs() < 1e-6, "{k}");
     assert!((c / 1400.0 - 1.0).abs() < 1e-6, "{c}");
-    let mr0 = s.front_design.as_ref().unwrap().rates.motion_ratio;
-    assert!((mr0 - 0.7451).abs() < 5e-5, "{mr0}");
+    let d = s.front_design.as_ref().unwrap();
+    let mr0 = d.rates.motion_ratio;
+    assert!((mr0 - 0.7451011959).abs() < 1e-9, "{mr0}");
+    assert!((d.coil.coil_spring_rate_n_per_m - 28557.65).abs() < 0.02);
+    assert!((d.rates.geometric_stiffness_n_per_m - 145.48).abs() < 0.01);
     assert!(s.rear_design.is_none());
     let Vehicle::Half(h) = &s.vehicle else {
         panic!()
@@ -176,9 +205,10 @@ fn paper_coil_run_reproduces_paper_run() {
 }
 
 /// `--front-design paper-optimized`: the same coil-over, so the front wheel
-/// rate and damping scale by (MR_opt / MR0)^2 (both MR = -dL/dt from the
-/// finite difference); with I = M a b (dynamic index 1) the rear axle is
-/// decoupled from the front, so the rear travel stays the same.
+/// damping scales by (MR_opt / MR0)^2 (both MR = -dL/dt from the finite
+/// difference) and the wheel rate is the full rate of the optimized
+/// design; with I = M a b (dynamic index 1) the rear axle is decoupled
+/// from the front, so the rear travel stays the same.
 #[test]
 fn front_design_option_scales_the_wheel_rate_by_the_motion_ratio_squared() {
     let tmp = tempfile::tempdir().unwrap();
@@ -206,10 +236,20 @@ fn front_design_option_scales_the_wheel_rate_by_the_motion_ratio_squared() {
     let num = |h: &[String], r: &[Vec<String>], n: &str| -> Vec<f64> {
         column(h, r, n).iter().map(|v| v.parse().unwrap()).collect()
     };
-    for name in ["front_wheel_rate_n_per_m", "front_wheel_damping_n_s_per_m"] {
-        for (x, y) in num(&ha, &ra, name).iter().zip(num(&hb, &rb, name)) {
-            assert!((y / x / ratio - 1.0).abs() < 1e-7, "{name}: {y} / {x}");
-        }
+    for (x, y) in num(&ha, &ra, "front_wheel_damping_n_s_per_m")
+        .iter()
+        .zip(num(&hb, &rb, "front_wheel_damping_n_s_per_m"))
+    {
+        assert!((y / x / ratio - 1.0).abs() < 1e-7, "damping: {y} / {x}");
+    }
+    let k_coil = coil_scenario(None)
+        .front_design
+        .unwrap()
+        .coil
+        .coil_spring_rate_n_per_m;
+    let k_opt = full_wheel_rate(k_coil, OPTIMIZED);
+    for y in num(&hb, &rb, "front_wheel_rate_n_per_m") {
+        assert!((y / k_opt - 1.0).abs() < 1e-6, "rate: {y} vs {k_opt}");
     }
     // A softer front (MR 0.7315 < 0.7451): a different ride, an unchanged rear.
     assert!(ratio < 0.97 && ratio > 0.95, "{ratio}");

@@ -1,10 +1,12 @@
 //! Signal analysis (CONVENTIONS §6): running statistics, streaming Welch
 //! PSD / FRF estimates and the ISO 2631-1 comfort measures.
 
+pub mod histogram;
 pub mod iso2631;
 pub mod roughness;
 mod welch;
 
+pub use histogram::Histogram;
 pub use iso2631::{
     comfort_label, vdv, weighted_rms, weighted_rms_from_psd, wk_magnitude, wk_response,
     ShockSummary, Vdv, WeightedMeasures, WkFilter, COMFORT_BANDS, CREST_FACTOR_LIMIT,

@@ -56,7 +56,7 @@ use serde::de::DeserializeOwned;
 use crate::config::parse_toml;
 use crate::config::InputError;
 use crate::field::FieldError;
-use crate::simulate::{FrfSettings, ModelKind, RideSetup};
+use crate::simulate::{DynamicsKind, FrfSettings, ModelKind, RideSetup};
 
 use raw::{keys_of, RawFrf, RawScenario, Written};
 
@@ -304,6 +304,16 @@ impl Source<'_> {
         let model_name = self.string(raw.model.as_ref(), "model", ModelKind::EXPECTED)?;
         let model = ModelKind::from_name(&model_name)
             .ok_or_else(|| self.invalid("model", format!("{model_name:?}"), ModelKind::EXPECTED))?;
+        let dynamics = match &raw.dynamics {
+            None => DynamicsKind::Linear,
+            Some(_) => {
+                let name =
+                    self.string(raw.dynamics.as_ref(), "dynamics", DynamicsKind::EXPECTED)?;
+                DynamicsKind::from_name(&name).ok_or_else(|| {
+                    self.invalid("dynamics", format!("{name:?}"), DynamicsKind::EXPECTED)
+                })?
+            }
+        };
         let speeds_expected = "a list of speeds > 0 in km/h, e.g. [40.0, 80.0]";
         let speeds = raw
             .speeds_kmh
@@ -337,7 +347,7 @@ impl Source<'_> {
             .vehicle
             .as_ref()
             .ok_or_else(|| self.missing("vehicle", "a [vehicle] table"))?;
-        let (vehicle, front_design, rear_design) = self.vehicle(&vehicle.value, model)?;
+        let (vehicle, front_design, rear_design) = self.vehicle(&vehicle.value, model, dynamics)?;
         let road = raw
             .road
             .as_ref()
@@ -364,6 +374,7 @@ impl Source<'_> {
             source: self.path.to_path_buf(),
             name,
             model,
+            dynamics,
             vehicle,
             speeds_kmh,
             duration_s,

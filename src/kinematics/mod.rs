@@ -13,6 +13,7 @@
 //! ```
 
 pub mod alignment;
+pub mod corner_table;
 pub mod hardpoint;
 pub mod hardpoints;
 pub mod newton;
@@ -20,6 +21,7 @@ pub mod solver;
 pub mod sweep;
 
 pub use alignment::BumpPoint;
+pub use corner_table::{CornerColumn, CornerSample, CornerTable, CornerTableError};
 pub use hardpoint::{Axis, Hardpoint};
 pub use hardpoints::{Axle, Design, DesignError, Hardpoints, SpringArm, Wheel, COINCIDENT_MM};
 pub use solver::{AssemblyFailure, Linkage, Pose, SolverState};

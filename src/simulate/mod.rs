@@ -11,18 +11,23 @@
 //! [`run`] streams a ride setup ([`setup::RideSetup`]): road -> stepper ->
 //! history rows, statistics, FRF.
 
+pub mod coupled;
 pub mod exact;
+pub mod nonlinear;
 pub mod ode;
+mod record;
+pub mod result;
 pub mod run;
 pub mod setup;
 
 use crate::field::FieldError;
 use crate::vehicle::{StateSpace, Vehicle};
 
+pub use coupled::AxleDesign;
 pub use exact::ExactStepper;
 pub use ode::{OdeMethod, OdeStepper};
 pub use run::{run_speed, run_speed_with, RunError, SpeedResult};
-pub use setup::{speed_m_s, AxleDesign, FrfSettings, ModelKind, RideSetup};
+pub use setup::{speed_m_s, DynamicsKind, FrfSettings, ModelKind, RideSetup};
 
 /// A simulation failure.
 #[derive(Debug, thiserror::Error)]

@@ -6,9 +6,12 @@
 use std::path::PathBuf;
 
 use crate::field::FieldError;
+use crate::kinematics::Axle;
 use crate::road::RoadSpec;
-use crate::vehicle::coupling::{CoilOver, CoilOverWheelRates};
-use crate::vehicle::Vehicle;
+use crate::vehicle::nonlinear::NonlinearModel;
+use crate::vehicle::{Channel, Vehicle};
+
+use super::coupled::{self, AxleDesign};
 
 use super::significant;
 
@@ -60,6 +63,33 @@ impl ModelKind {
         match name {
             "half-car" => Some(ModelKind::HalfCar),
             "quarter-car" => Some(ModelKind::QuarterCar),
+            _ => None,
+        }
+    }
+}
+
+/// How a run integrates the ride (`dynamics`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DynamicsKind {
+    /// The linear model about static equilibrium, stepped exactly.
+    #[default]
+    Linear,
+    /// The nonlinear model through the kinematics (CONVENTIONS §7), RK4.
+    Nonlinear,
+}
+
+impl DynamicsKind {
+    pub const EXPECTED: &'static str = "\"linear\" (default) or \"nonlinear\"";
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            DynamicsKind::Linear => "linear",
+            DynamicsKind::Nonlinear => "nonlinear",
+        }
+    }
+    pub fn from_name(name: &str) -> Option<DynamicsKind> {
+        match name {
+            "linear" => Some(DynamicsKind::Linear),
+            "nonlinear" => Some(DynamicsKind::Nonlinear),
             _ => None,
         }
     }
@@ -119,6 +149,10 @@ pub struct RideSetup {
     /// Folder-safe name: letters, digits, `-`, `_`, `.`.
     pub name: String,
     pub model: ModelKind,
+    /// Linear (exact stepper) or nonlinear (through the kinematics).
+    pub dynamics: DynamicsKind,
+    /// The linear model's vehicle: for a design-coupled axle, the wheel
+    /// rates linearized at the design position (CONVENTIONS §7).
     pub vehicle: Vehicle,
     /// Speeds (km/h), each > 0, distinct folder names.
     pub speeds_kmh: Vec<f64>,
@@ -148,7 +182,7 @@ impl RideSetup {
         check_name(&self.name)?;
         self.check_speeds()?;
         self.vehicle.validate().map_err(|e| e.within("vehicle"))?;
-        super::check_step_s(&self.vehicle, self.step_s)?;
+        super::check_step_s(&self.stiffest_vehicle()?, self.step_s)?;
         self.check_steps()?;
         self.road
             .validate_on_grid(self.road_spacing_m)
@@ -530,17 +564,47 @@ pub fn speed_folder_name(speed_kmh: f64) -> String {
     }
 }
 
-/// An axle whose wheel rates come from a design's kinematics: the
-/// coupling of the ride model to the kinematic module.
-#[derive(Debug, Clone, PartialEq)]
-pub struct AxleDesign {
-    /// The design file as read (scenario folder joined with `design`, or
-    /// the `--front-design` / `--rear-design` path).
-    pub design_file: PathBuf,
-    /// The design's `name`.
-    pub design_name: String,
-    /// The coil-over's own rates.
-    pub coil: CoilOver,
-    /// Motion ratio and the wheel rates k_coil MR^2, c_damper MR^2.
-    pub rates: CoilOverWheelRates,
+impl RideSetup {
+    /// The outputs of a run, in the time-history order: the linear model's,
+    /// or the nonlinear model's (with the corners' and the tyre loads).
+    pub fn output_channels(&self) -> Vec<Channel> {
+        match (self.dynamics, self.nonlinear_model()) {
+            (DynamicsKind::Nonlinear, Ok(m)) => m.channels().to_vec(),
+            _ => self.vehicle.linear_model().channels,
+        }
+    }
+
+    /// The design of `axle`, if coupled.
+    pub fn axle_design(&self, axle: Axle) -> Option<&AxleDesign> {
+        match axle {
+            Axle::Front => self.front_design.as_ref(),
+            Axle::Rear => self.rear_design.as_ref(),
+        }
+    }
+
+    /// The static sprung load W of each axle (N), front first.
+    pub fn static_sprung_loads_n(&self) -> Vec<f64> {
+        coupled::static_sprung_loads_n(&self.vehicle)
+    }
+
+    /// The nonlinear model of this setup ([`coupled::nonlinear_model`]).
+    pub fn nonlinear_model(&self) -> Result<NonlinearModel, FieldError> {
+        coupled::nonlinear_model(
+            &self.vehicle,
+            self.front_design.as_ref(),
+            self.rear_design.as_ref(),
+        )
+    }
+
+    /// The vehicle whose fastest mode the step rule checks: the linear one,
+    /// or for a nonlinear run its stiffest ([`coupled::stiffest_vehicle`]).
+    pub fn stiffest_vehicle(&self) -> Result<Vehicle, FieldError> {
+        match self.dynamics {
+            DynamicsKind::Linear => Ok(self.vehicle),
+            DynamicsKind::Nonlinear => Ok(coupled::stiffest_vehicle(
+                &self.vehicle,
+                &self.nonlinear_model()?,
+            )),
+        }
+    }
 }

@@ -13,6 +13,10 @@
 //! (e.g. Milliken & Milliken, *Race Car Vehicle Dynamics*, ch. 21,
 //! "installation ratio"). The linear ride model uses them at the design
 //! position (small motion about static equilibrium).
+//!
+//! A preloaded spring adds the geometric stiffness (CONVENTIONS §7): with
+//! F_w = MR(s) F_s(s), dF_w/ds = k_coil MR^2 + F_s0 dMR/ds, F_s0 = W / MR(0)
+//! the static spring force. The wheel rate used is this full derivative.
 
 use crate::kinematics::{Design, KinematicsError, Linkage};
 
@@ -30,7 +34,11 @@ pub struct CoilOver {
 pub struct CoilOverWheelRates {
     /// MR = -dL/d(travel) at travel 0 (dimensionless).
     pub motion_ratio: f64,
-    /// k_w = k_coil MR^2 (N/m).
+    /// dMR/ds at travel 0 (per m).
+    pub motion_ratio_slope_per_m: f64,
+    /// F_s0 dMR/ds, F_s0 = W / MR(0) (N/m).
+    pub geometric_stiffness_n_per_m: f64,
+    /// k_w = k_coil MR^2 + F_s0 dMR/ds (N/m).
     pub wheel_rate_n_per_m: f64,
     /// c_w = c_damper MR^2 (N s/m).
     pub wheel_damping_n_s_per_m: f64,
@@ -64,16 +72,41 @@ pub fn design_motion_ratio(design: &Design) -> Result<f64, CouplingError> {
     Ok(mr)
 }
 
-/// Wheel rate and damping of `coil` installed in `design`:
-/// k_w = k_coil MR^2, c_w = c_damper MR^2 (virtual work, see the module doc).
+/// Travel step of the central difference that gives dMR/ds (mm): the
+/// solver's analytic MR at +-0.1 mm (error h^2/6 times the third
+/// derivative of MR: 1e-10 per m for paper-original, against 5.6e-6 at 1 mm).
+pub const MOTION_RATIO_SLOPE_STEP_MM: f64 = 0.1;
+
+/// dMR/ds of `design`'s spring at the design position (per m).
+pub fn design_motion_ratio_slope_per_m(design: &Design) -> Result<f64, CouplingError> {
+    let linkage = Linkage::new(design)?;
+    let h = MOTION_RATIO_SLOPE_STEP_MM;
+    let mr = |t: f64| -> Result<f64, CouplingError> {
+        let state = linkage.solve(t, 0.0)?;
+        linkage
+            .bump_point(&state)
+            .motion_ratio
+            .ok_or(CouplingError::NoSpring)
+    };
+    Ok((mr(h)? - mr(-h)?) / (2.0 * h) * 1e3)
+}
+
+/// Wheel rate and damping of `coil` installed in `design`, carrying the
+/// static sprung load `static_load_n` (W): k_w = k_coil MR^2 + (W / MR)
+/// dMR/ds, c_w = c_damper MR^2 (virtual work, see the module doc).
 pub fn coil_over_wheel_rates(
     design: &Design,
     coil: CoilOver,
+    static_load_n: f64,
 ) -> Result<CoilOverWheelRates, CouplingError> {
     let mr = design_motion_ratio(design)?;
+    let slope = design_motion_ratio_slope_per_m(design)?;
+    let geometric = static_load_n / mr * slope;
     Ok(CoilOverWheelRates {
         motion_ratio: mr,
-        wheel_rate_n_per_m: coil.coil_spring_rate_n_per_m * mr * mr,
+        motion_ratio_slope_per_m: slope,
+        geometric_stiffness_n_per_m: geometric,
+        wheel_rate_n_per_m: coil.coil_spring_rate_n_per_m * mr * mr + geometric,
         wheel_damping_n_s_per_m: coil.damper_rate_n_s_per_m * mr * mr,
     })
 }
@@ -105,7 +138,7 @@ mod tests {
                 coil_spring_rate_n_per_m: 30_000.0,
                 damper_rate_n_s_per_m: 2_500.0,
             };
-            let r = coil_over_wheel_rates(&design, coil).unwrap();
+            let r = coil_over_wheel_rates(&design, coil, 0.0).unwrap();
             let k_fd = 30_000.0 * dl_dt * dl_dt;
             let c_fd = 2_500.0 * dl_dt * dl_dt;
             assert!(
@@ -117,6 +150,39 @@ mod tests {
             // A coil-over on the lower arm: 0.6-0.8 (CONVENTIONS §1).
             assert!((0.6..0.8).contains(&r.motion_ratio), "{}", r.motion_ratio);
         }
+    }
+
+    /// CHECK-VALUES "Nonlinear corner": paper-original under the paper half
+    /// car's front load W = 480 g 1.3 / 2.5 = 2447.74 N has dMR/ds =
+    /// 0.044286 per m, F_s0 = 3285.11 N and a geometric stiffness of
+    /// 145.48 N/m, so k_coil = 28557.65 N/m gives Table 4's 16000 N/m.
+    #[test]
+    fn full_wheel_rate_of_paper_original_matches_the_check_values() {
+        let design = load_design("scenarios/designs/paper-original.toml").unwrap();
+        let w = 480.0 * crate::vehicle::GRAVITY_M_S2 * 1.3 / 2.5;
+        assert!((w - 2447.74).abs() < 0.005);
+        let coil = CoilOver {
+            coil_spring_rate_n_per_m: 28557.65,
+            damper_rate_n_s_per_m: 2521.72,
+        };
+        let r = coil_over_wheel_rates(&design, coil, w).unwrap();
+        assert!(
+            (r.motion_ratio_slope_per_m - 0.044286).abs() < 5e-6,
+            "{}",
+            r.motion_ratio_slope_per_m
+        );
+        assert!((w / r.motion_ratio - 3285.11).abs() < 0.01);
+        assert!(
+            (r.geometric_stiffness_n_per_m - 145.48).abs() < 0.02,
+            "{}",
+            r.geometric_stiffness_n_per_m
+        );
+        assert!(
+            (r.wheel_rate_n_per_m - 16000.0).abs() < 0.05,
+            "{}",
+            r.wheel_rate_n_per_m
+        );
+        assert!((r.wheel_damping_n_s_per_m - 1400.0).abs() < 0.01);
     }
 
     #[test]

@@ -13,8 +13,10 @@
 
 pub mod channel;
 pub mod coupling;
+pub mod curve;
 pub mod frf;
 pub mod modes;
+pub mod nonlinear;
 pub mod state_space;
 
 use nalgebra::DMatrix;

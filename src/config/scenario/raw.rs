@@ -43,6 +43,8 @@ impl<T: DeserializeOwned> Written<T> {
 pub struct RawScenario {
     pub name: Option<Written<String>>,
     pub model: Option<Written<String>>,
+    /// `"linear"` (default) or `"nonlinear"`.
+    pub dynamics: Option<Written<String>>,
     pub speeds_kmh: Option<Written<Vec<f64>>>,
     pub duration_s: Option<Written<f64>>,
     pub step_s: Option<Written<f64>>,
@@ -88,6 +90,17 @@ pub struct RawAxle {
     pub design: Option<Written<String>>,
     pub coil_spring_rate_n_per_m: Option<Written<f64>>,
     pub damper_rate_n_s_per_m: Option<Written<f64>>,
+    /// `[[velocity_m_s, force_n], ...]` along the axis, + compression.
+    pub damper_curve: Option<Written<Vec<[f64; 2]>>>,
+    pub spring_free_length_mm: Option<Written<f64>>,
+    pub bump_stop_length_mm: Option<Written<f64>>,
+    /// `[[compression_mm, force_n], ...]`.
+    pub bump_stop_curve: Option<Written<Vec<[f64; 2]>>>,
+    pub rebound_stop_length_mm: Option<Written<f64>>,
+    /// `[[extension_mm, force_n], ...]`.
+    pub rebound_stop_curve: Option<Written<Vec<[f64; 2]>>>,
+    /// `[min, max]` (mm) of the corner's tables.
+    pub travel_range_mm: Option<Written<Vec<f64>>>,
 }
 
 /// `[frf]`: the Welch estimate's settings.

@@ -139,8 +139,10 @@ const COUPLED: &str = "design = \"designs/paper-original.toml\"\ncoil_spring_rat
 
 #[test]
 fn quarter_car_axle_can_be_design_coupled() {
-    // MR0 = 0.7451011958993807 (paper-original, bump.csv at travel 0):
-    // k_w = 30000 MR0^2 = 16655.27 N/m, c_w = 2500 MR0^2 = 1387.94 N s/m.
+    // MR0 = 0.7451011958993807 (paper-original, bump.csv at travel 0),
+    // dMR/ds = 0.0442832 per m (CHECK-VALUES: 0.044286): the corner of
+    // 480 kg carries W = 480 g, so k_w = 30000 MR0^2 + (W / MR0) dMR/ds =
+    // 16655.27 + 279.60 N/m (CONVENTIONS §7), c_w = 2500 MR0^2 = 1387.94 N s/m.
     let quarter = PAPER
         .replace("\"half-car\"", "\"quarter-car\"")
         .replace("cg_to_front_axle_m = 1.2\ncg_to_rear_axle_m = 1.3\n", "")
@@ -153,7 +155,12 @@ fn quarter_car_axle_can_be_design_coupled() {
         panic!("quarter car expected")
     };
     let mr2 = 0.7451011958993807f64.powi(2);
-    assert!((q.axle.spring_rate_n_per_m / (30000.0 * mr2) - 1.0).abs() < 1e-9);
+    let geometric = 480.0 * 9.80665 / 0.7451011958993807 * 0.0442832;
+    assert!(
+        (q.axle.spring_rate_n_per_m / (30000.0 * mr2 + geometric) - 1.0).abs() < 1e-7,
+        "{}",
+        q.axle.spring_rate_n_per_m
+    );
     assert!((q.axle.damping_n_s_per_m / (2500.0 * mr2) - 1.0).abs() < 1e-9);
     let d = s.front_design.unwrap();
     assert_eq!(

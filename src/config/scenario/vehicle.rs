@@ -4,11 +4,15 @@
 
 use std::path::Path;
 
+use std::sync::Arc;
+
 use crate::config::design::load_design;
-use crate::kinematics::Axle;
-use crate::simulate::{AxleDesign, ModelKind};
+use crate::kinematics::{Axle, CornerTable, CornerTableError, Linkage};
+use crate::simulate::{AxleDesign, DynamicsKind, ModelKind};
 use crate::vehicle::coupling::{coil_over_wheel_rates, CoilOver, CouplingError};
-use crate::vehicle::{AxleParams, HalfCar, QuarterCar, Vehicle};
+use crate::vehicle::curve::{points_text, Curve};
+use crate::vehicle::nonlinear::Stop;
+use crate::vehicle::{AxleParams, HalfCar, QuarterCar, Vehicle, GRAVITY_M_S2};
 
 use super::raw::{RawAxle, RawHalfBody, RawQuarterBody, Written};
 use super::{ScenarioError, Source};
@@ -24,6 +28,20 @@ const DESIGN_KEYS: [&str; 3] = [
     "damper_rate_n_s_per_m",
 ];
 
+/// A curve's own checks (`Curve::damper`, `Curve::stop`).
+type CurveRule = fn(&str, &[(f64, f64)]) -> Result<Curve, crate::field::FieldError>;
+
+/// The nonlinear corner's keys of a design-coupled axle (CONVENTIONS §7).
+const CORNER_KEYS: [&str; 7] = [
+    "damper_curve",
+    "spring_free_length_mm",
+    "bump_stop_length_mm",
+    "bump_stop_curve",
+    "rebound_stop_length_mm",
+    "rebound_stop_curve",
+    "travel_range_mm",
+];
+
 /// What an axle key holds, for messages.
 fn axle_expected(key: &str) -> &'static str {
     match key {
@@ -35,6 +53,13 @@ fn axle_expected(key: &str) -> &'static str {
         }
         "damper_rate_n_s_per_m" => "the damper's own rate along the spring axis, > 0 in N s/m",
         "design" => "a design file of `ridesim kinematics`, relative to the scenario's folder",
+        "damper_curve" => "the damper's force against its velocity along the axis, [[velocity_m_s, force_n], ...] (+ compression) through [0, 0]",
+        "spring_free_length_mm" => "the coil spring's free length > 0 in mm",
+        "bump_stop_length_mm" => "the coil-over length (mm) at which the bump stop is met",
+        "bump_stop_curve" => "the bump stop's force against its compression, [[compression_mm, force_n], ...] from [0, 0]",
+        "rebound_stop_length_mm" => "the coil-over length (mm) at which the rebound stop is met",
+        "rebound_stop_curve" => "the rebound stop's force against its extension, [[extension_mm, force_n], ...] from [0, 0]",
+        "travel_range_mm" => "the tabulated travel [min, max] in mm, min < 0 < max, where the linkage assembles",
         _ => "the tyre vertical rate, > 0 in N/m",
     }
 }
@@ -74,15 +99,34 @@ impl<'a> AxleTable<'a> {
             "tyre_rate_n_per_m" => r.tyre_rate_n_per_m.as_ref(),
             "coil_spring_rate_n_per_m" => r.coil_spring_rate_n_per_m.as_ref(),
             "damper_rate_n_s_per_m" => r.damper_rate_n_s_per_m.as_ref(),
+            "spring_free_length_mm" => r.spring_free_length_mm.as_ref(),
+            "bump_stop_length_mm" => r.bump_stop_length_mm.as_ref(),
+            "rebound_stop_length_mm" => r.rebound_stop_length_mm.as_ref(),
             _ => None,
         }
     }
 
     /// The value the table gives for `k`, as written.
     fn written(&self, k: &str) -> Option<&toml::Value> {
+        let r = self.raw;
         match k {
-            "design" => self.raw.design.as_ref().map(|w| &w.value),
+            "design" => r.design.as_ref().map(|w| &w.value),
+            "damper_curve" => r.damper_curve.as_ref().map(|w| &w.value),
+            "bump_stop_curve" => r.bump_stop_curve.as_ref().map(|w| &w.value),
+            "rebound_stop_curve" => r.rebound_stop_curve.as_ref().map(|w| &w.value),
+            "travel_range_mm" => r.travel_range_mm.as_ref().map(|w| &w.value),
             _ => self.number(k).map(|w| &w.value),
+        }
+    }
+
+    /// The curve the table gives for `k` (`damper_curve`, ...), as points.
+    fn curve(&self, k: &str) -> Option<&Written<Vec<[f64; 2]>>> {
+        let r = self.raw;
+        match k {
+            "damper_curve" => r.damper_curve.as_ref(),
+            "bump_stop_curve" => r.bump_stop_curve.as_ref(),
+            "rebound_stop_curve" => r.rebound_stop_curve.as_ref(),
+            _ => None,
         }
     }
 }
@@ -96,6 +140,7 @@ impl Source<'_> {
         &self,
         value: &toml::Value,
         model: ModelKind,
+        dynamics: DynamicsKind,
     ) -> Result<VehicleRead, ScenarioError> {
         match model {
             ModelKind::QuarterCar => {
@@ -117,7 +162,9 @@ impl Source<'_> {
                     raw: &shared,
                     at: "vehicle".into(),
                 };
-                let (axle, design) = self.axle(&shared, None, Axle::Front, false)?;
+                let load = sprung_mass_kg * GRAVITY_M_S2;
+                let (axle, design) =
+                    self.axle(&shared, None, Axle::Front, false, load, dynamics)?;
                 Ok((
                     Vehicle::Quarter(QuarterCar {
                         sprung_mass_kg,
@@ -174,12 +221,16 @@ impl Source<'_> {
                     AxleTable::of(&front, "vehicle.front").as_ref(),
                     Axle::Front,
                     true,
+                    m * GRAVITY_M_S2 * b / (a + b),
+                    dynamics,
                 )?;
                 let (rear_axle, rear_design) = self.axle(
                     &shared,
                     AxleTable::of(&rear, "vehicle.rear").as_ref(),
                     Axle::Rear,
                     true,
+                    m * GRAVITY_M_S2 * a / (a + b),
+                    dynamics,
                 )?;
                 Ok((
                     Vehicle::Half(HalfCar {
@@ -203,6 +254,7 @@ impl Source<'_> {
         let wheel = WHEEL_RATE_KEYS.iter().find(|k| t.written(k).is_some());
         let design = DESIGN_KEYS
             .iter()
+            .chain(&CORNER_KEYS)
             .find_map(|k| t.written(k).map(|v| (k, v)));
         match (wheel, design) {
             (Some(w), Some((d, value))) => Err(self.invalid(
@@ -225,13 +277,17 @@ impl Source<'_> {
     /// `None` for the quarter car), `shared` the [vehicle] table whose keys
     /// it inherits. `check_axle` requires a design of that axle (the half
     /// car). The `--front-design` / `--rear-design` override replaces the
-    /// design of a design-coupled axle.
+    /// design of a design-coupled axle. `static_load_n` is the sprung load
+    /// W the axle carries (for the geometric stiffness and the default free
+    /// length); a nonlinear run tabulates the corner.
     fn axle(
         &self,
         shared: &AxleTable,
         own: Option<&AxleTable>,
         axle: Axle,
         check_axle: bool,
+        static_load_n: f64,
+        dynamics: DynamicsKind,
     ) -> Result<(AxleParams, Option<AxleDesign>), ScenarioError> {
         let axle_name = axle.name();
         let override_design = match axle {
@@ -304,9 +360,66 @@ impl Source<'_> {
             };
             return Ok((params, None));
         }
+        // The damper: a rate, or a curve (whose slope at rest is the rate).
+        let damper_curve = match (holder("damper_rate_n_s_per_m"), holder("damper_curve")) {
+            (Some(r), Some(c)) => {
+                return Err(self.invalid(
+                    &c.key("damper_curve"),
+                    c.written("damper_curve")
+                        .map(|v| v.to_string())
+                        .unwrap_or_default(),
+                    &format!(
+                        "either damper_rate_n_s_per_m or damper_curve, not both: {} is also given",
+                        r.key("damper_rate_n_s_per_m")
+                    ),
+                ))
+            }
+            (None, Some(c)) => Some(self.curve_of(c, "damper_curve", Curve::damper)?),
+            _ => None,
+        };
+        let damper_rate = match &damper_curve {
+            Some((curve, key)) => {
+                let rate = curve.slope_at_zero();
+                if !(rate.is_finite() && rate > 0.0) {
+                    return Err(self.invalid(
+                        key,
+                        points_text(&curve.points()),
+                        "a damper curve with a positive slope at rest (the linearized damper rate)",
+                    ));
+                }
+                rate
+            }
+            None => get("damper_rate_n_s_per_m", report)?,
+        };
         let coil = CoilOver {
             coil_spring_rate_n_per_m: get("coil_spring_rate_n_per_m", report)?,
-            damper_rate_n_s_per_m: get("damper_rate_n_s_per_m", report)?,
+            damper_rate_n_s_per_m: damper_rate,
+        };
+        let spring_free_length_mm = match holder("spring_free_length_mm") {
+            Some(t) => Some(self.positive(
+                t.number("spring_free_length_mm"),
+                &t.key("spring_free_length_mm"),
+                axle_expected("spring_free_length_mm"),
+            )?),
+            None => None,
+        };
+        let bump_stop = self.stop_of(&holder, report, "bump_stop")?;
+        let rebound_stop = self.stop_of(&holder, report, "rebound_stop")?;
+        let travel_range = match holder("travel_range_mm") {
+            Some(t) => {
+                let w = t.raw.travel_range_mm.as_ref().expect("held");
+                let key = t.key("travel_range_mm");
+                let range = w
+                    .get()
+                    .filter(|v| {
+                        v.len() == 2 && v.iter().all(|x| x.is_finite()) && v[0] < 0.0 && v[1] > 0.0
+                    })
+                    .ok_or_else(|| {
+                        self.invalid(&key, w.value.to_string(), axle_expected("travel_range_mm"))
+                    })?;
+                Some(((range[0], range[1]), key, w.value.to_string()))
+            }
+            None => None,
         };
         // The design: the override, else the `design` key (relative to the
         // scenario's folder).
@@ -349,7 +462,7 @@ impl Source<'_> {
                 design.axle.name()
             )));
         }
-        let rates = coil_over_wheel_rates(&design, coil).map_err(|e| match e {
+        let rates = coil_over_wheel_rates(&design, coil, static_load_n).map_err(|e| match e {
             CouplingError::NoSpring => invalid(format!(
                 "a design with the coil-over's end points spring_lower and spring_upper: {shown} has no spring"
             )),
@@ -361,6 +474,48 @@ impl Source<'_> {
             damping_n_s_per_m: rates.wheel_damping_n_s_per_m,
             tyre_rate_n_per_m: tyre,
         };
+        // A nonlinear run tabulates the corner once, here.
+        let table = match dynamics {
+            DynamicsKind::Linear => None,
+            DynamicsKind::Nonlinear => {
+                let linkage = Linkage::new(&design).map_err(|e| {
+                    invalid(format!(
+                        "a design usable at its design position: {shown}: {e}"
+                    ))
+                })?;
+                let table = CornerTable::tabulate(&linkage, travel_range.as_ref().map(|r| r.0))
+                    .map_err(|e| match (&travel_range, e) {
+                        (Some((_, key, value)), CornerTableError::Assembly { source, .. }) => self
+                            .invalid(
+                                key,
+                                value.clone(),
+                                &format!("a travel range over which {shown} assembles: {source}"),
+                            ),
+                        (_, other) => invalid(format!(
+                            "a design whose corner can be tabulated: {shown}: {other}"
+                        )),
+                    })?;
+                let (lo, hi) = table.coilover_length_range_mm();
+                for (stop, key) in [
+                    (&bump_stop, "bump_stop_length_mm"),
+                    (&rebound_stop, "rebound_stop_length_mm"),
+                ] {
+                    if let Some((s, at)) = stop {
+                        if !(lo..=hi).contains(&s.length_mm) {
+                            let (t0, t1) = table.travel_range_mm();
+                            return Err(self.invalid(
+                                at,
+                                s.length_mm.to_string(),
+                                &format!(
+                                    "a coil-over length within the table's {lo:.3}..{hi:.3} mm (travel {t0}..{t1} mm of {shown}); {key} is a length L, not a travel"
+                                ),
+                            ));
+                        }
+                    }
+                }
+                Some(Arc::new(table))
+            }
+        };
         Ok((
             params,
             Some(AxleDesign {
@@ -368,8 +523,58 @@ impl Source<'_> {
                 design_name: design.name.clone(),
                 coil,
                 rates,
+                damper_curve: damper_curve.map(|(c, _)| c),
+                spring_free_length_mm,
+                bump_stop: bump_stop.map(|(s, _)| s),
+                rebound_stop: rebound_stop.map(|(s, _)| s),
+                table,
             }),
         ))
+    }
+
+    /// The curve `k` of table `t`, checked by `make` (its key path too).
+    fn curve_of(
+        &self,
+        t: &AxleTable,
+        k: &str,
+        make: CurveRule,
+    ) -> Result<(Curve, String), ScenarioError> {
+        let key = t.key(k);
+        let w = t.curve(k).expect("the table gives the curve");
+        let points: Vec<(f64, f64)> = w
+            .get()
+            .ok_or_else(|| self.invalid(&key, w.value.to_string(), axle_expected(k)))?
+            .into_iter()
+            .map(|[x, y]| (x, y))
+            .collect();
+        let curve = make(&key, &points).map_err(|e| self.field(e))?;
+        Ok((curve, key))
+    }
+
+    /// The stop `which` (`bump_stop`, `rebound_stop`): its length and its
+    /// curve, both or neither; with the length's key path.
+    fn stop_of<'t>(
+        &self,
+        holder: &dyn Fn(&str) -> Option<&'t AxleTable<'t>>,
+        report: &AxleTable,
+        which: &str,
+    ) -> Result<Option<(Stop, String)>, ScenarioError> {
+        let (lk, ck) = (format!("{which}_length_mm"), format!("{which}_curve"));
+        match (holder(&lk), holder(&ck)) {
+            (None, None) => Ok(None),
+            (Some(t), None) => {
+                Err(self.missing(&t.key(&ck), &format!("{} (with {lk})", axle_expected(&ck))))
+            }
+            (None, Some(t)) => {
+                Err(self.missing(&t.key(&lk), &format!("{} (with {ck})", axle_expected(&lk))))
+            }
+            (Some(tl), Some(tc)) => {
+                let length_mm = self.positive(tl.number(&lk), &tl.key(&lk), axle_expected(&lk))?;
+                let (curve, _) = self.curve_of(tc, &ck, Curve::stop)?;
+                let _ = report;
+                Ok(Some((Stop { length_mm, curve }, tl.key(&lk))))
+            }
+        }
     }
 
     /// A design option (`--front-design`) that this scenario cannot take.

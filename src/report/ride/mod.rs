@@ -92,7 +92,7 @@ const HISTORY_BYTES_PER_FIELD: f64 = 24.0;
 /// the plots; the free-space check compares this with the space free.
 pub fn estimated_bytes(scenario: &RideSetup) -> u64 {
     let model = scenario.vehicle.linear_model();
-    let fields = 1 + model.input_names().len() + model.output_names().len();
+    let fields = 1 + model.input_names().len() + scenario.output_channels().len();
     let rows = (scenario.steps() / scenario.output_every()) as f64 + 1.0;
     let per_speed = rows * fields as f64 * HISTORY_BYTES_PER_FIELD + 1e6;
     (per_speed * scenario.speeds_kmh.len() as f64 + 1e6) as u64
@@ -131,7 +131,7 @@ fn run_scenario_into(
     let model = scenario.vehicle.linear_model();
     let mut header = vec!["t_s"];
     header.extend(model.input_names());
-    header.extend(model.output_names());
+    header.extend(scenario.output_channels().iter().map(|c| c.name()));
 
     // Temporary time-history files, one per speed folder.
     let mut slots = Vec::new();

@@ -1,0 +1,167 @@
+//! The design-coupled axles of a ride setup ([`AxleDesign`]) and the
+//! models built from them: the nonlinear model through the corners'
+//! tables (CONVENTIONS §7) and the stiffest linear model the step rule
+//! checks.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use crate::field::FieldError;
+use crate::kinematics::{Axle, CornerTable};
+use crate::vehicle::coupling::{CoilOver, CoilOverWheelRates};
+use crate::vehicle::curve::Curve;
+use crate::vehicle::nonlinear::{
+    Body, CoilOverCorner, NonlinearAxle, NonlinearModel, Stop, Suspension,
+};
+use crate::vehicle::{HalfCar, Vehicle, GRAVITY_M_S2};
+
+/// An axle whose wheel rates come from a design's kinematics: the
+/// coupling of the ride model to the kinematic module.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AxleDesign {
+    /// The design file as read (scenario folder joined with `design`, or
+    /// the `--front-design` / `--rear-design` path).
+    pub design_file: PathBuf,
+    /// The design's `name`.
+    pub design_name: String,
+    /// The coil-over's own rates (the damper's: its curve's slope at rest).
+    pub coil: CoilOver,
+    /// Motion ratio and the linearized wheel rates k_coil MR^2 + F_s0
+    /// dMR/ds and c_damper MR^2.
+    pub rates: CoilOverWheelRates,
+    /// The damper curve when the file gives one (else linear at `coil`'s rate).
+    pub damper_curve: Option<Curve>,
+    /// `spring_free_length_mm`; `None`: the spring holds W at the design position.
+    pub spring_free_length_mm: Option<f64>,
+    pub bump_stop: Option<Stop>,
+    pub rebound_stop: Option<Stop>,
+    /// The corner's tables (nonlinear runs; `None` for a linear run).
+    pub table: Option<Arc<CornerTable>>,
+}
+
+impl AxleDesign {
+    /// The nonlinear corner carrying `static_load_n`; `None` without a table.
+    pub fn corner(&self, static_load_n: f64) -> Option<CoilOverCorner> {
+        let table = self.table.clone()?;
+        let k = self.coil.coil_spring_rate_n_per_m;
+        let free = match self.spring_free_length_mm {
+            Some(l) => l,
+            None => CoilOverCorner::default_free_length_mm(&table, k, static_load_n)?,
+        };
+        Some(CoilOverCorner {
+            table,
+            coil_spring_rate_n_per_m: k,
+            spring_free_length_mm: free,
+            damper: self
+                .damper_curve
+                .clone()
+                .unwrap_or_else(|| Curve::linear(self.coil.damper_rate_n_s_per_m)),
+            bump_stop: self.bump_stop.clone(),
+            rebound_stop: self.rebound_stop.clone(),
+        })
+    }
+}
+
+/// The static sprung load W each axle of `vehicle` carries (N), front
+/// first: M g b/(a+b) and M g a/(a+b) (half car), m_s g (quarter car).
+pub fn static_sprung_loads_n(vehicle: &Vehicle) -> Vec<f64> {
+    match vehicle {
+        Vehicle::Quarter(q) => vec![q.sprung_mass_kg * GRAVITY_M_S2],
+        Vehicle::Half(h) => {
+            let l = h.wheelbase_m();
+            vec![
+                h.sprung_mass_kg * GRAVITY_M_S2 * h.cg_to_rear_axle_m / l,
+                h.sprung_mass_kg * GRAVITY_M_S2 * h.cg_to_front_axle_m / l,
+            ]
+        }
+    }
+}
+
+/// The nonlinear model of `vehicle` (CONVENTIONS §7): each axle with a
+/// tabulated design (`front`, `rear`) through its corner, the others with
+/// their linear wheel rates; its static equilibrium solved. The error
+/// names the key within `[vehicle]` (`vehicle.front.spring_free_length_mm`).
+pub fn nonlinear_model(
+    vehicle: &Vehicle,
+    front: Option<&AxleDesign>,
+    rear: Option<&AxleDesign>,
+) -> Result<NonlinearModel, FieldError> {
+    let loads = static_sprung_loads_n(vehicle);
+    let axle = |axle: Axle,
+                design: Option<&AxleDesign>,
+                p: &crate::vehicle::AxleParams,
+                arm_m: f64,
+                behind_m: f64,
+                w: f64| {
+        let suspension = match design.and_then(|d| d.corner(w)) {
+            Some(c) => Suspension::CoilOver(c),
+            None => Suspension::WheelRates {
+                spring_rate_n_per_m: p.spring_rate_n_per_m,
+                damping_n_s_per_m: p.damping_n_s_per_m,
+            },
+        };
+        NonlinearAxle {
+            axle,
+            unsprung_mass_kg: p.unsprung_mass_kg,
+            tyre_rate_n_per_m: p.tyre_rate_n_per_m,
+            static_sprung_load_n: w,
+            arm_m,
+            behind_front_axle_m: behind_m,
+            suspension,
+        }
+    };
+    let (body, axles) = match vehicle {
+        Vehicle::Quarter(q) => (
+            Body::Quarter {
+                sprung_mass_kg: q.sprung_mass_kg,
+            },
+            vec![axle(Axle::Front, front, &q.axle, 0.0, 0.0, loads[0])],
+        ),
+        Vehicle::Half(h) => (
+            Body::Half {
+                sprung_mass_kg: h.sprung_mass_kg,
+                pitch_inertia_kg_m2: h.pitch_inertia_kg_m2,
+            },
+            vec![
+                axle(
+                    Axle::Front,
+                    front,
+                    &h.front,
+                    h.cg_to_front_axle_m,
+                    0.0,
+                    loads[0],
+                ),
+                axle(
+                    Axle::Rear,
+                    rear,
+                    &h.rear,
+                    -h.cg_to_rear_axle_m,
+                    h.wheelbase_m(),
+                    loads[1],
+                ),
+            ],
+        ),
+    };
+    NonlinearModel::new(body, axles).map_err(|e| e.within("vehicle"))
+}
+
+/// `vehicle` with each axle at `model`'s stiffest rates (steepest stop and
+/// damper slopes through MR^2): the model whose fastest mode the step rule
+/// checks for a nonlinear run.
+pub fn stiffest_vehicle(vehicle: &Vehicle, model: &NonlinearModel) -> Vehicle {
+    let rates = model.stiffest_rates();
+    let mut v = *vehicle;
+    match &mut v {
+        Vehicle::Quarter(q) => {
+            q.axle.spring_rate_n_per_m = rates[0].0;
+            q.axle.damping_n_s_per_m = rates[0].1;
+        }
+        Vehicle::Half(HalfCar { front, rear, .. }) => {
+            front.spring_rate_n_per_m = rates[0].0;
+            front.damping_n_s_per_m = rates[0].1;
+            rear.spring_rate_n_per_m = rates[1].0;
+            rear.damping_n_s_per_m = rates[1].1;
+        }
+    }
+    v
+}

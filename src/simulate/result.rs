@@ -1,0 +1,217 @@
+//! What a ride run produces: its errors, the time-history sink, the FRF
+//! rows and the per-speed result ([`SpeedResult`]), for the linear and the
+//! nonlinear runs alike.
+
+use crate::analysis::{AnalysisError, Histogram};
+use crate::kinematics::Axle;
+use crate::road::RoadError;
+use crate::vehicle::nonlinear::OutOfTable;
+use crate::vehicle::Channel;
+
+use super::SimError;
+
+/// A failure during a run.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    #[error(transparent)]
+    Road(#[from] RoadError),
+    #[error(transparent)]
+    Analysis(#[from] AnalysisError),
+    #[error("writing the time history: {0}")]
+    History(std::io::Error),
+    #[error("{0}")]
+    Model(String),
+    #[error("interrupted")]
+    Interrupted,
+    #[error("the simulation at {speed_kmh} km/h produced a non-finite {what}")]
+    NonFinite { speed_kmh: f64, what: String },
+    /// A nonlinear run whose travel left a corner's table.
+    #[error("the run at {speed_kmh} km/h stopped at t = {time_s:.4} s: {source}")]
+    OutOfTable {
+        speed_kmh: f64,
+        time_s: f64,
+        #[source]
+        source: OutOfTable,
+    },
+}
+
+/// Receives the decimated time history, one row at a time.
+pub trait HistorySink {
+    /// One row: time (s), road inputs (m), outputs (SI).
+    fn row(&mut self, t_s: f64, inputs: &[f64], outputs: &[f64]) -> std::io::Result<()>;
+}
+
+/// Discards the time history.
+pub struct NoHistory;
+
+impl HistorySink for NoHistory {
+    fn row(&mut self, _: f64, _: &[f64], _: &[f64]) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+/// Collects the time history in memory (tests, short runs).
+#[derive(Debug, Default)]
+pub struct MemoryHistory {
+    pub rows: Vec<(f64, Vec<f64>, Vec<f64>)>,
+}
+
+impl HistorySink for MemoryHistory {
+    fn row(&mut self, t_s: f64, inputs: &[f64], outputs: &[f64]) -> std::io::Result<()> {
+        self.rows.push((t_s, inputs.to_vec(), outputs.to_vec()));
+        Ok(())
+    }
+}
+
+/// One row of frf.csv: gains |output / q_f| (SI), Welch H1 estimate and
+/// analytic, and the coherence of the body acceleration with q_f.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrfRow {
+    pub frequency_hz: f64,
+    pub body_accel_gain: f64,
+    pub body_accel_gain_analytic: f64,
+    pub travel_front_gain: f64,
+    pub travel_front_gain_analytic: f64,
+    /// Body-acceleration coherence with q_f.
+    pub coherence: f64,
+    /// Front-travel coherence with q_f (not written to frf.csv).
+    pub travel_front_coherence: f64,
+    /// A nonlinear run with a coupled front axle: the front toe and camber
+    /// change per road input (deg/m), Welch H1 and the linearized analytic
+    /// gain |d(angle)/ds| |H_travel| at the design position.
+    pub alignment: Option<AlignmentFrf>,
+}
+
+/// The front alignment's FRF at one frequency (deg per m of road).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AlignmentFrf {
+    pub toe_front_gain: f64,
+    pub toe_front_gain_analytic: f64,
+    pub camber_front_gain: f64,
+    pub camber_front_gain_analytic: f64,
+}
+
+/// A design-coupled corner in a nonlinear run: its alignment change and
+/// stop contact (CONVENTIONS §7).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CornerInRide {
+    pub axle: Axle,
+    /// Camber and toe at the design position (s = 0) and at rest (deg).
+    pub camber_design_deg: f64,
+    pub toe_design_deg: f64,
+    pub camber_static_deg: f64,
+    pub toe_static_deg: f64,
+    /// rms and max |.| of camber and toe about the static value (deg).
+    pub rms_camber_change_deg: f64,
+    pub rms_toe_change_deg: f64,
+    pub max_abs_camber_change_deg: f64,
+    pub max_abs_toe_change_deg: f64,
+    /// Fractions of the time steps in contact with each stop.
+    pub bump_stop_contact_fraction: f64,
+    pub rebound_stop_contact_fraction: f64,
+    /// Slopes at the design position (deg per m of travel).
+    pub camber_slope_deg_per_m: f64,
+    pub toe_slope_deg_per_m: f64,
+    /// Alignment change camber(s) - camber(0), toe(s) - toe(0) over the
+    /// plotted window at the time-history rate: (t_s, deg).
+    pub camber_change_window: Vec<(f64, f64)>,
+    pub toe_change_window: Vec<(f64, f64)>,
+    /// Distributions of the alignment change over the whole run (deg).
+    pub camber_change_histogram: Histogram,
+    pub toe_change_histogram: Histogram,
+}
+
+/// What one speed's run produced (all bounded in size).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpeedResult {
+    pub speed_kmh: f64,
+    /// tau = (a+b)/v; `None` for the quarter car.
+    pub delay_s: Option<f64>,
+    /// The model's outputs, in the order of `output_rms`.
+    pub channels: Vec<Channel>,
+    /// The axle of each wheel, in the order of the per-wheel vectors
+    /// (`input_rms`, `tyre_load_ratio`, `tyre_lift_off_fraction`).
+    pub wheel_axles: Vec<Axle>,
+    /// rms of each input (m), in the order of the model's wheels.
+    pub input_rms: Vec<f64>,
+    /// rms of each output, about its static value (the units of its column).
+    pub output_rms: Vec<f64>,
+    /// max |output - static value| of each output.
+    pub output_max_abs: Vec<f64>,
+    /// Nonlinear runs: each design-coupled corner's alignment and stops.
+    pub corners: Vec<CornerInRide>,
+    /// rms dynamic tyre force over the static tyre load, per wheel.
+    pub tyre_load_ratio: Vec<f64>,
+    /// Per wheel, the fraction of time steps with the tyre off the road.
+    /// Linear runs: where the dynamic tyre force pulls harder than the
+    /// static load holds (k_t (q - z_u) < -F_static), a real tyre would
+    /// leave the road and the linear model (a tyre spring that can pull)
+    /// no longer holds (0 for a valid run). Nonlinear runs: the simulated
+    /// fraction of time at zero tyre load.
+    pub tyre_lift_off_fraction: Vec<f64>,
+    /// ISO 2631-1 Wk-weighted rms of the body (CG) acceleration (m/s^2);
+    /// `None` when 1/step_s <= 200 Hz (the filter's band reaches 100 Hz).
+    pub wk_rms_m_s2: Option<f64>,
+    /// VDV of the Wk-weighted body acceleration (m/s^1.75).
+    pub vdv_m_s1_75: Option<f64>,
+    /// Crest factor of the Wk-weighted body acceleration, peak |a_w| / a_w
+    /// (ISO 2631-1 §6.2.1); `None` without the filter or for a zero signal.
+    pub crest_factor: Option<f64>,
+    /// MTVV of the Wk-weighted body acceleration (m/s^2): the maximum 1 s
+    /// running rms, linear integration (ISO 2631-1 eq. 4, §6.3.1).
+    pub mtvv_m_s2: Option<f64>,
+    /// ISO 2631-1 comfort wording of the Wk rms, or `not valid: ...` where
+    /// the basic rms method does not apply (crest factor > 9, MTVV/a_w >
+    /// 1.5 or VDV/(a_w T^1/4) > 1.75: shocks), or `undefined`.
+    pub comfort: String,
+    /// Welch segments averaged.
+    pub frf_segments: usize,
+    /// frf.csv rows up to `frf.max_frequency_hz`.
+    pub frf: Vec<FrfRow>,
+    /// Body acceleration (t_s, m/s^2) over the plotted window at the
+    /// time-history rate.
+    pub body_accel_window: Vec<(f64, f64)>,
+}
+
+impl SpeedResult {
+    /// rms of the output `channel`, if the model has it.
+    pub fn output_rms_of(&self, channel: Channel) -> Option<f64> {
+        self.channels
+            .iter()
+            .position(|c| *c == channel)
+            .map(|i| self.output_rms[i])
+    }
+
+    /// max |output - static| of `channel`, if the model has it.
+    pub fn output_max_abs_of(&self, channel: Channel) -> Option<f64> {
+        self.channels
+            .iter()
+            .position(|c| *c == channel)
+            .map(|i| self.output_max_abs[i])
+    }
+
+    /// The coupled corner of `axle` in a nonlinear run.
+    pub fn corner(&self, axle: Axle) -> Option<&CornerInRide> {
+        self.corners.iter().find(|c| c.axle == axle)
+    }
+
+    /// rms dynamic tyre force over the static load at `axle`'s wheel.
+    pub fn tyre_load_ratio_of(&self, axle: Axle) -> Option<f64> {
+        self.wheel_index(axle).map(|i| self.tyre_load_ratio[i])
+    }
+
+    /// The fraction of time steps at which `axle`'s tyre would lift off.
+    pub fn tyre_lift_off_fraction_of(&self, axle: Axle) -> Option<f64> {
+        self.wheel_index(axle)
+            .map(|i| self.tyre_lift_off_fraction[i])
+    }
+
+    fn wheel_index(&self, axle: Axle) -> Option<usize> {
+        self.wheel_axles.iter().position(|a| *a == axle)
+    }
+}
+
+/// Length of the body-acceleration window kept for the time-history plot.
+pub const PLOT_WINDOW_S: f64 = 10.0;

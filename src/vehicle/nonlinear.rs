@@ -1,0 +1,625 @@
+//! The nonlinear ride model (CONVENTIONS §7): absolute, with gravity,
+//! stated about the design position (travel s = 0 on every axle, road
+//! q = 0). A design-coupled axle carries its kinematics as a
+//! [`CornerTable`]: coil spring with a free length, damper curve, bump and
+//! rebound stops, all along the coil-over axis and projected to the wheel
+//! by MR(s); an axle given by wheel rates keeps its linear spring and
+//! damper. Every tyre is a unilateral point follower.
+//!
+//! Coordinates: the body's heave z (and pitch theta for the half car), the
+//! wheels' z_u (the contact point's height); the state is the positions,
+//! then the velocities. With the axle's arm x (+a front, -b rear, 0 for
+//! the quarter car), s = z_u - (z + x theta) and
+//! - m_u z_u'' = F_t - F_w - m_u g,
+//! - M z'' = sum F_w - M g, I_y theta'' = sum x F_w,
+//!
+//! F_w = MR(s) F_axis the suspension's vertical force (on the body, up; on
+//! the wheel, down), F_t = max(0, F_t0 + k_t (q - z_u)), F_t0 = W + m_u g.
+
+use std::sync::Arc;
+
+use crate::field::FieldError;
+use crate::kinematics::{Axle, CornerColumn, CornerSample, CornerTable};
+
+use super::curve::Curve;
+use super::{Channel, GRAVITY_M_S2};
+
+/// A stop along the coil-over axis: it acts beyond `length_mm` (a bump
+/// stop below it, a rebound stop above it) with its force curve against
+/// the compression or extension (mm).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stop {
+    pub length_mm: f64,
+    pub curve: Curve,
+}
+
+/// A design-coupled corner's coil-over (CONVENTIONS §7).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoilOverCorner {
+    pub table: Arc<CornerTable>,
+    pub coil_spring_rate_n_per_m: f64,
+    /// L_free (mm): the spring force is k_coil (L_free - L).
+    pub spring_free_length_mm: f64,
+    /// Damper force (N, + compression) against V = -dL/dt (m/s).
+    pub damper: Curve,
+    pub bump_stop: Option<Stop>,
+    pub rebound_stop: Option<Stop>,
+}
+
+/// The forces along a coil-over's axis at one state (N, + pushing it longer).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AxisForces {
+    pub coilover_length_mm: f64,
+    pub motion_ratio: f64,
+    pub spring_n: f64,
+    pub damper_n: f64,
+    pub bump_stop_n: f64,
+    pub rebound_stop_n: f64,
+}
+
+impl AxisForces {
+    /// F_axis = F_s + F_d + F_b + F_r.
+    pub fn axis_n(&self) -> f64 {
+        self.spring_n + self.damper_n + self.bump_stop_n + self.rebound_stop_n
+    }
+    /// The vertical wheel force F_w = MR F_axis (on the body, up).
+    pub fn wheel_n(&self) -> f64 {
+        self.motion_ratio * self.axis_n()
+    }
+}
+
+impl CoilOverCorner {
+    /// The default free length: the spring alone holds `static_load_n` at
+    /// s = 0, L_free = L(0) + W / (MR(0) k_coil) (mm).
+    pub fn default_free_length_mm(
+        table: &CornerTable,
+        coil_spring_rate_n_per_m: f64,
+        static_load_n: f64,
+    ) -> Option<f64> {
+        let (l0, mr0) = table.length_and_motion_ratio(0.0)?;
+        Some(l0 + 1e3 * static_load_n / (mr0 * coil_spring_rate_n_per_m))
+    }
+
+    /// The axis forces at travel `s_m` (m) and travel rate `s_rate_m_s`;
+    /// `None` outside the table.
+    #[inline]
+    pub fn forces(&self, s_m: f64, s_rate_m_s: f64) -> Option<AxisForces> {
+        let (l, mr) = self.table.length_and_motion_ratio(1e3 * s_m)?;
+        let spring_n = self.coil_spring_rate_n_per_m * 1e-3 * (self.spring_free_length_mm - l);
+        let damper_n = self.damper.at(mr * s_rate_m_s);
+        let bump_stop_n = match &self.bump_stop {
+            Some(b) if l < b.length_mm => b.curve.at(b.length_mm - l),
+            _ => 0.0,
+        };
+        let rebound_stop_n = match &self.rebound_stop {
+            Some(r) if l > r.length_mm => -r.curve.at(l - r.length_mm),
+            _ => 0.0,
+        };
+        Some(AxisForces {
+            coilover_length_mm: l,
+            motion_ratio: mr,
+            spring_n,
+            damper_n,
+            bump_stop_n,
+            rebound_stop_n,
+        })
+    }
+
+    /// The stored energy of the spring and the stops at travel `s_m` (J).
+    fn potential_j(&self, s_m: f64) -> Option<f64> {
+        let (l, _) = self.table.length_and_motion_ratio(1e3 * s_m)?;
+        let dl = 1e-3 * (self.spring_free_length_mm - l);
+        let mut u = 0.5 * self.coil_spring_rate_n_per_m * dl * dl;
+        if let Some(b) = &self.bump_stop {
+            if l < b.length_mm {
+                u += 1e-3 * integral(&b.curve, b.length_mm - l);
+            }
+        }
+        if let Some(r) = &self.rebound_stop {
+            if l > r.length_mm {
+                u += 1e-3 * integral(&r.curve, l - r.length_mm);
+            }
+        }
+        Some(u)
+    }
+}
+
+/// The integral of a curve from 0 to `x` >= 0 (N mm), piecewise exact.
+fn integral(c: &Curve, x: f64) -> f64 {
+    let pts = c.points();
+    let mut sum = 0.0;
+    let mut prev = (0.0, c.at(0.0));
+    for &(px, _) in pts.iter().filter(|p| p.0 > 0.0) {
+        if px >= x {
+            break;
+        }
+        let y = c.at(px);
+        sum += 0.5 * (prev.1 + y) * (px - prev.0);
+        prev = (px, y);
+    }
+    sum + 0.5 * (prev.1 + c.at(x)) * (x - prev.0)
+}
+
+/// How an axle's suspension is modelled.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Suspension {
+    /// Linear wheel rates: F_w = W + k s + c s'.
+    WheelRates {
+        spring_rate_n_per_m: f64,
+        damping_n_s_per_m: f64,
+    },
+    /// A design-coupled coil-over.
+    CoilOver(CoilOverCorner),
+}
+
+/// One axle of the nonlinear model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NonlinearAxle {
+    pub axle: Axle,
+    pub unsprung_mass_kg: f64,
+    pub tyre_rate_n_per_m: f64,
+    /// The static sprung load W this axle carries (N).
+    pub static_sprung_load_n: f64,
+    /// The axle's arm x from the CG (m): +a front, -b rear, 0 quarter car.
+    pub arm_m: f64,
+    /// How far behind the front axle its wheel meets the road (m).
+    pub behind_front_axle_m: f64,
+    pub suspension: Suspension,
+}
+
+/// A travel outside a corner's table during a run.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("the {} travel reached {travel_mm:.3} mm, outside the tabulated range {:.3}..{:.3} mm (widen travel_range_mm, add a stop, or soften the road)", axle.name(), range_mm.0, range_mm.1)]
+pub struct OutOfTable {
+    pub axle: Axle,
+    pub travel_mm: f64,
+    pub range_mm: (f64, f64),
+}
+
+impl NonlinearAxle {
+    /// F_t0 = W + m_u g.
+    pub fn static_tyre_load_n(&self) -> f64 {
+        self.static_sprung_load_n + self.unsprung_mass_kg * GRAVITY_M_S2
+    }
+
+    /// The suspension's vertical force F_w (N, on the body, up).
+    #[inline]
+    pub fn wheel_force_n(&self, s_m: f64, s_rate_m_s: f64) -> Result<f64, OutOfTable> {
+        match &self.suspension {
+            Suspension::WheelRates {
+                spring_rate_n_per_m,
+                damping_n_s_per_m,
+            } => Ok(self.static_sprung_load_n
+                + spring_rate_n_per_m * s_m
+                + damping_n_s_per_m * s_rate_m_s),
+            Suspension::CoilOver(c) => c
+                .forces(s_m, s_rate_m_s)
+                .map(|f| f.wheel_n())
+                .ok_or_else(|| self.out_of_table(s_m)),
+        }
+    }
+
+    fn out_of_table(&self, s_m: f64) -> OutOfTable {
+        let range_mm = match &self.suspension {
+            Suspension::CoilOver(c) => c.table.travel_range_mm(),
+            Suspension::WheelRates { .. } => (f64::NEG_INFINITY, f64::INFINITY),
+        };
+        OutOfTable {
+            axle: self.axle,
+            travel_mm: 1e3 * s_m,
+            range_mm,
+        }
+    }
+
+    /// The tyre load F_t = max(0, F_t0 + k_t (q - z_u)) (N).
+    #[inline]
+    pub fn tyre_load_n(&self, road_m: f64, z_u_m: f64) -> f64 {
+        (self.static_tyre_load_n() + self.tyre_rate_n_per_m * (road_m - z_u_m)).max(0.0)
+    }
+
+    /// The coil-over, if design-coupled.
+    pub fn coil_over(&self) -> Option<&CoilOverCorner> {
+        match &self.suspension {
+            Suspension::CoilOver(c) => Some(c),
+            Suspension::WheelRates { .. } => None,
+        }
+    }
+
+    /// The static travel: F_w(s, 0) = W, solved by bisection within the
+    /// table (0 for linear wheel rates, which hold W at s = 0).
+    fn static_travel_m(&self, key: &str) -> Result<f64, FieldError> {
+        let Suspension::CoilOver(c) = &self.suspension else {
+            return Ok(0.0);
+        };
+        let w = self.static_sprung_load_n;
+        let g = |s: f64| c.forces(s, 0.0).map(|f| f.wheel_n() - w);
+        let (lo_mm, hi_mm) = c.table.travel_range_mm();
+        let g0 = g(0.0).unwrap_or(f64::NAN);
+        if g0 == 0.0 {
+            return Ok(0.0);
+        }
+        // Walk from 0 in 1 mm steps towards the side the load pushes to.
+        let dir = if g0 > 0.0 { -1.0 } else { 1.0 };
+        let end = if dir > 0.0 { hi_mm } else { lo_mm } * 1e-3;
+        let mut a = 0.0;
+        let mut ga = g0;
+        let mut b = None;
+        let mut s = 0.0;
+        while dir * (s - end) < 0.0 {
+            s = if dir * (s + dir * 1e-3 - end) > 0.0 {
+                end
+            } else {
+                s + dir * 1e-3
+            };
+            let gs = g(s).unwrap_or(f64::NAN);
+            if gs.is_nan() {
+                break;
+            }
+            if gs.signum() != ga.signum() {
+                b = Some((s, gs));
+                break;
+            }
+            a = s;
+            ga = gs;
+        }
+        let Some((mut b, _)) = b else {
+            return Err(FieldError::new(
+                key,
+                format!("{} mm", c.spring_free_length_mm),
+                format!(
+                    "a free length with which the suspension carries its static load of {w:.1} N within the tabulated travel {lo_mm}..{hi_mm} mm"
+                ),
+            ));
+        };
+        for _ in 0..200 {
+            let m = 0.5 * (a + b);
+            let gm = g(m).unwrap_or(f64::NAN);
+            if gm == 0.0 || (b - a).abs() < 1e-15 {
+                a = m;
+                b = m;
+                break;
+            }
+            if gm.signum() == ga.signum() {
+                a = m;
+                ga = gm;
+            } else {
+                b = m;
+            }
+        }
+        let s = 0.5 * (a + b);
+        let spring = c.forces(s, 0.0).map(|f| f.spring_n).unwrap_or(f64::NAN);
+        if spring < 0.0 {
+            return Err(FieldError::new(
+                key,
+                format!("{} mm", c.spring_free_length_mm),
+                format!(
+                    "a free length that keeps the spring in compression at rest (it would be in tension, {spring:.1} N, at the static travel {:.3} mm)",
+                    1e3 * s
+                ),
+            ));
+        }
+        Ok(s)
+    }
+}
+
+/// The body of the nonlinear model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Body {
+    /// The quarter car's corner mass: heave only.
+    Quarter { sprung_mass_kg: f64 },
+    /// The half car's body: heave and pitch.
+    Half {
+        sprung_mass_kg: f64,
+        pitch_inertia_kg_m2: f64,
+    },
+}
+
+impl Body {
+    /// Body coordinates: 1 (heave) or 2 (heave, pitch).
+    pub fn dofs(&self) -> usize {
+        match self {
+            Body::Quarter { .. } => 1,
+            Body::Half { .. } => 2,
+        }
+    }
+    pub fn mass_kg(&self) -> f64 {
+        match *self {
+            Body::Quarter { sprung_mass_kg } | Body::Half { sprung_mass_kg, .. } => sprung_mass_kg,
+        }
+    }
+}
+
+/// One axle's static equilibrium, as a run prints it before the first step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StaticAxle {
+    pub axle: Axle,
+    /// From the design position (mm, + bump).
+    pub travel_mm: f64,
+    /// The spring's force along its axis (coil-over) or the wheel force W (N).
+    pub spring_force_n: f64,
+    pub tyre_load_n: f64,
+}
+
+/// The nonlinear model: a body and its axles (front first), with each
+/// axle's static travel solved.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NonlinearModel {
+    pub body: Body,
+    pub axles: Vec<NonlinearAxle>,
+    static_travel_m: Vec<f64>,
+    channels: Vec<Channel>,
+}
+
+impl NonlinearModel {
+    /// The model, its static equilibrium solved; the error names the axle's
+    /// `spring_free_length_mm` key (`front.spring_free_length_mm`) when no
+    /// equilibrium exists within the table or the spring would pull.
+    pub fn new(body: Body, axles: Vec<NonlinearAxle>) -> Result<NonlinearModel, FieldError> {
+        let mut static_travel_m = Vec::new();
+        for a in &axles {
+            let key = match body {
+                Body::Quarter { .. } => "spring_free_length_mm".to_string(),
+                Body::Half { .. } => format!("{}.spring_free_length_mm", a.axle.name()),
+            };
+            static_travel_m.push(a.static_travel_m(&key)?);
+        }
+        let mut channels = vec![Channel::BodyAccel];
+        if matches!(body, Body::Half { .. }) {
+            channels.push(Channel::PitchAccel);
+        }
+        channels.extend(axles.iter().map(|a| Channel::Travel(a.axle)));
+        channels.extend(axles.iter().map(|a| Channel::TyreForce(a.axle)));
+        for a in axles.iter().filter(|a| a.coil_over().is_some()) {
+            channels.extend(Channel::corner_channels(a.axle));
+        }
+        channels.extend(axles.iter().map(|a| Channel::TyreLoad(a.axle)));
+        Ok(NonlinearModel {
+            body,
+            axles,
+            static_travel_m,
+            channels,
+        })
+    }
+
+    /// State length: 2 (body dofs + wheels).
+    pub fn n_states(&self) -> usize {
+        2 * (self.body.dofs() + self.axles.len())
+    }
+
+    /// The outputs, in order (the time-history columns after the inputs).
+    pub fn channels(&self) -> &[Channel] {
+        &self.channels
+    }
+
+    /// Each axle's static travel (m).
+    pub fn static_travel_m(&self) -> &[f64] {
+        &self.static_travel_m
+    }
+
+    /// The static equilibrium per axle (travel, spring force, tyre load).
+    pub fn static_equilibrium(&self) -> Vec<StaticAxle> {
+        self.axles
+            .iter()
+            .zip(&self.static_travel_m)
+            .map(|(a, &s)| StaticAxle {
+                axle: a.axle,
+                travel_mm: 1e3 * s,
+                spring_force_n: match &a.suspension {
+                    Suspension::CoilOver(c) => c.forces(s, 0.0).map_or(f64::NAN, |f| f.spring_n),
+                    Suspension::WheelRates { .. } => a.static_sprung_load_n,
+                },
+                tyre_load_n: a.static_tyre_load_n(),
+            })
+            .collect()
+    }
+
+    /// The static state under road heights `road_m` (one per axle): each
+    /// tyre at its static load (z_u = q), each axle at its static travel,
+    /// at rest.
+    pub fn static_state(&self, road_m: &[f64]) -> Vec<f64> {
+        let nb = self.body.dofs();
+        let n = nb + self.axles.len();
+        let mut x = vec![0.0; 2 * n];
+        let body_points: Vec<f64> = road_m
+            .iter()
+            .zip(&self.static_travel_m)
+            .map(|(q, s)| q - s)
+            .collect();
+        for (i, q) in road_m.iter().enumerate() {
+            x[nb + i] = *q;
+        }
+        match self.body {
+            Body::Quarter { .. } => x[0] = body_points[0],
+            Body::Half { .. } => {
+                let (af, ar) = (self.axles[0].arm_m, self.axles[1].arm_m);
+                let theta = (body_points[0] - body_points[1]) / (af - ar);
+                x[0] = body_points[0] - af * theta;
+                x[1] = theta;
+            }
+        }
+        x
+    }
+
+    #[inline]
+    fn body_point(&self, x: &[f64], arm_m: f64, velocity: bool) -> f64 {
+        let off = if velocity { x.len() / 2 } else { 0 };
+        match self.body {
+            Body::Quarter { .. } => x[off],
+            Body::Half { .. } => x[off] + arm_m * x[off + 1],
+        }
+    }
+
+    /// x' = f(x, q): `road_m` one height per axle; an error when a travel
+    /// leaves its table.
+    #[inline]
+    pub fn derivative(&self, x: &[f64], road_m: &[f64], dx: &mut [f64]) -> Result<(), OutOfTable> {
+        let nb = self.body.dofs();
+        let n = x.len() / 2;
+        let mut force = -self.body.mass_kg() * GRAVITY_M_S2;
+        let mut moment = 0.0;
+        for (i, a) in self.axles.iter().enumerate() {
+            let z_u = x[nb + i];
+            let v_u = x[n + nb + i];
+            let s = z_u - self.body_point(x, a.arm_m, false);
+            let s_rate = v_u - self.body_point(x, a.arm_m, true);
+            let f_w = a.wheel_force_n(s, s_rate)?;
+            let f_t = a.tyre_load_n(road_m[i], z_u);
+            dx[nb + i] = v_u;
+            dx[n + nb + i] = (f_t - f_w) / a.unsprung_mass_kg - GRAVITY_M_S2;
+            force += f_w;
+            moment += a.arm_m * f_w;
+        }
+        dx[0] = x[n];
+        dx[n] = force / self.body.mass_kg();
+        if let Body::Half {
+            pitch_inertia_kg_m2,
+            ..
+        } = self.body
+        {
+            dx[1] = x[n + 1];
+            dx[n + 1] = moment / pitch_inertia_kg_m2;
+        }
+        Ok(())
+    }
+
+    /// The outputs y at state `x` and road `road_m`, in [`Self::channels`]
+    /// order: travel and dynamic tyre force about the static equilibrium
+    /// (as the linear model gives them), the corner's alignment, geometry
+    /// and axis forces, the absolute tyre loads.
+    pub fn outputs(&self, x: &[f64], road_m: &[f64], y: &mut [f64]) -> Result<(), OutOfTable> {
+        let nb = self.body.dofs();
+        let n = x.len() / 2;
+        let mut dx = [0.0; 16];
+        self.derivative(x, road_m, &mut dx[..x.len()])?;
+        let na = self.axles.len();
+        let mut k = 0;
+        y[k] = dx[n];
+        k += 1;
+        if nb == 2 {
+            y[k] = dx[n + 1];
+            k += 1;
+        }
+        for (i, a) in self.axles.iter().enumerate() {
+            let s = x[nb + i] - self.body_point(x, a.arm_m, false);
+            y[k + i] = s - self.static_travel_m[i];
+            y[k + na + i] = a.tyre_load_n(road_m[i], x[nb + i]) - a.static_tyre_load_n();
+        }
+        k += 2 * na;
+        for (i, a) in self.axles.iter().enumerate() {
+            let Some(c) = a.coil_over() else { continue };
+            let s = x[nb + i] - self.body_point(x, a.arm_m, false);
+            let s_rate = x[n + nb + i] - self.body_point(x, a.arm_m, true);
+            let f = c.forces(s, s_rate).ok_or_else(|| a.out_of_table(s))?;
+            let p = c.table.sample(1e3 * s).ok_or_else(|| a.out_of_table(s))?;
+            for v in [
+                p.camber_deg,
+                p.toe_deg,
+                p.half_track_change_mm,
+                f.motion_ratio,
+                f.coilover_length_mm,
+                f.spring_n,
+                f.damper_n,
+                f.bump_stop_n,
+                f.rebound_stop_n,
+            ] {
+                y[k] = v;
+                k += 1;
+            }
+        }
+        for (i, a) in self.axles.iter().enumerate() {
+            y[k] = a.tyre_load_n(road_m[i], x[nb + i]);
+            k += 1;
+        }
+        Ok(())
+    }
+
+    /// The mechanical energy (J) at state `x` on road `road_m`: kinetic,
+    /// gravitational, the springs', the stops' and the tyres' (the
+    /// conserved quantity of a run without damping on a fixed road).
+    pub fn energy_j(&self, x: &[f64], road_m: &[f64]) -> Result<f64, OutOfTable> {
+        let nb = self.body.dofs();
+        let n = x.len() / 2;
+        let mut e =
+            0.5 * self.body.mass_kg() * x[n] * x[n] + self.body.mass_kg() * GRAVITY_M_S2 * x[0];
+        if let Body::Half {
+            pitch_inertia_kg_m2,
+            ..
+        } = self.body
+        {
+            e += 0.5 * pitch_inertia_kg_m2 * x[n + 1] * x[n + 1];
+        }
+        for (i, a) in self.axles.iter().enumerate() {
+            let z_u = x[nb + i];
+            let v_u = x[n + nb + i];
+            e += 0.5 * a.unsprung_mass_kg * v_u * v_u + a.unsprung_mass_kg * GRAVITY_M_S2 * z_u;
+            let s = z_u - self.body_point(x, a.arm_m, false);
+            e += match &a.suspension {
+                // dU/ds = F_w = W + k s.
+                Suspension::WheelRates {
+                    spring_rate_n_per_m,
+                    ..
+                } => a.static_sprung_load_n * s + 0.5 * spring_rate_n_per_m * s * s,
+                Suspension::CoilOver(c) => c.potential_j(s).ok_or_else(|| a.out_of_table(s))?,
+            };
+            // dU/dd = F_t with d = q - z_u, F_t = max(0, F_t0 + k_t d).
+            let (f0, kt) = (a.static_tyre_load_n(), a.tyre_rate_n_per_m);
+            let d = (road_m[i] - z_u).max(-f0 / kt);
+            e += f0 * d + 0.5 * kt * d * d;
+        }
+        Ok(e)
+    }
+
+    /// The stiffest wheel rate and damping each axle can reach (N/m, N s/m):
+    /// for a coil-over (k_coil + the steepest stop slope) MR_max^2 plus the
+    /// geometric stiffness, and the steepest damper slope times MR_max^2;
+    /// the step rule is checked on a linear model with these.
+    pub fn stiffest_rates(&self) -> Vec<(f64, f64)> {
+        self.axles
+            .iter()
+            .map(|a| match &a.suspension {
+                Suspension::WheelRates {
+                    spring_rate_n_per_m,
+                    damping_n_s_per_m,
+                } => (*spring_rate_n_per_m, *damping_n_s_per_m),
+                Suspension::CoilOver(c) => {
+                    let mr = c.table.max_abs_motion_ratio();
+                    let stop = [&c.bump_stop, &c.rebound_stop]
+                        .into_iter()
+                        .flatten()
+                        .map(|s| 1e3 * s.curve.max_slope())
+                        .fold(0.0, f64::max);
+                    let geometric = geometric_stiffness_n_per_m(&c.table, a.static_sprung_load_n)
+                        .unwrap_or(0.0)
+                        .abs();
+                    (
+                        (c.coil_spring_rate_n_per_m + stop) * mr * mr + geometric,
+                        c.damper.max_slope() * mr * mr,
+                    )
+                }
+            })
+            .collect()
+    }
+}
+
+/// dMR/ds at the design position (per m), a central difference of the
+/// table's MR over +-1 mm.
+pub fn motion_ratio_slope_per_m(table: &CornerTable) -> Option<f64> {
+    let h = 1.0;
+    let up = table.length_and_motion_ratio(h)?.1;
+    let down = table.length_and_motion_ratio(-h)?.1;
+    Some((up - down) / (2.0 * h) * 1e3)
+}
+
+/// The preloaded spring's geometric stiffness F_s0 dMR/ds (N/m), F_s0 =
+/// W / MR(0) (CONVENTIONS §7).
+pub fn geometric_stiffness_n_per_m(table: &CornerTable, static_load_n: f64) -> Option<f64> {
+    let mr0 = table.length_and_motion_ratio(0.0)?.1;
+    Some(static_load_n / mr0 * motion_ratio_slope_per_m(table)?)
+}
+
+/// The alignment change of a sample from the design position's (deg).
+pub fn alignment_change_deg(table: &CornerTable, sample: &CornerSample) -> Option<(f64, f64)> {
+    let c0 = table.value_and_slope(CornerColumn::Camber, 0.0)?.0;
+    let t0 = table.value_and_slope(CornerColumn::Toe, 0.0)?.0;
+    Some((sample.camber_deg - c0, sample.toe_deg - t0))
+}
