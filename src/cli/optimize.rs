@@ -18,7 +18,8 @@ use ridesim::optimize::suspension::{coordinate, optimize_design, StudyError};
 use ridesim::report::optimize::{
     listed_files, method_label, outputs, summary, OptimizeReport, ShownDesign,
 };
-use ridesim::report::output::write_folder;
+use ridesim::report::output::{write_folder, Output};
+use ridesim::report::ride_check::{ride_check, ride_check_table, ride_check_text};
 
 use super::{OutDir, TerminalProgress};
 
@@ -193,6 +194,26 @@ pub fn run_loaded(
         .map_err(|e| study_error(args.config.as_deref(), e))?;
     let elapsed_s = started.elapsed().as_secs_f64();
     let method = config.settings.method;
+    // With [ride]: the prediction checked against nonlinear runs of the
+    // original and the optimized design (ride_check.csv).
+    let checked = match &config.ride {
+        Some(ride) => {
+            let base = ridesim::config::scenario::load_scenario(&ride.scenario_file)?;
+            let ctx = &ride.context;
+            let nodes = ctx.quadrature();
+            let original_ride = ctx.evaluate(design, &nodes)?;
+            let optimized_ride = ctx.evaluate(&o.design, &nodes)?;
+            Some(ride_check(
+                &base,
+                &[
+                    ("original", design, &original_ride),
+                    ("optimized", &o.design, &optimized_ride),
+                ],
+                &progress,
+            )?)
+        }
+        None => None,
+    };
 
     // Everything computed before anything is written.
     let mut shown = vec![ShownDesign {
@@ -235,10 +256,17 @@ pub fn run_loaded(
         optimized_toml: design_to_toml(&o.design),
         elapsed_s,
     };
-    write_folder(&out.path, &outputs(&report))?;
+    let mut files = outputs(&report);
+    if let Some(rows) = &checked {
+        files.push(Output::table("ride_check.csv", ride_check_table(rows)));
+    }
+    write_folder(&out.path, &files)?;
 
     let (text, summary_objective) = summary(&report);
     print!("{text}");
+    if let Some(rows) = &checked {
+        print!("\n{}", ride_check_text(rows));
+    }
     if summary_objective >= 1.0 {
         super::warn(&format!(
             "the written design's summary objective {summary_objective:.4} is not better than the original's (1): try more generations or a larger population"
@@ -246,6 +274,9 @@ pub fn run_loaded(
     }
     for f in listed_files(method) {
         println!("wrote {}", out.shown.join(f).display());
+    }
+    if checked.is_some() {
+        println!("wrote {}", out.shown.join("ride_check.csv").display());
     }
     Ok(())
 }

@@ -5,6 +5,7 @@
 pub mod crg;
 pub mod design;
 pub mod optimize;
+mod optimize_ride;
 pub mod profile;
 pub mod results;
 pub mod scenario;

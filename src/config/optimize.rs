@@ -13,10 +13,11 @@ use crate::optimize::config::{
     DesignVariable, StudyConfig, VariableSpec, DEFAULT_BITS, DEFAULT_HALF_WIDTH_MM,
 };
 use crate::optimize::encoding::check_bits;
-use crate::optimize::objectives::{ObjectiveSpec, Response};
+use crate::optimize::objectives::{ObjectiveKind, ObjectiveSpec, Response, RideMeasure};
 use crate::optimize::sensitivity::check_step;
 use crate::optimize::settings::{Crossover, Method, Settings, Weighting};
 
+use super::optimize_ride::RawRide;
 use super::{parse_toml, InputError};
 
 /// The grammar of a study configuration file.
@@ -34,6 +35,7 @@ struct RawConfig {
     objectives: Option<Vec<RawObjective>>,
     sensitivity: Option<RawSensitivity>,
     constraints: Option<RawConstraints>,
+    ride: Option<RawRide>,
 }
 
 #[derive(Deserialize)]
@@ -137,6 +139,15 @@ fn response_names() -> String {
         .join(", ")
 }
 
+/// The objective names: the bump responses and the ride measures.
+fn objective_names() -> String {
+    format!(
+        "{}, {}",
+        response_names(),
+        RideMeasure::ALL.map(|m| m.name()).join(", ")
+    )
+}
+
 /// A domain check's error with the value as the file gave it (an integer
 /// the domain type cannot hold is checked as 0).
 fn as_written(raw: i64) -> impl FnOnce(FieldError) -> FieldError {
@@ -222,6 +233,18 @@ impl RawConfig {
         };
         if let Some(list) = self.objectives {
             c.objectives = objectives(list)?;
+        }
+        if let Some(r) = self.ride {
+            c.ride = Some(r.into_setting(base_dir)?);
+        }
+        if c.ride.is_none() {
+            if let Some((i, o)) = c.objectives.iter().enumerate().find(|(_, o)| o.is_ride()) {
+                return Err(FieldError::new(
+                    format!("objectives[{i}].name"),
+                    format!("\"{}\"", o.name()),
+                    "a [ride] table (scenario = \"...\") for a ride objective: the ride scenario whose road and car it is taken on",
+                ));
+            }
         }
         c.settings.objective_weights = c.objectives.iter().map(|o| o.weight).collect();
         if let Some(s) = self.sensitivity {
@@ -417,20 +440,20 @@ fn objectives(list: Vec<RawObjective>) -> Result<Vec<ObjectiveSpec>, FieldError>
     let mut out: Vec<ObjectiveSpec> = Vec::with_capacity(list.len());
     for (i, ro) in list.into_iter().enumerate() {
         let table = format!("objectives[{i}]");
-        let response = Response::from_name(&ro.name).ok_or_else(|| {
+        let kind = ObjectiveKind::from_name(&ro.name).ok_or_else(|| {
             FieldError::new(
                 "name",
                 format!("\"{}\"", ro.name),
-                format!("one of {}", response_names()),
+                format!("one of {}", objective_names()),
             )
             .within(&table)
         })?;
-        let mut o = ObjectiveSpec::new(response);
+        let mut o = ObjectiveSpec::of(kind);
         o.weight = ro.weight.unwrap_or(o.weight);
         o.target = ro.target;
         o.normalizer_floor = ro.normalizer_floor.unwrap_or(o.normalizer_floor);
         o.validate().map_err(|e| e.within(&table))?;
-        if out.iter().any(|p| p.response == o.response) {
+        if out.iter().any(|p| p.kind == o.kind) {
             return Err(FieldError::new(
                 "name",
                 format!("\"{}\"", ro.name),

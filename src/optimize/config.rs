@@ -12,6 +12,7 @@ use crate::kinematics::{Axis, Hardpoint, Hardpoints, SweepRange};
 use super::constraints::Constraints;
 use super::encoding::check_bits;
 use super::objectives::{default_sensitivity_responses, paper_objectives, ObjectiveSpec, Response};
+use super::ride::RideContext;
 use super::settings::Settings;
 
 /// Default bits per variable (the paper's eight).
@@ -206,6 +207,17 @@ pub struct StudyConfig {
     pub sensitivity_responses: Vec<Response>,
     /// The structural and alignment limits every candidate must meet.
     pub constraints: Constraints,
+    /// The ride the ride objectives are taken on (`[ride]`), with the ride
+    /// scenario's file for messages and the ride check.
+    pub ride: Option<RideSetting>,
+}
+
+/// The `[ride]` table, resolved: the scenario file and the plain ride data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideSetting {
+    /// The ride scenario (as resolved against the config's folder).
+    pub scenario_file: PathBuf,
+    pub context: RideContext,
 }
 
 impl StudyConfig {
@@ -231,6 +243,7 @@ impl StudyConfig {
             sensitivity_step_mm: DEFAULT_SENSITIVITY_STEP_MM,
             sensitivity_responses: default_sensitivity_responses(),
             constraints: Constraints::paper(),
+            ride: None,
         }
     }
 }

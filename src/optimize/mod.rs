@@ -18,6 +18,7 @@ pub mod objectives;
 pub mod operators;
 pub mod pareto;
 pub mod problem;
+pub mod ride;
 pub mod sensitivity;
 pub mod settings;
 pub mod suspension;

@@ -7,6 +7,8 @@
 use crate::field::FieldError;
 use crate::kinematics::{BumpSweep, Quantity};
 
+use super::ride::RideValues;
+
 /// Which number of a quantity's bump curve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Measure {
@@ -86,6 +88,95 @@ impl Response {
     }
 }
 
+/// A ride objective (issue 10, [`super::ride`]): the mean over the ride
+/// speeds of a measure on the road actually driven.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum RideMeasure {
+    /// rms toe change over the Gaussian front travel (deg).
+    ToeRideRms,
+    /// rms camber change over the Gaussian front travel (deg).
+    CamberRideRms,
+    /// The analytic ISO 2631-1 Wk-weighted body acceleration (m/s^2).
+    WkRmsBodyAccel,
+}
+
+impl RideMeasure {
+    pub const ALL: [RideMeasure; 3] = [
+        RideMeasure::ToeRideRms,
+        RideMeasure::CamberRideRms,
+        RideMeasure::WkRmsBodyAccel,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            RideMeasure::ToeRideRms => "toe_ride_rms_deg",
+            RideMeasure::CamberRideRms => "camber_ride_rms_deg",
+            RideMeasure::WkRmsBodyAccel => "wk_rms_body_accel_m_s2",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<RideMeasure> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+
+    pub fn label(self) -> &'static str {
+        match self {
+            RideMeasure::ToeRideRms => "toe change in ride, rms (deg)",
+            RideMeasure::CamberRideRms => "camber change in ride, rms (deg)",
+            RideMeasure::WkRmsBodyAccel => "Wk-weighted body acceleration (m/s²)",
+        }
+    }
+
+    /// The value of a design's ride values: the mean over the speeds.
+    pub fn value(self, ride: &RideValues) -> f64 {
+        match self {
+            RideMeasure::ToeRideRms => ride.toe_ride_rms_deg(),
+            RideMeasure::CamberRideRms => ride.camber_ride_rms_deg(),
+            RideMeasure::WkRmsBodyAccel => ride.wk_rms_body_accel_m_s2(),
+        }
+    }
+}
+
+/// What an objective measures: a bump curve's range or static value, or a
+/// ride measure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ObjectiveKind {
+    Bump(Response),
+    Ride(RideMeasure),
+}
+
+impl ObjectiveKind {
+    pub fn name(&self) -> String {
+        match self {
+            ObjectiveKind::Bump(r) => r.name(),
+            ObjectiveKind::Ride(m) => m.name().to_string(),
+        }
+    }
+
+    /// The objective named `name`: a bump response or a ride measure.
+    pub fn from_name(name: &str) -> Option<ObjectiveKind> {
+        Response::from_name(name)
+            .map(ObjectiveKind::Bump)
+            .or_else(|| RideMeasure::from_name(name).map(ObjectiveKind::Ride))
+    }
+
+    pub fn label(&self) -> String {
+        match self {
+            ObjectiveKind::Bump(r) => r.label(),
+            ObjectiveKind::Ride(m) => m.label().to_string(),
+        }
+    }
+
+    /// The value of a design from its bump sweep and, for a ride objective,
+    /// its ride values.
+    pub fn value(&self, sweep: &BumpSweep, ride: Option<&RideValues>) -> Option<f64> {
+        match self {
+            ObjectiveKind::Bump(r) => r.value(sweep),
+            ObjectiveKind::Ride(m) => ride.map(|v| m.value(v)),
+        }
+    }
+}
+
 /// The default sensitivity responses: ranges and static values of toe,
 /// camber, KPI and caster (the paper's Table 2 columns, as ranges and statics).
 pub fn default_sensitivity_responses() -> Vec<Response> {
@@ -117,7 +208,7 @@ pub const DEFAULT_NORMALIZER_FLOOR: f64 = 0.1;
 /// counts as 1).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ObjectiveSpec {
-    pub response: Response,
+    pub kind: ObjectiveKind,
     /// Importance `c_j > 0` in the scalarization (default 1).
     pub weight: f64,
     /// The value to reach; `None` = 0 for a range, the original design's
@@ -128,8 +219,17 @@ pub struct ObjectiveSpec {
 
 impl ObjectiveSpec {
     pub fn new(response: Response) -> ObjectiveSpec {
+        ObjectiveSpec::of(ObjectiveKind::Bump(response))
+    }
+
+    /// A ride objective ([`RideMeasure`]).
+    pub fn ride(measure: RideMeasure) -> ObjectiveSpec {
+        ObjectiveSpec::of(ObjectiveKind::Ride(measure))
+    }
+
+    pub fn of(kind: ObjectiveKind) -> ObjectiveSpec {
         ObjectiveSpec {
-            response,
+            kind,
             weight: 1.0,
             target: None,
             normalizer_floor: DEFAULT_NORMALIZER_FLOOR,
@@ -137,7 +237,12 @@ impl ObjectiveSpec {
     }
 
     pub fn name(&self) -> String {
-        self.response.name()
+        self.kind.name()
+    }
+
+    /// Whether it is a ride objective (needs the `[ride]` table).
+    pub fn is_ride(&self) -> bool {
+        matches!(self.kind, ObjectiveKind::Ride(_))
     }
 
     /// Checks the weight (finite, > 0), the target (finite) and the
@@ -169,9 +274,9 @@ impl ObjectiveSpec {
 
     /// The target for a design whose original response value is `original`.
     pub fn target_for(&self, original: f64) -> f64 {
-        self.target.unwrap_or(match self.response.measure {
-            Measure::Range => 0.0,
-            Measure::Static => original,
+        self.target.unwrap_or(match self.kind {
+            ObjectiveKind::Bump(r) if r.measure == Measure::Static => original,
+            _ => 0.0,
         })
     }
 }

@@ -16,6 +16,7 @@ use super::engine::{summary_objective, Individual, RunResult};
 use super::method::optimize;
 use super::objectives::ObjectiveSpec;
 use super::problem::{Evaluation, Problem};
+use super::ride::{RideContext, RideQuadrature, RideValues};
 use super::settings::Method;
 use super::OptimizeError;
 
@@ -193,16 +194,18 @@ fn constraint_value(c: &Constraints, key: &str) -> String {
     }
 }
 
-/// The raw (unnormalized) objective values of a bump sweep.
+/// The raw (unnormalized) objective values of a bump sweep and, for ride
+/// objectives, the design's ride values.
 fn raw_values(
     objectives: &[ObjectiveSpec],
     targets: &[f64],
     sweep: &BumpSweep,
+    ride: Option<&RideValues>,
 ) -> Option<Vec<f64>> {
     objectives
         .iter()
         .zip(targets)
-        .map(|(o, t)| o.response.value(sweep).map(|v| (v - t).abs()))
+        .map(|(o, t)| o.kind.value(sweep, ride).map(|v| (v - t).abs()))
         .collect()
 }
 
@@ -221,6 +224,9 @@ pub struct SuspensionProblem {
     steer_reach: f64,
     /// The original's static toe, camber, caster and KPI.
     original_static: Vec<Option<f64>>,
+    /// The ride objectives' context and Gauss-Hermite nodes, when any
+    /// objective is a ride objective.
+    ride: Option<(RideContext, RideQuadrature)>,
 }
 
 impl SuspensionProblem {
@@ -252,23 +258,52 @@ impl SuspensionProblem {
                 .steer_sweep(&config.steer)
                 .map_err(sweep_err("steer", &config.steer))?;
         }
+        let ride = if config.objectives.iter().any(|o| o.is_ride()) {
+            let setting = config.ride.as_ref().ok_or_else(|| {
+                StudyError::Invalid(FieldError::new(
+                    "ride",
+                    "(none)",
+                    "a [ride] table with the scenario the ride objectives are taken on",
+                ))
+            })?;
+            let q = setting.context.quadrature();
+            Some((setting.context.clone(), q))
+        } else {
+            None
+        };
+        let original_ride = match &ride {
+            Some((ctx, nodes)) => Some(ctx.evaluate(design, nodes).map_err(|e| {
+                StudyError::Invalid(FieldError::new(
+                    "ride.scenario",
+                    config
+                        .ride
+                        .as_ref()
+                        .map(|r| r.scenario_file.display().to_string())
+                        .unwrap_or_default(),
+                    format!(
+                        "a ride the original design `{}` can be evaluated on: {e}",
+                        design.name
+                    ),
+                ))
+            })?),
+            None => None,
+        };
         let mut targets = Vec::new();
         for o in &config.objectives {
             let v = o
-                .response
-                .value(&sweep)
+                .kind
+                .value(&sweep, original_ride.as_ref())
                 .ok_or_else(|| StudyError::Undefined {
                     response: o.name(),
                     design: design.name.clone(),
                 })?;
             targets.push(o.target_for(v));
         }
-        let original_raw = raw_values(&config.objectives, &targets, &sweep).ok_or_else(|| {
-            StudyError::Undefined {
+        let original_raw = raw_values(&config.objectives, &targets, &sweep, original_ride.as_ref())
+            .ok_or_else(|| StudyError::Undefined {
                 response: "objectives".into(),
                 design: design.name.clone(),
-            }
-        })?;
+            })?;
         config
             .constraints
             .validate()
@@ -304,7 +339,17 @@ impl SuspensionProblem {
             bump_reach: config.bump.min_mm.abs().max(config.bump.max_mm.abs()),
             steer_reach: config.steer.min_mm.abs().max(config.steer.max_mm.abs()),
             original_static,
+            ride,
         })
+    }
+
+    /// The ride values of `design` (when a ride objective is configured):
+    /// `None` without ride objectives, an error string when the design's
+    /// ride cannot be evaluated (a node outside its assembly).
+    pub fn ride_values(&self, design: &Design) -> Option<Result<RideValues, String>> {
+        self.ride
+            .as_ref()
+            .map(|(ctx, nodes)| ctx.evaluate(design, nodes).map_err(|e| e.to_string()))
     }
 
     pub fn encoding(&self) -> &Encoding {
@@ -361,8 +406,20 @@ impl SuspensionProblem {
         if let Some(v) = Constraints::violation(&breaches) {
             return Err(v);
         }
-        raw_values(&self.config.objectives, &self.targets, &sweep)
-            .ok_or_else(|| (3.0, "an objective is undefined for this design".to_string()))
+        let ride = match self.ride_values(design) {
+            None => None,
+            Some(Ok(v)) => Some(v),
+            // Assembles over the sweeps but not at a quadrature node (far
+            // out in travel): infeasible, graded below a failed bump sweep.
+            Some(Err(reason)) => return Err((0.5, format!("ride objectives: {reason}"))),
+        };
+        raw_values(
+            &self.config.objectives,
+            &self.targets,
+            &sweep,
+            ride.as_ref(),
+        )
+        .ok_or_else(|| (3.0, "an objective is undefined for this design".to_string()))
     }
 
     /// Raw objective values divided by the normalizers.

@@ -27,6 +27,15 @@ pub use spec::{MeasuredRoad, RoadSpec, RoadTable, DEFAULT_SPACING_M};
 
 use crate::field::FieldError;
 
+/// km/h per m/s.
+pub const KMH_PER_M_S: f64 = 3.6;
+
+/// A speed (km/h) in m/s: the one conversion of the ride code (the ride
+/// setup and the ride objectives both read speeds in km/h).
+pub fn speed_m_s(speed_kmh: f64) -> f64 {
+    speed_kmh / KMH_PER_M_S
+}
+
 /// Errors from road definitions and the axle delay line. A value that
 /// cannot be used is a [`FieldError`] naming the key as in the scenario's
 /// `[road]` table (`road.spacing_m`), the value and what is expected; the

@@ -15,13 +15,7 @@ use super::coupled::{self, AxleDesign};
 
 use super::significant;
 
-/// km/h per m/s.
-pub const KMH_PER_M_S: f64 = 3.6;
-
-/// A setup's speed (km/h) in m/s: the one conversion of the ride code.
-pub fn speed_m_s(speed_kmh: f64) -> f64 {
-    speed_kmh / KMH_PER_M_S
-}
+pub use crate::road::{speed_m_s, KMH_PER_M_S};
 
 /// The fastest speed a setup may run (km/h).
 pub const MAX_SPEED_KMH: f64 = 1000.0;
