@@ -397,7 +397,8 @@ fn run_warnings_are_one_stderr_line() {
 }
 
 /// `kinematics` takes `--quiet` as every command does; `study --help`
-/// names every file it needs, paper-coil.toml included.
+/// names every file it needs, paper-coil-nonlinear.toml (section 7's
+/// scenario) included.
 #[test]
 fn kinematics_takes_quiet_and_study_help_names_paper_coil() {
     let dir = temp_dir();
@@ -408,7 +409,7 @@ fn kinematics_takes_quiet_and_study_help_names_paper_coil() {
         .success();
     let a = ridesim().args(["study", "--help"]).assert().success();
     assert!(
-        stdout_of(&a).contains("paper-coil.toml"),
+        stdout_of(&a).contains("paper-coil-nonlinear.toml"),
         "{}",
         stdout_of(&a)
     );

@@ -25,6 +25,10 @@ fn shipped_scenarios_load() {
         "paper-quarter",
         "paper-band-limited",
         "speed-sweep",
+        "paper-coil",
+        "paper-coil-nonlinear",
+        "rough-road-nonlinear",
+        "single-bump-nonlinear",
     ] {
         let s = load_scenario(&project_dir().join(format!("scenarios/{name}.toml"))).unwrap();
         assert_eq!(s.name, name);

@@ -8,6 +8,18 @@ use std::path::Path;
 
 use common::{project_dir, ridesim, temp_dir};
 
+/// The rows of a CSV file, header first (quoted fields read as such).
+fn csv_rows(path: &Path) -> Vec<Vec<String>> {
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .from_path(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    reader
+        .records()
+        .map(|r| r.unwrap().iter().map(str::to_string).collect())
+        .collect()
+}
+
 /// `range` of every (design, quantity) row of a compare.csv.
 fn ranges(path: &Path) -> HashMap<(String, String), f64> {
     let text = std::fs::read_to_string(path).unwrap();
@@ -80,25 +92,76 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
         );
         assert!(ga < get("paper-optimized", q), "{q}: GA {ga}");
     }
-    // The coupled ride: paper-original's coil-over reproduces Table 4's
-    // wheel rates, so its ride equals paper.toml's, to the printed digit.
-    let paper = std::fs::read_to_string(out.path().join("paper/summary.csv")).unwrap();
-    let compare = std::fs::read_to_string(out.path().join("ride-designs/compare.csv")).unwrap();
-    let rows: Vec<&str> = compare.lines().collect();
-    assert_eq!(
-        rows[0],
-        "design,speed_kmh,rms_body_accel_m_s2,wk_rms_body_accel_m_s2,rms_travel_front_m,rms_tyre_load_over_static_front,comfort"
-    );
+    // The designs' ride is the nonlinear run of paper-coil-nonlinear.toml:
+    // its time histories carry the corner's channels (the linear run's
+    // have no camber, coil-over length or absolute tyre load).
+    let history = std::fs::read_to_string(
+        out.path()
+            .join("ride-designs/paper-original/40kmh/time_history.csv"),
+    )
+    .unwrap();
+    let history_header = history.lines().next().unwrap();
+    for column in [
+        "camber_front_deg",
+        "coilover_length_front_mm",
+        "bump_stop_force_front_n",
+        "tyre_load_front_n",
+    ] {
+        assert!(
+            history_header.split(',').any(|c| c == column),
+            "{column}: {history_header}"
+        );
+    }
+    let rows = csv_rows(&out.path().join("ride-designs/compare.csv"));
+    let col = |name: &str| rows[0].iter().position(|c| c == name).unwrap();
     assert_eq!(rows.len(), 1 + 3 * 2, "3 designs x 2 speeds");
-    let paper_40: Vec<&str> = paper.lines().nth(1).unwrap().split(',').collect();
-    let original_40: Vec<&str> = rows[1].split(',').collect();
-    assert_eq!(original_40[0], "paper-original");
-    let close = |a: &str, b: &str| {
-        let (a, b): (f64, f64) = (a.parse().unwrap(), b.parse().unwrap());
-        (a - b).abs() <= 1e-9 * b.abs()
-    };
-    assert!(close(original_40[2], paper_40[2]), "body accel rms");
-    assert!(close(original_40[4], paper_40[4]), "front travel rms");
+    let designs: Vec<&str> = rows[1..]
+        .iter()
+        .map(|r| r[col("design")].as_str())
+        .collect();
+    assert_eq!(
+        designs,
+        [
+            "paper-original",
+            "paper-original",
+            "paper-optimized",
+            "paper-optimized",
+            "paper-original-ga",
+            "paper-original-ga"
+        ]
+    );
+    // paper-original's coil-over gives Table 4's wheel rates at the design
+    // position, so the linear paper.toml is its linearization; but the
+    // digressive damper of paper-coil-nonlinear.toml gives less force than
+    // the linear 2521.7 N s/m at every bump velocity (1300 N s/m below
+    // 0.1 m/s, 500 above) and above about 0.2 m/s in rebound, so the
+    // nonlinear front travel must be larger than paper.toml's at both
+    // speeds (measured: 11.02 against 7.23 mm rms at 40 km/h, 17.10
+    // against 10.64 mm at 80 km/h). Equal values would mean the study
+    // still ran the linear paper-coil.toml, which reproduces paper.toml.
+    let paper = csv_rows(&out.path().join("paper/summary.csv"));
+    let pcol = |name: &str| paper[0].iter().position(|c| c == name).unwrap();
+    for (i, speed) in ["40", "80"].iter().enumerate() {
+        let (linear, nonlinear) = (&paper[1 + i], &rows[1 + i]);
+        assert_eq!(linear[pcol("speed_kmh")], *speed);
+        assert_eq!(nonlinear[col("speed_kmh")], *speed);
+        let travel = |r: &[String], c: usize| -> f64 { r[c].parse().unwrap() };
+        let lin = travel(linear, pcol("rms_travel_front_m"));
+        let non = travel(nonlinear, col("rms_travel_front_m"));
+        assert!(
+            non > 1.2 * lin,
+            "{speed} km/h: nonlinear {non} m, linear {lin} m"
+        );
+    }
+    // The nonlinear run prints each design's static equilibrium: with the
+    // default free length every design sits at the design position.
+    assert_eq!(
+        stdout
+            .matches("    front: travel 0.000 mm, spring force")
+            .count(),
+        3,
+        "{stdout}"
+    );
 }
 
 #[test]
@@ -127,7 +190,7 @@ fn a_bad_file_late_in_the_study_is_found_before_anything_is_written() {
         "designs/paper-optimized.toml",
         "optimize-paper.toml",
         "paper.toml",
-        "paper-coil.toml",
+        "paper-coil-nonlinear.toml",
         "speed-sweep.toml",
     ] {
         std::fs::copy(root.join(f), scenarios.join(f)).unwrap();

@@ -4,8 +4,9 @@
 //! hardpoint sensitivity (Table 2), the GA optimization (sections 3.1-3.2)
 //! and the kinematics of its result, and the half-car ride at 40 and
 //! 80 km/h with the front-to-rear delay (section 3.3, Figures 6-8), a
-//! speed sweep, and the ride of the three designs through the kinematic
-//! coupling of their coil-over (scenarios/paper-coil.toml).
+//! speed sweep, and the ride of the three designs through their kinematics
+//! (scenarios/paper-coil-nonlinear.toml: the nonlinear run, each design's
+//! coil-over length, motion ratio and alignment followed over travel).
 //!
 //! Every input is loaded once, before anything is written (the GA design,
 //! which the study itself writes, once it exists), and the steps take the
@@ -40,7 +41,7 @@ use super::OutDir;
 pub struct StudyArgs {
     /// The folder holding `designs/` (paper-original.toml,
     /// paper-optimized.toml), `optimize-paper.toml`, `paper.toml`,
-    /// `speed-sweep.toml` and `paper-coil.toml`.
+    /// `speed-sweep.toml` and `paper-coil-nonlinear.toml`.
     #[arg(long, default_value = "scenarios")]
     pub scenarios: PathBuf,
     /// Output folder; each step writes to its own subfolder, and the
@@ -95,7 +96,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     let optimize_config = s.join("optimize-paper.toml");
     let paper = s.join("paper.toml");
     let speed_sweep = s.join("speed-sweep.toml");
-    let paper_coil = s.join("paper-coil.toml");
+    let paper_coil = s.join("paper-coil-nonlinear.toml");
     for needed in [
         &original,
         &paper_optimized,
@@ -238,9 +239,9 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         ride(&speed_sweep_setup, &speed_sweep)?;
 
         heading(
-        7,
-        "Ride of the original, paper-optimized and GA designs (front coil-over of paper-coil.toml)",
-    );
+            7,
+            "Ride of the original, paper-optimized and GA designs (nonlinear, through each design's kinematics: paper-coil-nonlinear.toml)",
+        );
         let designs_out = tree.join("ride-designs");
         let mut runs = Vec::new();
         // The GA design's ride setup is loaded at its turn: its file is new.

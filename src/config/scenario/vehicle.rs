@@ -64,6 +64,15 @@ fn axle_expected(key: &str) -> &'static str {
     }
 }
 
+/// What a nonlinear corner's key `k` found on an axle given by wheel rates
+/// expects; `why` says where the wheel rates come from.
+fn corner_key_expected(k: &str, why: &str) -> String {
+    format!(
+        "no {k} on an axle given by wheel rates: the nonlinear corner's keys ({}) act through a design's coil-over (design, coil_spring_rate_n_per_m, and damper_rate_n_s_per_m or damper_curve); {why}",
+        CORNER_KEYS.join(", ")
+    )
+}
+
 /// How an axle's spring and damper are given.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum RateKind {
@@ -257,6 +266,12 @@ impl Source<'_> {
             .chain(&CORNER_KEYS)
             .find_map(|k| t.written(k).map(|v| (k, v)));
         match (wheel, design) {
+            // Only a nonlinear corner's key beside the wheel rates.
+            (Some(w), Some((d, value))) if CORNER_KEYS.contains(d) => Err(self.invalid(
+                &t.key(d),
+                value.to_string(),
+                &corner_key_expected(d, &format!("{} is given", t.key(w))),
+            )),
             (Some(w), Some((d, value))) => Err(self.invalid(
                 &t.key(d),
                 value.to_string(),
@@ -305,9 +320,34 @@ impl Source<'_> {
             Some(t) => self.rate_kind(t)?,
             None => None,
         };
+        let shared_kind = self.rate_kind(shared)?;
+        // An axle table giving only a nonlinear corner's keys, on an axle
+        // that takes [vehicle]'s wheel rates.
+        if let (Some(t), Some(RateKind::Design), Some(RateKind::Wheel)) =
+            (own, own_kind, shared_kind)
+        {
+            let design_given = DESIGN_KEYS.iter().any(|k| t.written(k).is_some());
+            if let Some((k, value)) = CORNER_KEYS
+                .iter()
+                .find_map(|k| t.written(k).map(|v| (k, v)))
+                .filter(|_| !design_given)
+            {
+                return Err(self.invalid(
+                    &t.key(k),
+                    value.to_string(),
+                    &corner_key_expected(
+                        k,
+                        &format!(
+                            "the {axle_name} axle takes the wheel rates of [vehicle] ({})",
+                            WHEEL_RATE_KEYS.join(", ")
+                        ),
+                    ),
+                ));
+            }
+        }
         let kind = match own_kind {
             Some(k) => Some(k),
-            None => self.rate_kind(shared)?,
+            None => shared_kind,
         };
         let report = if own_kind.is_some() {
             own.unwrap_or(shared)
