@@ -232,6 +232,13 @@ fn two_designs_of_one_name_are_refused_before_anything_runs() {
     );
     assert!(stdout_of(&a).is_empty(), "nothing ran: {}", stdout_of(&a));
     assert!(!out.exists());
+    // --help says how repeated designs run.
+    let help = ridesim().args(["run", "--help"]).assert().success();
+    assert!(
+        stdout_of(&help).contains("runs once per design into DIR/<design name>/"),
+        "{}",
+        stdout_of(&help)
+    );
     // Designs are compared on one axle at a time.
     let a = ridesim()
         .args(["run", NONLINEAR, "--quiet"])

@@ -134,7 +134,7 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
     // position, so the linear paper.toml is its linearization; but the
     // digressive damper of paper-coil-nonlinear.toml gives less force than
     // the linear 2521.7 N s/m at every bump velocity (1300 N s/m below
-    // 0.1 m/s, 500 above) and above about 0.2 m/s in rebound, so the
+    // 0.1 m/s, 500 above) and above 0.235 m/s in rebound, so the
     // nonlinear front travel must be larger than paper.toml's at both
     // speeds (measured: 11.02 against 7.23 mm rms at 40 km/h, 17.10
     // against 10.64 mm at 80 km/h). Equal values would mean the study

@@ -31,6 +31,17 @@ use super::{OutDir, TerminalProgress};
 /// results/<scenario name>); the designs' names must differ, and DIR is
 /// replaced as a whole only once every design has run.
 #[derive(Debug, Clone, Args)]
+#[command(
+    after_help = "A nonlinear scenario (dynamics = \"nonlinear\") prints its static equilibrium \
+(per axle: static travel from the design position, spring force, tyre load) before the table.\n\
+With two or more --front-design (or --rear-design) files the scenario runs once per design into \
+DIR/<design name>/ and DIR gets compare.csv, compare_delta.csv and compare.png (DIR: --out or \
+results/<scenario name>); the designs' names must differ, and DIR is replaced only once every \
+design has run.\n\
+Example: ridesim run scenarios/paper-coil-nonlinear.toml --front-design \
+scenarios/designs/paper-original.toml --front-design scenarios/designs/paper-optimized.toml \
+--out results/paper-coil-designs"
+)]
 pub struct RunArgs {
     /// Scenario file (TOML).
     #[arg(default_value = "scenarios/paper.toml")]
