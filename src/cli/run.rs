@@ -222,8 +222,7 @@ pub fn run_loaded(
     print_static_equilibrium(scenario);
     let progress = TerminalProgress::new(quiet);
     let mut outcome = run_scenario(scenario, &out.path, &progress)
-        .with_context(|| format!("running {}", file.display()))
-        .map_err(without_repeats)?;
+        .with_context(|| format!("running {}", file.display()))?;
     outcome.rebase(&out.path, &out.shown);
     let table = run_table(scenario, &outcome);
     print!("{}", split_header(&table).1);
@@ -231,24 +230,6 @@ pub fn run_loaded(
         super::warn(&w);
     }
     Ok(outcome)
-}
-
-/// `e` as one message, each cause that the message so far already shows
-/// left out: an error that both prints and chains its source (the run's
-/// "travel outside the table") would otherwise show it twice.
-fn without_repeats(e: anyhow::Error) -> anyhow::Error {
-    let mut text = String::new();
-    for cause in e.chain() {
-        let c = cause.to_string();
-        if text.contains(&c) {
-            continue;
-        }
-        if !text.is_empty() {
-            text.push_str(": ");
-        }
-        text.push_str(&c);
-    }
-    anyhow::anyhow!(text)
 }
 
 /// [`run_table`]'s text split before its column heading (`speed  tau

@@ -27,8 +27,9 @@ pub enum RunError {
     Interrupted,
     #[error("the simulation at {speed_kmh} km/h produced a non-finite {what}")]
     NonFinite { speed_kmh: f64, what: String },
-    /// A nonlinear run whose travel left a corner's table.
-    #[error("the run at {speed_kmh} km/h stopped at t = {time_s:.4} s: {source}")]
+    /// A nonlinear run whose travel left a corner's table (the cause, the
+    /// travel and the range, follows in the error's chain).
+    #[error("the run at {speed_kmh} km/h stopped at t = {time_s:.4} s")]
     OutOfTable {
         speed_kmh: f64,
         time_s: f64,
