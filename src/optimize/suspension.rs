@@ -515,7 +515,14 @@ pub fn optimize_design(
         }
     };
     let mut optimized = problem.design_at(&chosen.x);
-    optimized.name = format!("{}-{}", design.name, config.settings.method.name());
+    // On ride objectives `<original>-<method>-ride`, so that a study can hold
+    // both optimized designs side by side.
+    let ride = if config.objectives.iter().any(|o| o.is_ride()) {
+        "-ride"
+    } else {
+        ""
+    };
+    optimized.name = format!("{}-{}{ride}", design.name, config.settings.method.name());
     optimized.description = describe(design, config, &run, chosen_index);
     let raw_objectives = problem
         .raw_objectives(&optimized)

@@ -14,6 +14,7 @@ pub mod kinematics;
 pub mod optimize;
 pub mod output;
 pub mod ride;
+pub mod ride_alignment;
 pub mod ride_check;
 pub mod road;
 pub mod sensitivity;
