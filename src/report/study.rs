@@ -2,6 +2,14 @@
 //! scenario side by side (compare.csv, the changes from the first design
 //! in compare_delta.csv and compare.png, and a printed table).
 //! The study's other steps report as their commands do.
+//!
+//! Runs through the kinematics (nonlinear runs with a coupled front axle,
+//! [`is_nonlinear`]) add the front corner's alignment change, bump-stop
+//! contact and tyre lift-off: columns appended to compare.csv
+//! ([`NONLINEAR_COMPARISON_COLUMNS`]) and compare_delta.csv
+//! ([`NONLINEAR_DELTAS`]), a second row of panels in compare.png and a
+//! second block in the printed table. Any number of designs compare, the
+//! first the reference. Linear comparisons are unchanged.
 
 use crate::kinematics::Axle;
 use std::path::{Path, PathBuf};
@@ -25,15 +33,83 @@ pub const DESIGN_COMPARISON_HEADER: [&str; 7] = [
     "comfort",
 ];
 
+/// Columns appended to compare.csv for runs through the kinematics, with
+/// the values of [`NONLINEAR_VALUES`]: the front corner's rms and max |.|
+/// toe and camber change about static (deg), the fraction of the time in
+/// contact with its bump stop and the fraction with its tyre off the road.
+pub const NONLINEAR_COMPARISON_COLUMNS: [&str; 6] = [
+    "rms_toe_change_front_deg",
+    "max_abs_toe_change_front_deg",
+    "rms_camber_change_front_deg",
+    "max_abs_camber_change_front_deg",
+    "bump_stop_contact_fraction_front",
+    "tyre_lift_off_fraction_front",
+];
+
+/// A measure of one speed's result, if the run has it.
+pub type Value = fn(&SpeedResult) -> Option<f64>;
+
+/// The values of [`NONLINEAR_COMPARISON_COLUMNS`], in order.
+pub const NONLINEAR_VALUES: [Value; 6] = [
+    toe_rms_front,
+    toe_max_front,
+    camber_rms_front,
+    camber_max_front,
+    bump_front,
+    lift_off_front,
+];
+
+fn toe_rms_front(r: &SpeedResult) -> Option<f64> {
+    r.corner(Axle::Front).map(|c| c.rms_toe_change_deg)
+}
+
+fn toe_max_front(r: &SpeedResult) -> Option<f64> {
+    r.corner(Axle::Front).map(|c| c.max_abs_toe_change_deg)
+}
+
+fn camber_rms_front(r: &SpeedResult) -> Option<f64> {
+    r.corner(Axle::Front).map(|c| c.rms_camber_change_deg)
+}
+
+fn camber_max_front(r: &SpeedResult) -> Option<f64> {
+    r.corner(Axle::Front).map(|c| c.max_abs_camber_change_deg)
+}
+
+fn bump_front(r: &SpeedResult) -> Option<f64> {
+    r.corner(Axle::Front).map(|c| c.bump_stop_contact_fraction)
+}
+
+fn lift_off_front(r: &SpeedResult) -> Option<f64> {
+    r.tyre_lift_off_fraction_of(Axle::Front)
+}
+
+/// Whether the runs went through the kinematics: some speed of some run
+/// has a design-coupled front corner (a nonlinear run).
+pub fn is_nonlinear(runs: &[(String, &ScenarioOutcome)]) -> bool {
+    runs.iter()
+        .any(|(_, o)| o.speeds.iter().any(|r| r.corner(Axle::Front).is_some()))
+}
+
+/// Column names of compare.csv: [`DESIGN_COMPARISON_HEADER`], and
+/// [`NONLINEAR_COMPARISON_COLUMNS`] for runs through the kinematics.
+pub fn design_comparison_header(runs: &[(String, &ScenarioOutcome)]) -> Vec<&'static str> {
+    let mut h = DESIGN_COMPARISON_HEADER.to_vec();
+    if is_nonlinear(runs) {
+        h.extend(NONLINEAR_COMPARISON_COLUMNS);
+    }
+    h
+}
+
 /// compare.csv: one row per design and speed.
 pub fn design_comparison_table(runs: &[(String, &ScenarioOutcome)]) -> Table {
     let num = |v: Option<f64>| v.map(csv_field).unwrap_or_default();
-    let mut t = Table::new(&DESIGN_COMPARISON_HEADER);
+    let nonlinear = is_nonlinear(runs);
+    let mut t = Table::new(&design_comparison_header(runs));
     t.rows = runs
         .iter()
         .flat_map(|(label, o)| {
             o.speeds.iter().map(move |r| {
-                vec![
+                let mut row = vec![
                     label.clone(),
                     csv_field(r.speed_kmh),
                     num(body_accel_rms(r)),
@@ -41,7 +117,11 @@ pub fn design_comparison_table(runs: &[(String, &ScenarioOutcome)]) -> Table {
                     num(travel_rms(r, Axle::Front)),
                     num(tyre_load_ratio(r, Axle::Front)),
                     r.comfort.to_string(),
-                ]
+                ];
+                if nonlinear {
+                    row.extend(NONLINEAR_VALUES.iter().map(|f| num(f(r))));
+                }
+                row
             })
         })
         .collect();
@@ -117,7 +197,84 @@ fn change_pct(
     (base != 0.0).then(|| (v - base) / base * 100.0)
 }
 
-/// Column names of compare_delta.csv.
+/// The front toe and camber change panels of compare.png (runs through
+/// the kinematics), as [`MEASURES`].
+const ALIGNMENT_MEASURES: [Measure; 2] = [
+    (
+        "rms_toe_change_front_change_pct",
+        "front toe change",
+        "deg rms",
+        1.0,
+        toe_rms_front,
+    ),
+    (
+        "rms_camber_change_front_change_pct",
+        "front camber change",
+        "deg rms",
+        1.0,
+        camber_rms_front,
+    ),
+];
+
+/// How a compare_delta.csv column compares a value with the reference's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Delta {
+    /// (v - reference) / reference in % (empty for a zero reference).
+    Percent,
+    /// v - reference (fractions of the time, which are often 0).
+    Difference,
+}
+
+/// Columns appended to compare_delta.csv for runs through the kinematics:
+/// the [`NONLINEAR_VALUES`] compared with the reference's at each speed.
+pub const NONLINEAR_DELTAS: [(&str, Delta, Value); 6] = [
+    (
+        "rms_toe_change_front_change_pct",
+        Delta::Percent,
+        toe_rms_front,
+    ),
+    (
+        "max_abs_toe_change_front_change_pct",
+        Delta::Percent,
+        toe_max_front,
+    ),
+    (
+        "rms_camber_change_front_change_pct",
+        Delta::Percent,
+        camber_rms_front,
+    ),
+    (
+        "max_abs_camber_change_front_change_pct",
+        Delta::Percent,
+        camber_max_front,
+    ),
+    (
+        "bump_stop_contact_fraction_front_difference",
+        Delta::Difference,
+        bump_front,
+    ),
+    (
+        "tyre_lift_off_fraction_front_difference",
+        Delta::Difference,
+        lift_off_front,
+    ),
+];
+
+/// The difference of `value` from the reference's at the same speed.
+fn difference(
+    reference: &ScenarioOutcome,
+    r: &SpeedResult,
+    value: fn(&SpeedResult) -> Option<f64>,
+) -> Option<f64> {
+    let base = reference
+        .speeds
+        .iter()
+        .find(|b| b.speed_kmh == r.speed_kmh)
+        .and_then(value)?;
+    Some(value(r)? - base)
+}
+
+/// Column names of compare_delta.csv (a linear comparison's).
 pub fn design_delta_header() -> Vec<&'static str> {
     let mut h = vec!["design", "reference_design", "speed_kmh"];
     h.extend(MEASURES.iter().map(|m| m.0));
@@ -126,20 +283,35 @@ pub fn design_delta_header() -> Vec<&'static str> {
 
 /// compare_delta.csv: per design (the first, the reference, included at
 /// 0 %) and speed, the change of each measure from the reference's at the
-/// same speed, in %.
+/// same speed, in %; runs through the kinematics append
+/// [`NONLINEAR_DELTAS`].
 pub fn design_delta_table(runs: &[(String, &ScenarioOutcome)]) -> Table {
-    let mut t = Table::new(&design_delta_header());
+    let nonlinear = is_nonlinear(runs);
+    let mut header = design_delta_header();
+    if nonlinear {
+        header.extend(NONLINEAR_DELTAS.iter().map(|d| d.0));
+    }
+    let mut t = Table::new(&header);
     let Some((ref_name, reference)) = runs.first() else {
         return t;
     };
+    let field = |v: Option<f64>| v.map(csv_field).unwrap_or_default();
     for (label, o) in runs {
         for r in &o.speeds {
             let mut row = vec![label.clone(), ref_name.clone(), csv_field(r.speed_kmh)];
-            row.extend(MEASURES.iter().map(|m| {
-                change_pct(reference, r, m.4)
-                    .map(csv_field)
-                    .unwrap_or_default()
-            }));
+            row.extend(
+                MEASURES
+                    .iter()
+                    .map(|m| field(change_pct(reference, r, m.4))),
+            );
+            if nonlinear {
+                row.extend(NONLINEAR_DELTAS.iter().map(|(_, kind, f)| {
+                    field(match kind {
+                        Delta::Percent => change_pct(reference, r, *f),
+                        Delta::Difference => difference(reference, r, *f),
+                    })
+                }));
+            }
             t.rows.push(row);
         }
     }
@@ -149,7 +321,10 @@ pub fn design_delta_table(runs: &[(String, &ScenarioOutcome)]) -> Table {
 /// compare.png: per measure (Wk-weighted body acceleration, front travel,
 /// front dynamic tyre load) the change of each design from the first (the
 /// reference) at each speed, as bars in %; the reference's own values are
-/// stated in the legend, on its zero line.
+/// stated in the legend, on its zero line. Runs through the kinematics
+/// add a second row: the front toe and the front camber change rms as
+/// changes from the reference, and every design's front bump-stop contact
+/// and tyre lift-off in % of the time ([`stop_contact_chart`]).
 pub fn design_comparison_figure(runs: &[(String, &ScenarioOutcome)]) -> Panels {
     let speeds: Vec<f64> = runs
         .first()
@@ -228,11 +403,72 @@ pub fn design_comparison_figure(runs: &[(String, &ScenarioOutcome)]) -> Panels {
         c.y_range = Some((lo - 0.08 * span, hi + 0.5 * span));
         c
     };
-    Panels {
-        charts: MEASURES[1..].iter().map(panel).collect(),
-        columns: 3,
-        size_px: SPEED_REPORT_SIZE,
+    let mut charts: Vec<LineChart> = MEASURES[1..].iter().map(panel).collect();
+    let mut size_px = SPEED_REPORT_SIZE;
+    if is_nonlinear(runs) {
+        charts.extend(ALIGNMENT_MEASURES.iter().map(panel));
+        charts.push(stop_contact_chart(runs, &speeds, spacing));
+        size_px.1 *= 2;
     }
+    Panels {
+        charts,
+        columns: 3,
+        size_px,
+    }
+}
+
+/// Every design's front bump-stop contact (bars) and front tyre lift-off
+/// (bars, in the colours after the contact's) in % of the time, per
+/// speed; the values in the legend.
+pub fn stop_contact_chart(
+    runs: &[(String, &ScenarioOutcome)],
+    speeds: &[f64],
+    spacing: f64,
+) -> LineChart {
+    let mut c = LineChart::new(
+        "front bump-stop contact and tyre lift-off",
+        "speed (km/h)",
+        "time (% of the run)",
+    );
+    c.legend = LegendPosition::UpperLeft;
+    c.x_ticks = Some(speeds.to_vec());
+    let (v0, v1) = speeds
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(*v), b.max(*v))
+        });
+    if v0.is_finite() {
+        c.x_range = Some((v0 - spacing * 0.6, v1 + spacing * 0.6));
+    }
+    let n = runs.len();
+    let what: [(&str, Value); 2] = [("bump stop", bump_front), ("lift-off", lift_off_front)];
+    for (k, (name, value)) in what.iter().enumerate() {
+        for (i, (label, o)) in runs.iter().enumerate() {
+            let pts: Vec<(f64, f64)> = o
+                .speeds
+                .iter()
+                .filter_map(|r| value(r).map(|v| (r.speed_kmh, 100.0 * v)))
+                .collect();
+            let values: Vec<String> = pts
+                .iter()
+                .map(|p| crate::report::ride::text::percent(p.1 / 100.0))
+                .collect();
+            c.series.push(
+                Series::new(format!("{label} {name}: {} %", values.join(", ")), pts)
+                    .style(LineStyle::Bars)
+                    .color((k * n + i) % 10),
+            );
+        }
+    }
+    let hi = c
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .fold(0.0_f64, f64::max);
+    // Room above the bars for the legend (2 lines per design).
+    let hi = if hi > 0.0 { hi } else { 0.1 };
+    c.y_range = Some((0.0, hi * (1.3 + 0.15 * (2 * n) as f64)));
+    c
 }
 
 /// Compares runs of one scenario with different designs (e.g. the front
@@ -258,7 +494,9 @@ pub fn write_design_comparison(
 
 /// The designs' ride side by side, as printed: per design and speed, the
 /// plain and Wk-weighted rms body acceleration, front travel and front
-/// tyre load, and the comfort wording.
+/// tyre load, and the comfort wording; for runs through the kinematics a
+/// second block with the front toe and camber change (rms and max |.|
+/// about static), the bump-stop contact and the tyre lift-off.
 pub fn design_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
     let mut t = format!(
         "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}  {}\n",
@@ -280,6 +518,46 @@ pub fn design_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
                 fmt_scaled(tyre_load_ratio(r, Axle::Front), 1.0, 3),
                 r.comfort
             ));
+        }
+    }
+    if is_nonlinear(runs) {
+        t.push_str(&alignment_comparison_text(runs));
+    }
+    t
+}
+
+/// The second block of [`design_comparison_text`].
+fn alignment_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
+    use crate::report::ride::text::percent;
+    let line = |c: [&str; 8]| {
+        format!(
+            "{:<22} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n",
+            c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]
+        )
+    };
+    let mut t = String::from("front corner through the kinematics (change about static):\n");
+    t.push_str(&line([
+        "design", "km/h", "toe", "toe", "camber", "camber", "bump", "lift-off",
+    ]));
+    t.push_str(&line([
+        "", "", "deg rms", "deg max", "deg rms", "deg max", "% time", "% time",
+    ]));
+    for (name, o) in runs {
+        for r in &o.speeds {
+            let v = NONLINEAR_VALUES.map(|f| f(r));
+            let deg = |x: Option<f64>| fmt_scaled(x, 1.0, 3);
+            let pct = |x: Option<f64>| x.map(percent).unwrap_or_else(|| "-".into());
+            let cols = [
+                name.clone(),
+                r.speed_kmh.to_string(),
+                deg(v[0]),
+                deg(v[1]),
+                deg(v[2]),
+                deg(v[3]),
+                pct(v[4]),
+                pct(v[5]),
+            ];
+            t.push_str(&line(cols.each_ref().map(|c| c.as_str())));
         }
     }
     t

@@ -190,7 +190,7 @@ pub fn speed_report_charts(scenario: &RideSetup, results: &[&SpeedResult]) -> Ve
 }
 
 /// A speed in legends and titles, with its delay on the half car.
-fn speed_label(r: &SpeedResult) -> String {
+pub fn speed_label(r: &SpeedResult) -> String {
     match r.delay_s {
         Some(tau) => format!("{} km/h (tau = {:.4} s)", r.speed_kmh, tau),
         None => format!("{} km/h", r.speed_kmh),
@@ -251,7 +251,7 @@ pub enum FrfKind {
 /// The first frequency drawn (the second Welch bin: the first is all
 /// leakage) and the axis range, from the decade below it to
 /// max_frequency_hz.
-fn frf_axis(scenario: &RideSetup) -> (f64, (f64, f64)) {
+pub fn frf_axis(scenario: &RideSetup) -> (f64, (f64, f64)) {
     let f_lo = (2.0 / scenario.frf.segment_s).max(0.1);
     let axis_lo = 10f64.powf(f_lo.log10().floor());
     (f_lo, (axis_lo, scenario.frf.max_frequency_hz))

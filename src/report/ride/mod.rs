@@ -4,6 +4,15 @@
 //! range (body_accel.png, frf_body_accel.png, frf_travel.png: the seed
 //! paper's Figures 6-8), comfort.png (two or more speeds) and summary.csv.
 //!
+//! A nonlinear run with design-coupled corners adds (see [`alignment`]):
+//! per speed frf_alignment.png (the front toe and camber change per road
+//! input, Welch beside the linearized analytic gain, over the coherence),
+//! and in `DIR` frf_alignment.png (the speeds stacked), alignment.png
+//! (camber and toe change against time, a cell per speed) and
+//! alignment_distribution.png (their distributions, speeds overlaid);
+//! summary.csv and frf.csv gain columns ([`tables`]). A linear run's files
+//! are unchanged.
+//!
 //! Speeds run in parallel (rayon), each from the scenario's seed, so every
 //! speed sees the same road in space and the files are byte-identical
 //! whatever the thread count. The simulation is `simulate::run::run_speed`;
@@ -11,6 +20,7 @@
 //! rest from the results. The whole folder is built beside its
 //! destination and swapped in only on success (see [`run_scenario`]).
 
+pub mod alignment;
 pub mod charts;
 pub mod history;
 pub mod measures;
@@ -30,6 +40,10 @@ use crate::simulate::run::{run_speed, SpeedResult};
 use crate::simulate::setup::speed_folder_name;
 use crate::simulate::RideSetup;
 
+use alignment::{
+    alignment_frf_cells, alignment_time_cells, distribution_charts, has_alignment_frf, has_corners,
+    ALIGNMENT_CELL_PX, DISTRIBUTION_SIZE,
+};
 use charts::{frf_cells, speed_report_charts, time_charts, FrfKind};
 use history::CsvHistory;
 use tables::{frf_table, summary_table};
@@ -209,13 +223,17 @@ fn speed_stack(charts: Vec<LineChart>, heights: Vec<u32>, cell_px: (u32, u32)) -
 /// Every file of a run but the time histories, named relative to the
 /// scenario's folder, in order: per speed frf.csv and its three charts,
 /// then the speeds stacked (the seed paper's Figures 6-8), comfort.png
-/// (two or more speeds) and summary.csv. Every speed's charts of one kind
-/// share one y range, in its own folder and in the stack.
+/// (two or more speeds) and summary.csv; a nonlinear run with coupled
+/// corners adds frf_alignment.png per speed (after frf_travel.png) and
+/// stacked, alignment.png and alignment_distribution.png (before
+/// summary.csv). Every speed's charts of one kind share one y range, in
+/// its own folder and in the stack.
 pub fn outputs(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<Output> {
     let mut out = Vec::new();
     let time = time_charts(scenario, results);
     let body = frf_cells(scenario, results, FrfKind::BodyAccel);
     let travel = frf_cells(scenario, results, FrfKind::Travel);
+    let align_frf = has_alignment_frf(results).then(|| alignment_frf_cells(scenario, results));
     for (i, r) in results.iter().enumerate() {
         let dir = PathBuf::from(speed_folder_name(r.speed_kmh));
         out.push(Output::table(dir.join("frf.csv"), frf_table(r)));
@@ -226,6 +244,16 @@ pub fn outputs(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<Output> {
         for (name, cells) in [("frf_body_accel.png", &body), ("frf_travel.png", &travel)] {
             out.push(Output::figure(
                 dir.join(name),
+                speed_stack(
+                    cells[2 * i..2 * i + 2].to_vec(),
+                    FRF_HEIGHTS.to_vec(),
+                    FRF_CELL_PX,
+                ),
+            ));
+        }
+        if let Some(cells) = &align_frf {
+            out.push(Output::figure(
+                dir.join("frf_alignment.png"),
                 speed_stack(
                     cells[2 * i..2 * i + 2].to_vec(),
                     FRF_HEIGHTS.to_vec(),
@@ -246,6 +274,12 @@ pub fn outputs(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<Output> {
         "frf_travel.png",
         speed_stack(travel, FRF_HEIGHTS.to_vec(), FRF_CELL_PX),
     ));
+    if let Some(cells) = align_frf {
+        out.push(Output::figure(
+            "frf_alignment.png",
+            speed_stack(cells, FRF_HEIGHTS.to_vec(), FRF_CELL_PX),
+        ));
+    }
     if results.len() >= 2 {
         out.push(Output::figure(
             "comfort.png",
@@ -253,6 +287,24 @@ pub fn outputs(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<Output> {
                 charts: speed_report_charts(scenario, results),
                 columns: 3,
                 size_px: SPEED_REPORT_SIZE,
+            }),
+        ));
+    }
+    if has_corners(results) {
+        out.push(Output::figure(
+            "alignment.png",
+            speed_stack(
+                alignment_time_cells(scenario, results),
+                vec![1, 1],
+                ALIGNMENT_CELL_PX,
+            ),
+        ));
+        out.push(Output::figure(
+            "alignment_distribution.png",
+            Figure::Panels(Panels {
+                charts: distribution_charts(scenario, results),
+                columns: 2,
+                size_px: DISTRIBUTION_SIZE,
             }),
         ));
     }

@@ -1,9 +1,22 @@
 //! The ride CSV tables: summary.csv (one row per speed, with the design
 //! columns of design-coupled axles) and frf.csv (one speed's FRF).
+//!
+//! summary.csv's columns, in order: the ride measures
+//! ([`summary_header`]), the road ([`ROAD_COLUMNS`]), the designs
+//! ([`design_columns`], coupled runs), then for a nonlinear run the
+//! alignment and stop columns of each design-coupled axle, front then rear
+//! ([`alignment_columns`]). Each group is appended, so a linear run's
+//! table is unchanged and the nonlinear run of a scenario extends the
+//! table of its linear run column for column. tyre_lift_off_fraction_*
+//! keeps its place: the simulated fraction of time at zero tyre load in a
+//! nonlinear run, the linear model's would-be lift-off in a linear one.
+//! frf.csv appends the front alignment's gains ([`FRF_ALIGNMENT_COLUMNS`])
+//! when the run has them (a nonlinear run with a coupled front axle).
 
 use crate::kinematics::Axle;
 use crate::report::table::{csv_field, Table};
-use crate::simulate::{AxleDesign, ModelKind, RideSetup, SpeedResult};
+use crate::simulate::result::CornerInRide;
+use crate::simulate::{AxleDesign, DynamicsKind, ModelKind, RideSetup, SpeedResult};
 use crate::vehicle::{AxleParams, Vehicle};
 
 use super::measures::{body_accel_rms, pitch_accel_rms, travel_rms, tyre_load_ratio};
@@ -131,12 +144,17 @@ pub fn design_fields(scenario: &RideSetup) -> Vec<String> {
 }
 
 /// summary.csv: one row per speed, the [`ROAD_COLUMNS`] appended, then
-/// the design columns (those of a design-coupled axle only, last so that
-/// a coupled run's table extends an uncoupled one's).
+/// the design columns (those of a design-coupled axle only, so that a
+/// coupled run's table extends an uncoupled one's), then a nonlinear run's
+/// [`alignment_columns`] (last, so that it extends its linear run's).
 pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
     let mut header = summary_header(scenario.model);
     header.extend(ROAD_COLUMNS);
     header.extend(design_columns(scenario));
+    let alignment = alignment_axles(scenario);
+    for axle in &alignment {
+        header.extend(alignment_columns_of(*axle));
+    }
     let mut t = Table::new(&header);
     let design = design_fields(scenario);
     t.rows = results
@@ -145,10 +163,83 @@ pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
             let mut row = summary_row(scenario.model, r);
             row.extend(road_fields(scenario, r.speed_kmh));
             row.extend(design.iter().cloned());
+            for axle in &alignment {
+                row.extend(alignment_fields(r.corner(*axle)));
+            }
             row
         })
         .collect();
     t
+}
+
+/// The front axle's [`alignment_columns`].
+pub const ALIGNMENT_COLUMNS_FRONT: [&str; 6] = [
+    "rms_camber_change_front_deg",
+    "rms_toe_change_front_deg",
+    "max_abs_camber_change_front_deg",
+    "max_abs_toe_change_front_deg",
+    "bump_stop_contact_fraction_front",
+    "rebound_stop_contact_fraction_front",
+];
+
+/// The rear axle's [`alignment_columns`].
+pub const ALIGNMENT_COLUMNS_REAR: [&str; 6] = [
+    "rms_camber_change_rear_deg",
+    "rms_toe_change_rear_deg",
+    "max_abs_camber_change_rear_deg",
+    "max_abs_toe_change_rear_deg",
+    "bump_stop_contact_fraction_rear",
+    "rebound_stop_contact_fraction_rear",
+];
+
+/// The six alignment and stop columns of one axle.
+pub fn alignment_columns_of(axle: Axle) -> [&'static str; 6] {
+    match axle {
+        Axle::Front => ALIGNMENT_COLUMNS_FRONT,
+        Axle::Rear => ALIGNMENT_COLUMNS_REAR,
+    }
+}
+
+/// The design-coupled axles of a nonlinear run, front first (the quarter
+/// car's one corner is the front); none for a linear run.
+pub fn alignment_axles(scenario: &RideSetup) -> Vec<Axle> {
+    if scenario.dynamics != DynamicsKind::Nonlinear {
+        return Vec::new();
+    }
+    super::measures::axles_of(scenario.model)
+        .iter()
+        .copied()
+        .filter(|a| scenario.axle_design(*a).is_some())
+        .collect()
+}
+
+/// Columns appended to summary.csv by a nonlinear run: per design-coupled
+/// axle (front, then rear) the rms and max |.| of the camber and toe
+/// change about the static value (deg) and the fractions of the time
+/// steps in contact with the bump and the rebound stop. None for a linear
+/// run.
+pub fn alignment_columns(scenario: &RideSetup) -> Vec<&'static str> {
+    alignment_axles(scenario)
+        .into_iter()
+        .flat_map(alignment_columns_of)
+        .collect()
+}
+
+/// The [`alignment_columns_of`] fields of one corner (empty without it).
+pub fn alignment_fields(corner: Option<&CornerInRide>) -> Vec<String> {
+    let values = corner.map(|c| {
+        [
+            c.rms_camber_change_deg,
+            c.rms_toe_change_deg,
+            c.max_abs_camber_change_deg,
+            c.max_abs_toe_change_deg,
+            c.bump_stop_contact_fraction,
+            c.rebound_stop_contact_fraction,
+        ]
+    });
+    (0..6)
+        .map(|i| values.map(|v| csv_field(v[i])).unwrap_or_default())
+        .collect()
 }
 
 /// The columns of summary.csv after the ride measures: the IRI (m/km) and the fitted ISO
@@ -201,14 +292,30 @@ pub const FRF_HEADER: [&str; 6] = [
     "coherence",
 ];
 
-/// frf.csv of one speed: the Welch H1 and analytic gains and the coherence.
+/// Columns appended to frf.csv when the run has the front alignment's
+/// FRF (deg per m of front road input): Welch H1 and the linearized
+/// analytic gain |d(angle)/ds| |H_travel| at the design position.
+pub const FRF_ALIGNMENT_COLUMNS: [&str; 4] = [
+    "toe_front_gain_deg_per_m",
+    "toe_front_gain_analytic_deg_per_m",
+    "camber_front_gain_deg_per_m",
+    "camber_front_gain_analytic_deg_per_m",
+];
+
+/// frf.csv of one speed: the Welch H1 and analytic gains and the
+/// coherence, and the [`FRF_ALIGNMENT_COLUMNS`] when every row has them.
 pub fn frf_table(r: &SpeedResult) -> Table {
-    let mut t = Table::new(&FRF_HEADER);
+    let alignment = !r.frf.is_empty() && r.frf.iter().all(|f| f.alignment.is_some());
+    let mut header = FRF_HEADER.to_vec();
+    if alignment {
+        header.extend(FRF_ALIGNMENT_COLUMNS);
+    }
+    let mut t = Table::new(&header);
     t.rows = r
         .frf
         .iter()
         .map(|f| {
-            [
+            let mut row: Vec<String> = [
                 f.frequency_hz,
                 f.body_accel_gain,
                 f.body_accel_gain_analytic,
@@ -218,7 +325,19 @@ pub fn frf_table(r: &SpeedResult) -> Table {
             ]
             .into_iter()
             .map(csv_field)
-            .collect()
+            .collect();
+            if let (true, Some(a)) = (alignment, f.alignment) {
+                row.extend(
+                    [
+                        a.toe_front_gain,
+                        a.toe_front_gain_analytic,
+                        a.camber_front_gain,
+                        a.camber_front_gain_analytic,
+                    ]
+                    .map(csv_field),
+                );
+            }
+            row
         })
         .collect();
     t

@@ -1,17 +1,18 @@
 //! The printed summary of `ridesim run`.
 
 use crate::kinematics::Axle;
-use crate::report::text::fmt_scaled;
-use crate::simulate::{AxleDesign, ModelKind, RideSetup};
+use crate::report::text::{fixed, fmt_scaled};
+use crate::simulate::{AxleDesign, DynamicsKind, ModelKind, RideSetup};
 use crate::vehicle::Vehicle;
 
-use super::measures::{body_accel_rms, travel_rms, tyre_load_ratio};
+use super::measures::{axles_of, body_accel_rms, travel_rms, tyre_load_ratio};
 use super::tables::axles;
 use super::ScenarioOutcome;
 
 /// The printed summary: per speed tau, rms body acceleration, rms travels,
 /// rms dynamic tyre load over static, and the ISO 2631-1 comfort measures
-/// (the tyre lift-off warning is [`run_warning`], for stderr).
+/// (the tyre lift-off warning is [`run_warning`], for stderr); a nonlinear
+/// run adds [`corner_table`].
 pub fn run_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
     let mut t = format!(
         "{} ({}, {}, {} s at {} s steps) -> {}\n",
@@ -66,13 +67,107 @@ pub fn run_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
         ];
         t.push_str(&line(cols.each_ref().map(|c| c.as_str())));
     }
+    if s.dynamics == DynamicsKind::Nonlinear {
+        t.push_str(&corner_table(s, o));
+    }
     t
+}
+
+/// A fraction of the time in %, to two significant digits (`0.068`,
+/// `1.5`, `12`), `0` for none.
+pub fn percent(fraction: f64) -> String {
+    let pct = 100.0 * fraction;
+    if pct == 0.0 || !pct.is_finite() {
+        return format!("{pct}");
+    }
+    let decimals = (1 - pct.abs().log10().floor() as i32).max(0) as usize;
+    fixed(pct, decimals)
+}
+
+/// A nonlinear run's corners, per speed and axle: the rms and max |.|
+/// camber and toe change about the static value (deg; `-` for an axle
+/// without a design), the time in contact with the bump and rebound stop
+/// and the time the tyre was off the road (% of the run).
+pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
+    let line = |c: [&str; 9]| {
+        format!(
+            "{:>7} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n",
+            c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]
+        )
+    };
+    let mut t =
+        String::from("corners through the kinematics (change about the static position):\n");
+    t.push_str(&line([
+        "speed", "axle", "camber", "camber", "toe", "toe", "bump", "rebound", "lift-off",
+    ]));
+    t.push_str(&line([
+        "km/h", "", "deg rms", "deg max", "deg rms", "deg max", "% time", "% time", "% time",
+    ]));
+    for r in &o.speeds {
+        for &axle in axles_of(s.model) {
+            let c = r.corner(axle);
+            let deg = |f: fn(&crate::simulate::result::CornerInRide) -> f64| {
+                c.map(|c| fixed(f(c), 3)).unwrap_or_else(|| "-".into())
+            };
+            let pct = |f: fn(&crate::simulate::result::CornerInRide) -> f64| {
+                c.map(|c| percent(f(c))).unwrap_or_else(|| "-".into())
+            };
+            let cols = [
+                r.speed_kmh.to_string(),
+                axle.name().to_string(),
+                deg(|c| c.rms_camber_change_deg),
+                deg(|c| c.max_abs_camber_change_deg),
+                deg(|c| c.rms_toe_change_deg),
+                deg(|c| c.max_abs_toe_change_deg),
+                pct(|c| c.bump_stop_contact_fraction),
+                pct(|c| c.rebound_stop_contact_fraction),
+                r.tyre_lift_off_fraction_of(axle)
+                    .map(percent)
+                    .unwrap_or_else(|| "-".into()),
+            ];
+            t.push_str(&line(cols.each_ref().map(|c| c.as_str())));
+        }
+    }
+    t
+}
+
+/// The static equilibrium of a nonlinear run's model, per axle: the
+/// static travel from the design position (mm, + bump), the spring force
+/// (N: along a coil-over, or the wheel force of an axle given by its
+/// wheel rates) and the tyre load (N). `None` for a linear run (or a
+/// model that does not build: the run reports that).
+pub fn static_equilibrium_text(setup: &RideSetup) -> Option<String> {
+    if setup.dynamics != DynamicsKind::Nonlinear {
+        return None;
+    }
+    let model = setup.nonlinear_model().ok()?;
+    let mut t = format!("{}: static equilibrium\n", setup.name);
+    for (a, st) in model.axles.iter().zip(model.static_equilibrium()) {
+        let spring = if a.coil_over().is_some() {
+            "coil spring force"
+        } else {
+            "wheel spring force"
+        };
+        t.push_str(&format!(
+            "  {}: travel {} mm from the design position, {spring} {} N, tyre load {} N\n",
+            st.axle.name(),
+            fixed(st.travel_mm, 2),
+            fixed(st.spring_force_n, 1),
+            fixed(st.tyre_load_n, 1)
+        ));
+    }
+    Some(t)
 }
 
 /// The run's one warning, if a tyre's load falls below zero at some
 /// speed: every such speed and axle with its fraction of the time, in one
-/// line (without the `warning:` prefix the command line adds).
+/// line (without the `warning:` prefix the command line adds). A
+/// nonlinear run simulates the lift-off: its line says, as information,
+/// how long each tyre left the road ([`nonlinear_lift_off`]).
 pub fn run_warning(s: &RideSetup, o: &ScenarioOutcome) -> Option<String> {
+    if s.dynamics == DynamicsKind::Nonlinear {
+        return nonlinear_lift_off(s, o);
+    }
     let half = s.model == ModelKind::HalfCar;
     let axle_names: &[&str] = if half { &["front", "rear"] } else { &["tyre"] };
     let mut cases = Vec::new();
@@ -94,6 +189,39 @@ pub fn run_warning(s: &RideSetup, o: &ScenarioOutcome) -> Option<String> {
     }
     Some(format!(
         "{}: tyre load falls below zero part of the time ({}): a real tyre would leave the road; the linear model does not hold there",
+        s.name,
+        cases.join(", ")
+    ))
+}
+
+/// A nonlinear run's lift-off, if any tyre left the road: e.g.
+/// "paper-coil-nonlinear: the front tyre left the road 0.068 % of the time
+/// at 80 km/h (simulated: the tyre lifts off and lands again)".
+pub fn nonlinear_lift_off(s: &RideSetup, o: &ScenarioOutcome) -> Option<String> {
+    let mut cases = Vec::new();
+    for r in &o.speeds {
+        for &axle in axles_of(s.model) {
+            let Some(f) = r.tyre_lift_off_fraction_of(axle) else {
+                continue;
+            };
+            if f > 0.0 {
+                let tyre = match s.model {
+                    ModelKind::HalfCar => format!("the {} tyre", axle.name()),
+                    ModelKind::QuarterCar => "the tyre".to_string(),
+                };
+                cases.push(format!(
+                    "{tyre} left the road {} % of the time at {} km/h",
+                    percent(f),
+                    r.speed_kmh
+                ));
+            }
+        }
+    }
+    if cases.is_empty() {
+        return None;
+    }
+    Some(format!(
+        "{}: {} (simulated: the tyre lifts off and lands again)",
         s.name,
         cases.join(", ")
     ))
@@ -137,4 +265,20 @@ fn design_lines(s: &RideSetup) -> String {
             )
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::percent;
+
+    /// Two significant digits of the percentage: 6.8e-4 is 0.068 %,
+    /// 0.015 is 1.5 %, 0.123 is 12 %; none is "0".
+    #[test]
+    fn fractions_print_as_percent_to_two_digits() {
+        assert_eq!(percent(6.833e-4), "0.068");
+        assert_eq!(percent(5.0e-5), "0.0050");
+        assert_eq!(percent(0.015), "1.5");
+        assert_eq!(percent(0.123), "12");
+        assert_eq!(percent(0.0), "0");
+    }
 }
