@@ -58,8 +58,8 @@ fn scenario(name: &str) -> PathBuf {
     common::project_dir().join("scenarios").join(name)
 }
 
-/// `setup` shortened to 20 s with Welch segments of 5 s (3 x 5 s
-/// segments... at 50 % overlap: 7), so that a run takes well under 1 s.
+/// `setup` shortened to 20 s with Welch segments of 5 s (several
+/// segments to average), so that a run takes well under 1 s.
 fn shortened(mut setup: RideSetup) -> RideSetup {
     setup.duration_s = 20.0;
     setup.frf.segment_s = 5.0;
