@@ -466,23 +466,27 @@ fn static_equilibrium_text_gives_each_axle_travel_spring_force_and_tyre_load() {
     let st = setup.nonlinear_model().unwrap().static_equilibrium();
     assert_eq!(st.len(), 2, "front and rear");
     // One line per axle, the model's numbers as printed: travel to
-    // 0.01 mm, forces to 0.1 N; the front's spring is the coil-over's, the
-    // rear's (wheel rates given) the wheel force.
+    // 0.001 mm, spring force to 0.1 N, tyre load to 0.01 N; the front's
+    // spring is the coil-over's, the rear's (wheel rates given) the wheel
+    // force.
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 3, "{text}");
-    assert_eq!(lines[0], "paper-coil-nonlinear: static equilibrium");
-    for (line, (s, spring)) in lines[1..]
+    assert_eq!(
+        lines[0],
+        "  static equilibrium (travel from the design position, + bump):"
+    );
+    for (line, (s, along)) in lines[1..]
         .iter()
-        .zip(st.iter().zip(["coil spring force", "wheel spring force"]))
+        .zip(st.iter().zip(["along the coil-over", "wheel rate"]))
     {
         assert_eq!(
             *line,
             format!(
-                "  {}: travel {} mm from the design position, {spring} {} N, tyre load {} N",
+                "    {}: travel {} mm, spring force {} N ({along}), tyre load {} N",
                 s.axle.name(),
-                fixed(s.travel_mm, 2),
+                fixed(s.travel_mm, 3),
                 fixed(s.spring_force_n, 1),
-                fixed(s.tyre_load_n, 1)
+                fixed(s.tyre_load_n, 2)
             )
         );
     }

@@ -13,7 +13,7 @@ use clap::Args;
 use ridesim::config::scenario::{load_scenario_with, DesignOverrides};
 use ridesim::io::StagedDir;
 use ridesim::kinematics::Axle;
-use ridesim::report::ride::text::{run_table, run_warning};
+use ridesim::report::ride::text::{run_table, run_warning, static_equilibrium_text};
 use ridesim::report::study::{design_comparison_text, write_design_comparison};
 use ridesim::report::{run_scenario, ScenarioOutcome};
 use ridesim::simulate::{DynamicsKind, RideSetup};
@@ -219,7 +219,9 @@ pub fn run_loaded(
     let header = run_table(scenario, &before);
     let (header, _) = split_header(&header);
     print!("{header}");
-    print_static_equilibrium(scenario);
+    if let Some(text) = static_equilibrium_text(scenario) {
+        print!("{text}");
+    }
     let progress = TerminalProgress::new(quiet);
     let mut outcome = run_scenario(scenario, &out.path, &progress)
         .with_context(|| format!("running {}", file.display()))?;
@@ -227,7 +229,12 @@ pub fn run_loaded(
     let table = run_table(scenario, &outcome);
     print!("{}", split_header(&table).1);
     if let Some(w) = run_warning(scenario, &outcome) {
-        super::warn(&w);
+        // A nonlinear run simulates the lift-off: information, not a warning.
+        if scenario.dynamics == DynamicsKind::Nonlinear {
+            eprintln!("note: {w}");
+        } else {
+            super::warn(&w);
+        }
     }
     Ok(outcome)
 }
@@ -243,47 +250,6 @@ fn split_header(table: &str) -> (&str, &str) {
         at += line.len();
     }
     table.split_at(at)
-}
-
-/// Prints a nonlinear run's static equilibrium, one line per axle: the
-/// static travel from the design position (mm, + bump), the spring force
-/// (N; along the coil-over axis for a design-coupled axle, the wheel force
-/// W for wheel rates) and the tyre load (N). Nothing for a linear run,
-/// which is stated about its static equilibrium.
-fn print_static_equilibrium(scenario: &RideSetup) {
-    if scenario.dynamics != DynamicsKind::Nonlinear {
-        return;
-    }
-    // The scenario loader has solved the equilibrium already (a free
-    // length without one is refused there), so this does not fail.
-    let Ok(model) = scenario.nonlinear_model() else {
-        return;
-    };
-    println!("  static equilibrium (travel from the design position, + bump):");
-    for a in model.static_equilibrium() {
-        let along = if scenario.axle_design(a.axle).is_some() {
-            "along the coil-over"
-        } else {
-            "wheel rate"
-        };
-        println!(
-            "    {}: travel {} mm, spring force {} N ({along}), tyre load {} N",
-            a.axle.name(),
-            fixed(a.travel_mm, 3),
-            fixed(a.spring_force_n, 1),
-            fixed(a.tyre_load_n, 2),
-        );
-    }
-}
-
-/// `x` with `digits` decimals, never `-0.000` (a static travel of
-/// -4.5e-13 mm is 0.000).
-fn fixed(x: f64, digits: usize) -> String {
-    let s = format!("{x:.digits$}");
-    match s.strip_prefix('-') {
-        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
-        _ => s,
-    }
 }
 
 /// A linear run's design-coupled axle that gives keys only the nonlinear
@@ -335,12 +301,12 @@ mod tests {
     fn fixed_prints_no_negative_zero() {
         // -4.5e-13 mm is the front static travel of paper-coil-nonlinear
         // with the default free length: printed 0.000, as is -0.0.
-        assert_eq!(fixed(-4.547e-13, 3), "0.000");
-        assert_eq!(fixed(-0.0, 1), "0.0");
-        assert_eq!(fixed(-0.0004, 3), "0.000");
+        assert_eq!(ridesim::report::text::fixed(-4.547e-13, 3), "0.000");
+        assert_eq!(ridesim::report::text::fixed(-0.0, 1), "0.0");
+        assert_eq!(ridesim::report::text::fixed(-0.0004, 3), "0.000");
         // A real negative value keeps its sign.
-        assert_eq!(fixed(-0.0006, 3), "-0.001");
-        assert_eq!(fixed(3285.1106, 1), "3285.1");
+        assert_eq!(ridesim::report::text::fixed(-0.0006, 3), "-0.001");
+        assert_eq!(ridesim::report::text::fixed(3285.1106, 1), "3285.1");
     }
 
     #[test]

@@ -141,19 +141,19 @@ pub fn static_equilibrium_text(setup: &RideSetup) -> Option<String> {
         return None;
     }
     let model = setup.nonlinear_model().ok()?;
-    let mut t = format!("{}: static equilibrium\n", setup.name);
+    let mut t = "  static equilibrium (travel from the design position, + bump):\n".to_string();
     for (a, st) in model.axles.iter().zip(model.static_equilibrium()) {
-        let spring = if a.coil_over().is_some() {
-            "coil spring force"
+        let along = if a.coil_over().is_some() {
+            "along the coil-over"
         } else {
-            "wheel spring force"
+            "wheel rate"
         };
         t.push_str(&format!(
-            "  {}: travel {} mm from the design position, {spring} {} N, tyre load {} N\n",
+            "    {}: travel {} mm, spring force {} N ({along}), tyre load {} N\n",
             st.axle.name(),
-            fixed(st.travel_mm, 2),
+            fixed(st.travel_mm, 3),
             fixed(st.spring_force_n, 1),
-            fixed(st.tyre_load_n, 1)
+            fixed(st.tyre_load_n, 2)
         ));
     }
     Some(t)
