@@ -4,9 +4,12 @@
 //! hardpoint sensitivity (Table 2), the GA optimization (sections 3.1-3.2)
 //! and the kinematics of its result, and the half-car ride at 40 and
 //! 80 km/h with the front-to-rear delay (section 3.3, Figures 6-8), a
-//! speed sweep, and the ride of the three designs through their kinematics
+//! speed sweep, the ride of the designs through their kinematics
 //! (scenarios/paper-coil-nonlinear.toml: the nonlinear run, each design's
-//! coil-over length, motion ratio and alignment followed over travel).
+//! coil-over length, motion ratio and alignment followed over travel), and
+//! the hardpoints optimized for the ride (scenarios/optimize-ride.toml: the
+//! alignment change on the road driven, with the delay), compared with the
+//! original, the paper's and the range-optimized GA design.
 //!
 //! Every input is loaded once, before anything is written (the GA design,
 //! which the study itself writes, once it exists), and the steps take the
@@ -94,6 +97,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     let original = s.join("designs/paper-original.toml");
     let paper_optimized = s.join("designs/paper-optimized.toml");
     let optimize_config = s.join("optimize-paper.toml");
+    let optimize_ride = s.join("optimize-ride.toml");
     let paper = s.join("paper.toml");
     let speed_sweep = s.join("speed-sweep.toml");
     let paper_coil = s.join("paper-coil-nonlinear.toml");
@@ -101,6 +105,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         &original,
         &paper_optimized,
         &optimize_config,
+        &optimize_ride,
         &paper,
         &speed_sweep,
         &paper_coil,
@@ -117,6 +122,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     // done; the steps take the loaded values.
     let paper_optimized_design = load_design(&paper_optimized)?;
     let config = load_study_config(&optimize_config)?;
+    let ride_config = load_study_config(&optimize_ride)?;
     let paper_setup = load_scenario(&paper)?;
     let speed_sweep_setup = load_scenario(&speed_sweep)?;
     let coil_setup = load_scenario(&paper_coil)?;
@@ -134,6 +140,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         PathBuf::from(&paper_setup.name),
         PathBuf::from(&speed_sweep_setup.name),
         PathBuf::from("ride-designs"),
+        Path::new("optimize-ride").join(&original_design.name),
     ];
     let staged = StagedDir::beside_parts(&args.out, &parts)?;
     let tree = OutDir {
@@ -269,6 +276,72 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             runs.push((design.name.clone(), outcome));
             println!();
         }
+
+        heading(
+            8,
+            "Hardpoints optimized for the ride (scenarios/optimize-ride.toml: toe and camber change on the road driven, with the delay)",
+        );
+        let ride_out = tree.join("optimize-ride").join(&original_design.name);
+        super::optimize::run_loaded(
+            &original_design,
+            &ride_config,
+            &[(&paper_optimized, &paper_optimized_design)],
+            &OptimizeArgs {
+                design: original.clone(),
+                config: Some(optimize_ride.clone()),
+                seed: None,
+                population: None,
+                generations: None,
+                method: None,
+                pick: None,
+                out: Some(ride_out.shown.clone()),
+                quiet: args.quiet,
+            },
+            &ride_out,
+        )?;
+        let ride_staged = ride_out.path.join("optimized.toml");
+        let ride_file = ride_out.shown.join("optimized.toml");
+        let ride_design = load_design(&ride_staged)
+            .with_context(|| format!("reading back {}", ride_file.display()))?;
+        println!();
+        parts.push(Path::new("kinematics").join(&ride_design.name));
+        kinematics(&ride_design, &ride_file)
+            .with_context(|| format!("kinematics of {}", ride_file.display()))?;
+        println!();
+        let mut setup = with_front_design(&coil_setup, &paper_coil, &ride_staged)?;
+        if let Some(d) = setup.front_design.as_mut() {
+            d.design_file = ride_file.clone();
+        }
+        let outcome = super::run::run_loaded(
+            &setup,
+            &paper_coil,
+            &designs_out.join(&ride_design.name),
+            args.quiet,
+        )?;
+        runs.push((ride_design.name.clone(), outcome));
+        println!();
+        // The alignment change in ride of the four designs against the
+        // speed sweep's speeds (the ride objectives' analytic values).
+        let mut context = ride_config
+            .ride
+            .as_ref()
+            .context("optimize-ride.toml has no [ride] table")?
+            .context
+            .clone();
+        context.speeds_kmh = speed_sweep_setup.speeds_kmh.clone();
+        let quadrature = context.quadrature();
+        let mut in_ride = Vec::new();
+        for d in [&original_design, &paper_optimized_design, &ga_design, &ride_design] {
+            in_ride.push((d.name.clone(), context.evaluate(d, &quadrature)?));
+        }
+        let files = ridesim::report::output::write_outputs(
+            &ride_out.path,
+            &ridesim::report::ride_alignment::alignment_in_ride_outputs(&in_ride),
+        )?;
+        for f in files {
+            println!("wrote {}", ride_out.show(&f).display());
+        }
+        println!();
         let labelled: Vec<(String, &ScenarioOutcome)> =
             runs.iter().map(|(n, o)| (n.clone(), o)).collect();
         let files = write_design_comparison(&designs_out.path, &labelled)?;
