@@ -125,10 +125,18 @@ fn every_table_number_equals_its_csv() {
         "ride-delta",
         &r.join("ride-designs/compare_delta.csv"),
     );
+    n += check_table(&html, "ride-corner", &r.join("ride-designs/compare.csv"));
+    n += check_table(
+        &html,
+        "ride-check",
+        &r.join("optimize-ride/paper-original/ride_check.csv"),
+    );
     n += check_table(&html, "road-paper", &r.join("paper/summary.csv"));
     n += check_table(&html, "road-speed", &r.join("speed-sweep/summary.csv"));
-    // 2 speeds x 12 + 13 speeds x 13 + 6 x 7 + 6 x 7 + 2 x 3 + 13 x 3 cells.
-    assert_eq!(n, 24 + 169 + 42 + 42 + 6 + 39);
+    // 2 speeds x 12 + 13 speeds x 13 + (4 designs x 2 speeds) x 7 twice
+    // (compare, delta) + 8 x 8 (the front corner) + 4 x 7 (the ride check)
+    // + 2 x 3 + 13 x 3 cells.
+    assert_eq!(n, 24 + 169 + 56 + 56 + 64 + 28 + 6 + 39);
     // The last convergence row.
     let (h, rows) = csv(&r.join("optimize/paper-original/convergence.csv"));
     let last = rows.last().unwrap();

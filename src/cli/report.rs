@@ -120,6 +120,18 @@ pub fn gather(
         input.convergence = csv(&opt_dir.join(o).join("convergence.csv"))?;
         input.pareto = csv(&opt_dir.join(o).join("pareto.csv"))?;
     }
+    // The hardpoints optimized for the ride (the study's step 8).
+    let ride_dir = results.join("optimize-ride");
+    if let Some(o) = ordered(&ride_dir, "convergence.csv", &order).first() {
+        let p = ride_dir.join(o).join("optimized.toml");
+        if p.is_file() {
+            input
+                .designs
+                .push(load_design(&p).with_context(|| format!("the ride design {}", p.display()))?);
+        }
+        input.alignment_in_ride = csv(&ride_dir.join(o).join("alignment_in_ride.csv"))?;
+        input.ride_check = csv(&ride_dir.join(o).join("ride_check.csv"))?;
+    }
     let kin = results.join("kinematics");
     for d in ordered(&kin, "bump.csv", &order) {
         if let Some(t) = csv(&kin.join(&d).join("bump.csv"))? {

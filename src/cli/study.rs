@@ -331,7 +331,12 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         context.speeds_kmh = speed_sweep_setup.speeds_kmh.clone();
         let quadrature = context.quadrature();
         let mut in_ride = Vec::new();
-        for d in [&original_design, &paper_optimized_design, &ga_design, &ride_design] {
+        for d in [
+            &original_design,
+            &paper_optimized_design,
+            &ga_design,
+            &ride_design,
+        ] {
             in_ride.push((d.name.clone(), context.evaluate(d, &quadrature)?));
         }
         let files = ridesim::report::output::write_outputs(

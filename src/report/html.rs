@@ -82,6 +82,9 @@ pub struct ReportInput {
     pub speed_sweep: Option<Table>,
     pub ride_compare: Option<Table>,
     pub ride_delta: Option<Table>,
+    /// `optimize-ride/<design>/alignment_in_ride.csv` and `ride_check.csv`.
+    pub alignment_in_ride: Option<Table>,
+    pub ride_check: Option<Table>,
 }
 
 /// The chart size in the page (pixels of the SVG's own coordinates; the
@@ -252,7 +255,7 @@ pub fn render(input: &ReportInput) -> Result<String, PlotError> {
     s.push_str(&optimization_section(input)?);
     s.push_str(&ride::ride_section(input)?);
     s.push_str(&ride::speed_section(input)?);
-    s.push_str(&ride::designs_ride_section(input));
+    s.push_str(&ride::designs_ride_section(input)?);
     s.push_str(&ride::road_section(input));
     s.push_str(&ride::headline_section(input));
     s.push_str("</body></html>\n");

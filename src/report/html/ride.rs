@@ -218,14 +218,63 @@ pub(super) fn speed_section(input: &ReportInput) -> Result<String, PlotError> {
     Ok(s)
 }
 
-pub(super) fn designs_ride_section(input: &ReportInput) -> String {
-    let mut s = String::from("<section id=\"designs-ride\"><h2>7. The designs in ride (front coil-over of paper-coil.toml)</h2>\n");
+/// The columns of compare.csv a nonlinear comparison adds (CONVENTIONS §7).
+const CORNER_COMPARE_COLUMNS: [&str; 6] = [
+    "rms_toe_change_front_deg",
+    "max_abs_toe_change_front_deg",
+    "rms_camber_change_front_deg",
+    "max_abs_camber_change_front_deg",
+    "bump_stop_contact_fraction_front",
+    "tyre_lift_off_fraction_front",
+];
+
+/// The alignment change in ride against speed, one line per design, from
+/// alignment_in_ride.csv (`col`: its toe or camber column).
+fn alignment_chart(t: &Table, col: &str, what: &str) -> LineChart {
+    let mut c = LineChart::new(
+        format!("{what} change in ride (rms over the front travel, analytic)"),
+        "speed (km/h)",
+        format!("{what} change rms (deg)"),
+    );
+    c.legend = LegendPosition::UpperLeft;
+    let mut designs: Vec<String> = Vec::new();
+    if let Some(d) = t.col("design") {
+        for r in &t.rows {
+            if let Some(name) = r.get(d) {
+                if !designs.contains(name) {
+                    designs.push(name.clone());
+                }
+            }
+        }
+    }
+    for name in designs {
+        let rows = Table {
+            headers: t.headers.clone(),
+            rows: t
+                .rows
+                .iter()
+                .filter(|r| t.col("design").and_then(|d| r.get(d)) == Some(&name))
+                .cloned()
+                .collect(),
+        };
+        let mut s = Series::new(name, rows.xy("speed_kmh", col, 1.0));
+        s.style = LineStyle::LineMarkers;
+        c.series.push(s);
+    }
+    let top = c
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .fold(0.0, f64::max);
+    c.y_range = Some((0.0, top * 1.4));
+    c
+}
+
+pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotError> {
+    let mut s = String::from("<section id=\"designs-ride\"><h2>7. The designs in ride (nonlinear, through each design's kinematics: paper-coil-nonlinear.toml)</h2>\n<p>Each design's front corner is driven through its own tables of coil-over length, motion ratio, camber and toe against travel, with the digressive damper, the bump and rebound stops and tyres that may leave the road (CONVENTIONS §7); changes are about the static position. The fractions are of the run's time.</p>\n");
     match &input.ride_compare {
-        Some(t) => s.push_str(&csv_table(
-            "ride-compare",
-            "ride-designs/compare.csv",
-            t,
-            &[
+        Some(t) => {
+            let mut cols = vec![
                 "design",
                 "speed_kmh",
                 "rms_body_accel_m_s2",
@@ -233,8 +282,27 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> String {
                 "rms_travel_front_m",
                 "rms_tyre_load_over_static_front",
                 "comfort",
-            ],
-        )),
+            ];
+            let corner = CORNER_COMPARE_COLUMNS.iter().all(|c| t.col(c).is_some());
+            s.push_str(&csv_table(
+                "ride-compare",
+                "ride-designs/compare.csv",
+                t,
+                &cols,
+            ));
+            if corner {
+                cols.truncate(2);
+                cols.extend(CORNER_COMPARE_COLUMNS);
+                s.push_str(&csv_table(
+                    "ride-corner",
+                    "ride-designs/compare.csv: the front corner in ride (alignment change, bump-stop contact, tyre lift-off)",
+                    t,
+                    &cols,
+                ));
+            } else {
+                s.push_str("<p>Not shown: the alignment change in ride and the bump-stop contact; this compare.csv is of linear runs, which do not hold them.</p>\n");
+            }
+        }
         None => s.push_str(&missing("ride-designs/compare.csv")),
     }
     match &input.ride_delta {
@@ -254,8 +322,38 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> String {
         )),
         None => s.push_str(&missing("ride-designs/compare_delta.csv")),
     }
-    s.push_str("<p>Not shown: the alignment change in ride, and bump-stop contact (the ride model has no bump stop); compare.csv does not hold them. Tyre lift-off per speed is in each design's <code>ride-designs/&lt;design&gt;/summary.csv</code> and, for the original car, in the tables of sections 5 and 6.</p>\n</section>\n");
-    s
+    s.push_str("<h3>Alignment change in ride against speed (optimize-ride)</h3>\n");
+    match &input.alignment_in_ride {
+        Some(t) => {
+            s.push_str("<p>The ride objectives' values (issue 10): at each speed the front travel's spread from the linear half car with the delay and each design's full wheel rate, then the rms toe and camber change over a Gaussian travel of that spread (Gauss-Hermite quadrature through the kinematic solver).</p>\n");
+            s.push_str(&figure(&alignment_chart(t, "toe_ride_rms_deg", "toe"))?);
+            s.push_str(&figure(&alignment_chart(
+                t,
+                "camber_ride_rms_deg",
+                "camber",
+            ))?);
+        }
+        None => s.push_str(&missing("optimize-ride/<design>/alignment_in_ride.csv")),
+    }
+    match &input.ride_check {
+        Some(t) => s.push_str(&csv_table(
+            "ride-check",
+            "optimize-ride/<design>/ride_check.csv: predicted against nonlinear runs of 1200 s per speed",
+            t,
+            &[
+                "design",
+                "speed_kmh",
+                "travel_rms_front_mm",
+                "toe_ride_rms_deg",
+                "toe_ride_rms_simulated_deg",
+                "camber_ride_rms_deg",
+                "camber_ride_rms_simulated_deg",
+            ],
+        )),
+        None => s.push_str(&missing("optimize-ride/<design>/ride_check.csv")),
+    }
+    s.push_str("</section>\n");
+    Ok(s)
 }
 
 pub(super) fn road_section(input: &ReportInput) -> String {
