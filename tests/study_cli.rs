@@ -50,7 +50,7 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
         .assert()
         .success();
     let stdout = String::from_utf8_lossy(&assert.get_output().stdout).to_string();
-    for step in 1..=7 {
+    for step in 1..=8 {
         assert!(stdout.contains(&format!("=== {step}. ")), "{stdout}");
     }
     for f in [
@@ -68,6 +68,12 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
         "speed-sweep/comfort.png",
         "speed-sweep/140kmh/time_history.csv",
         "ride-designs/paper-original-ga/summary.csv",
+        "ride-designs/paper-original-ga-ride/summary.csv",
+        "optimize-ride/paper-original/optimized.toml",
+        "optimize-ride/paper-original/ride_check.csv",
+        "optimize-ride/paper-original/alignment_in_ride.csv",
+        "optimize-ride/paper-original/alignment_in_ride.png",
+        "kinematics/paper-original-ga-ride/bump.csv",
         "ride-designs/compare.png",
     ] {
         assert!(out.path().join(f).is_file(), "{f} missing");
@@ -114,7 +120,7 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
     }
     let rows = csv_rows(&out.path().join("ride-designs/compare.csv"));
     let col = |name: &str| rows[0].iter().position(|c| c == name).unwrap();
-    assert_eq!(rows.len(), 1 + 3 * 2, "3 designs x 2 speeds");
+    assert_eq!(rows.len(), 1 + 4 * 2, "4 designs x 2 speeds");
     let designs: Vec<&str> = rows[1..]
         .iter()
         .map(|r| r[col("design")].as_str())
@@ -127,7 +133,9 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
             "paper-optimized",
             "paper-optimized",
             "paper-original-ga",
-            "paper-original-ga"
+            "paper-original-ga",
+            "paper-original-ga-ride",
+            "paper-original-ga-ride"
         ]
     );
     // paper-original's coil-over gives Table 4's wheel rates at the design
@@ -153,13 +161,14 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
             "{speed} km/h: nonlinear {non} m, linear {lin} m"
         );
     }
-    // The nonlinear run prints each design's static equilibrium: with the
-    // default free length every design sits at the design position.
+    // The nonlinear run prints each of the four designs' static
+    // equilibrium: with the default free length every design sits at the
+    // design position.
     assert_eq!(
         stdout
             .matches("    front: travel 0.000 mm, spring force")
             .count(),
-        3,
+        4,
         "{stdout}"
     );
 }
@@ -189,7 +198,9 @@ fn a_bad_file_late_in_the_study_is_found_before_anything_is_written() {
         "designs/paper-original.toml",
         "designs/paper-optimized.toml",
         "optimize-paper.toml",
+        "optimize-ride.toml",
         "paper.toml",
+        "paper-coil.toml",
         "paper-coil-nonlinear.toml",
         "speed-sweep.toml",
     ] {

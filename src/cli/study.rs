@@ -43,7 +43,8 @@ use super::OutDir;
 #[derive(Debug, Clone, Args)]
 pub struct StudyArgs {
     /// The folder holding `designs/` (paper-original.toml,
-    /// paper-optimized.toml), `optimize-paper.toml`, `paper.toml`,
+    /// paper-optimized.toml), `optimize-paper.toml`, `optimize-ride.toml`
+    /// (with the `paper-coil.toml` its `[ride]` names), `paper.toml`,
     /// `speed-sweep.toml` and `paper-coil-nonlinear.toml`.
     #[arg(long, default_value = "scenarios")]
     pub scenarios: PathBuf,
