@@ -1,5 +1,7 @@
 //! Ride speed targets (issue 3): one exact half-car step (8 states, 2
 //! inputs) <= 40 ns; the whole `scenarios/paper.toml` run <= 3 s wall.
+//! Issue 9: one nonlinear half-car RK4 step with two tabulated corners
+//! <= 150 ns; `scenarios/paper-coil-nonlinear.toml` <= 3x paper.toml.
 
 use std::hint::black_box;
 
@@ -77,5 +79,174 @@ fn bench_paper_scenario(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_steps, bench_run, bench_paper_scenario);
+/// The paper half car (Table 4) with both axles through tabulated corners:
+/// front scenarios/designs/paper-original.toml, rear
+/// tests/data/designs/rear.toml (the same corner with a toe link), the
+/// coil of paper-coil.toml, default free lengths, paper-coil-nonlinear's
+/// digressive damper and stops.
+fn two_corner_model() -> ridesim::vehicle::nonlinear::NonlinearModel {
+    use ridesim::config::design::load_design;
+    use ridesim::kinematics::{Axle, CornerTable, Linkage};
+    use ridesim::vehicle::curve::Curve;
+    use ridesim::vehicle::nonlinear::{
+        Body, CoilOverCorner, NonlinearAxle, NonlinearModel, Stop, Suspension,
+    };
+    use ridesim::vehicle::GRAVITY_M_S2;
+    use std::sync::Arc;
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let table = |file: &str| {
+        let linkage = Linkage::new(&load_design(root.join(file)).unwrap()).unwrap();
+        Arc::new(CornerTable::tabulate(&linkage, None).unwrap())
+    };
+    let coil = 28557.666277356893;
+    let damper = Curve::damper(
+        "damper_curve",
+        &[
+            (-1.0, -1320.0),
+            (-0.3, -690.0),
+            (-0.1, -390.0),
+            (0.0, 0.0),
+            (0.1, 130.0),
+            (0.3, 230.0),
+            (1.0, 440.0),
+        ],
+    )
+    .unwrap();
+    let bump = Curve::stop(
+        "bump_stop_curve",
+        &[
+            (0.0, 0.0),
+            (5.0, 300.0),
+            (10.0, 1000.0),
+            (15.0, 2500.0),
+            (20.0, 5500.0),
+            (25.0, 10000.0),
+        ],
+    )
+    .unwrap();
+    let rebound = Curve::stop(
+        "rebound_stop_curve",
+        &[(0.0, 0.0), (5.0, 2000.0), (10.0, 8000.0)],
+    )
+    .unwrap();
+    let (m, a, b) = (480.0, 1.2, 1.3);
+    let axle = |axle, file: &str, arm_m: f64, behind: f64, w: f64| {
+        let t = table(file);
+        NonlinearAxle {
+            axle,
+            unsprung_mass_kg: 36.0,
+            tyre_rate_n_per_m: 160000.0,
+            static_sprung_load_n: w,
+            arm_m,
+            behind_front_axle_m: behind,
+            suspension: Suspension::CoilOver(CoilOverCorner {
+                spring_free_length_mm: CoilOverCorner::default_free_length_mm(&t, coil, w).unwrap(),
+                table: t,
+                coil_spring_rate_n_per_m: coil,
+                damper: damper.clone(),
+                bump_stop: Some(Stop {
+                    length_mm: 335.0,
+                    curve: bump.clone(),
+                }),
+                rebound_stop: Some(Stop {
+                    length_mm: 412.0,
+                    curve: rebound.clone(),
+                }),
+            }),
+        }
+    };
+    NonlinearModel::new(
+        Body::Half {
+            sprung_mass_kg: m,
+            pitch_inertia_kg_m2: m * a * b,
+        },
+        vec![
+            axle(
+                Axle::Front,
+                "scenarios/designs/paper-original.toml",
+                a,
+                0.0,
+                m * GRAVITY_M_S2 * b / (a + b),
+            ),
+            axle(
+                Axle::Rear,
+                "tests/data/designs/rear.toml",
+                -b,
+                a + b,
+                m * GRAVITY_M_S2 * a / (a + b),
+            ),
+        ],
+    )
+    .unwrap()
+}
+
+/// One RK4 step of the nonlinear half car (four derivative evaluations,
+/// two table look-ups, damper and stop curves each): target <= 150 ns. The
+/// road is a +-10 mm triangle wave per axle so that the travel sweeps the
+/// table (stops included) rather than sitting in one cell.
+fn bench_nonlinear_step(c: &mut Criterion) {
+    use ridesim::simulate::nonlinear::Rk4Stepper;
+    let model = two_corner_model();
+    let x0 = model.static_state(&[0.0, 0.0]);
+    let mut stepper = Rk4Stepper::<8>::new(&model, &x0, 0.001);
+    let mut k = 0u32;
+    let road = |k: u32| {
+        let p = (k % 400) as f64;
+        0.01 * (if p < 200.0 { p } else { 400.0 - p } / 100.0 - 1.0)
+    };
+    c.bench_function("nonlinear_half_car_rk4_step", |b| {
+        b.iter(|| {
+            k = k.wrapping_add(1);
+            let (q0, q1) = (road(k), road(k + 1));
+            let u0 = [q0, road(k.wrapping_add(225))];
+            let u1 = [q1, road(k.wrapping_add(226))];
+            let um = [0.5 * (u0[0] + u1[0]), 0.5 * (u0[1] + u1[1])];
+            stepper
+                .step(black_box(&u0), black_box(&um), black_box(&u1))
+                .unwrap();
+            black_box(stepper.state()[0])
+        })
+    });
+    let mut dx = [0.0; 8];
+    let x = *stepper.state();
+    c.bench_function("nonlinear_half_car_derivative", |b| {
+        b.iter(|| {
+            model
+                .derivative(black_box(&x), black_box(&[0.001, -0.002]), &mut dx)
+                .unwrap();
+            black_box(dx[4])
+        })
+    });
+}
+
+/// The whole-process comparison of issue 9: `ridesim run
+/// scenarios/paper-coil-nonlinear.toml` against `ridesim run
+/// scenarios/paper.toml` as the command runs them (both speeds, 120 s at
+/// 1 ms, every CSV, FRF and PNG written to a temporary folder); target
+/// nonlinear <= 3x paper.toml.
+fn bench_nonlinear_scenario(c: &mut Criterion) {
+    use ridesim::config::scenario::load_scenario;
+    use ridesim::progress::NoProgress;
+    use ridesim::report::run_scenario;
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut group = c.benchmark_group("nonlinear_scenario");
+    group.sample_size(10);
+    for name in ["paper", "paper-coil-nonlinear"] {
+        let scenario = load_scenario(&root.join(format!("scenarios/{name}.toml"))).unwrap();
+        let out = tempfile::tempdir().unwrap();
+        group.bench_function(format!("run_scenarios_{name}_toml"), |b| {
+            b.iter(|| run_scenario(&scenario, out.path(), &NoProgress).unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    bench_steps,
+    bench_run,
+    bench_paper_scenario,
+    bench_nonlinear_step,
+    bench_nonlinear_scenario
+);
 criterion_main!(benches);

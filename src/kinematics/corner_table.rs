@@ -75,6 +75,48 @@ pub struct CornerTable {
     inv_step: f64,
     /// Per node: the values, then the slopes (per mm), of each column.
     nodes: Vec<[[f64; COLUMNS]; 2]>,
+    /// Per cell: L's Hermite cubic in the cell's u as power series, the
+    /// hot path's form ([`LengthCubic`]).
+    length_cells: Vec<LengthCubic>,
+    /// 1e3 / step_mm, min_mm / step_mm and the number of cells, for
+    /// [`CornerTable::length_and_motion_ratio_m`].
+    cells_per_m: f64,
+    min_cells: f64,
+    last_cell: f64,
+}
+
+/// One cell's coil-over length as L(u) = l0 + l1 u + l2 u^2 + l3 u^3 and
+/// its travel derivative dL/ds = d1 + d2 u + d3 u^2 (per mm): the same
+/// Hermite cubic as [`CornerTable::value_and_slope`] gives (to rounding),
+/// in fewer operations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct LengthCubic {
+    l: [f64; 4],
+    d: [f64; 3],
+}
+
+impl LengthCubic {
+    /// From the end values `p0`, `p1` and end slopes per cell `m0`, `m1`
+    /// of a cell of `inv_step` cells per mm.
+    fn new(p0: f64, p1: f64, m0: f64, m1: f64, inv_step: f64) -> LengthCubic {
+        let dp = p1 - p0;
+        let l2 = 3.0 * dp - 2.0 * m0 - m1;
+        let l3 = -2.0 * dp + m0 + m1;
+        LengthCubic {
+            l: [p0, m0, l2, l3],
+            d: [m0 * inv_step, 2.0 * l2 * inv_step, 3.0 * l3 * inv_step],
+        }
+    }
+
+    /// (L, dL/ds) at `u` in [0, 1].
+    #[inline(always)]
+    fn at(&self, u: f64) -> (f64, f64) {
+        let [l0, l1, l2, l3] = self.l;
+        let [d1, d2, d3] = self.d;
+        // Estrin's split: shorter dependency chains than Horner's.
+        let u2 = u * u;
+        ((l0 + u * l1) + u2 * (l2 + u * l3), (d1 + u * d2) + u2 * d3)
+    }
 }
 
 impl CornerTable {
@@ -179,12 +221,31 @@ impl CornerTable {
             slope[CornerColumn::CoiloverLength as usize] = -here.1;
             nodes.push([here.0, slope]);
         }
+        let inv_step = 1.0 / step_mm;
+        let c = CornerColumn::CoiloverLength as usize;
+        let length_cells = nodes
+            .windows(2)
+            .map(|w| {
+                LengthCubic::new(
+                    w[0][0][c],
+                    w[1][0][c],
+                    w[0][1][c] * step_mm,
+                    w[1][1][c] * step_mm,
+                    inv_step,
+                )
+            })
+            .collect();
+        let last_cell = (max_mm - min_mm) * inv_step;
         Ok(CornerTable {
             min_mm,
             max_mm,
             step_mm,
-            inv_step: 1.0 / step_mm,
+            inv_step,
             nodes,
+            length_cells,
+            cells_per_m: 1e3 * inv_step,
+            min_cells: min_mm * inv_step,
+            last_cell,
         })
     }
 
@@ -237,21 +298,39 @@ impl CornerTable {
     #[inline]
     pub fn length_and_motion_ratio(&self, travel_mm: f64) -> Option<(f64, f64)> {
         let (i, u) = self.cell(travel_mm)?;
-        let (l, dl) = self.hermite(CornerColumn::CoiloverLength as usize, i, u);
+        let (l, dl) = self.length_cells[i].at(u);
+        Some((l, -dl))
+    }
+
+    /// (L (mm), MR) at a travel given in m, `None` outside the table: the
+    /// ride model's form of [`Self::length_and_motion_ratio`] (the cell
+    /// position in one multiply-add from metres).
+    #[inline]
+    pub fn length_and_motion_ratio_m(&self, travel_m: f64) -> Option<(f64, f64)> {
+        let x = travel_m * self.cells_per_m - self.min_cells;
+        if !(x >= 0.0 && x <= self.last_cell) {
+            return None;
+        }
+        // i64 (not usize): its conversion back to f64 is one instruction.
+        let i = (x as i64).min(self.length_cells.len() as i64 - 1);
+        let (l, dl) = self.length_cells[i as usize].at(x - i as f64);
         Some((l, -dl))
     }
 
     /// Column `column` at `travel_mm` and its slope per mm.
     pub fn value_and_slope(&self, column: CornerColumn, travel_mm: f64) -> Option<(f64, f64)> {
         let (i, u) = self.cell(travel_mm)?;
-        Some(self.hermite(column as usize, i, u))
+        Some(match column {
+            CornerColumn::CoiloverLength => self.length_cells[i].at(u),
+            _ => self.hermite(column as usize, i, u),
+        })
     }
 
     /// Every quantity at `travel_mm`; `None` outside the table.
     pub fn sample(&self, travel_mm: f64) -> Option<CornerSample> {
         let (i, u) = self.cell(travel_mm)?;
         let v = |c: CornerColumn| self.hermite(c as usize, i, u);
-        let (l, dl) = v(CornerColumn::CoiloverLength);
+        let (l, dl) = self.length_cells[i].at(u);
         Some(CornerSample {
             travel_mm,
             coilover_length_mm: l,
@@ -281,7 +360,7 @@ impl CornerTable {
         let mut m: f64 = 0.0;
         for i in 0..self.nodes.len() - 1 {
             for u in [0.0, 0.5, 1.0] {
-                let (_, dl) = self.hermite(CornerColumn::CoiloverLength as usize, i, u);
+                let (_, dl) = self.length_cells[i].at(u);
                 m = m.max(dl.abs());
             }
         }

@@ -10,6 +10,10 @@ use crate::field::FieldError;
 pub struct Curve {
     x: Vec<f64>,
     y: Vec<f64>,
+    /// Each segment's slope (y1 - y0) / (x1 - x0) and its line's value at
+    /// x = 0, y0 - x0 slope, for [`Curve::at`].
+    slope: Vec<f64>,
+    intercept: Vec<f64>,
 }
 
 /// The largest number of points a curve may have.
@@ -43,10 +47,10 @@ impl Curve {
                 w[0].0, w[1].0
             )));
         }
-        Ok(Curve {
-            x: points.iter().map(|p| p.0).collect(),
-            y: points.iter().map(|p| p.1).collect(),
-        })
+        Ok(Curve::from_xy(
+            points.iter().map(|p| p.0).collect(),
+            points.iter().map(|p| p.1).collect(),
+        ))
     }
 
     /// A damper characteristic: force (N, + compression) against velocity
@@ -70,9 +74,26 @@ impl Curve {
 
     /// A linear damper of `rate` (N s/m) as a curve.
     pub fn linear(rate: f64) -> Curve {
+        Curve::from_xy(vec![-1.0, 0.0, 1.0], vec![-rate, 0.0, rate])
+    }
+
+    fn from_xy(x: Vec<f64>, y: Vec<f64>) -> Curve {
+        let slope = x
+            .windows(2)
+            .zip(y.windows(2))
+            .map(|(x, y)| (y[1] - y[0]) / (x[1] - x[0]))
+            .collect::<Vec<f64>>();
+        let intercept = x
+            .iter()
+            .zip(&y)
+            .zip(&slope)
+            .map(|((x, y), k)| y - x * k)
+            .collect();
         Curve {
-            x: vec![-1.0, 0.0, 1.0],
-            y: vec![-rate, 0.0, rate],
+            x,
+            y,
+            slope,
+            intercept,
         }
     }
 
@@ -99,22 +120,19 @@ impl Curve {
     #[inline]
     pub fn at(&self, x: f64) -> f64 {
         let n = self.x.len();
-        // Few points: a linear scan is faster than a binary search.
+        // Few points: a linear scan is faster than a binary search; its
+        // branches are predicted (a run stays in a segment for many
+        // steps), so the segment's line is loaded before x is known.
         let mut i = 0;
         while i + 2 < n && x > self.x[i + 1] {
             i += 1;
         }
-        let (x0, x1) = (self.x[i], self.x[i + 1]);
-        let (y0, y1) = (self.y[i], self.y[i + 1]);
-        y0 + (x - x0) * (y1 - y0) / (x1 - x0)
+        self.intercept[i] + x * self.slope[i]
     }
 
     /// The slopes of the segments.
     pub fn slopes(&self) -> impl Iterator<Item = f64> + '_ {
-        self.x
-            .windows(2)
-            .zip(self.y.windows(2))
-            .map(|(x, y)| (y[1] - y[0]) / (x[1] - x[0]))
+        self.slope.iter().copied()
     }
 
     /// The steepest segment's slope.

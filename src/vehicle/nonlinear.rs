@@ -58,11 +58,13 @@ pub struct AxisForces {
 }
 
 impl AxisForces {
-    /// F_axis = F_s + F_d + F_b + F_r.
+    /// F_axis = F_s + F_d + F_b + F_r (summed pairwise: a shorter chain).
+    #[inline]
     pub fn axis_n(&self) -> f64 {
-        self.spring_n + self.damper_n + self.bump_stop_n + self.rebound_stop_n
+        (self.spring_n + self.damper_n) + (self.bump_stop_n + self.rebound_stop_n)
     }
     /// The vertical wheel force F_w = MR F_axis (on the body, up).
+    #[inline]
     pub fn wheel_n(&self) -> f64 {
         self.motion_ratio * self.axis_n()
     }
@@ -84,7 +86,7 @@ impl CoilOverCorner {
     /// `None` outside the table.
     #[inline]
     pub fn forces(&self, s_m: f64, s_rate_m_s: f64) -> Option<AxisForces> {
-        let (l, mr) = self.table.length_and_motion_ratio(1e3 * s_m)?;
+        let (l, mr) = self.table.length_and_motion_ratio_m(s_m)?;
         let spring_n = self.coil_spring_rate_n_per_m * 1e-3 * (self.spring_free_length_mm - l);
         let damper_n = self.damper.at(mr * s_rate_m_s);
         let bump_stop_n = match &self.bump_stop {
@@ -107,7 +109,7 @@ impl CoilOverCorner {
 
     /// The stored energy of the spring and the stops at travel `s_m` (J).
     fn potential_j(&self, s_m: f64) -> Option<f64> {
-        let (l, _) = self.table.length_and_motion_ratio(1e3 * s_m)?;
+        let (l, _) = self.table.length_and_motion_ratio_m(s_m)?;
         let dl = 1e-3 * (self.spring_free_length_mm - l);
         let mut u = 0.5 * self.coil_spring_rate_n_per_m * dl * dl;
         if let Some(b) = &self.bump_stop {
@@ -451,33 +453,46 @@ impl NonlinearModel {
 
     /// x' = f(x, q): `road_m` one height per axle; an error when a travel
     /// leaves its table.
-    #[inline]
+    ///
+    /// Inlined into the stepper (its stages pass the state in registers).
+    #[inline(always)]
     pub fn derivative(&self, x: &[f64], road_m: &[f64], dx: &mut [f64]) -> Result<(), OutOfTable> {
         let nb = self.body.dofs();
         let n = x.len() / 2;
+        // The reciprocals depend on no state: computed beside the forces,
+        // they keep the divisions off the chain from state to derivative
+        // (RK4's stages run one after another: the latency is the cost).
+        let inv_body_mass = 1.0 / self.body.mass_kg();
         let mut force = -self.body.mass_kg() * GRAVITY_M_S2;
         let mut moment = 0.0;
+        // Body heave and pitch (0 for the quarter car) and their rates.
+        let (z, theta, z_rate, theta_rate) = match self.body {
+            Body::Quarter { .. } => (x[0], 0.0, x[n], 0.0),
+            Body::Half { .. } => (x[0], x[1], x[n], x[n + 1]),
+        };
         for (i, a) in self.axles.iter().enumerate() {
+            let inv_unsprung_mass = 1.0 / a.unsprung_mass_kg;
             let z_u = x[nb + i];
             let v_u = x[n + nb + i];
-            let s = z_u - self.body_point(x, a.arm_m, false);
-            let s_rate = v_u - self.body_point(x, a.arm_m, true);
+            // s = z_u - (z + x theta), grouped for a shorter chain.
+            let s = (z_u - z) - a.arm_m * theta;
+            let s_rate = (v_u - z_rate) - a.arm_m * theta_rate;
             let f_w = a.wheel_force_n(s, s_rate)?;
             let f_t = a.tyre_load_n(road_m[i], z_u);
             dx[nb + i] = v_u;
-            dx[n + nb + i] = (f_t - f_w) / a.unsprung_mass_kg - GRAVITY_M_S2;
+            dx[n + nb + i] = (f_t - f_w) * inv_unsprung_mass - GRAVITY_M_S2;
             force += f_w;
             moment += a.arm_m * f_w;
         }
         dx[0] = x[n];
-        dx[n] = force / self.body.mass_kg();
+        dx[n] = force * inv_body_mass;
         if let Body::Half {
             pitch_inertia_kg_m2,
             ..
         } = self.body
         {
             dx[1] = x[n + 1];
-            dx[n + 1] = moment / pitch_inertia_kg_m2;
+            dx[n + 1] = moment * (1.0 / pitch_inertia_kg_m2);
         }
         Ok(())
     }
