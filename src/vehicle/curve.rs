@@ -8,12 +8,19 @@ use crate::field::FieldError;
 /// A piecewise-linear curve through points of strictly increasing x.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
-    x: Vec<f64>,
-    y: Vec<f64>,
-    /// Each segment's slope (y1 - y0) / (x1 - x0) and its line's value at
-    /// x = 0, y0 - x0 slope, for [`Curve::at`].
-    slope: Vec<f64>,
-    intercept: Vec<f64>,
+    /// The points, each with the line of the segment it starts (the last
+    /// point: the last segment's), one allocation for [`Curve::at`].
+    nodes: Vec<Node>,
+}
+
+/// A point of a curve and the line y = intercept + slope x of the segment
+/// from it to the next point (the last point repeats the last segment's).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Node {
+    x: f64,
+    y: f64,
+    slope: f64,
+    intercept: f64,
 }
 
 /// The largest number of points a curve may have.
@@ -77,24 +84,22 @@ impl Curve {
         Curve::from_xy(vec![-1.0, 0.0, 1.0], vec![-rate, 0.0, rate])
     }
 
+    /// From at least two points of strictly increasing `x`.
     fn from_xy(x: Vec<f64>, y: Vec<f64>) -> Curve {
-        let slope = x
-            .windows(2)
-            .zip(y.windows(2))
-            .map(|(x, y)| (y[1] - y[0]) / (x[1] - x[0]))
-            .collect::<Vec<f64>>();
-        let intercept = x
-            .iter()
-            .zip(&y)
-            .zip(&slope)
-            .map(|((x, y), k)| y - x * k)
+        let n = x.len();
+        let nodes = (0..n)
+            .map(|i| {
+                let j = i.min(n - 2);
+                let slope = (y[j + 1] - y[j]) / (x[j + 1] - x[j]);
+                Node {
+                    x: x[i],
+                    y: y[i],
+                    slope,
+                    intercept: y[j] - x[j] * slope,
+                }
+            })
             .collect();
-        Curve {
-            x,
-            y,
-            slope,
-            intercept,
-        }
+        Curve { nodes }
     }
 
     /// A stop characteristic: force (N) against compression (mm) starting
@@ -119,20 +124,21 @@ impl Curve {
     /// The curve at `x`: linear between points, the end segments' slopes beyond.
     #[inline]
     pub fn at(&self, x: f64) -> f64 {
-        let n = self.x.len();
+        let nodes = &self.nodes;
+        let n = nodes.len();
         // Few points: a linear scan is faster than a binary search; its
         // branches are predicted (a run stays in a segment for many
         // steps), so the segment's line is loaded before x is known.
         let mut i = 0;
-        while i + 2 < n && x > self.x[i + 1] {
+        while i + 2 < n && x > nodes[i + 1].x {
             i += 1;
         }
-        self.intercept[i] + x * self.slope[i]
+        nodes[i].intercept + x * nodes[i].slope
     }
 
     /// The slopes of the segments.
     pub fn slopes(&self) -> impl Iterator<Item = f64> + '_ {
-        self.slope.iter().copied()
+        self.nodes[..self.nodes.len() - 1].iter().map(|p| p.slope)
     }
 
     /// The steepest segment's slope.
@@ -145,15 +151,13 @@ impl Curve {
     /// rate for a small symmetric motion.
     pub fn slope_at_zero(&self) -> f64 {
         let slopes: Vec<f64> = self.slopes().collect();
-        match self.x.iter().position(|x| *x == 0.0) {
+        let x: Vec<f64> = self.nodes.iter().map(|p| p.x).collect();
+        match x.iter().position(|x| *x == 0.0) {
             Some(0) => slopes[0],
-            Some(i) if i == self.x.len() - 1 => slopes[i - 1],
+            Some(i) if i == x.len() - 1 => slopes[i - 1],
             Some(i) => 0.5 * (slopes[i - 1] + slopes[i]),
             None => {
-                let i = self
-                    .x
-                    .partition_point(|x| *x < 0.0)
-                    .clamp(1, self.x.len() - 1);
+                let i = x.partition_point(|x| *x < 0.0).clamp(1, x.len() - 1);
                 slopes[i - 1]
             }
         }
@@ -161,7 +165,7 @@ impl Curve {
 
     /// The points, as given.
     pub fn points(&self) -> Vec<(f64, f64)> {
-        self.x.iter().copied().zip(self.y.iter().copied()).collect()
+        self.nodes.iter().map(|p| (p.x, p.y)).collect()
     }
 }
 
