@@ -457,7 +457,22 @@ impl NonlinearModel {
     /// Inlined into the stepper (its stages pass the state in registers).
     #[inline(always)]
     pub fn derivative(&self, x: &[f64], road_m: &[f64], dx: &mut [f64]) -> Result<(), OutOfTable> {
-        let nb = self.body.dofs();
+        // The body's coordinates as a constant: the indices below fold.
+        match self.body {
+            Body::Quarter { .. } => self.derivative_of::<1>(x, road_m, dx),
+            Body::Half { .. } => self.derivative_of::<2>(x, road_m, dx),
+        }
+    }
+
+    /// [`Self::derivative`] with `NB` body coordinates.
+    #[inline(always)]
+    fn derivative_of<const NB: usize>(
+        &self,
+        x: &[f64],
+        road_m: &[f64],
+        dx: &mut [f64],
+    ) -> Result<(), OutOfTable> {
+        let nb = NB;
         let n = x.len() / 2;
         // The reciprocals depend on no state: computed beside the forces,
         // they keep the divisions off the chain from state to derivative
@@ -466,9 +481,10 @@ impl NonlinearModel {
         let mut force = -self.body.mass_kg() * GRAVITY_M_S2;
         let mut moment = 0.0;
         // Body heave and pitch (0 for the quarter car) and their rates.
-        let (z, theta, z_rate, theta_rate) = match self.body {
-            Body::Quarter { .. } => (x[0], 0.0, x[n], 0.0),
-            Body::Half { .. } => (x[0], x[1], x[n], x[n + 1]),
+        let (z, theta, z_rate, theta_rate) = if NB == 1 {
+            (x[0], 0.0, x[n], 0.0)
+        } else {
+            (x[0], x[1], x[n], x[n + 1])
         };
         for (i, a) in self.axles.iter().enumerate() {
             let inv_unsprung_mass = 1.0 / a.unsprung_mass_kg;
