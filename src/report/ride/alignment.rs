@@ -9,7 +9,9 @@ use crate::simulate::result::CornerInRide;
 use crate::simulate::run::PLOT_WINDOW_S;
 use crate::simulate::{RideSetup, SpeedResult};
 
-use super::charts::{frf_axis, scenario_title, share_y_range, speed_label};
+use super::charts::{
+    coherence_chart, frf_axis, scenario_title, share_y_range, speed_label, FrfKind,
+};
 
 /// The lower and upper quantiles of every speed's distribution that
 /// bound alignment_distribution.png's x axis (0.1 % and 99.9 %).
@@ -147,31 +149,15 @@ pub fn alignment_frf_chart(scenario: &RideSetup, r: &SpeedResult) -> LineChart {
 /// q_f (the alignment change is a function of the travel; the run keeps
 /// no separate coherence of the angles).
 pub fn alignment_coherence_chart(scenario: &RideSetup, r: &SpeedResult) -> LineChart {
-    let (f_lo, x_range) = frf_axis(scenario);
-    let mut chart = LineChart::new(
-        format!(
-            "{}: coherence of the front travel with q_f, {} km/h",
-            scenario_title(scenario),
-            r.speed_kmh
-        ),
-        "frequency (Hz)",
-        "coherence (-)",
+    let mut chart = coherence_chart(scenario, r, FrfKind::Travel);
+    chart.title = format!(
+        "{}: coherence of the front travel with q_f, {} km/h",
+        scenario_title(scenario),
+        r.speed_kmh
     );
-    chart.log_x = true;
-    chart.x_range = Some(x_range);
-    chart.y_range = Some((0.0, 1.05));
-    chart.legend = LegendPosition::LowerLeft;
-    let points = r
-        .frf
-        .iter()
-        .filter(|f| f.frequency_hz >= f_lo * 0.999)
-        .map(|f| (f.frequency_hz, f.travel_front_coherence))
-        .collect();
-    chart.series.push(
-        Series::new("front travel (the angles follow it)", points)
-            .color(2)
-            .width(2),
-    );
+    if let Some(s) = chart.series.first_mut() {
+        s.label = "front travel (the angles follow it)".into();
+    }
     chart
 }
 
