@@ -210,6 +210,39 @@ fn ranges_and_headline_equal_bump_csv() {
     assert!(html.contains("not reproduced"));
 }
 
+/// Sections 7 and 8 draw what their data hold: the road's PSD against all
+/// eight ISO 8608 class lines with the fitted class of the paper run's
+/// road (class C, as summary.csv's iso8608_class_front says), and the
+/// alignment change in ride of the four designs (one legend entry each,
+/// in both the toe and the camber chart).
+#[test]
+fn road_psd_and_alignment_in_ride_are_drawn() {
+    let html = page();
+    let road = &html[html.find("<section id=\"road\">").unwrap()..];
+    let road = &road[..road.find("</section>").unwrap()];
+    for class in ["A", "B", "C", "D", "E", "F", "G", "H"] {
+        assert!(
+            road.contains(&format!("class {class}: G_d(n0)")),
+            "class {class} line"
+        );
+    }
+    assert!(
+        road.contains("Displacement PSD, front (ISO 8608 class C)"),
+        "fitted class C"
+    );
+    let designs = &html[html.find("<section id=\"designs-ride\">").unwrap()..];
+    let designs = &designs[..designs.find("</section>").unwrap()];
+    for name in [
+        "paper-original",
+        "paper-optimized",
+        "paper-original-ga",
+        "paper-original-ga-ride",
+    ] {
+        assert!(designs.contains(name), "{name}");
+    }
+    assert!(designs.contains("toe change in ride") && designs.contains("camber change in ride"));
+}
+
 #[test]
 fn page_refers_to_nothing_outside_itself() {
     let html = page().to_lowercase();

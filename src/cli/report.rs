@@ -160,6 +160,13 @@ pub fn gather(
         });
     }
     input.speed_sweep = csv(&results.join("speed-sweep").join("summary.csv"))?;
+    // The paper run's road as its front wheel drove it (the same seed, the
+    // same samples), for its PSD against the ISO 8608 class lines.
+    let paper_scenario = scenarios.join("paper.toml");
+    if input.paper_summary.is_some() && paper_scenario.is_file() {
+        let (mut tracks, note) = super::road::scenario_track(&paper_scenario)?;
+        input.road = tracks.pop().map(|t| (note, t));
+    }
     input.ride_compare = csv(&results.join("ride-designs").join("compare.csv"))?;
     input.ride_delta = csv(&results.join("ride-designs").join("compare_delta.csv"))?;
     Ok(input)

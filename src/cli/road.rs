@@ -125,7 +125,7 @@ fn crg_tracks(file: &Path, offset: Option<f64>) -> anyhow::Result<(Vec<RoadTrack
 
 /// A scenario's road as the run's front wheel drives it at its first
 /// speed, over v T (the very samples the run reads).
-fn scenario_track(file: &Path) -> anyhow::Result<(Vec<RoadTrack>, String)> {
+pub(crate) fn scenario_track(file: &Path) -> anyhow::Result<(Vec<RoadTrack>, String)> {
     let setup = load_scenario(file)?;
     let v_kmh = setup.speeds_kmh[0];
     let v = speed_m_s(v_kmh);

@@ -85,6 +85,9 @@ pub struct ReportInput {
     /// `optimize-ride/<design>/alignment_in_ride.csv` and `ride_check.csv`.
     pub alignment_in_ride: Option<Table>,
     pub ride_check: Option<Table>,
+    /// The paper run's road (what it is, and its front track), for its PSD
+    /// against the ISO 8608 classes.
+    pub road: Option<(String, super::road::RoadTrack)>,
 }
 
 /// The chart size in the page (pixels of the SVG's own coordinates; the
@@ -256,7 +259,7 @@ pub fn render(input: &ReportInput) -> Result<String, PlotError> {
     s.push_str(&ride::ride_section(input)?);
     s.push_str(&ride::speed_section(input)?);
     s.push_str(&ride::designs_ride_section(input)?);
-    s.push_str(&ride::road_section(input));
+    s.push_str(&ride::road_section(input)?);
     s.push_str(&ride::headline_section(input));
     s.push_str("</body></html>\n");
     Ok(s)

@@ -356,8 +356,24 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotEr
     Ok(s)
 }
 
-pub(super) fn road_section(input: &ReportInput) -> String {
-    let mut s = String::from("<section id=\"road\"><h2>8. The road</h2>\n<p>The IRI (ASTM E1926) and the fitted ISO 8608 class of the road the front wheel drove, from each run's summary.csv. The road's PSD against the ISO 8608 classes is drawn by <code>ridesim road</code> (psd.png); it is not repeated here.</p>\n");
+pub(super) fn road_section(input: &ReportInput) -> Result<String, PlotError> {
+    let mut s = String::from("<section id=\"road\"><h2>8. The road</h2>\n<p>The IRI (ASTM E1926) and the fitted ISO 8608 class of the road the front wheel drove, from each run's summary.csv.</p>\n");
+    match &input.road {
+        Some((note, track)) => {
+            let fit = &track.roughness.iso8608;
+            let _ = writeln!(
+                s,
+                "<p>The displacement PSD of the paper run's road ({}), in third-octave bands, against the eight ISO 8608 class lines, with its fit: G_d(n0) = {} m³, class {} (as <code>ridesim road scenarios/paper.toml</code> draws it in psd.png).</p>",
+                escape(note),
+                fmt_num(fit.gd_n0_m3),
+                escape(fit.class)
+            );
+            s.push_str(&figure(&crate::report::road::psd_chart(track))?);
+        }
+        None => s.push_str(&missing(
+            "paper/summary.csv and scenarios/paper.toml (the road's PSD)",
+        )),
+    }
     let mut any = false;
     for (id, name, t) in [
         ("road-paper", "paper/summary.csv", &input.paper_summary),
@@ -382,7 +398,7 @@ pub(super) fn road_section(input: &ReportInput) -> String {
         ));
     }
     s.push_str("</section>\n");
-    s
+    Ok(s)
 }
 
 /// The paper's reported ranges (deg): camber and toe, original -> optimized.
