@@ -210,6 +210,30 @@ fn ranges_and_headline_equal_bump_csv() {
     assert!(html.contains("not reproduced"));
 }
 
+/// Section 4 sets the GA against NSGA-II (the study runs both on the same
+/// problem, seed and budget): both best-so-far curves, NSGA-II's front
+/// with the GA's design marked, and the front's table equal to its
+/// pareto.csv cell by cell.
+#[test]
+fn ga_against_nsga2_is_drawn_and_its_front_tabulated() {
+    let html = page();
+    let r = &study().1;
+    let section = &html[html.find("<section id=\"optimization\">").unwrap()..];
+    let section = &section[..section.find("</section>").unwrap()];
+    for text in [
+        "GA, best so far",
+        "NSGA-II, best so far",
+        "NSGA-II front (",
+        "GA design: toe ",
+    ] {
+        assert!(section.contains(text), "{text}");
+    }
+    let front = r.join("optimize-nsga2/paper-original/pareto.csv");
+    let (h, rows) = csv(&front);
+    let n = check_table(&html, "pareto", &front);
+    assert_eq!(n, rows.len() * h.len(), "every cell of the front");
+}
+
 /// Sections 7 and 8 draw what their data hold: the road's PSD against all
 /// eight ISO 8608 class lines with the fitted class of the paper run's
 /// road (class C, as summary.csv's iso8608_class_front says), and the

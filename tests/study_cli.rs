@@ -69,6 +69,8 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
         "speed-sweep/140kmh/time_history.csv",
         "ride-designs/paper-original-ga/summary.csv",
         "ride-designs/paper-original-ga-ride/summary.csv",
+        "optimize-nsga2/paper-original/pareto.csv",
+        "optimize-nsga2/paper-original/optimized.toml",
         "optimize-ride/paper-original/optimized.toml",
         "optimize-ride/paper-original/ride_check.csv",
         "optimize-ride/paper-original/alignment_in_ride.csv",

@@ -120,6 +120,17 @@ pub fn gather(
         input.convergence = csv(&opt_dir.join(o).join("convergence.csv"))?;
         input.pareto = csv(&opt_dir.join(o).join("pareto.csv"))?;
     }
+    // The same problem by NSGA-II (the study's step 4), and the GA's archive.
+    if let Some(o) = optimize.first() {
+        input.ga_archive = csv(&opt_dir.join(o).join("archive.csv"))?;
+    }
+    let nsga2_dir = results.join("optimize-nsga2");
+    if let Some(o) = ordered(&nsga2_dir, "convergence.csv", &order).first() {
+        input.nsga2_convergence = csv(&nsga2_dir.join(o).join("convergence.csv"))?;
+        if input.pareto.is_none() {
+            input.pareto = csv(&nsga2_dir.join(o).join("pareto.csv"))?;
+        }
+    }
     // The hardpoints optimized for the ride (the study's step 8).
     let ride_dir = results.join("optimize-ride");
     if let Some(o) = ordered(&ride_dir, "convergence.csv", &order).first() {

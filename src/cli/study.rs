@@ -2,7 +2,8 @@
 //! `ridesim` does without a subcommand): the kinematics of the original and
 //! the paper-optimized designs and their comparison (Figures 9-10), the
 //! hardpoint sensitivity (Table 2), the GA optimization (sections 3.1-3.2)
-//! and the kinematics of its result, and the half-car ride at 40 and
+//! and the kinematics of its result (and the same problem by NSGA-II, for
+//! GA against NSGA-II), and the half-car ride at 40 and
 //! 80 km/h with the front-to-rear delay (section 3.3, Figures 6-8), a
 //! speed sweep, the ride of the designs through their kinematics
 //! (scenarios/paper-coil-nonlinear.toml: the nonlinear run, each design's
@@ -142,6 +143,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         PathBuf::from(&speed_sweep_setup.name),
         PathBuf::from("ride-designs"),
         Path::new("optimize-ride").join(&original_design.name),
+        Path::new("optimize-nsga2").join(&original_design.name),
     ];
     let staged = StagedDir::beside_parts(&args.out, &parts)?;
     let tree = OutDir {
@@ -212,7 +214,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             &[(&paper_optimized, &paper_optimized_design)],
             &OptimizeArgs {
                 design: original.clone(),
-                config: Some(optimize_config),
+                config: Some(optimize_config.clone()),
                 seed: None,
                 population: None,
                 generations: None,
@@ -222,6 +224,29 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
                 quiet: args.quiet,
             },
             &optimize_out,
+        )?;
+        // The same problem by NSGA-II (same population, generations and
+        // seed), for GA against NSGA-II on the report's page.
+        println!();
+        let nsga2_out = tree.join("optimize-nsga2").join(&original_design.name);
+        let mut nsga2 = config.clone();
+        nsga2.settings.method = ridesim::optimize::settings::Method::Nsga2;
+        super::optimize::run_loaded(
+            &original_design,
+            &nsga2,
+            &[(&paper_optimized, &paper_optimized_design)],
+            &OptimizeArgs {
+                design: original.clone(),
+                config: Some(optimize_config.clone()),
+                seed: None,
+                population: None,
+                generations: None,
+                method: Some("nsga2".into()),
+                pick: None,
+                out: Some(nsga2_out.shown.clone()),
+                quiet: args.quiet,
+            },
+            &nsga2_out,
         )?;
         // The GA design is read from the staging tree; every message and
         // output names it at its final place.

@@ -74,8 +74,13 @@ pub struct ReportInput {
     /// Each design's `kinematics/<design>/bump.csv`.
     pub bump: Vec<(String, Table)>,
     pub sensitivity: Option<Table>,
+    /// The GA's `optimize/<design>/convergence.csv` and `archive.csv`.
     pub convergence: Option<Table>,
+    pub ga_archive: Option<Table>,
+    /// NSGA-II's `pareto.csv` (from `optimize/` or `optimize-nsga2/`) and
+    /// `optimize-nsga2/<design>/convergence.csv`.
     pub pareto: Option<Table>,
+    pub nsga2_convergence: Option<Table>,
     /// `paper/summary.csv` and its speeds' folders.
     pub paper_summary: Option<Table>,
     pub paper_speeds: Vec<SpeedFiles>,
@@ -469,6 +474,53 @@ fn sensitivity_section(input: &ReportInput) -> String {
     s
 }
 
+/// The member of least summary objective (`objective`) of an archive or a
+/// front, as (toe range, camber range) of its paper objectives.
+fn least_objective_member(t: &Table) -> Option<(f64, f64)> {
+    let obj = t.numbers("objective");
+    let toe = t.numbers("toe_range_deg");
+    let camber = t.numbers("camber_range_deg");
+    let i = (0..obj.len())
+        .filter(|&i| obj[i].is_finite())
+        .min_by(|&a, &b| obj[a].total_cmp(&obj[b]))?;
+    Some((*toe.get(i)?, *camber.get(i)?))
+}
+
+/// NSGA-II's front in the paper's objectives (toe range against camber
+/// range), with the GA's written design (its archive's member of least
+/// summary objective) marked.
+fn pareto_chart(front: &Table, ga_archive: Option<&Table>) -> Result<String, PlotError> {
+    if front.col("toe_range_deg").is_none() || front.col("camber_range_deg").is_none() {
+        return Ok(String::new());
+    }
+    let mut chart = LineChart::new(
+        "NSGA-II's Pareto front and the GA's design",
+        "toe range (deg)",
+        "camber range (deg)",
+    );
+    let mut pts = front.xy("toe_range_deg", "camber_range_deg", 1.0);
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut f = Series::new(format!("NSGA-II front ({} designs)", pts.len()), pts).color(1);
+    f.style = super::chart::LineStyle::LineMarkers;
+    chart.series.push(f);
+    if let Some((toe, camber)) = ga_archive.and_then(least_objective_member) {
+        let mut g = Series::new(
+            format!(
+                "GA design: toe {} deg, camber {} deg",
+                fmt_num(toe),
+                fmt_num(camber)
+            ),
+            vec![(toe, camber)],
+        )
+        .color(0);
+        g.style = super::chart::LineStyle::Markers;
+        g.width = 6;
+        chart.series.push(g);
+    }
+    chart.legend = LegendPosition::UpperRight;
+    figure(&chart)
+}
+
 fn optimization_section(input: &ReportInput) -> Result<String, PlotError> {
     let mut s = String::from("<section id=\"optimization\"><h2>4. Optimization</h2>\n");
     match &input.convergence {
@@ -511,12 +563,35 @@ fn optimization_section(input: &ReportInput) -> Result<String, PlotError> {
             ));
         }
     }
+    if let (Some(ga), Some(nsga2)) = (&input.convergence, &input.nsga2_convergence) {
+        let mut chart = LineChart::new(
+            "GA against NSGA-II: best summary objective found",
+            "generation",
+            "objective (weighted, dimensionless)",
+        );
+        chart.series.push(
+            Series::new(
+                "GA, best so far",
+                ga.xy("generation", "best_so_far_objective", 1.0),
+            )
+            .color(0),
+        );
+        chart.series.push(
+            Series::new(
+                "NSGA-II, best so far",
+                nsga2.xy("generation", "best_so_far_objective", 1.0),
+            )
+            .color(1),
+        );
+        s.push_str(&figure(&chart)?);
+    }
     match &input.pareto {
         Some(t) => {
+            s.push_str(&pareto_chart(t, input.ga_archive.as_ref())?);
             let cols: Vec<&str> = t.headers.iter().map(String::as_str).collect();
-            s.push_str(&csv_table("pareto", "Pareto front (pareto.csv)", t, &cols));
+            s.push_str(&csv_table("pareto", "NSGA-II's Pareto front (pareto.csv)", t, &cols));
         }
-        None => s.push_str("<p class=\"missing\">No <code>pareto.csv</code>: the study runs the paper's GA only, so there is no NSGA-II front here. README's \"What the study finds\" gives GA against NSGA-II: for the same 20,000 evaluations NSGA-II reached a larger hypervolume on all five seeds tried (run <code>ridesim optimize --method nsga2</code>).</p>\n"),
+        None => s.push_str("<p class=\"missing\">No <code>pareto.csv</code> (optimize/ or optimize-nsga2/): no NSGA-II front in this results folder (run <code>ridesim optimize --method nsga2</code>).</p>\n"),
     }
     s.push_str("</section>\n");
     Ok(s)
