@@ -31,6 +31,7 @@ use ridesim::config::optimize::load_study_config;
 use ridesim::config::scenario::{load_scenario, load_scenario_with, DesignOverrides};
 use ridesim::io::StagedDir;
 use ridesim::kinematics::{Design, SweepRange};
+use ridesim::optimize::config::StudyConfig;
 use ridesim::report::ride::ScenarioOutcome;
 use ridesim::report::study::{design_comparison_text, write_design_comparison};
 use ridesim::simulate::RideSetup;
@@ -206,55 +207,55 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             &tree.join("sensitivity").join(&original_design.name),
         )?;
 
+        // An optimization of the original into `folder` (below --out) with
+        // `study` (read from `file`; `method` as the command line names it):
+        // its output folder in the staging tree.
+        let optimize = |folder: &str,
+                        study: &StudyConfig,
+                        file: &Path,
+                        method: Option<&str>|
+         -> anyhow::Result<OutDir> {
+            let out = tree.join(folder).join(&original_design.name);
+            super::optimize::run_loaded(
+                &original_design,
+                study,
+                &[(&paper_optimized, &paper_optimized_design)],
+                &OptimizeArgs {
+                    design: original.clone(),
+                    config: Some(file.to_path_buf()),
+                    seed: None,
+                    population: None,
+                    generations: None,
+                    method: method.map(str::to_string),
+                    pick: None,
+                    out: Some(out.shown.clone()),
+                    quiet: args.quiet,
+                },
+                &out,
+            )?;
+            Ok(out)
+        };
+        // An optimization's design, read from the staging tree (every
+        // message and output names it at its final place): the design, its
+        // staged file and its file as shown.
+        let read_back = |out: &OutDir| -> anyhow::Result<(Design, PathBuf, PathBuf)> {
+            let staged = out.path.join("optimized.toml");
+            let shown = out.shown.join("optimized.toml");
+            let design = load_design(&staged)
+                .with_context(|| format!("reading back {}", shown.display()))?;
+            Ok((design, staged, shown))
+        };
+
         heading(4, "GA optimization of the hardpoints (sections 3.1-3.2)");
-        let optimize_out = tree.join("optimize").join(&original_design.name);
-        super::optimize::run_loaded(
-            &original_design,
-            &config,
-            &[(&paper_optimized, &paper_optimized_design)],
-            &OptimizeArgs {
-                design: original.clone(),
-                config: Some(optimize_config.clone()),
-                seed: None,
-                population: None,
-                generations: None,
-                method: None,
-                pick: None,
-                out: Some(optimize_out.shown.clone()),
-                quiet: args.quiet,
-            },
-            &optimize_out,
-        )?;
+        let optimize_out = optimize("optimize", &config, &optimize_config, None)?;
         // The same problem by NSGA-II (same population, generations and
         // seed), for GA against NSGA-II on the report's page.
         println!();
-        let nsga2_out = tree.join("optimize-nsga2").join(&original_design.name);
         let mut nsga2 = config.clone();
         nsga2.settings.method = ridesim::optimize::settings::Method::Nsga2;
-        super::optimize::run_loaded(
-            &original_design,
-            &nsga2,
-            &[(&paper_optimized, &paper_optimized_design)],
-            &OptimizeArgs {
-                design: original.clone(),
-                config: Some(optimize_config.clone()),
-                seed: None,
-                population: None,
-                generations: None,
-                method: Some("nsga2".into()),
-                pick: None,
-                out: Some(nsga2_out.shown.clone()),
-                quiet: args.quiet,
-            },
-            &nsga2_out,
-        )?;
-        // The GA design is read from the staging tree; every message and
-        // output names it at its final place.
-        let ga_staged = optimize_out.path.join("optimized.toml");
-        let ga_file = optimize_out.shown.join("optimized.toml");
+        optimize("optimize-nsga2", &nsga2, &optimize_config, Some("nsga2"))?;
         println!();
-        let ga_design = load_design(&ga_staged)
-            .with_context(|| format!("reading back {}", ga_file.display()))?;
+        let (ga_design, ga_staged, ga_file) = read_back(&optimize_out)?;
         parts.push(Path::new("kinematics").join(&ga_design.name));
         kinematics(&ga_design, &ga_file)
             .with_context(|| format!("kinematics of {}", ga_file.display()))?;
@@ -277,75 +278,45 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         );
         let designs_out = tree.join("ride-designs");
         let mut runs = Vec::new();
-        // The GA design's ride setup is loaded at its turn: its file is new.
-        for (design, setup) in [
-            (&original_design, Some(coil_original)),
-            (&paper_optimized_design, Some(coil_paper_optimized)),
-            (&ga_design, None),
-        ] {
-            let setup = match setup {
-                Some(setup) => setup,
-                None => {
-                    let mut setup = with_front_design(&coil_setup, &paper_coil, &ga_staged)?;
-                    if let Some(d) = setup.front_design.as_mut() {
-                        d.design_file = ga_file.clone();
-                    }
-                    setup
-                }
-            };
+        // The ride of `design` in the design-coupled scenario into
+        // ride-designs/<design>, one more of `runs`.
+        let mut ride_design = |design: &Design, setup: &RideSetup| -> anyhow::Result<()> {
             let outcome = super::run::run_loaded(
-                &setup,
+                setup,
                 &paper_coil,
                 &designs_out.join(&design.name),
                 args.quiet,
             )?;
             runs.push((design.name.clone(), outcome));
             println!();
-        }
+            Ok(())
+        };
+        // The scenario with an optimized design in front, loaded from the
+        // staging tree and named by its file as shown.
+        let coupled_to = |staged: &Path, shown: &Path| -> anyhow::Result<RideSetup> {
+            let mut setup = with_front_design(&coil_setup, &paper_coil, staged)?;
+            if let Some(d) = setup.front_design.as_mut() {
+                d.design_file = shown.to_path_buf();
+            }
+            Ok(setup)
+        };
+        ride_design(&original_design, &coil_original)?;
+        ride_design(&paper_optimized_design, &coil_paper_optimized)?;
+        // The GA design's ride setup is loaded at its turn: its file is new.
+        ride_design(&ga_design, &coupled_to(&ga_staged, &ga_file)?)?;
 
         heading(
             8,
             "Hardpoints optimized for the ride (scenarios/optimize-ride.toml: toe and camber change on the road driven, with the delay)",
         );
-        let ride_out = tree.join("optimize-ride").join(&original_design.name);
-        super::optimize::run_loaded(
-            &original_design,
-            &ride_config,
-            &[(&paper_optimized, &paper_optimized_design)],
-            &OptimizeArgs {
-                design: original.clone(),
-                config: Some(optimize_ride.clone()),
-                seed: None,
-                population: None,
-                generations: None,
-                method: None,
-                pick: None,
-                out: Some(ride_out.shown.clone()),
-                quiet: args.quiet,
-            },
-            &ride_out,
-        )?;
-        let ride_staged = ride_out.path.join("optimized.toml");
-        let ride_file = ride_out.shown.join("optimized.toml");
-        let ride_design = load_design(&ride_staged)
-            .with_context(|| format!("reading back {}", ride_file.display()))?;
+        let ride_out = optimize("optimize-ride", &ride_config, &optimize_ride, None)?;
+        let (ride_optimized, ride_staged, ride_file) = read_back(&ride_out)?;
         println!();
-        parts.push(Path::new("kinematics").join(&ride_design.name));
-        kinematics(&ride_design, &ride_file)
+        parts.push(Path::new("kinematics").join(&ride_optimized.name));
+        kinematics(&ride_optimized, &ride_file)
             .with_context(|| format!("kinematics of {}", ride_file.display()))?;
         println!();
-        let mut setup = with_front_design(&coil_setup, &paper_coil, &ride_staged)?;
-        if let Some(d) = setup.front_design.as_mut() {
-            d.design_file = ride_file.clone();
-        }
-        let outcome = super::run::run_loaded(
-            &setup,
-            &paper_coil,
-            &designs_out.join(&ride_design.name),
-            args.quiet,
-        )?;
-        runs.push((ride_design.name.clone(), outcome));
-        println!();
+        ride_design(&ride_optimized, &coupled_to(&ride_staged, &ride_file)?)?;
         // The alignment change in ride of the four designs against the
         // speed sweep's speeds (the ride objectives' analytic values).
         let mut context = ride_config
@@ -361,7 +332,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             &original_design,
             &paper_optimized_design,
             &ga_design,
-            &ride_design,
+            &ride_optimized,
         ] {
             in_ride.push((d.name.clone(), context.evaluate(d, &quadrature)?));
         }
