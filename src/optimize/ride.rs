@@ -300,10 +300,7 @@ impl RideContext {
     /// The half car with `design` in front, keeping the coil-over: the full
     /// wheel rate k_coil MR^2 + (W / MR) dMR/ds and c_damper MR^2.
     pub fn car_with(&self, design: &Design) -> Result<HalfCar, RideError> {
-        let w = self.vehicle.sprung_mass_kg
-            * crate::vehicle::GRAVITY_M_S2
-            * self.vehicle.cg_to_rear_axle_m
-            / self.vehicle.wheelbase_m();
+        let (w, _) = self.vehicle.static_sprung_loads_n();
         let rates = coil_over_wheel_rates(design, self.coil, w)?;
         let mut car = self.vehicle;
         car.front.spring_rate_n_per_m = rates.wheel_rate_n_per_m;

@@ -13,7 +13,7 @@ use crate::vehicle::curve::Curve;
 use crate::vehicle::nonlinear::{
     Body, CoilOverCorner, NonlinearAxle, NonlinearModel, Stop, Suspension,
 };
-use crate::vehicle::{HalfCar, Vehicle, GRAVITY_M_S2};
+use crate::vehicle::{HalfCar, Vehicle};
 
 /// An axle whose wheel rates come from a design's kinematics: the
 /// coupling of the ride model to the kinematic module.
@@ -62,21 +62,6 @@ impl AxleDesign {
     }
 }
 
-/// The static sprung load W each axle of `vehicle` carries (N), front
-/// first: M g b/(a+b) and M g a/(a+b) (half car), m_s g (quarter car).
-pub fn static_sprung_loads_n(vehicle: &Vehicle) -> Vec<f64> {
-    match vehicle {
-        Vehicle::Quarter(q) => vec![q.sprung_mass_kg * GRAVITY_M_S2],
-        Vehicle::Half(h) => {
-            let l = h.wheelbase_m();
-            vec![
-                h.sprung_mass_kg * GRAVITY_M_S2 * h.cg_to_rear_axle_m / l,
-                h.sprung_mass_kg * GRAVITY_M_S2 * h.cg_to_front_axle_m / l,
-            ]
-        }
-    }
-}
-
 /// The nonlinear model of `vehicle` (CONVENTIONS §7): each axle with a
 /// tabulated design (`front`, `rear`) through its corner, the others with
 /// their linear wheel rates; its static equilibrium solved. The error
@@ -86,7 +71,7 @@ pub fn nonlinear_model(
     front: Option<&AxleDesign>,
     rear: Option<&AxleDesign>,
 ) -> Result<NonlinearModel, FieldError> {
-    let loads = static_sprung_loads_n(vehicle);
+    let loads = vehicle.static_sprung_loads_n();
     let axle = |axle: Axle,
                 design: Option<&AxleDesign>,
                 p: &crate::vehicle::AxleParams,

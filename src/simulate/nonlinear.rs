@@ -4,16 +4,12 @@
 //! between road grid points, the rear a + b behind), from the static
 //! equilibrium under the initial road heights.
 
-use crate::kinematics::Axle;
 use crate::progress::Progress;
 use crate::vehicle::nonlinear::{NonlinearModel, OutOfTable};
 
 use super::record::{road_inputs, Recorder};
 use super::result::{HistorySink, RunError, SpeedResult};
 use super::{speed_m_s, RideSetup};
-
-/// The largest state the fixed-size stepper takes: the half car's 8.
-pub const MAX_STATES: usize = 8;
 
 /// RK4 on `model` with a state of `S` values (4: quarter car, 8: half car).
 #[derive(Debug, Clone)]
@@ -143,14 +139,4 @@ fn run_sized<const S: usize>(
     }
     progress.advance((steps % chunk) as u64);
     rec.finish(scenario, speed_kmh, &linear)
-}
-
-/// The axle names of `model`'s coupled corners (for messages).
-pub fn coupled_axles(model: &NonlinearModel) -> Vec<Axle> {
-    model
-        .axles
-        .iter()
-        .filter(|a| a.coil_over().is_some())
-        .map(|a| a.axle)
-        .collect()
 }

@@ -578,7 +578,7 @@ impl RideSetup {
 
     /// The static sprung load W of each axle (N), front first.
     pub fn static_sprung_loads_n(&self) -> Vec<f64> {
-        coupled::static_sprung_loads_n(&self.vehicle)
+        self.vehicle.static_sprung_loads_n()
     }
 
     /// The nonlinear model of this setup ([`coupled::nonlinear_model`]).

@@ -77,6 +77,16 @@ pub fn design_motion_ratio(design: &Design) -> Result<f64, CouplingError> {
 /// derivative of MR: 1e-10 per m for paper-original, against 5.6e-6 at 1 mm).
 pub const MOTION_RATIO_SLOPE_STEP_MM: f64 = 0.1;
 
+/// The preloaded spring's geometric stiffness F_s0 dMR/ds (N/m), F_s0 = W /
+/// MR(0) the static spring force along the axis (CONVENTIONS §7).
+pub fn geometric_stiffness_n_per_m(
+    static_load_n: f64,
+    motion_ratio: f64,
+    motion_ratio_slope_per_m: f64,
+) -> f64 {
+    static_load_n / motion_ratio * motion_ratio_slope_per_m
+}
+
 /// dMR/ds of `design`'s spring at the design position (per m).
 pub fn design_motion_ratio_slope_per_m(design: &Design) -> Result<f64, CouplingError> {
     let linkage = Linkage::new(design)?;
@@ -101,7 +111,7 @@ pub fn coil_over_wheel_rates(
 ) -> Result<CoilOverWheelRates, CouplingError> {
     let mr = design_motion_ratio(design)?;
     let slope = design_motion_ratio_slope_per_m(design)?;
-    let geometric = static_load_n / mr * slope;
+    let geometric = geometric_stiffness_n_per_m(static_load_n, mr, slope);
     Ok(CoilOverWheelRates {
         motion_ratio: mr,
         motion_ratio_slope_per_m: slope,

@@ -225,6 +225,17 @@ impl HalfCar {
         self.wheelbase_m() / speed_m_s
     }
 
+    /// Static sprung loads W (N) the front and the rear suspension carry:
+    /// M g b/(a+b) and M g a/(a+b).
+    pub fn static_sprung_loads_n(&self) -> (f64, f64) {
+        let l = self.wheelbase_m();
+        let w = self.sprung_mass_kg * GRAVITY_M_S2;
+        (
+            w * self.cg_to_rear_axle_m / l,
+            w * self.cg_to_front_axle_m / l,
+        )
+    }
+
     /// Static tyre loads (N), front and rear, from the mass distribution:
     /// front (M b/(a+b) + m_uf) g, rear (M a/(a+b) + m_ur) g.
     pub fn static_tyre_loads_n(&self) -> (f64, f64) {
@@ -382,6 +393,18 @@ impl Vehicle {
         match self {
             Vehicle::Quarter(_) => None,
             Vehicle::Half(h) => Some(h.delay_s(speed_m_s)),
+        }
+    }
+
+    /// The static sprung load W each suspension carries (N), front first:
+    /// the quarter car's m_s g, the half car's M g b/(a+b) and M g a/(a+b).
+    pub fn static_sprung_loads_n(&self) -> Vec<f64> {
+        match self {
+            Vehicle::Quarter(q) => vec![q.sprung_mass_kg * GRAVITY_M_S2],
+            Vehicle::Half(h) => {
+                let (front, rear) = h.static_sprung_loads_n();
+                vec![front, rear]
+            }
         }
     }
 

@@ -19,7 +19,7 @@
 use std::sync::Arc;
 
 use crate::field::FieldError;
-use crate::kinematics::{Axle, CornerColumn, CornerSample, CornerTable};
+use crate::kinematics::{Axle, CornerTable};
 
 use super::curve::Curve;
 use super::{Channel, GRAVITY_M_S2};
@@ -619,9 +619,10 @@ impl NonlinearModel {
                         .flatten()
                         .map(|s| 1e3 * s.curve.max_slope())
                         .fold(0.0, f64::max);
-                    let geometric = geometric_stiffness_n_per_m(&c.table, a.static_sprung_load_n)
-                        .unwrap_or(0.0)
-                        .abs();
+                    let geometric =
+                        table_geometric_stiffness_n_per_m(&c.table, a.static_sprung_load_n)
+                            .unwrap_or(0.0)
+                            .abs();
                     (
                         (c.coil_spring_rate_n_per_m + stop) * mr * mr + geometric,
                         c.damper.max_slope() * mr * mr,
@@ -641,16 +642,13 @@ pub fn motion_ratio_slope_per_m(table: &CornerTable) -> Option<f64> {
     Some((up - down) / (2.0 * h) * 1e3)
 }
 
-/// The preloaded spring's geometric stiffness F_s0 dMR/ds (N/m), F_s0 =
-/// W / MR(0) (CONVENTIONS §7).
-pub fn geometric_stiffness_n_per_m(table: &CornerTable, static_load_n: f64) -> Option<f64> {
+/// The geometric stiffness ([`super::coupling::geometric_stiffness_n_per_m`])
+/// of a tabulated corner carrying `static_load_n`.
+pub fn table_geometric_stiffness_n_per_m(table: &CornerTable, static_load_n: f64) -> Option<f64> {
     let mr0 = table.length_and_motion_ratio(0.0)?.1;
-    Some(static_load_n / mr0 * motion_ratio_slope_per_m(table)?)
-}
-
-/// The alignment change of a sample from the design position's (deg).
-pub fn alignment_change_deg(table: &CornerTable, sample: &CornerSample) -> Option<(f64, f64)> {
-    let c0 = table.value_and_slope(CornerColumn::Camber, 0.0)?.0;
-    let t0 = table.value_and_slope(CornerColumn::Toe, 0.0)?.0;
-    Some((sample.camber_deg - c0, sample.toe_deg - t0))
+    Some(super::coupling::geometric_stiffness_n_per_m(
+        static_load_n,
+        mr0,
+        motion_ratio_slope_per_m(table)?,
+    ))
 }

@@ -443,8 +443,8 @@ impl Source<'_> {
             )?),
             None => None,
         };
-        let bump_stop = self.stop_of(&holder, report, "bump_stop")?;
-        let rebound_stop = self.stop_of(&holder, report, "rebound_stop")?;
+        let bump_stop = self.stop_of(&holder, "bump_stop")?;
+        let rebound_stop = self.stop_of(&holder, "rebound_stop")?;
         let travel_range = match holder("travel_range_mm") {
             Some(t) => {
                 let w = t.raw.travel_range_mm.as_ref().expect("held");
@@ -596,7 +596,6 @@ impl Source<'_> {
     fn stop_of<'t>(
         &self,
         holder: &dyn Fn(&str) -> Option<&'t AxleTable<'t>>,
-        report: &AxleTable,
         which: &str,
     ) -> Result<Option<(Stop, String)>, ScenarioError> {
         let (lk, ck) = (format!("{which}_length_mm"), format!("{which}_curve"));
@@ -611,7 +610,6 @@ impl Source<'_> {
             (Some(tl), Some(tc)) => {
                 let length_mm = self.positive(tl.number(&lk), &tl.key(&lk), axle_expected(&lk))?;
                 let (curve, _) = self.curve_of(tc, &ck, Curve::stop)?;
-                let _ = report;
                 Ok(Some((Stop { length_mm, curve }, tl.key(&lk))))
             }
         }
