@@ -58,6 +58,19 @@ pub fn check_folder_name(key: &str, name: &str) -> Result<(), FieldError> {
     Ok(())
 }
 
+/// An error and its chain of causes on one line, `error: cause: cause's
+/// cause`, as the binary prints every error (anyhow's `{:#}`).
+pub fn error_chain_text(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut text = e.to_string();
+    let mut cur = e.source();
+    while let Some(s) = cur {
+        text.push_str(": ");
+        text.push_str(&s.to_string());
+        cur = s.source();
+    }
+    text
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,11 +11,11 @@ use anyhow::Context;
 use clap::Args;
 
 use ridesim::config::design::load_design;
-use ridesim::kinematics::{Axle, BumpSweep, Design, Linkage, SweepRange};
+use ridesim::kinematics::{BumpSweep, Design, SweepRange};
 use ridesim::progress::Progress;
 use ridesim::report::kinematics::{
-    comparison_outputs, comparison_summary, outputs, pose_label, pose_travels, summary, Compared,
-    DesignKinematics,
+    comparison_outputs, comparison_summary, design_sweeps, outputs, pose_label, pose_travels,
+    solve_bump, summary, Compared, DesignKinematics,
 };
 use ridesim::report::output::write_folder;
 
@@ -71,20 +71,14 @@ pub(crate) struct Solved {
     /// The file it came from, or the design's name.
     origin: String,
     design: Design,
-    linkage: Linkage,
     bump: BumpSweep,
 }
 
 fn solve_design(design: Design, origin: String, range: &SweepRange) -> anyhow::Result<Solved> {
-    let linkage =
-        Linkage::new(&design).with_context(|| format!("{origin}: design does not solve"))?;
-    let bump = linkage
-        .bump_sweep(range)
-        .with_context(|| format!("{origin}: bump sweep {range}"))?;
+    let (_, bump) = solve_bump(&design, &origin, range)?;
     Ok(Solved {
         origin,
         design,
-        linkage,
         bump,
     })
 }
@@ -116,25 +110,10 @@ pub fn run(args: KinematicsArgs) -> anyhow::Result<()> {
 
 /// [`run`] on a design already loaded from `args.design`, written to `out`.
 pub fn run_loaded(design: &Design, args: &KinematicsArgs, out: &OutDir) -> anyhow::Result<()> {
-    let solved = solve_design(
-        design.clone(),
-        args.design.display().to_string(),
-        &args.bump,
-    )?;
-    let file = &solved.origin;
-    let linkage = &solved.linkage;
-    let steer_range = args.steer.unwrap_or_else(SweepRange::default_steer);
-    let steer = match (design.axle, &args.steer) {
-        (Axle::Front, _) => Some(
-            linkage
-                .steer_sweep(&steer_range)
-                .with_context(|| format!("{file}: steer sweep {steer_range}"))?,
-        ),
-        (Axle::Rear, None) => None,
-        (Axle::Rear, Some(range)) => anyhow::bail!(
-            "--steer {range}: {file} is a rear design (axle = \"rear\"), which has no steering; leave out --steer"
-        ),
-    };
+    let file = args.design.display().to_string();
+    let sweeps = design_sweeps(design, &file, &args.bump, args.steer.as_ref())?;
+    let linkage = &sweeps.linkage;
+    let (steer_range, steer) = (sweeps.steer_range, sweeps.steer);
     let pose_at = |t: f64| -> anyhow::Result<_> {
         let s = linkage
             .solve(t, 0.0)
@@ -149,7 +128,7 @@ pub fn run_loaded(design: &Design, args: &KinematicsArgs, out: &OutDir) -> anyho
         design,
         hardpoints: linkage.hardpoints(),
         bump_range: &args.bump,
-        bump: &solved.bump,
+        bump: &sweeps.bump,
         steer_range: &steer_range,
         steer: steer.as_ref(),
         poses: &poses,

@@ -6,13 +6,13 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use anyhow::{bail, Context};
+use anyhow::Context;
 use clap::Args;
 
 use ridesim::config::design::{design_to_toml, load_design};
 use ridesim::config::optimize::load_study_config;
 use ridesim::kinematics::{BumpSweep, Design, Linkage, SweepRange};
-use ridesim::optimize::config::StudyConfig;
+use ridesim::optimize::config::{StudyConfig, StudyOverrides};
 use ridesim::optimize::settings::Method;
 use ridesim::optimize::suspension::{coordinate, optimize_design, StudyError};
 use ridesim::report::optimize::{
@@ -62,25 +62,9 @@ fn bump_of(design: &Design, bump: &SweepRange) -> anyhow::Result<BumpSweep> {
     Ok(sweep)
 }
 
-/// A study error as the user reads it: an error about a configuration key
-/// is prefixed by the configuration file; without a file, a sweep error
-/// names the default sweep.
+/// A study error as the user reads it ([`StudyError::message`]).
 pub(crate) fn study_error(config: Option<&Path>, e: StudyError) -> anyhow::Error {
-    match (config, e) {
-        (Some(p), e) if e.is_config_error() => anyhow::anyhow!("{}: {e}", p.display()),
-        (
-            None,
-            StudyError::Sweep {
-                key,
-                range,
-                design,
-                error,
-            },
-        ) => anyhow::anyhow!(
-            "the default sweep {range} ([sweep] {key}): design `{design}` cannot be analysed over it: {error}"
-        ),
-        (_, e) => e.into(),
-    }
+    anyhow::anyhow!("{}", e.message(config))
 }
 
 /// Notes, on stderr, each variable whose bounds leave out the design's
@@ -109,33 +93,15 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
         }
         None => StudyConfig::paper(),
     };
-    if let Some(s) = args.seed {
-        config.settings.seed = s;
-    }
-    if let Some(p) = args.population {
-        config.settings.population = p;
-    }
-    if let Some(g) = args.generations {
-        config.settings.generations = g;
-    }
-    if let Some(m) = &args.method {
-        config.settings.method = match Method::from_name(m) {
-            Some(m) => m,
-            None => bail!("--method {m}: expected ga or nsga2"),
-        };
-    }
-    if let Some(p) = args.pick {
-        if config.settings.method != Method::Nsga2 {
-            bail!(
-                "--pick {p}: only with --method nsga2 (the GA writes its single best design; there is no Pareto front to pick from)"
-            );
-        }
-        config.pick = Some(p);
-    }
     config
-        .settings
-        .validate(config.objectives.len())
-        .map_err(|e| anyhow::anyhow!("command line: {e}"))?;
+        .apply(&StudyOverrides {
+            seed: args.seed,
+            population: args.population,
+            generations: args.generations,
+            method: args.method.clone(),
+            pick: args.pick,
+        })
+        .map_err(anyhow::Error::msg)?;
     let out = OutDir::direct(
         args.out
             .clone()

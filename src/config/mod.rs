@@ -4,6 +4,7 @@
 
 pub mod crg;
 pub mod design;
+pub mod files;
 pub mod optimize;
 mod optimize_ride;
 pub mod profile;

@@ -53,6 +53,7 @@ use std::path::{Path, PathBuf};
 
 use serde::de::DeserializeOwned;
 
+use crate::config::files::InputFiles;
 use crate::config::parse_toml;
 use crate::config::InputError;
 use crate::field::FieldError;
@@ -134,10 +135,24 @@ pub fn parse_scenario_with(
     path: &Path,
     overrides: &DesignOverrides,
 ) -> Result<RideSetup, ScenarioError> {
+    parse_scenario_from(text, path, overrides, &InputFiles::none())
+}
+
+/// [`parse_scenario_with`] reading the design and road files it names
+/// from `files` where held there (else from the disk): the Python API's
+/// designs built in memory, and a scenario sent with its files to a
+/// worker on another machine.
+pub fn parse_scenario_from(
+    text: &str,
+    path: &Path,
+    overrides: &DesignOverrides,
+    files: &InputFiles,
+) -> Result<RideSetup, ScenarioError> {
     let source = Source {
         file: path.display().to_string(),
         path,
         overrides,
+        files,
     };
     let table: toml::Table = parse_toml(text).map_err(|(syntax, e)| ScenarioError::Syntax {
         file: source.file.clone(),
@@ -168,6 +183,7 @@ struct Source<'a> {
     file: String,
     path: &'a Path,
     overrides: &'a DesignOverrides,
+    files: &'a InputFiles,
 }
 
 impl Source<'_> {
@@ -388,6 +404,21 @@ impl Source<'_> {
             rear_design,
         })
     }
+}
+
+/// The design and road files a loaded scenario read (`path` is the
+/// scenario's file, whose folder resolves the road's `file` key): each
+/// design-coupled axle's design file, then a measured road's file.
+pub fn input_files(setup: &RideSetup, path: &Path) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = [&setup.front_design, &setup.rear_design]
+        .into_iter()
+        .flatten()
+        .map(|d| d.design_file.clone())
+        .collect();
+    if let crate::road::RoadSpec::Measured(m) = &setup.road {
+        files.push(path.parent().unwrap_or(Path::new("")).join(&m.file));
+    }
+    files
 }
 
 /// The key path `at.k` (`k` at the top level).

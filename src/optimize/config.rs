@@ -254,6 +254,51 @@ impl Default for StudyConfig {
     }
 }
 
+/// The run settings a command line (or the Python API) sets over a
+/// configuration: seed, population, generations, method, NSGA-II's pick.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct StudyOverrides {
+    pub seed: Option<u64>,
+    pub population: Option<usize>,
+    pub generations: Option<usize>,
+    /// `ga` or `nsga2`.
+    pub method: Option<String>,
+    pub pick: Option<usize>,
+}
+
+impl StudyConfig {
+    /// This configuration with `o` applied and the settings checked again;
+    /// an error is the one line `ridesim optimize` prints (naming the
+    /// option, its value and what is expected).
+    pub fn apply(&mut self, o: &StudyOverrides) -> Result<(), String> {
+        use super::settings::Method;
+        if let Some(s) = o.seed {
+            self.settings.seed = s;
+        }
+        if let Some(p) = o.population {
+            self.settings.population = p;
+        }
+        if let Some(g) = o.generations {
+            self.settings.generations = g;
+        }
+        if let Some(m) = &o.method {
+            self.settings.method = Method::from_name(m)
+                .ok_or_else(|| format!("--method {m}: expected ga or nsga2"))?;
+        }
+        if let Some(p) = o.pick {
+            if self.settings.method != Method::Nsga2 {
+                return Err(format!(
+                    "--pick {p}: only with --method nsga2 (the GA writes its single best design; there is no Pareto front to pick from)"
+                ));
+            }
+            self.pick = Some(p);
+        }
+        self.settings
+            .validate(self.objectives.len())
+            .map_err(|e| format!("command line: {e}"))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -57,6 +57,29 @@ pub enum StudyError {
 }
 
 impl StudyError {
+    /// The one line `ridesim optimize` prints for this error: an error
+    /// about a configuration key prefixed by the configuration file
+    /// `config`; without a file, a sweep error names the default sweep.
+    pub fn message(&self, config: Option<&std::path::Path>) -> String {
+        match (config, self) {
+            (Some(p), e) if e.is_config_error() => {
+                format!("{}: {}", p.display(), crate::field::error_chain_text(e))
+            }
+            (
+                None,
+                StudyError::Sweep {
+                    key,
+                    range,
+                    design,
+                    error,
+                },
+            ) => format!(
+                "the default sweep {range} ([sweep] {key}): design `{design}` cannot be analysed over it: {error}"
+            ),
+            (_, e) => crate::field::error_chain_text(e),
+        }
+    }
+
     /// Whether the error is about a key of the study configuration (a
     /// variable, an objective, a sweep, the step, the pick) rather than
     /// about the design file or the run.

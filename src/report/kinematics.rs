@@ -6,8 +6,8 @@
 use std::path::Path;
 
 use crate::kinematics::{
-    BumpSweep, Design, Hardpoints, Pose, Quantity, SteerPoint, SteerSweep, SweepRange,
-    BUMP_CSV_COLUMNS, STEER_CSV_COLUMNS,
+    Axle, BumpSweep, Design, Hardpoints, KinematicsError, Linkage, Pose, Quantity, SteerPoint,
+    SteerSweep, SweepRange, BUMP_CSV_COLUMNS, STEER_CSV_COLUMNS,
 };
 use crate::report::chart::linkage::linkage_views;
 use crate::report::chart::{Figure, LegendPosition, LineChart, LineStyle, Panels, Series};
@@ -33,6 +33,113 @@ pub struct DesignKinematics<'a> {
     pub steer: Option<&'a SteerSweep>,
     /// The poses drawn in linkage.png, (legend label, pose), the first solid.
     pub poses: &'a [(String, Pose)],
+}
+
+/// A design's solved linkage and sweeps, as `ridesim kinematics` (and
+/// the Python API's `kinematics`) compute them.
+pub struct DesignSweeps {
+    pub linkage: Linkage,
+    pub bump: BumpSweep,
+    /// The steer sweep's range (the default when none was asked for).
+    pub steer_range: SweepRange,
+    /// `None` for a rear axle (its tie rod is a toe link).
+    pub steer: Option<SteerSweep>,
+}
+
+/// Why a design's sweeps failed, each naming the design's `origin` (its
+/// file, or a label) and the sweep; the cause follows in the chain.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepsError {
+    #[error("{origin}: design does not solve")]
+    Assembly {
+        origin: String,
+        #[source]
+        source: Box<KinematicsError>,
+    },
+    #[error("{origin}: bump sweep {range}")]
+    Bump {
+        origin: String,
+        range: SweepRange,
+        #[source]
+        source: Box<KinematicsError>,
+    },
+    #[error("{origin}: steer sweep {range}")]
+    Steer {
+        origin: String,
+        range: SweepRange,
+        #[source]
+        source: Box<KinematicsError>,
+    },
+    #[error("--steer {range}: {origin} is a rear design (axle = \"rear\"), which has no steering; leave out --steer")]
+    RearSteer { origin: String, range: SweepRange },
+}
+
+/// The linkage of `design` (from `origin`) and its bump sweep over `range`.
+pub fn solve_bump(
+    design: &Design,
+    origin: &str,
+    range: &SweepRange,
+) -> Result<(Linkage, BumpSweep), SweepsError> {
+    let linkage = Linkage::new(design).map_err(|source| SweepsError::Assembly {
+        origin: origin.to_string(),
+        source: Box::new(source),
+    })?;
+    let bump = linkage
+        .bump_sweep(range)
+        .map_err(|source| SweepsError::Bump {
+            origin: origin.to_string(),
+            range: *range,
+            source: Box::new(source),
+        })?;
+    Ok((linkage, bump))
+}
+
+/// The bump sweep over `bump` and, for a front design, the steer sweep
+/// over `steer` (default [`SweepRange::default_steer`]); a steer range
+/// asked of a rear design is refused.
+pub fn design_sweeps(
+    design: &Design,
+    origin: &str,
+    bump: &SweepRange,
+    steer: Option<&SweepRange>,
+) -> Result<DesignSweeps, SweepsError> {
+    let (linkage, bump) = solve_bump(design, origin, bump)?;
+    let steer_range = steer.copied().unwrap_or_else(SweepRange::default_steer);
+    let steer = match (design.axle, steer) {
+        (Axle::Front, _) => {
+            Some(
+                linkage
+                    .steer_sweep(&steer_range)
+                    .map_err(|source| SweepsError::Steer {
+                        origin: origin.to_string(),
+                        range: steer_range,
+                        source: Box::new(source),
+                    })?,
+            )
+        }
+        (Axle::Rear, None) => None,
+        (Axle::Rear, Some(range)) => {
+            return Err(SweepsError::RearSteer {
+                origin: origin.to_string(),
+                range: *range,
+            })
+        }
+    };
+    Ok(DesignSweeps {
+        linkage,
+        bump,
+        steer_range,
+        steer,
+    })
+}
+
+/// The static value (at the design position) of every [`Quantity`], by
+/// its bump.csv column; `None` where the quantity is undefined there.
+pub fn static_values(bump: &BumpSweep) -> Vec<(&'static str, Option<f64>)> {
+    Quantity::ALL
+        .iter()
+        .map(|q| (q.name(), bump.static_value(*q)))
+        .collect()
 }
 
 /// bump.csv: travel and every [`Quantity`], one row per sweep point.

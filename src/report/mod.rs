@@ -17,6 +17,7 @@ pub mod ride;
 pub mod ride_alignment;
 pub mod ride_check;
 pub mod road;
+pub mod road_tracks;
 pub mod sensitivity;
 pub mod study;
 pub mod table;

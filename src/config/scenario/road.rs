@@ -4,8 +4,6 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use crate::config::crg::read_crg;
-use crate::config::profile::read_profile_csv;
 use crate::road::{MeasuredRoad, RoadSpec, RoadTable};
 
 use super::raw::{kind_keys_of, kinds_of, read_entries, GrammarError, Scalar};
@@ -165,13 +163,18 @@ impl Source<'_> {
             error,
         };
         let profile = if kind == "opencrg" {
-            let surface = read_crg(&path).map_err(|e| file_error(e.to_string()))?;
+            let surface = self
+                .files
+                .crg(&path)
+                .map_err(|e| file_error(e.to_string()))?;
             let v = lateral_offset_m.unwrap_or(0.0);
             surface
                 .track(v)
                 .map_err(|e| file_error(format!("{}: {}", path.display(), e.within("road"))))?
         } else {
-            read_profile_csv(&path).map_err(|e| file_error(e.to_string()))?
+            self.files
+                .profile(&path)
+                .map_err(|e| file_error(e.to_string()))?
         };
         Ok(RoadSpec::Measured(MeasuredRoad {
             kind,

@@ -6,7 +6,6 @@ use std::path::Path;
 
 use std::sync::Arc;
 
-use crate::config::design::load_design;
 use crate::kinematics::{Axle, CornerTable, CornerTableError, Linkage};
 use crate::simulate::{AxleDesign, DynamicsKind, ModelKind};
 use crate::vehicle::coupling::{coil_over_wheel_rates, CoilOver, CouplingError};
@@ -490,12 +489,15 @@ impl Source<'_> {
         };
         let shown = design_file.display().to_string();
         let invalid = |expected: String| self.invalid(&key, value.clone(), &expected);
-        let design = load_design(&design_file).map_err(|design_error| ScenarioError::Design {
-            file: self.file.clone(),
-            key: key.clone(),
-            value: value.clone(),
-            design_error: Box::new(design_error),
-        })?;
+        let design =
+            self.files
+                .design(&design_file)
+                .map_err(|design_error| ScenarioError::Design {
+                    file: self.file.clone(),
+                    key: key.clone(),
+                    value: value.clone(),
+                    design_error: Box::new(design_error),
+                })?;
         if check_axle && design.axle != axle {
             return Err(invalid(format!(
                 "a {axle_name}-axle design: {shown} has axle = {:?}",

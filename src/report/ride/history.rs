@@ -54,6 +54,44 @@ impl<W: Write> HistorySink for CsvHistory<W> {
     }
 }
 
+/// The time history held in memory as columns (the Python API): the
+/// values time_history.csv prints, as numbers. Times are those printed
+/// (`t_s` to the decimals of the step), a non-finite value (an empty
+/// field) is NaN; every other value is the very f64 the CSV's shortest
+/// round-trip text reads back as.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ColumnHistory {
+    pub header: Vec<String>,
+    pub columns: Vec<Vec<f64>>,
+    time_decimals: usize,
+}
+
+impl ColumnHistory {
+    /// An empty history of the columns `header` (`t_s` first), times
+    /// rounded as [`CsvHistory`] prints them for `step_s`.
+    pub fn new(header: &[&str], step_s: f64) -> Self {
+        ColumnHistory {
+            header: header.iter().map(|h| h.to_string()).collect(),
+            columns: vec![Vec::new(); header.len()],
+            time_decimals: decimals_of(step_s),
+        }
+    }
+}
+
+impl HistorySink for ColumnHistory {
+    fn row(&mut self, t_s: f64, inputs: &[f64], outputs: &[f64]) -> std::io::Result<()> {
+        let printed = format!("{t_s:.*}", self.time_decimals);
+        self.columns[0].push(printed.parse().unwrap_or(t_s));
+        for (column, v) in self.columns[1..]
+            .iter_mut()
+            .zip(inputs.iter().chain(outputs))
+        {
+            column.push(if v.is_finite() { *v } else { f64::NAN });
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -67,5 +105,16 @@ mod tests {
         sink.row(0.005 * 3.0, &[1.0], &[2.5e-6]).unwrap();
         let text = String::from_utf8(sink.into_inner()).unwrap();
         assert_eq!(text, "t_s,a,b\n0.015,1,2.5e-6\n");
+    }
+
+    /// The columns hold what the CSV prints: 0.005 * 3 is
+    /// 0.015000000000000001 in f64, printed (and held) as 0.015.
+    #[test]
+    fn column_history_holds_the_printed_values() {
+        let mut sink = ColumnHistory::new(&["t_s", "a", "b"], 0.001);
+        sink.row(0.005 * 3.0, &[1.0], &[f64::NAN]).unwrap();
+        assert_eq!(sink.columns[0], vec![0.015]);
+        assert_eq!(sink.columns[1], vec![1.0]);
+        assert!(sink.columns[2][0].is_nan());
     }
 }

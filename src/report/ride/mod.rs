@@ -24,6 +24,7 @@ pub mod alignment;
 pub mod charts;
 pub mod history;
 pub mod measures;
+pub mod memory;
 pub mod tables;
 pub mod text;
 
@@ -142,10 +143,7 @@ fn run_scenario_into(
 ) -> Result<ScenarioOutcome, ReportError> {
     let total = (scenario.steps() * scenario.speeds_kmh.len()) as u64;
     progress.start(total, &format!("{}: simulating", scenario.name));
-    let model = scenario.vehicle.linear_model();
-    let mut header = vec!["t_s"];
-    header.extend(model.input_names());
-    header.extend(scenario.output_channels().iter().map(|c| c.name()));
+    let header = memory::history_header(scenario);
 
     // Temporary time-history files, one per speed folder.
     let mut slots = Vec::new();

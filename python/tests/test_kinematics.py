@@ -1,0 +1,71 @@
+"""kinematics() against `ridesim kinematics`' CSVs, and designs in Python."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import ridesim
+from conftest import DESIGNS, assert_tables_equal, cli, read_csv
+
+
+@pytest.mark.parametrize("name", ["paper-original", "paper-optimized"])
+def test_kinematics_equals_the_cli_csvs(name: str, tmp_path) -> None:
+    path = DESIGNS / f"{name}.toml"
+    cli("kinematics", path, "--bump=-30:30:1", "--steer=-30:30:2.5", "--out", tmp_path / "k")
+    r = ridesim.kinematics(ridesim.load_design(path), bump=(-30, 30, 1), steer=(-30, 30, 2.5))
+    assert_tables_equal(r.bump, read_csv(tmp_path / "k/bump.csv"))
+    assert r.steer is not None
+    assert_tables_equal(r.steer, read_csv(tmp_path / "k/steer.csv"))
+    # 61 points from -30 to +30 mm.
+    assert len(r.bump["travel_mm"]) == 61
+    assert r.bump["travel_mm"][0] == -30.0 and r.bump["travel_mm"][-1] == 30.0
+
+
+def test_static_values_are_the_design_position_row() -> None:
+    """The static value of a quantity is its value at zero travel (the
+    design position, CONVENTIONS §1): the bump table's row at 0 mm."""
+    r = ridesim.kinematics(ridesim.load_design(DESIGNS / "paper-original.toml"))
+    at0 = int(np.flatnonzero(r.bump["travel_mm"] == 0.0)[0])
+    assert set(r.static) == set(r.bump) - {"travel_mm"}
+    for k, v in r.static.items():
+        col = r.bump[k]
+        if np.isnan(col[at0]):
+            assert np.isnan(v), k
+        else:
+            # The table prints |v| < 1e-10 as 0 (round-off): the same to 1e-10.
+            assert abs(v - col[at0]) <= 1e-10, (k, v, col[at0])
+    # Static camber of paper-original is defined and small (degrees).
+    assert abs(r.static["camber_deg"]) < 5.0
+
+
+def test_steer_is_none_without_a_steer_range() -> None:
+    r = ridesim.kinematics(ridesim.load_design(DESIGNS / "paper-original.toml"), bump=(-10, 10, 5))
+    assert r.steer is None
+    assert list(r.bump["travel_mm"]) == [-10.0, -5.0, 0.0, 5.0, 10.0]
+
+
+def test_hardpoints_and_with_hardpoints() -> None:
+    d = ridesim.load_design(DESIGNS / "paper-original.toml")
+    hp = d.hardpoints
+    lbj = hp["lower_ball_joint"]
+    assert lbj.shape == (3,) and lbj.dtype == np.float64
+    moved = d.with_hardpoints({"lower_ball_joint": lbj + np.array([0.0, 0.0, 5.0])})
+    # A new design: the original is unchanged, the point moved by 5 mm in z.
+    assert np.array_equal(d.hardpoints["lower_ball_joint"], lbj)
+    assert np.array_equal(moved.hardpoints["lower_ball_joint"], lbj + [0.0, 0.0, 5.0])
+    assert moved.origin is None and d.origin == str(DESIGNS / "paper-original.toml")
+    for k in hp:
+        if k != "lower_ball_joint":
+            assert np.array_equal(moved.hardpoints[k], hp[k])
+    # Its TOML loads back identical; its kinematics differ from the original's.
+    assert ridesim.Design.from_toml(moved.to_toml()) == moved
+    a = ridesim.kinematics(d).bump["camber_deg"]
+    b = ridesim.kinematics(moved).bump["camber_deg"]
+    assert not np.array_equal(a, b)
+
+
+def test_design_round_trips_through_toml() -> None:
+    d = ridesim.load_design(DESIGNS / "paper-optimized.toml")
+    again = ridesim.Design.from_toml(d.to_toml())
+    assert again == d and again.name == "paper-optimized" and again.axle == "front"
