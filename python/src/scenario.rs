@@ -40,9 +40,20 @@ impl PyScenario {
     /// The scenario of `table`, validated as a file of these keys at
     /// `path` would be; the files it names are read from `files` where
     /// held, else from the disk (and then held).
-    pub fn build(table: toml::Table, path: PathBuf, mut files: InputFiles) -> PyResult<PyScenario> {
+    pub fn build(table: toml::Table, path: PathBuf, files: InputFiles) -> PyResult<PyScenario> {
         let text = toml::to_string(&table).map_err(|e| input_error(e.to_string()))?;
-        let setup = parse_scenario_from(&text, &path, &DesignOverrides::default(), &files)
+        PyScenario::parse(&text, table, path, files)
+    }
+
+    /// The scenario of `text` (whose keys are `table`): validated, and the
+    /// files it names held.
+    fn parse(
+        text: &str,
+        table: toml::Table,
+        path: PathBuf,
+        mut files: InputFiles,
+    ) -> PyResult<PyScenario> {
+        let setup = parse_scenario_from(text, &path, &DesignOverrides::default(), &files)
             .map_err(|e| input_error_of(&e))?;
         hold_files(&setup, &path, &mut files)?;
         Ok(PyScenario {
@@ -105,25 +116,25 @@ impl PyScenario {
     #[pyo3(signature = (text, path=None))]
     fn from_toml(text: &str, path: Option<PathBuf>) -> PyResult<PyScenario> {
         let path = path.unwrap_or_else(|| PathBuf::from("<in memory>.toml"));
-        // Validated first as the file would be (its syntax errors located).
-        let setup = parse_scenario_from(
-            text,
-            &path,
-            &DesignOverrides::default(),
-            &InputFiles::none(),
-        )
-        .map_err(|e| input_error_of(&e))?;
-        let table: toml::Table = text
-            .parse()
-            .map_err(|e: toml::de::Error| input_error(e.to_string()))?;
-        let mut files = InputFiles::none();
-        hold_files(&setup, &path, &mut files)?;
-        Ok(PyScenario {
-            table,
-            path,
-            files,
-            setup,
-        })
+        // The text as the file gives it, so that a syntax error is located
+        // in it (its table is read only once it parses).
+        let table: toml::Table = match text.parse() {
+            Ok(t) => t,
+            Err(_) => {
+                let e = parse_scenario_from(
+                    text,
+                    &path,
+                    &DesignOverrides::default(),
+                    &InputFiles::none(),
+                )
+                .err();
+                return Err(match e {
+                    Some(e) => input_error_of(&e),
+                    None => input_error(format!("{}: not valid TOML", path.display())),
+                });
+            }
+        };
+        PyScenario::parse(text, table, path, InputFiles::none())
     }
 
     /// A new scenario with keys replaced: any top-level key
