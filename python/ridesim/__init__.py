@@ -115,6 +115,8 @@ class RunResult:
     summary: Table
     _frf: List[Table] = field(repr=False)
     _time_history: List[Optional[Table]] = field(repr=False)
+    #: A run with ``out``: each speed's time_history.csv, read on first use.
+    _time_history_files: List[Optional[str]] = field(default_factory=list, repr=False)
 
     def frf(self, speed_kmh: float) -> Table:
         """frf.csv of one speed."""
@@ -122,7 +124,12 @@ class RunResult:
 
     def time_history(self, speed_kmh: float) -> Table:
         """time_history.csv of one speed (t_s, road inputs, outputs)."""
-        h = self._time_history[_speed_index(self.speeds_kmh, speed_kmh)]
+        i = _speed_index(self.speeds_kmh, speed_kmh)
+        h = self._time_history[i]
+        if h is None and i < len(self._time_history_files) and self._time_history_files[i]:
+            # A run with `out`: the file it wrote, read once.
+            h = _ridesim.read_csv_table(self._time_history_files[i])
+            self._time_history[i] = h
         if h is None:
             raise ValueError("this run kept no time history (run(..., time_history=False))")
         return h
@@ -140,7 +147,8 @@ def run(
     """Runs ``scenario`` at each of its speeds (in parallel, each from the
     scenario's seed). ``front_design`` / ``rear_design`` replace the design
     of a design-coupled axle (as ``--front-design`` / ``--rear-design``).
-    With ``out`` it also writes exactly the files ``ridesim run --out`` writes.
+    With ``out`` it also writes exactly the files ``ridesim run --out`` writes
+    (and ``time_history`` reads the time_history.csv written, on first use).
     ``time_history=False`` keeps no time history (a sweep's runs);
     ``threads`` caps the threads the run uses (default: all cores)."""
     r = _ridesim.run(
@@ -156,6 +164,7 @@ def run(
         summary=r["summary"],
         _frf=list(r["frf"]),
         _time_history=list(r["time_history"]),
+        _time_history_files=list(r.get("time_history_files", [])),
     )
 
 

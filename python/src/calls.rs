@@ -190,22 +190,37 @@ pub fn run<'py>(
                 }
                 Err(e) => return Err(run_error(scenario, &e)),
             };
-            // The time histories as written (read back from their files).
-            let mut histories = Vec::new();
-            for v in &setup.speeds_kmh {
-                if !time_history {
-                    histories.push(None);
-                    continue;
-                }
-                let path = dir.join(speed_folder_name(*v)).join("time_history.csv");
-                let csv = ridesim::config::results::read_csv(&path)
-                    .map_err(|e| input_error_of(&e))?
-                    .ok_or_else(|| input_error(format!("{}: not written", path.display())))?;
-                histories.push(Some(fields_to_py(py, &csv.headers, &csv.rows)?));
-            }
-            run_result(py, &setup, &outcome.speeds, histories)
+            // The time histories are the files written, read when asked for
+            // (`read_csv_table`): a run with `out` costs what the CLI's does.
+            let histories: Vec<Option<Bound<'py, PyDict>>> =
+                setup.speeds_kmh.iter().map(|_| None).collect();
+            let out_dict = run_result(py, &setup, &outcome.speeds, histories)?;
+            let files: Vec<Option<String>> = setup
+                .speeds_kmh
+                .iter()
+                .map(|v| {
+                    time_history.then(|| {
+                        dir.join(speed_folder_name(*v))
+                            .join("time_history.csv")
+                            .display()
+                            .to_string()
+                    })
+                })
+                .collect();
+            out_dict.set_item("time_history_files", files)?;
+            Ok(out_dict)
         }
     }
+}
+
+/// A CSV file the binary wrote (e.g. a time_history.csv) as a table.
+#[pyfunction]
+pub fn read_csv_table(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyDict>> {
+    let csv = py
+        .detach(|| ridesim::config::results::read_csv(&path))
+        .map_err(|e| input_error_of(&e))?
+        .ok_or_else(|| input_error(format!("{}: no such file", path.display())))?;
+    fields_to_py(py, &csv.headers, &csv.rows)
 }
 
 fn interrupted() -> PyErr {

@@ -46,6 +46,7 @@ fn _ridesim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(calls::run, m)?)?;
     m.add_function(wrap_pyfunction!(calls::optimize, m)?)?;
     m.add_function(wrap_pyfunction!(calls::road_roughness, m)?)?;
+    m.add_function(wrap_pyfunction!(calls::read_csv_table, m)?)?;
     m.add_function(wrap_pyfunction!(calls::road_roughness_arrays, m)?)?;
     Ok(())
 }
