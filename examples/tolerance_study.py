@@ -153,10 +153,7 @@ def main() -> int:
                 ax.axvline(g, color="#55a868", lw=2, ls="--", label=f"GA design {g:.4g}")
             else:
                 side = "left" if g < lo else "right"
-                ax.annotate(f"GA design {g:.4g}\n(off the axis, {side})", xy=(0.0 if g < lo else 1.0, 0.6),
-                            xycoords="axes fraction", ha="left" if g < lo else "right", color="#55a868",
-                            fontsize=9, arrowprops=None)
-                ax.plot([], [], color="#55a868", lw=2, ls="--", label=f"GA design {g:.4g} ({side}, off the axis)")
+                ax.plot([], [], color="#55a868", lw=2, ls="--", label=f"GA design {g:.4g} (off the axis, {side})")
             ax.set_xlim(lo, hi)
             ax.yaxis.get_major_locator().set_params(integer=True)
             ax.set_xlabel(label)
