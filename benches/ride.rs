@@ -74,7 +74,15 @@ fn bench_paper_scenario(c: &mut Criterion) {
     let mut group = c.benchmark_group("paper_scenario");
     group.sample_size(10);
     group.bench_function("run_scenarios_paper_toml_all_outputs", |b| {
-        b.iter(|| run_scenario(&scenario, out.path(), &NoProgress).unwrap())
+        b.iter(|| {
+            run_scenario(
+                &scenario,
+                out.path(),
+                &NoProgress,
+                &ridesim::io::Provenance::new("bench", Vec::new(), Vec::new()),
+            )
+            .unwrap()
+        })
     });
     group.finish();
 }
@@ -235,7 +243,15 @@ fn bench_nonlinear_scenario(c: &mut Criterion) {
         let scenario = load_scenario(&root.join(format!("scenarios/{name}.toml"))).unwrap();
         let out = tempfile::tempdir().unwrap();
         group.bench_function(format!("run_scenarios_{name}_toml"), |b| {
-            b.iter(|| run_scenario(&scenario, out.path(), &NoProgress).unwrap())
+            b.iter(|| {
+                run_scenario(
+                    &scenario,
+                    out.path(),
+                    &NoProgress,
+                    &ridesim::io::Provenance::new("bench", Vec::new(), Vec::new()),
+                )
+                .unwrap()
+            })
         });
     }
     group.finish();

@@ -108,7 +108,13 @@ fn labels(chart: &LineChart) -> Vec<&str> {
 }
 
 fn run(setup: &RideSetup, dir: &Path) -> ScenarioOutcome {
-    run_scenario(setup, dir, &NoProgress).unwrap()
+    run_scenario(
+        setup,
+        dir,
+        &NoProgress,
+        &ridesim::io::Provenance::new("test", Vec::new(), Vec::new()),
+    )
+    .unwrap()
 }
 
 #[test]

@@ -345,7 +345,13 @@ fn progress_counts_every_step_of_every_speed() {
     };
     let out = tempfile::tempdir().unwrap();
     let p = Count(AtomicU64::new(0), AtomicU64::new(0));
-    let o = ridesim::report::run_scenario(&case.scenario(), out.path(), &p).unwrap();
+    let o = ridesim::report::run_scenario(
+        &case.scenario(),
+        out.path(),
+        &p,
+        &ridesim::io::Provenance::new("test", Vec::new(), Vec::new()),
+    )
+    .unwrap();
     assert_eq!(p.0.load(Ordering::SeqCst), 50_000);
     assert_eq!(p.1.load(Ordering::SeqCst), 50_000);
     // 5 files per speed, 3 overlays, comfort.png and summary.csv.

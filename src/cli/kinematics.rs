@@ -11,6 +11,7 @@ use anyhow::Context;
 use clap::Args;
 
 use ridesim::config::design::load_design;
+use ridesim::io::{record_inputs, Provenance};
 use ridesim::kinematics::{Axle, BumpSweep, Design, Linkage, SweepRange};
 use ridesim::progress::Progress;
 use ridesim::report::kinematics::{
@@ -104,18 +105,26 @@ fn emit(text: &str) -> anyhow::Result<()> {
 
 /// `ridesim kinematics DESIGN`: bump.csv, steer.csv, PNGs and a table.
 pub fn run(args: KinematicsArgs) -> anyhow::Result<()> {
-    super::input_file(&args.design)?;
-    let design = load_design(&args.design)?;
+    let (design, inputs) = record_inputs(|| load_design(&args.design));
+    let design = design?;
     let out = OutDir::direct(
         args.out
             .clone()
             .unwrap_or_else(|| PathBuf::from("results/kinematics").join(&design.name)),
     );
-    run_loaded(&design, &args, &out)
+    let provenance = super::provenance("kinematics", inputs);
+    super::prepare_output(&out.path, &provenance)?;
+    run_loaded(&design, &args, &out, &provenance)
 }
 
-/// [`run`] on a design already loaded from `args.design`, written to `out`.
-pub fn run_loaded(design: &Design, args: &KinematicsArgs, out: &OutDir) -> anyhow::Result<()> {
+/// [`run`] on a design already loaded from `args.design`, written to `out`
+/// with the record `provenance`.
+pub fn run_loaded(
+    design: &Design,
+    args: &KinematicsArgs,
+    out: &OutDir,
+    provenance: &Provenance,
+) -> anyhow::Result<()> {
     let solved = solve_design(
         design.clone(),
         args.design.display().to_string(),
@@ -155,35 +164,42 @@ pub fn run_loaded(design: &Design, args: &KinematicsArgs, out: &OutDir) -> anyho
         poses: &poses,
     };
     // Everything is computed; now write.
-    write_folder(&out.path, &outputs(&report))?;
+    write_folder(&out.path, &outputs(&report), provenance)?;
     emit(&summary(&report, &out.shown))
 }
 
 /// `ridesim compare DESIGN DESIGN...`: overlaid camber and toe curves
 /// (the paper's Figs. 9-10), compare.csv and ranges side by side.
 pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
-    let designs = args
-        .designs
-        .iter()
-        .map(|path| {
-            super::input_file(path)?;
-            Ok((path.display().to_string(), load_design(path)?))
-        })
-        .collect::<anyhow::Result<Vec<_>>>()?;
-    run_compare_loaded(&designs, &args, &OutDir::direct(args.out.clone()))
+    let (designs, inputs) = record_inputs(|| {
+        args.designs
+            .iter()
+            .map(|path| Ok((path.display().to_string(), load_design(path)?)))
+            .collect::<anyhow::Result<Vec<_>>>()
+    });
+    let designs = designs?;
+    let provenance = super::provenance("compare", inputs);
+    super::prepare_output(&args.out, &provenance)?;
+    run_compare_loaded(
+        &designs,
+        &args,
+        &OutDir::direct(args.out.clone()),
+        &provenance,
+    )
 }
 
 /// [`run_compare`] on designs already loaded, each with its file name,
-/// written to `out`.
+/// written to `out` with the record `provenance`.
 pub fn run_compare_loaded(
     designs: &[(String, Design)],
     args: &CompareArgs,
     out: &OutDir,
+    provenance: &Provenance,
 ) -> anyhow::Result<()> {
     let progress = super::TerminalProgress::new(args.quiet);
     let solved = solve_designs(designs, &args.bump, &progress)?;
     let compared = compared(&solved);
-    write_folder(&out.path, &comparison_outputs(&compared))?;
+    write_folder(&out.path, &comparison_outputs(&compared), provenance)?;
     emit(&comparison_summary(&compared, &args.bump, &out.shown))
 }
 

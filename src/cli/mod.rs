@@ -12,6 +12,7 @@ pub mod sensitivity;
 pub mod study;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use ridesim::io::{InputFile, Notice, Provenance};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -52,11 +53,40 @@ impl OutDir {
     }
 }
 
-/// Refuses an input path that is not a regular file (a FIFO, a device, a
-/// folder) before anything opens it: opening a FIFO blocks until a writer
-/// comes, and no signal would end that wait cleanly.
-pub fn input_file(path: &Path) -> anyhow::Result<()> {
-    Ok(ridesim::io::ensure_regular_file(path)?)
+/// This process's command line, the program as `ridesim`.
+pub fn command_line() -> Vec<String> {
+    let mut args: Vec<String> = std::env::args_os()
+        .map(|a| a.to_string_lossy().into_owned())
+        .collect();
+    if let Some(first) = args.first_mut() {
+        *first = "ridesim".to_string();
+    }
+    args
+}
+
+/// The record of a command's output folder (its `provenance.toml`):
+/// `produced_by` (the subcommand), this command line, the `inputs` read.
+pub fn provenance(produced_by: &str, inputs: Vec<InputFile>) -> Provenance {
+    Provenance::new(produced_by, command_line(), inputs)
+}
+
+/// Prepares the output folder `dest` before a run starts
+/// ([`ridesim::io::prepare_output`]): a folder that may not be replaced is
+/// refused now, not after the run; stale staging folders are removed and
+/// a folder made from another input is warned about, each on stderr.
+pub fn prepare_output(dest: &Path, provenance: &Provenance) -> anyhow::Result<()> {
+    for notice in ridesim::io::prepare_output(dest, provenance)? {
+        print_notice(&notice);
+    }
+    Ok(())
+}
+
+/// A library notice on stderr: `warning: ...` or `note: ...`.
+pub fn print_notice(notice: &Notice) {
+    match notice {
+        Notice::Warning(w) => warn(w),
+        Notice::Note(n) => eprintln!("note: {n}"),
+    }
 }
 
 /// Prints a warning on stderr, as every command does: `warning: ...`.

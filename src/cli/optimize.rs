@@ -11,6 +11,7 @@ use clap::Args;
 
 use ridesim::config::design::{design_to_toml, load_design};
 use ridesim::config::optimize::load_study_config;
+use ridesim::io::{record_inputs, Provenance};
 use ridesim::kinematics::{BumpSweep, Design, Linkage, SweepRange};
 use ridesim::optimize::config::StudyConfig;
 use ridesim::optimize::settings::Method;
@@ -100,15 +101,15 @@ fn note_bounds_without_the_design(design: &Design, config: &StudyConfig, file: &
 }
 
 pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
-    super::input_file(&args.design)?;
-    let design = load_design(&args.design)?;
-    let mut config = match &args.config {
-        Some(p) => {
-            super::input_file(p)?;
-            load_study_config(p)?
-        }
-        None => StudyConfig::paper(),
-    };
+    let (loaded, inputs) = record_inputs(|| -> anyhow::Result<_> {
+        let design = load_design(&args.design)?;
+        let config = match &args.config {
+            Some(p) => load_study_config(p)?,
+            None => StudyConfig::paper(),
+        };
+        Ok((design, config))
+    });
+    let (design, mut config) = loaded?;
     if let Some(s) = args.seed {
         config.settings.seed = s;
     }
@@ -141,7 +142,9 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
             .clone()
             .unwrap_or_else(|| PathBuf::from("results/optimize").join(&design.name)),
     );
-    run_loaded(&design, &config, &[], &args, &out)
+    let provenance = super::provenance("optimize", inputs);
+    super::prepare_output(&out.path, &provenance)?;
+    run_loaded(&design, &config, &[], &args, &out, &provenance)
 }
 
 /// The configuration's reference designs: those present are loaded (and
@@ -156,7 +159,6 @@ fn load_references(
         if let Some((_, d)) = loaded.iter().find(|(path, _)| *path == p.as_path()) {
             references.push((*d).clone());
         } else if p.exists() {
-            super::input_file(p)?;
             references.push(load_design(p)?);
         } else {
             eprintln!(
@@ -169,16 +171,21 @@ fn load_references(
 }
 
 /// [`run`] on a design and a configuration (with `args`' overrides
-/// applied) already loaded, written to `out`; reference designs found in
-/// `loaded` are not read again.
+/// applied) already loaded, written to `out` with the record `provenance`
+/// (plus the files this reads: reference designs, the ride check's
+/// scenario); reference designs found in `loaded` are not read again.
 pub fn run_loaded(
     design: &Design,
     config: &StudyConfig,
     loaded: &[(&Path, &Design)],
     args: &OptimizeArgs,
     out: &OutDir,
+    provenance: &Provenance,
 ) -> anyhow::Result<()> {
-    let references = load_references(config, loaded)?;
+    let mut provenance = provenance.clone();
+    let (references, inputs) = record_inputs(|| load_references(config, loaded));
+    let references = references?;
+    provenance.add_inputs(inputs);
 
     let progress = TerminalProgress::new(args.quiet);
     let started = Instant::now();
@@ -198,7 +205,10 @@ pub fn run_loaded(
     // original and the optimized design (ride_check.csv).
     let checked = match &config.ride {
         Some(ride) => {
-            let base = ridesim::config::scenario::load_scenario(&ride.scenario_file)?;
+            let (base, inputs) =
+                record_inputs(|| ridesim::config::scenario::load_scenario(&ride.scenario_file));
+            let base = base?;
+            provenance.add_inputs(inputs);
             let ctx = &ride.context;
             let nodes = ctx.quadrature();
             let original_ride = ctx.evaluate(design, &nodes)?;
@@ -260,7 +270,7 @@ pub fn run_loaded(
     if let Some(rows) = &checked {
         files.push(Output::table("ride_check.csv", ride_check_table(rows)));
     }
-    write_folder(&out.path, &files)?;
+    write_folder(&out.path, &files, &provenance)?;
 
     let (text, summary_objective) = summary(&report);
     print!("{text}");

@@ -10,7 +10,10 @@ use clap::Args;
 use ridesim::config::design::load_design;
 use ridesim::config::optimize::load_study_config;
 use ridesim::config::results::{folders_with, read_csv, CsvFile};
-use ridesim::report::html::{render, ReportInput, SpeedFiles, Table};
+use ridesim::io::{record_inputs, InputFile};
+use ridesim::kinematics::Design;
+use ridesim::report::html::{is_ridesim_page, render, ReportInput, SpeedFiles, Table};
+use ridesim::report::inputs_check::disagreement;
 
 /// Arguments of `ridesim report`.
 #[derive(Debug, Clone, Args)]
@@ -18,13 +21,17 @@ pub struct ReportArgs {
     /// The results folder a study wrote.
     #[arg(default_value = "results")]
     pub results: PathBuf,
-    /// The page to write; default RESULTS_DIR/report.html.
+    /// The page to write; default RESULTS_DIR/report.html. An existing
+    /// file is replaced only if it is a page ridesim wrote.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// The folder holding designs/paper-original.toml, paper-optimized.toml
-    /// and optimize-paper.toml (the seed).
-    #[arg(long, default_value = "scenarios")]
-    pub scenarios: PathBuf,
+    /// and optimize-paper.toml (the seed) [default: scenarios, if present].
+    #[arg(long)]
+    pub scenarios: Option<PathBuf>,
+    /// No progress bar (report draws none; taken as every command takes it).
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 fn table(f: CsvFile) -> Table {
@@ -99,11 +106,22 @@ pub fn gather(
             input.seed = Some(load_study_config(&cfg)?.settings.seed);
         }
     }
+    // Each design with the file (and its hash) it was read from, to check
+    // the sections drawn for it against (their folders' provenance).
+    let mut design_files: Vec<(String, InputFile)> = Vec::new();
+    let mut load = |p: &Path, what: &str| -> anyhow::Result<Design> {
+        let (design, read) = record_inputs(|| load_design(p));
+        let design = design.with_context(|| format!("{what} {}", p.display()))?;
+        if let Some(file) = read.into_iter().next() {
+            design_files.push((design.name.clone(), file));
+        }
+        Ok(design)
+    };
     let order = ["paper-original", "paper-optimized"];
     for name in order {
         let p = scenarios.join("designs").join(format!("{name}.toml"));
         if p.is_file() {
-            input.designs.push(load_design(&p)?);
+            input.designs.push(load(&p, "the design")?);
         }
     }
     let opt_dir = results.join("optimize");
@@ -111,9 +129,7 @@ pub fn gather(
     for o in &optimize {
         let p = opt_dir.join(o).join("optimized.toml");
         if p.is_file() {
-            input
-                .designs
-                .push(load_design(&p).with_context(|| format!("the GA design {}", p.display()))?);
+            input.designs.push(load(&p, "the GA design")?);
         }
     }
     if let Some(o) = optimize.first() {
@@ -136,9 +152,7 @@ pub fn gather(
     if let Some(o) = ordered(&ride_dir, "convergence.csv", &order).first() {
         let p = ride_dir.join(o).join("optimized.toml");
         if p.is_file() {
-            input
-                .designs
-                .push(load_design(&p).with_context(|| format!("the ride design {}", p.display()))?);
+            input.designs.push(load(&p, "the ride design")?);
         }
         input.alignment_in_ride = csv(&ride_dir.join(o).join("alignment_in_ride.csv"))?;
         input.ride_check = csv(&ride_dir.join(o).join("ride_check.csv"))?;
@@ -174,39 +188,86 @@ pub fn gather(
     // The paper run's road as its front wheel drove it (the same seed, the
     // same samples), for its PSD against the ISO 8608 class lines.
     let paper_scenario = scenarios.join("paper.toml");
+    let mut scenario_files: Vec<InputFile> = Vec::new();
     if input.paper_summary.is_some() && paper_scenario.is_file() {
-        let (mut tracks, note) = super::road::scenario_track(&paper_scenario)?;
+        let (track, read) = record_inputs(|| super::road::scenario_track(&paper_scenario));
+        let (mut tracks, note) = track?;
         input.road = tracks.pop().map(|t| (note, t));
+        scenario_files.extend(read.into_iter().take(1));
     }
     input.ride_compare = csv(&results.join("ride-designs").join("compare.csv"))?;
     input.ride_delta = csv(&results.join("ride-designs").join("compare_delta.csv"))?;
+
+    // Each section's folder against the input the page shows for it.
+    let mut checks: Vec<(PathBuf, &InputFile)> = Vec::new();
+    for (name, file) in &design_files {
+        for section in [
+            "kinematics",
+            "sensitivity",
+            "optimize",
+            "optimize-nsga2",
+            "optimize-ride",
+            "ride-designs",
+        ] {
+            checks.push((Path::new(section).join(name), file));
+        }
+    }
+    for file in &scenario_files {
+        checks.push((PathBuf::from("paper"), file));
+    }
+    for (rel, file) in checks {
+        let shown = results.join(&rel).display().to_string();
+        if let Some(text) = disagreement(&results.join(&rel), &shown, file) {
+            input.input_disagreements.push(text);
+        }
+    }
     Ok(input)
 }
 
-/// Builds the page of `results` and writes it to `out`, atomically.
+/// Builds the page of `results` and writes it to `out`, atomically: an
+/// existing `out` is replaced only if it is a page ridesim wrote and no
+/// input of the page. Each section whose folder disagrees with the input
+/// the page shows for it is said on the page and warned about.
 pub fn write_report(
     results: &Path,
     scenarios: &Path,
     seed: Option<u64>,
     out: &Path,
 ) -> anyhow::Result<()> {
-    let command: Vec<String> = std::env::args().collect();
-    let mut command = command.join(" ");
-    if command.is_empty() {
-        command = "ridesim".into();
+    let command =
+        ridesim::io::Provenance::new("report", super::command_line(), Vec::new()).command_line();
+    let (input, inputs) = record_inputs(|| gather(results, scenarios, seed, command));
+    let input = input?;
+    for d in &input.input_disagreements {
+        super::warn(d);
     }
-    let input = gather(results, scenarios, seed, command)?;
     let page = render(&input)?;
-    ridesim::io::write_atomic(out, page.as_bytes())?;
+    ridesim::io::write_output_file(out, page.as_bytes(), is_ridesim_page, &inputs)?;
     Ok(())
 }
 
 pub fn run(args: ReportArgs) -> anyhow::Result<()> {
+    let scenarios = match &args.scenarios {
+        Some(dir) => {
+            anyhow::ensure!(
+                dir.is_dir(),
+                "--scenarios {}: {}: expected the folder holding designs/paper-original.toml",
+                dir.display(),
+                if dir.exists() {
+                    "not a folder"
+                } else {
+                    "no such folder"
+                }
+            );
+            dir.clone()
+        }
+        None => PathBuf::from("scenarios"),
+    };
     let out = args
         .out
         .clone()
         .unwrap_or_else(|| args.results.join("report.html"));
-    write_report(&args.results, &args.scenarios, None, &out)?;
+    write_report(&args.results, &scenarios, None, &out)?;
     println!("wrote {}", out.display());
     Ok(())
 }

@@ -12,7 +12,8 @@ use clap::Args;
 use ridesim::config::crg::read_crg;
 use ridesim::config::profile::read_profile_csv;
 use ridesim::config::scenario::load_scenario;
-use ridesim::report::output::write_outputs;
+use ridesim::io::record_inputs;
+use ridesim::report::output::write_folder;
 use ridesim::report::road::{outputs, summary, RoadTrack};
 use ridesim::road::profile::Profile;
 use ridesim::road::DEFAULT_SPACING_M;
@@ -32,9 +33,13 @@ pub struct RoadArgs {
     /// road's width holds.
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub lateral_offset: Option<f64>,
-    /// Output folder [default: results/road/<file stem>].
+    /// Output folder [default: results/road/<file stem>]; replaced as a
+    /// whole on success.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// No progress bar (road draws none; taken as every command takes it).
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// Lateral positions of the wheel paths analysed on an OpenCRG road when
@@ -49,6 +54,9 @@ const MAX_SAMPLES: f64 = 1e7;
 pub fn run(args: RoadArgs) -> anyhow::Result<()> {
     let file = &args.file;
     let shown = file.display().to_string();
+    // A folder, a FIFO, a device: the uniform message, before the name's
+    // extension is looked at.
+    ridesim::io::ensure_regular_file(file)?;
     let ext = file
         .extension()
         .and_then(|e| e.to_str())
@@ -56,7 +64,8 @@ pub fn run(args: RoadArgs) -> anyhow::Result<()> {
     if args.lateral_offset.is_some() && ext.as_deref() != Some("crg") {
         bail!("{shown}: --lateral-offset applies to an OpenCRG (.crg) file only");
     }
-    let (tracks, note) = match ext.as_deref() {
+    let (tracks, inputs) = record_inputs(|| -> anyhow::Result<_> {
+        Ok(match ext.as_deref() {
         Some("crg") => crg_tracks(file, args.lateral_offset)?,
         Some("csv") => {
             let profile = read_profile_csv(file)?;
@@ -68,12 +77,16 @@ pub fn run(args: RoadArgs) -> anyhow::Result<()> {
         _ => bail!(
             "{shown}: not a road file: expected an OpenCRG file (.crg), a profile CSV (.csv) or a scenario (.toml)"
         ),
-    };
+        })
+    });
+    let (tracks, note) = tracks?;
     let out = args.out.clone().unwrap_or_else(|| {
         let stem = file.file_stem().map(|s| s.to_string_lossy().into_owned());
         PathBuf::from("results/road").join(stem.unwrap_or_else(|| "road".into()))
     });
-    write_outputs(&out, &outputs(&shown, &tracks))?;
+    let provenance = super::provenance("road", inputs);
+    super::prepare_output(&out, &provenance)?;
+    write_folder(&out, &outputs(&shown, &tracks), &provenance)?;
     print!("{}", summary(&shown, &note, &tracks, &out));
     Ok(())
 }

@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use clap::Args;
 use ridesim::config::scenario::{load_scenario_with, DesignOverrides};
-use ridesim::io::StagedDir;
+use ridesim::io::{record_inputs, Provenance, StagedDir};
 use ridesim::kinematics::Axle;
 use ridesim::report::ride::text::{run_table, run_warning, static_equilibrium_text};
 use ridesim::report::study::{design_comparison_text, write_design_comparison};
@@ -69,10 +69,6 @@ pub struct RunArgs {
 }
 
 pub fn run(args: RunArgs) -> anyhow::Result<()> {
-    super::input_file(&args.scenario)?;
-    for design in args.front_design.iter().chain(&args.rear_design) {
-        super::input_file(design)?;
-    }
     let (front, rear) = (args.front_design.len(), args.rear_design.len());
     if front > 1 && rear > 1 {
         anyhow::bail!(
@@ -84,14 +80,24 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             front: args.front_design.first().cloned(),
             rear: args.rear_design.first().cloned(),
         };
-        let scenario = load_scenario_with(&args.scenario, &overrides)?;
+        let (scenario, inputs) = record_inputs(|| load_scenario_with(&args.scenario, &overrides));
+        let scenario = scenario?;
         let out = OutDir::direct(args.out.clone().unwrap_or_else(|| default_out(&scenario)));
-        return run_loaded(&scenario, &args.scenario, &out, args.quiet).map(|_| ());
+        let provenance = super::provenance("run", inputs);
+        super::prepare_output(&out.path, &provenance)?;
+        run_loaded(&scenario, &args.scenario, &out, args.quiet, &provenance)?;
+        println!("wrote {}", out.shown.display());
+        return Ok(());
     }
     let axle = if front > 1 { Axle::Front } else { Axle::Rear };
-    let runs = load_designs(&args, axle)?;
+    let (runs, inputs) = record_inputs(|| load_designs(&args, axle));
+    let runs = runs?;
     let dir = args.out.clone().unwrap_or_else(|| default_out(&runs[0].1));
-    run_designs(&runs, &args.scenario, &dir, args.quiet)
+    let provenance = super::provenance("run", inputs);
+    super::prepare_output(&dir, &provenance)?;
+    run_designs(&runs, &args.scenario, &dir, args.quiet, &provenance)?;
+    println!("wrote {}", dir.display());
+    Ok(())
 }
 
 /// The scenario once per design given for `axle` (the other axle's one
@@ -151,8 +157,9 @@ fn run_designs(
     file: &Path,
     dir: &Path,
     quiet: bool,
+    provenance: &Provenance,
 ) -> anyhow::Result<()> {
-    let staged = StagedDir::beside(dir)?;
+    let staged = StagedDir::beside(dir, provenance)?;
     let tree = OutDir {
         path: staged.path().to_path_buf(),
         shown: dir.to_path_buf(),
@@ -162,7 +169,7 @@ fn run_designs(
         for (name, setup) in runs {
             outcomes.push((
                 name.clone(),
-                run_loaded(setup, file, &tree.join(name), quiet)?,
+                run_loaded(setup, file, &tree.join(name), quiet, provenance)?,
             ));
             println!();
         }
@@ -196,12 +203,13 @@ fn default_out(scenario: &RideSetup) -> PathBuf {
 /// summary (its warnings on stderr): the header lines, a nonlinear run's
 /// static equilibrium (before the first step), then the table once every
 /// speed has run. Returns the outcome, its files named as shown (for
-/// commands that compare runs).
+/// commands that compare runs). The folder's record is `provenance`.
 pub fn run_loaded(
     scenario: &RideSetup,
     file: &Path,
     out: &OutDir,
     quiet: bool,
+    provenance: &Provenance,
 ) -> anyhow::Result<ScenarioOutcome> {
     for w in scenario
         .warnings()
@@ -223,7 +231,7 @@ pub fn run_loaded(
         print!("{text}");
     }
     let progress = TerminalProgress::new(quiet);
-    let mut outcome = run_scenario(scenario, &out.path, &progress)
+    let mut outcome = run_scenario(scenario, &out.path, &progress, provenance)
         .with_context(|| format!("running {}", file.display()))?;
     outcome.rebase(&out.path, &out.shown);
     let table = run_table(scenario, &outcome);

@@ -7,6 +7,7 @@ use clap::Args;
 
 use ridesim::config::design::load_design;
 use ridesim::config::optimize::load_study_config;
+use ridesim::io::{record_inputs, Provenance};
 use ridesim::kinematics::Design;
 use ridesim::optimize::config::StudyConfig;
 use ridesim::optimize::sensitivity::sensitivity;
@@ -33,30 +34,33 @@ pub struct SensitivityArgs {
 }
 
 pub fn run(args: SensitivityArgs) -> anyhow::Result<()> {
-    super::input_file(&args.design)?;
-    let design = load_design(&args.design)?;
-    let config = match &args.config {
-        Some(p) => {
-            super::input_file(p)?;
-            load_study_config(p)?
-        }
-        None => StudyConfig::paper(),
-    };
+    let (loaded, inputs) = record_inputs(|| -> anyhow::Result<_> {
+        let design = load_design(&args.design)?;
+        let config = match &args.config {
+            Some(p) => load_study_config(p)?,
+            None => StudyConfig::paper(),
+        };
+        Ok((design, config))
+    });
+    let (design, config) = loaded?;
     let out = OutDir::direct(
         args.out
             .clone()
             .unwrap_or_else(|| PathBuf::from("results/sensitivity").join(&design.name)),
     );
-    run_loaded(&design, &config, &args, &out)
+    let provenance = super::provenance("sensitivity", inputs);
+    super::prepare_output(&out.path, &provenance)?;
+    run_loaded(&design, &config, &args, &out, &provenance)
 }
 
 /// [`run`] on a design and configuration already loaded from the files
-/// `args` names, written to `out`.
+/// `args` names, written to `out` with the record `provenance`.
 pub fn run_loaded(
     design: &Design,
     config: &StudyConfig,
     args: &SensitivityArgs,
     out: &OutDir,
+    provenance: &Provenance,
 ) -> anyhow::Result<()> {
     let progress = TerminalProgress::new(args.quiet);
     let t = sensitivity(
@@ -68,7 +72,7 @@ pub fn run_loaded(
         &progress,
     )
     .map_err(|e| super::optimize::study_error(args.config.as_deref(), e))?;
-    write_folder(&out.path, &outputs(&design.name, &t))?;
+    write_folder(&out.path, &outputs(&design.name, &t), provenance)?;
     print!("{}", summary(&design.name, &config.bump, &t, &out.shown));
     Ok(())
 }

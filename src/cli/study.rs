@@ -29,7 +29,7 @@ use clap::Args;
 use ridesim::config::design::load_design;
 use ridesim::config::optimize::load_study_config;
 use ridesim::config::scenario::{load_scenario, load_scenario_with, DesignOverrides};
-use ridesim::io::StagedDir;
+use ridesim::io::{record_inputs, InputFile, StagedDir};
 use ridesim::kinematics::{Design, SweepRange};
 use ridesim::optimize::config::StudyConfig;
 use ridesim::report::ride::ScenarioOutcome;
@@ -113,7 +113,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         &speed_sweep,
         &paper_coil,
     ] {
-        super::input_file(needed)?;
+        ridesim::io::ensure_regular_file(needed)?;
         anyhow::ensure!(
             needed.is_file(),
             "{}: not found (the study needs the shipped scenarios; run it from the project folder or give --scenarios)",
@@ -123,15 +123,44 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     // Load every input once, before writing anything, so that a bad file
     // late in the study does not leave the earlier steps' outputs half
     // done; the steps take the loaded values.
-    let paper_optimized_design = load_design(&paper_optimized)?;
-    let config = load_study_config(&optimize_config)?;
-    let ride_config = load_study_config(&optimize_ride)?;
-    let paper_setup = load_scenario(&paper)?;
-    let speed_sweep_setup = load_scenario(&speed_sweep)?;
-    let coil_setup = load_scenario(&paper_coil)?;
-    let coil_paper_optimized = with_front_design(&coil_setup, &paper_coil, &paper_optimized)?;
-    let original_design = load_design(&original)?;
-    let coil_original = with_front_design(&coil_setup, &paper_coil, &original)?;
+    // Each with the files it read (with their hashes), for the provenance
+    // of the folders the steps write.
+    let (paper_optimized_design, popt_in) = record_inputs(|| load_design(&paper_optimized));
+    let paper_optimized_design = paper_optimized_design?;
+    let (config, config_in) = record_inputs(|| load_study_config(&optimize_config));
+    let config = config?;
+    let (ride_config, ride_in) = record_inputs(|| load_study_config(&optimize_ride));
+    let ride_config = ride_config?;
+    let (paper_setup, paper_in) = record_inputs(|| load_scenario(&paper));
+    let paper_setup = paper_setup?;
+    let (speed_sweep_setup, sweep_in) = record_inputs(|| load_scenario(&speed_sweep));
+    let speed_sweep_setup = speed_sweep_setup?;
+    let (original_design, orig_in) = record_inputs(|| load_design(&original));
+    let original_design = original_design?;
+    let (coil, coil_in) = record_inputs(|| -> anyhow::Result<_> {
+        let coil_setup = load_scenario(&paper_coil)?;
+        let coil_paper_optimized = with_front_design(&coil_setup, &paper_coil, &paper_optimized)?;
+        let coil_original = with_front_design(&coil_setup, &paper_coil, &original)?;
+        Ok((coil_setup, coil_paper_optimized, coil_original))
+    });
+    let (coil_setup, coil_paper_optimized, coil_original) = coil?;
+    let study = super::provenance(
+        "study",
+        [
+            &orig_in, &popt_in, &config_in, &ride_in, &paper_in, &sweep_in, &coil_in,
+        ]
+        .into_iter()
+        .flatten()
+        .cloned()
+        .collect(),
+    );
+    // A step's record: the study's command line, the step's own inputs.
+    let step = |what: &str, inputs: &[&Vec<InputFile>]| {
+        study.step(
+            &format!("study: {what}"),
+            inputs.iter().copied().flatten().cloned().collect(),
+        )
+    };
 
     // The study's own folders below --out, each replaced as a whole.
     let mut parts: Vec<PathBuf> = vec![
@@ -146,7 +175,10 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         Path::new("optimize-ride").join(&original_design.name),
         Path::new("optimize-nsga2").join(&original_design.name),
     ];
-    let staged = StagedDir::beside_parts(&args.out, &parts)?;
+    for part in &parts {
+        super::prepare_output(&args.out.join(part), &study)?;
+    }
+    let staged = StagedDir::beside_parts(&args.out, &parts, &study)?;
     let tree = OutDir {
         path: staged.path().to_path_buf(),
         shown: args.out.clone(),
@@ -154,27 +186,29 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     // The steps, into the staging tree; their errors name the staging
     // tree, so they are given the folder the user named instead.
     let steps = (|| -> anyhow::Result<()> {
-        let kinematics = |design: &Design, path: &Path| -> anyhow::Result<()> {
-            super::kinematics::run_loaded(
-                design,
-                &KinematicsArgs {
-                    design: path.to_path_buf(),
-                    bump: SweepRange::paper_bump(),
-                    steer: None,
-                    out: Some(args.out.join("kinematics").join(&design.name)),
-                    quiet: args.quiet,
-                },
-                &tree.join("kinematics").join(&design.name),
-            )
-        };
+        let kinematics =
+            |design: &Design, path: &Path, inputs: &[&Vec<InputFile>]| -> anyhow::Result<()> {
+                super::kinematics::run_loaded(
+                    design,
+                    &KinematicsArgs {
+                        design: path.to_path_buf(),
+                        bump: SweepRange::paper_bump(),
+                        steer: None,
+                        out: Some(args.out.join("kinematics").join(&design.name)),
+                        quiet: args.quiet,
+                    },
+                    &tree.join("kinematics").join(&design.name),
+                    &step("kinematics", inputs),
+                )
+            };
 
         heading(
             1,
             "Kinematics of the paper's designs (Table 1; Table 3 applied)",
         );
-        kinematics(&original_design, &original)?;
+        kinematics(&original_design, &original, &[&orig_in])?;
         println!();
-        kinematics(&paper_optimized_design, &paper_optimized)?;
+        kinematics(&paper_optimized_design, &paper_optimized, &[&popt_in])?;
 
         heading(2, "Original against paper-optimized (Figures 9-10)");
         super::kinematics::run_compare_loaded(
@@ -192,6 +226,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
                 quiet: args.quiet,
             },
             &tree.join("compare"),
+            &step("compare", &[&orig_in, &popt_in]),
         )?;
 
         heading(3, "Hardpoint sensitivity (Table 2)");
@@ -205,6 +240,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
                 quiet: args.quiet,
             },
             &tree.join("sensitivity").join(&original_design.name),
+            &step("sensitivity", &[&orig_in, &config_in]),
         )?;
 
         // An optimization of the original into `folder` (below --out) with
@@ -232,19 +268,30 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
                     quiet: args.quiet,
                 },
                 &out,
+                &step(folder, &[&orig_in, &popt_in, &config_in, &ride_in]),
             )?;
             Ok(out)
         };
         // An optimization's design, read from the staging tree (every
         // message and output names it at its final place): the design, its
         // staged file and its file as shown.
-        let read_back = |out: &OutDir| -> anyhow::Result<(Design, PathBuf, PathBuf)> {
-            let staged = out.path.join("optimized.toml");
-            let shown = out.shown.join("optimized.toml");
-            let design = load_design(&staged)
-                .with_context(|| format!("reading back {}", shown.display()))?;
-            Ok((design, staged, shown))
-        };
+        // The design's input record names it as shown, too.
+        let read_back =
+            |out: &OutDir| -> anyhow::Result<(Design, PathBuf, PathBuf, Vec<InputFile>)> {
+                let staged = out.path.join("optimized.toml");
+                let shown = out.shown.join("optimized.toml");
+                let (design, inputs) = record_inputs(|| load_design(&staged));
+                let design = design.with_context(|| format!("reading back {}", shown.display()))?;
+                let inputs = inputs
+                    .into_iter()
+                    .map(|i| InputFile {
+                        path: shown.clone(),
+                        absolute: None,
+                        ..i
+                    })
+                    .collect();
+                Ok((design, staged, shown, inputs))
+            };
 
         heading(4, "GA optimization of the hardpoints (sections 3.1-3.2)");
         let optimize_out = optimize("optimize", &config, &optimize_config, None)?;
@@ -255,22 +302,31 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         nsga2.settings.method = ridesim::optimize::settings::Method::Nsga2;
         optimize("optimize-nsga2", &nsga2, &optimize_config, Some("nsga2"))?;
         println!();
-        let (ga_design, ga_staged, ga_file) = read_back(&optimize_out)?;
+        let (ga_design, ga_staged, ga_file, ga_in) = read_back(&optimize_out)?;
         parts.push(Path::new("kinematics").join(&ga_design.name));
-        kinematics(&ga_design, &ga_file)
+        kinematics(&ga_design, &ga_file, &[&ga_in])
             .with_context(|| format!("kinematics of {}", ga_file.display()))?;
 
         heading(
             5,
             "Half-car ride with the front-to-rear delay, 40 and 80 km/h (Figures 6-8)",
         );
-        let ride = |setup: &RideSetup, file: &Path| -> anyhow::Result<ScenarioOutcome> {
-            super::run::run_loaded(setup, file, &tree.join(&setup.name), args.quiet)
+        let ride = |setup: &RideSetup,
+                    file: &Path,
+                    inputs: &Vec<InputFile>|
+         -> anyhow::Result<ScenarioOutcome> {
+            super::run::run_loaded(
+                setup,
+                file,
+                &tree.join(&setup.name),
+                args.quiet,
+                &step("run", &[inputs]),
+            )
         };
-        ride(&paper_setup, &paper)?;
+        ride(&paper_setup, &paper, &paper_in)?;
 
         heading(6, "Ride-comfort report against speed, 20-140 km/h");
-        ride(&speed_sweep_setup, &speed_sweep)?;
+        ride(&speed_sweep_setup, &speed_sweep, &sweep_in)?;
 
         heading(
             7,
@@ -280,12 +336,16 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         let mut runs = Vec::new();
         // The ride of `design` in the design-coupled scenario into
         // ride-designs/<design>, one more of `runs`.
-        let mut ride_design = |design: &Design, setup: &RideSetup| -> anyhow::Result<()> {
+        let mut ride_design = |design: &Design,
+                               setup: &RideSetup,
+                               inputs: &[&Vec<InputFile>]|
+         -> anyhow::Result<()> {
             let outcome = super::run::run_loaded(
                 setup,
                 &paper_coil,
                 &designs_out.join(&design.name),
                 args.quiet,
+                &step("run", inputs),
             )?;
             runs.push((design.name.clone(), outcome));
             println!();
@@ -300,23 +360,31 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             }
             Ok(setup)
         };
-        ride_design(&original_design, &coil_original)?;
-        ride_design(&paper_optimized_design, &coil_paper_optimized)?;
+        ride_design(&original_design, &coil_original, &[&coil_in])?;
+        ride_design(&paper_optimized_design, &coil_paper_optimized, &[&coil_in])?;
         // The GA design's ride setup is loaded at its turn: its file is new.
-        ride_design(&ga_design, &coupled_to(&ga_staged, &ga_file)?)?;
+        ride_design(
+            &ga_design,
+            &coupled_to(&ga_staged, &ga_file)?,
+            &[&coil_in, &ga_in],
+        )?;
 
         heading(
             8,
             "Hardpoints optimized for the ride (scenarios/optimize-ride.toml: toe and camber change on the road driven, with the delay)",
         );
         let ride_out = optimize("optimize-ride", &ride_config, &optimize_ride, None)?;
-        let (ride_optimized, ride_staged, ride_file) = read_back(&ride_out)?;
+        let (ride_optimized, ride_staged, ride_file, ride_opt_in) = read_back(&ride_out)?;
         println!();
         parts.push(Path::new("kinematics").join(&ride_optimized.name));
-        kinematics(&ride_optimized, &ride_file)
+        kinematics(&ride_optimized, &ride_file, &[&ride_opt_in])
             .with_context(|| format!("kinematics of {}", ride_file.display()))?;
         println!();
-        ride_design(&ride_optimized, &coupled_to(&ride_staged, &ride_file)?)?;
+        ride_design(
+            &ride_optimized,
+            &coupled_to(&ride_staged, &ride_file)?,
+            &[&coil_in, &ride_opt_in],
+        )?;
         // The alignment change in ride of the four designs against the
         // speed sweep's speeds (the ride objectives' analytic values).
         let mut context = ride_config

@@ -251,7 +251,7 @@ pub fn parse_design(text: &str, source_name: &str) -> Result<Design, InputError>
 /// Reads, parses and validates a design file.
 pub fn load_design(path: impl AsRef<Path>) -> Result<Design, InputError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|e| InputError::read("design", path, e))?;
+    let text = crate::io::read_input_text(path).map_err(|e| InputError::read("design", path, e))?;
     parse_design(&text, &path.display().to_string())
 }
 

@@ -27,6 +27,9 @@ pub enum InputError {
     Parse { file: String, message: String },
     #[error("{file}: key `{}` = {}: expected {}", .field.key, .field.value, .field.expected)]
     Invalid { file: String, field: FieldError },
+    /// A path that is not a regular file ("is a folder", "is a FIFO").
+    #[error(transparent)]
+    File(crate::io::IoError),
 }
 
 impl InputError {
@@ -42,12 +45,15 @@ impl InputError {
     pub(crate) fn read(
         kind: &'static str,
         path: &std::path::Path,
-        e: std::io::Error,
+        e: crate::io::IoError,
     ) -> InputError {
-        InputError::Read {
-            kind,
-            path: path.display().to_string(),
-            message: e.to_string(),
+        match e {
+            crate::io::IoError::Io { error, .. } => InputError::Read {
+                kind,
+                path: path.display().to_string(),
+                message: error.to_string(),
+            },
+            other => InputError::File(other),
         }
     }
 }

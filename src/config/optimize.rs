@@ -108,7 +108,7 @@ struct RawSensitivity {
 pub fn load_study_config(path: impl AsRef<Path>) -> Result<StudyConfig, InputError> {
     let path = path.as_ref();
     let text =
-        std::fs::read_to_string(path).map_err(|e| InputError::read("configuration", path, e))?;
+        crate::io::read_input_text(path).map_err(|e| InputError::read("configuration", path, e))?;
     let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
     parse_study_config(&text, &path.display().to_string(), &base)
 }

@@ -35,12 +35,16 @@ impl std::fmt::Display for ProfileFileError {
 /// Reads the profile CSV at `path` (see [`parse_profile_csv`]).
 pub fn read_profile_csv(path: &Path) -> Result<Profile, ProfileFileError> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| ProfileFileError {
+    let bytes = crate::io::read_input(path).map_err(|e| ProfileFileError {
         path: name.clone(),
         line: None,
         column: None,
-        value: format!("cannot read the file ({e})"),
-        expected: "a readable profile CSV".into(),
+        value: match e {
+            crate::io::IoError::Io { error, .. } => format!("cannot read the file ({error})"),
+            crate::io::IoError::NotAFile { what, .. } => what.to_string(),
+            other => other.to_string(),
+        },
+        expected: "a regular file: a profile CSV".into(),
     })?;
     parse_profile_csv(&bytes, &name)
 }

@@ -30,8 +30,14 @@ pub fn read_csv(path: &Path) -> Result<Option<CsvFile>, ResultsError> {
         path: path.to_path_buf(),
         message: m,
     };
-    crate::io::ensure_regular_file(path).map_err(|e| err(e.to_string()))?;
-    let mut reader = csv::Reader::from_path(path).map_err(|e| err(e.to_string()))?;
+    let bytes = crate::io::read_input(path).map_err(|e| match e {
+        crate::io::IoError::Io { error, .. } => err(error.to_string()),
+        crate::io::IoError::NotAFile { what, .. } => {
+            err(format!("{what}: expected a regular file"))
+        }
+        other => err(other.to_string()),
+    })?;
+    let mut reader = csv::Reader::from_reader(&bytes[..]);
     let headers: Vec<String> = reader
         .headers()
         .map_err(|e| err(e.to_string()))?

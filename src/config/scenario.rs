@@ -67,6 +67,9 @@ pub enum ScenarioError {
     /// (which would print it twice).
     #[error("{file}: cannot read the scenario file: {error}")]
     Read { file: String, error: std::io::Error },
+    /// A path that is not a regular file ("is a folder", "is a FIFO").
+    #[error(transparent)]
+    File(crate::io::IoError),
     #[error("{file}: not valid TOML{message}")]
     Syntax { file: String, message: String },
     #[error("{file}: missing key `{key}`: expected {expected}")]
@@ -114,9 +117,12 @@ pub fn load_scenario_with(
     path: &Path,
     overrides: &DesignOverrides,
 ) -> Result<RideSetup, ScenarioError> {
-    let text = std::fs::read_to_string(path).map_err(|error| ScenarioError::Read {
-        file: path.display().to_string(),
-        error,
+    let text = crate::io::read_input_text(path).map_err(|e| match e {
+        crate::io::IoError::Io { error, .. } => ScenarioError::Read {
+            file: path.display().to_string(),
+            error,
+        },
+        other => ScenarioError::File(other),
     })?;
     parse_scenario_with(&text, path, overrides)
 }

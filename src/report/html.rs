@@ -93,6 +93,38 @@ pub struct ReportInput {
     /// The paper run's road (what it is, and its front track), for its PSD
     /// against the ISO 8608 classes.
     pub road: Option<(String, super::road::RoadTrack)>,
+    /// Sections whose results folder was not made from the input the page
+    /// shows for it (see [`super::inputs_check`]), one sentence each.
+    pub input_disagreements: Vec<String>,
+}
+
+/// The mark in every page's head by which ridesim knows a page as its own
+/// (`report --out` replaces no other file).
+pub const GENERATOR_META: &str = "<meta name=\"generator\" content=\"ridesim\">";
+
+/// Whether `head` (a file's first bytes) is the start of a page ridesim
+/// wrote: it holds [`GENERATOR_META`], or (pages written before it) the
+/// head every page had.
+pub fn is_ridesim_page(head: &[u8]) -> bool {
+    let text = String::from_utf8_lossy(head);
+    text.contains(GENERATOR_META)
+        || (text.starts_with("<!DOCTYPE html>")
+            && text.contains("<title>ridesim study report</title>"))
+}
+
+/// The box listing [`ReportInput::input_disagreements`], or "".
+fn disagreements_box(input: &ReportInput) -> String {
+    if input.input_disagreements.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from(
+        "<div class=\"missing\"><strong>Sections whose inputs disagree.</strong> Each results folder records the files it was made from (its provenance.toml); these do not match what the page shows beside them:<ul>",
+    );
+    for d in &input.input_disagreements {
+        let _ = write!(s, "<li>{}</li>", escape(d));
+    }
+    s.push_str("</ul></div>\n");
+    s
 }
 
 /// The chart size in the page (pixels of the SVG's own coordinates; the
@@ -242,7 +274,7 @@ svg{max-width:100%;height:auto;display:block}
 
 /// The whole page.
 pub fn render(input: &ReportInput) -> Result<String, PlotError> {
-    let mut s = String::from("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>ridesim study report</title>\n<style>");
+    let mut s = String::from("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"generator\" content=\"ridesim\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>ridesim study report</title>\n<style>");
     s.push_str(CSS);
     s.push_str("</style></head><body>\n<header><h1>ridesim: the ride-comfort study</h1>\n<p>");
     let _ = write!(
@@ -257,6 +289,7 @@ pub fn render(input: &ReportInput) -> Result<String, PlotError> {
         escape(&input.date)
     );
     s.push_str("</p></header>\n");
+    s.push_str(&disagreements_box(input));
     s.push_str(&designs_section(input));
     s.push_str(&kinematics_section(input)?);
     s.push_str(&sensitivity_section(input));

@@ -10,6 +10,7 @@
 
 pub mod chart;
 pub mod html;
+pub mod inputs_check;
 pub mod kinematics;
 pub mod optimize;
 pub mod output;

@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::io::{write_atomic, IoError, StagedDir};
+use crate::io::{write_atomic, IoError, Provenance, StagedDir};
 use crate::report::chart::{Figure, PlotError};
 use crate::report::table::Table;
 use crate::simulate::RunError;
@@ -193,9 +193,16 @@ pub fn write_outputs(dir: &Path, outputs: &[Output]) -> Result<Vec<PathBuf>, Rep
 /// beside it ([`StagedDir`]), swapped in for `dest` only once every file is
 /// written. The folder then holds this run's files and nothing else (no
 /// file of an earlier run survives), and a failure leaves the previous
-/// folder as it was and nothing new. Returns the paths below `dest`.
-pub fn write_folder(dest: &Path, outputs: &[Output]) -> Result<Vec<PathBuf>, ReportError> {
-    let staged = StagedDir::beside(dest)?;
+/// folder as it was and nothing new; the folder's `provenance.toml`
+/// records `provenance` (see [`crate::io::Provenance`]), and an existing
+/// `dest` is replaced only if ridesim made it and it holds no input of the
+/// run. Returns the paths below `dest`.
+pub fn write_folder(
+    dest: &Path,
+    outputs: &[Output],
+    provenance: &Provenance,
+) -> Result<Vec<PathBuf>, ReportError> {
+    let staged = StagedDir::beside(dest, provenance)?;
     for o in outputs {
         o.write(staged.path())
             .map_err(|e| e.at_dest(staged.path(), dest, Some(&o.name)))?;

@@ -282,11 +282,7 @@ pub fn summary(source: &str, note: &str, tracks: &[RoadTrack], out: &Path) -> St
         s,
         "IRI: ASTM E1926 golden car at 80 km/h; class: ISO 8608 fit of G_d(n0) (n/n0)^-2 over 0.011-2.83 cycle/m."
     );
-    outln!(
-        s,
-        "Wrote {}/{{roughness.csv, psd.png, profile.png}}",
-        out.display()
-    );
+    outln!(s, "wrote {}", out.display());
     s
 }
 

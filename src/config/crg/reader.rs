@@ -10,14 +10,18 @@ use std::path::Path;
 /// Reads the OpenCRG file at `path` (see [`parse_crg`]).
 pub fn read_crg(path: &Path) -> Result<RoadSurface, CrgError> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| {
-        CrgError::new(
-            &name,
-            CrgPlace::File,
-            CrgErrorKind::Read,
-            format!("cannot read the file: {e}"),
-            "a readable OpenCRG file",
-        )
+    let bytes = crate::io::read_input(path).map_err(|e| {
+        let (value, expected) = match e {
+            crate::io::IoError::Io { error, .. } => (
+                format!("cannot read the file: {error}"),
+                "a readable OpenCRG file",
+            ),
+            crate::io::IoError::NotAFile { what, .. } => {
+                (what.to_string(), "a regular file: an OpenCRG file")
+            }
+            other => (other.to_string(), "a readable OpenCRG file"),
+        };
+        CrgError::new(&name, CrgPlace::File, CrgErrorKind::Read, value, expected)
     })?;
     parse_crg(&bytes, &name)
 }

@@ -32,7 +32,7 @@ use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 
-use crate::io::{ensure_dir, ensure_free_space, temp_file_in, IoError, StagedDir};
+use crate::io::{ensure_dir, ensure_free_space, temp_file_in, IoError, Provenance, StagedDir};
 use crate::progress::Progress;
 use crate::report::chart::{Figure, LineChart, Panels, Stacked};
 use crate::report::output::{Output, ReportError};
@@ -81,13 +81,14 @@ pub const SPEED_REPORT_SIZE: (u32, u32) = (2100, 650);
 /// speeds and nothing of an earlier run, and a failure leaves the previous
 /// folder untouched and nothing new. A run whose time histories would not
 /// fit in the free space of `out_dir`'s file system is refused before it
-/// starts.
+/// starts. The folder's `provenance.toml` records `provenance`.
 pub fn run_scenario(
     scenario: &RideSetup,
     out_dir: &Path,
     progress: &dyn Progress,
+    provenance: &Provenance,
 ) -> Result<ScenarioOutcome, ReportError> {
-    let staged = StagedDir::beside(out_dir)?;
+    let staged = StagedDir::beside(out_dir, provenance)?;
     ensure_free_space(staged.path(), out_dir, estimated_bytes(scenario))?;
     let mut outcome = run_scenario_into(scenario, staged.path(), progress)
         .map_err(|e| e.at_dest(staged.path(), out_dir, None))?;
