@@ -57,10 +57,44 @@ impl Default for Command {
     }
 }
 
+/// A command-line error as one line, as every other error (help and
+/// version texts are printed whole): clap's lines (the error, its tip, the
+/// usage) joined with "; ".
+fn one_line(rendered: &str) -> String {
+    let parts: Vec<&str> = rendered
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect();
+    let text = parts.join("; ");
+    let text = text.strip_prefix("error: ").unwrap_or(&text);
+    format!("error: {}", text.replace("Usage: ", "usage: "))
+}
+
+/// Prints a clap error or a help text and returns clap's exit code.
+fn clap_exit(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let _ = e.print();
+            ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2))
+        }
+        _ => {
+            eprintln!("{}", one_line(&e.render().to_string()));
+            ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2))
+        }
+    }
+}
+
 fn main() -> ExitCode {
     default_sigpipe();
     cli::install_interrupt_handler();
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return clap_exit(e),
+    };
     let result: anyhow::Result<()> = match cli.command.unwrap_or_default() {
         Command::Study(a) => cli::study::run(a),
         Command::Kinematics(a) => cli::kinematics::run(a),

@@ -79,8 +79,10 @@ fn paper_designs_write_csvs_pngs_and_a_table() {
             let bytes = std::fs::read(out.join(png)).unwrap();
             assert_eq!(&bytes[1..4], b"PNG", "{png}");
         }
-        // Nothing but the outputs (no temp files left).
-        assert_eq!(std::fs::read_dir(&out).unwrap().count(), 10);
+        // Nothing but the outputs and the folder's provenance.toml (no
+        // temp files left).
+        assert_eq!(std::fs::read_dir(&out).unwrap().count(), 11);
+        assert!(out.join("provenance.toml").is_file());
     }
 }
 

@@ -30,6 +30,14 @@ fn stdout_of(a: &assert_cmd::assert::Assert) -> String {
     String::from_utf8_lossy(&a.get_output().stdout).into_owned()
 }
 
+/// Marks the folder `dir` as ridesim's, as a run would have: its
+/// provenance.toml lists the files it holds.
+fn ridesim_folder(dir: &Path) {
+    ridesim::io::Provenance::new("test", vec!["ridesim".into()], Vec::new())
+        .write_into(dir)
+        .unwrap();
+}
+
 /// A short copy of scenarios/paper.toml with `speeds` (km/h), 20 s long.
 fn short_scenario(dir: &Path, speeds: &str) -> PathBuf {
     let text = std::fs::read_to_string(project_dir().join("scenarios/paper.toml"))
@@ -172,6 +180,8 @@ fn optimize_on_a_full_disk_leaves_the_old_folder_and_nothing_new() {
     let out = fs.path().join("opt");
     std::fs::create_dir(&out).unwrap();
     std::fs::write(out.join("optimized.toml"), "name = \"old\"\n").unwrap();
+    // The old folder is ridesim's (its provenance lists its one file).
+    ridesim_folder(&out);
     let a = ridesim()
         .args([
             "optimize",
@@ -192,7 +202,13 @@ fn optimize_on_a_full_disk_leaves_the_old_folder_and_nothing_new() {
         "no Debug dump: {e}"
     );
     assert_eq!(e.lines().count(), 1, "one line: {e}");
-    assert_eq!(tree(&out), vec![PathBuf::from("optimized.toml")]);
+    assert_eq!(
+        tree(&out),
+        vec![
+            PathBuf::from("optimized.toml"),
+            PathBuf::from("provenance.toml")
+        ]
+    );
     assert_eq!(
         std::fs::read_to_string(out.join("optimized.toml")).unwrap(),
         "name = \"old\"\n"
@@ -255,6 +271,9 @@ fn a_study_failing_at_step_6_leaves_the_previous_results_untouched() {
         std::fs::create_dir_all(p.parent().unwrap()).unwrap();
         std::fs::write(&p, "old").unwrap();
     }
+    // The study's old folders are ridesim's; `mine/` is the user's.
+    ridesim_folder(&out.join("paper"));
+    ridesim_folder(&out.join("speed-sweep"));
     let before = tree(&out);
     let a = ridesim()
         .args(["study", "--quiet", "--out"])

@@ -257,6 +257,7 @@ fn nonlinear_run_writes_alignment_columns_and_charts() {
             "frf_alignment.png",
             "frf_body_accel.png",
             "frf_travel.png",
+            "provenance.toml",
             "summary.csv",
         ]
     );

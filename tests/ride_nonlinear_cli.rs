@@ -159,6 +159,7 @@ fn three_front_designs_run_into_their_folders_and_are_compared() {
         "compare.csv".to_string(),
         "compare.png".into(),
         "compare_delta.csv".into(),
+        "provenance.toml".into(),
     ];
     for name in ["original-copy", "paper-optimized", "paper-original"] {
         assert!(out.join(name).join("summary.csv").is_file(), "{name}");
@@ -266,6 +267,10 @@ fn a_failed_comparison_leaves_the_earlier_folder_as_it_was() {
     let out = dir.path().join("cmp");
     std::fs::create_dir_all(out.join("old")).unwrap();
     std::fs::write(out.join("old/summary.csv"), "earlier\n").unwrap();
+    // An earlier run's folder: ridesim's, its provenance lists its file.
+    ridesim::io::Provenance::new("run", vec!["ridesim".into()], Vec::new())
+        .write_into(&out)
+        .unwrap();
     let a = ridesim()
         .args([
             "run",
@@ -282,7 +287,10 @@ fn a_failed_comparison_leaves_the_earlier_folder_as_it_was() {
     assert!(stderr.contains("outside the tabulated range"), "{stderr}");
     // The message names the folder the user gave, not the staging folder.
     assert!(!stderr.contains(".ridesim-"), "{stderr}");
-    assert_eq!(tree(&out), [Path::new("old/summary.csv")]);
+    assert_eq!(
+        tree(&out),
+        [Path::new("old/summary.csv"), Path::new("provenance.toml")]
+    );
     assert_eq!(
         std::fs::read_to_string(out.join("old/summary.csv")).unwrap(),
         "earlier\n"

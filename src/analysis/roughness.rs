@@ -269,10 +269,22 @@ pub fn fit_iso8608(elevation_m: &[f64], spacing_m: f64) -> Result<Iso8608Fit, An
         total_bins += bins[b];
     }
     if total_bins == 0 {
+        // The shortest profile at this spacing that has a bin: a segment
+        // of L samples (a power of 2, at least 16, at most n/4 above 16)
+        // resolves 1/(L dx) cycle/m, which must lie below the last band's
+        // upper edge 2^(1.5) = 2.83 cycle/m.
+        let mut l = 16usize;
+        while 1.0 / (l as f64 * spacing_m) >= 2f64.powf(1.5) && l < 1 << 40 {
+            l *= 2;
+        }
+        let n_min = if l > 16 { 4 * l } else { 64 };
         return Err(invalid(
             "elevation_m",
             format!("{n} samples at {spacing_m} m"),
-            "a profile long and fine enough for PSD bins within 0.011-2.83 cycle/m",
+            &format!(
+                "a profile of at least {n_min} samples ({} m at {spacing_m} m spacing) and fine enough for PSD bins within 0.011-2.83 cycle/m",
+                rounded_m((n_min - 1) as f64 * spacing_m)
+            ),
         ));
     }
     let gd_n0_m3 = (weighted_log / total_bins as f64).exp();
@@ -311,6 +323,11 @@ pub fn road_roughness(elevation_m: &[f64], spacing_m: f64) -> Result<RoadRoughne
         iri_m_per_km: iri.iri_m_per_km,
         iso8608,
     })
+}
+
+/// A length in metres to the millimetre, for messages.
+fn rounded_m(m: f64) -> String {
+    format!("{}", (m * 1e3).round() / 1e3)
 }
 
 #[cfg(test)]

@@ -65,8 +65,25 @@ fn bump_of(design: &Design, bump: &SweepRange) -> anyhow::Result<BumpSweep> {
 
 /// A study error as the user reads it: an error about a configuration key
 /// is prefixed by the configuration file; without a file, a sweep error
-/// names the default sweep.
-pub(crate) fn study_error(config: Option<&Path>, e: StudyError) -> anyhow::Error {
+/// names the default sweep; the design is named by its file
+/// (`design_file`), not by its `name` key.
+pub(crate) fn study_error(
+    config: Option<&Path>,
+    design_file: &Path,
+    design: &Design,
+    e: StudyError,
+) -> anyhow::Error {
+    let text = format!("{:#}", study_error_text(config, e));
+    anyhow::anyhow!(
+        "{}",
+        text.replace(
+            &format!("design `{}`", design.name),
+            &format!("the design {}", design_file.display())
+        )
+    )
+}
+
+fn study_error_text(config: Option<&Path>, e: StudyError) -> anyhow::Error {
     match (config, e) {
         (Some(p), e) if e.is_config_error() => anyhow::anyhow!("{}: {e}", p.display()),
         (
@@ -98,6 +115,30 @@ fn note_bounds_without_the_design(design: &Design, config: &StudyConfig, file: &
             }
         }
     }
+}
+
+/// The variables (name, "lower"/"upper", the bound in mm) at which the
+/// optimized design sits on a bound of the search space: within half a
+/// step of the eq. (5) grid, (max - min) / (2^bits - 1) / 2.
+pub(crate) fn variables_on_bounds(
+    original: &Design,
+    optimized: &Design,
+    config: &StudyConfig,
+) -> Vec<(String, &'static str, f64)> {
+    let mut out = Vec::new();
+    for v in &config.variables {
+        let (Some(start), Some(value)) = (coordinate(original, v), coordinate(optimized, v)) else {
+            continue;
+        };
+        let (lo, hi) = v.bounds(start);
+        let half_step = (hi - lo) / ((2f64.powi(v.bits as i32) - 1.0).max(1.0)) / 2.0;
+        if (value - lo).abs() <= half_step {
+            out.push((v.name(), "lower", lo));
+        } else if (hi - value).abs() <= half_step {
+            out.push((v.name(), "upper", hi));
+        }
+    }
+    out
 }
 
 pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
@@ -137,6 +178,20 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
         .settings
         .validate(config.objectives.len())
         .map_err(|e| anyhow::anyhow!("command line: {e}"))?;
+    // The front holds at most a population of designs: an index past it
+    // is refused now, not after the whole run.
+    if let Some(p) = config.pick {
+        let population = config.settings.population;
+        if p >= population {
+            let source = match (args.pick, &args.config) {
+                (Some(_), _) | (None, None) => format!("--pick {p}"),
+                (None, Some(file)) => format!("{}: pick = {p}", file.display()),
+            };
+            bail!(
+                "{source}: expected an index below the population ({population}): the Pareto front holds at most that many designs"
+            );
+        }
+    }
     let out = OutDir::direct(
         args.out
             .clone()
@@ -147,24 +202,59 @@ pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
     run_loaded(&design, &config, &[], &args, &out, &provenance)
 }
 
-/// The configuration's reference designs: those present are loaded (and
-/// must be valid), the others noted on stderr. A reference at the path of
-/// one of `loaded` is taken from there instead of read again.
+/// The name of the design the built-in configuration's reference
+/// (paper-optimized, the paper's Table 3) is the optimization of.
+const PAPER_ORIGINAL: &str = "paper-original";
+
+/// The configuration's reference designs that apply to `design`: those
+/// present are loaded (and must be valid), the others noted on stderr. A
+/// reference at the path of one of `loaded` is taken from there instead
+/// of read again. A reference for the other axle, the design itself, or
+/// (with the built-in configuration, `default_config`) the paper's
+/// optimized design for any design but the paper's original is noted and
+/// not drawn.
 fn load_references(
     config: &StudyConfig,
     loaded: &[(&Path, &Design)],
+    design: &Design,
+    default_config: bool,
 ) -> anyhow::Result<Vec<Design>> {
     let mut references = Vec::new();
     for p in &config.reference_designs {
-        if let Some((_, d)) = loaded.iter().find(|(path, _)| *path == p.as_path()) {
-            references.push((*d).clone());
+        if default_config && design.name != PAPER_ORIGINAL {
+            eprintln!(
+                "note: reference design {} not drawn: the built-in configuration's reference is the paper's optimization of {PAPER_ORIGINAL}, not of {}",
+                p.display(),
+                design.name
+            );
+            continue;
+        }
+        let reference = if let Some((_, d)) = loaded.iter().find(|(path, _)| *path == p.as_path()) {
+            (*d).clone()
         } else if p.exists() {
-            references.push(load_design(p)?);
+            load_design(p)?
         } else {
             eprintln!(
                 "note: reference design {} not found; not drawn",
                 p.display()
             );
+            continue;
+        };
+        if reference.axle != design.axle {
+            eprintln!(
+                "note: reference design {} not drawn: it is a {} design and {} a {} one",
+                p.display(),
+                reference.axle.name(),
+                design.name,
+                design.axle.name()
+            );
+        } else if reference.name == design.name {
+            eprintln!(
+                "note: reference design {} not drawn: it is the design being optimized",
+                p.display()
+            );
+        } else {
+            references.push(reference);
         }
     }
     Ok(references)
@@ -183,7 +273,8 @@ pub fn run_loaded(
     provenance: &Provenance,
 ) -> anyhow::Result<()> {
     let mut provenance = provenance.clone();
-    let (references, inputs) = record_inputs(|| load_references(config, loaded));
+    let (references, inputs) =
+        record_inputs(|| load_references(config, loaded, design, args.config.is_none()));
     let references = references?;
     provenance.add_inputs(inputs);
 
@@ -198,7 +289,7 @@ pub fn run_loaded(
             .map_or("default config".to_string(), |p| p.display().to_string()),
     );
     let o = optimize_design(design, config, &progress)
-        .map_err(|e| study_error(args.config.as_deref(), e))?;
+        .map_err(|e| study_error(args.config.as_deref(), &args.design, design, e))?;
     let elapsed_s = started.elapsed().as_secs_f64();
     let method = config.settings.method;
     // With [ride]: the prediction checked against nonlinear runs of the
@@ -280,6 +371,19 @@ pub fn run_loaded(
     if summary_objective >= 1.0 {
         super::warn(&format!(
             "the written design's summary objective {summary_objective:.4} is not better than the original's (1): try more generations or a larger population"
+        ));
+    }
+    let on_bounds = variables_on_bounds(design, &o.design, config);
+    if !on_bounds.is_empty() {
+        let list: Vec<String> = on_bounds
+            .iter()
+            .map(|(name, side, mm)| format!("{name} at its {side} bound {mm} mm"))
+            .collect();
+        super::warn(&format!(
+            "the optimized design lies on the bounds of {} of {} variables ({}): the best design may lie outside the search space; widen those bounds (min_mm, max_mm or half_width_mm)",
+            on_bounds.len(),
+            config.variables.len(),
+            list.join(", ")
         ));
     }
     for f in listed_files(method) {

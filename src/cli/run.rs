@@ -237,6 +237,23 @@ pub fn run_loaded(
     let table = run_table(scenario, &outcome);
     print!("{}", split_header(&table).1);
     if let Some(w) = run_warning(scenario, &outcome) {
+        // Which design(s) the run drove: in a comparison of designs the
+        // note would otherwise read the same for every design.
+        let designs: Vec<String> = [Axle::Front, Axle::Rear]
+            .iter()
+            .filter_map(|&a| {
+                scenario
+                    .axle_design(a)
+                    .map(|d| format!("{} design {}", a.name(), d.design_name))
+            })
+            .collect();
+        let prefix = format!("{}: ", scenario.name);
+        let w = match w.strip_prefix(&prefix) {
+            Some(rest) if !designs.is_empty() => {
+                format!("{} ({}): {rest}", scenario.name, designs.join(", "))
+            }
+            _ => w,
+        };
         // A nonlinear run simulates the lift-off: information, not a warning.
         if scenario.dynamics == DynamicsKind::Nonlinear {
             eprintln!("note: {w}");

@@ -71,7 +71,7 @@ pub fn run_loaded(
         config.sensitivity_step_mm,
         &progress,
     )
-    .map_err(|e| super::optimize::study_error(args.config.as_deref(), e))?;
+    .map_err(|e| super::optimize::study_error(args.config.as_deref(), &args.design, design, e))?;
     write_folder(&out.path, &outputs(&design.name, &t), provenance)?;
     print!("{}", summary(&design.name, &config.bump, &t, &out.shown));
     Ok(())

@@ -83,6 +83,44 @@ impl TomlSyntax {
     }
 }
 
+/// serde's "unknown field `k`, expected one of `a`, `b`" (or "expected
+/// `a`", or "there are no fields") as the key `k` and what is expected
+/// ("one of a, b"); `None` for any other message.
+pub(crate) fn unknown_field(message: &str) -> Option<(String, String)> {
+    let rest = message.strip_prefix("unknown field `")?;
+    let (key, rest) = rest.split_once('`')?;
+    let rest = rest.trim_start_matches(',').trim();
+    let expected = if let Some(list) = rest.strip_prefix("expected one of ") {
+        format!("one of {}", list.replace('`', ""))
+    } else if let Some(one) = rest.strip_prefix("expected ") {
+        one.replace('`', "")
+    } else {
+        "no key here".to_string()
+    };
+    Some((key.to_string(), expected))
+}
+
+/// The name of the `[table]` or `[[array]]` header nearest above line
+/// `line` (1-based) of `text`; `None` at the top level.
+pub(crate) fn table_at(text: &str, line: usize) -> Option<String> {
+    text.lines()
+        .take(line)
+        .collect::<Vec<_>>()
+        .iter()
+        .rev()
+        .find_map(|l| {
+            let l = l.trim();
+            l.starts_with('[').then(|| {
+                l.trim_start_matches('[')
+                    .split(']')
+                    .next()
+                    .unwrap_or("")
+                    .trim()
+                    .to_string()
+            })
+        })
+}
+
 /// The one TOML entry point of every loader: parses `text` into `T` (a raw
 /// grammar struct, or `toml::Table`), locating a syntax error.
 // The error is large but cold: each file is parsed once.

@@ -123,9 +123,19 @@ pub fn parse_study_config(
     // A TOML error on one line, as the scenario loader writes it: "not
     // valid TOML at line L, column C (`<the line>`): <the message's first
     // line>" (the toml crate's own text spans several lines with a caret).
+    // An unknown key is named as such, with its table.
     let raw: RawConfig = parse_toml(text).map_err(|(syntax, _)| InputError::Parse {
         file: file.to_string(),
-        message: format!("not valid TOML{}: {}", syntax.at(), syntax.message),
+        message: match super::unknown_field(&syntax.message) {
+            Some((key, expected)) => {
+                let key = match super::table_at(text, syntax.line) {
+                    Some(table) => format!("{table}.{key}"),
+                    None => key,
+                };
+                format!("unknown key `{key}`{}: expected {expected}", syntax.at())
+            }
+            None => format!("not valid TOML{}: {}", syntax.at(), syntax.message),
+        },
     })?;
     raw.into_study_config(base_dir)
         .map_err(|field| InputError::invalid(file, field))
@@ -613,8 +623,13 @@ responses = ["toe_range_deg"]
             .to_string();
         assert!(!e.contains("expected expected"), "{e}");
         assert!(e.contains("expected \"hardpoint.axis\""), "{e}");
+        // Issue 16 item 18: an unknown key said "not valid TOML".
         let e = parse("[ga]\npopulaton = 5").unwrap_err().to_string();
-        assert!(e.contains("populaton"), "unknown keys are named: {e}");
+        assert!(
+            e.starts_with("test.toml: unknown key `ga.populaton` at line 2, column 1 (`populaton = 5`): expected one of ")
+                && e.contains("population"),
+            "unknown keys are named: {e}"
+        );
     }
 
     #[test]
@@ -626,7 +641,6 @@ responses = ["toe_range_deg"]
                 "method = \"ga\"\nseed = 1.5",
                 "line 2, column 8 (`seed = 1.5`)",
             ),
-            ("[ga]\npopulaton = 5", "line 2, column 1 (`populaton = 5`)"),
             ("[sweep]\n  bump = 5", "line 2, column 10 (`bump = 5`)"),
         ];
         for (text, at) in cases {

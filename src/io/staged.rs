@@ -49,7 +49,7 @@ pub fn check_replaceable(
         Ok(Some(r)) => r,
         Ok(None) => {
             return Err(format!(
-                "holds {} and is not a folder ridesim made (it has no {PROVENANCE_FILE}; ridesim replaces only its own output folders)",
+                "holds {} and is not a folder ridesim made (it has no {PROVENANCE_FILE}; ridesim replaces only its own output folders: if an older ridesim wrote it, remove it)",
                 dir.join(&files[0]).display()
             ))
         }
@@ -205,7 +205,13 @@ impl StagedDir {
             created,
             provenance: provenance.clone(),
         };
-        ensure_dir(&parent)?;
+        ensure_dir(&parent).map_err(|e| match e {
+            IoError::Folder { error, .. } => IoError::Folder {
+                path: staged.dest.clone(),
+                error,
+            },
+            other => other,
+        })?;
         staged.stage = Some(super::stale::hidden_dir_beside(&staged.dest, "stage")?);
         Ok(staged)
     }

@@ -60,7 +60,8 @@ pub(crate) fn hidden_dir_beside(dest: &Path, kind: &str) -> Result<tempfile::Tem
     builder
         .tempdir_in(&parent)
         .map_err(|error| IoError::Folder {
-            path: parent.clone(),
+            // The folder the user named, not its parent (issue 16 item 18).
+            path: dest.to_path_buf(),
             error,
         })
 }

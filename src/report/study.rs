@@ -526,6 +526,19 @@ pub fn design_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
     t
 }
 
+/// An alignment change in degrees for the comparison table: three
+/// decimals, or three significant figures below 0.1 deg (the GA designs'
+/// 0.0002 deg rms toe printed as 0.000), at most 7 decimals.
+fn alignment_deg(x: Option<f64>) -> String {
+    match x {
+        Some(d) if d != 0.0 && d.abs() < 0.1 => {
+            let decimals = (2 - d.abs().log10().floor() as i32).clamp(3, 7) as usize;
+            crate::report::text::fixed(d, decimals)
+        }
+        _ => fmt_scaled(x, 1.0, 3),
+    }
+}
+
 /// The second block of [`design_comparison_text`].
 fn alignment_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
     use crate::report::ride::text::percent;
@@ -545,7 +558,7 @@ fn alignment_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
     for (name, o) in runs {
         for r in &o.speeds {
             let v = NONLINEAR_VALUES.map(|f| f(r));
-            let deg = |x: Option<f64>| fmt_scaled(x, 1.0, 3);
+            let deg = alignment_deg;
             let pct = |x: Option<f64>| x.map(percent).unwrap_or_else(|| "-".into());
             let cols = [
                 name.clone(),
@@ -561,4 +574,20 @@ fn alignment_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
         }
     }
     t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::alignment_deg;
+
+    /// Issue 16 item 18: the GA designs' front toe change in ride, about
+    /// 0.0002 deg rms (README), printed as 0.000 in ride-designs' table.
+    #[test]
+    fn small_alignment_changes_keep_three_significant_figures() {
+        assert_eq!(alignment_deg(Some(0.000223)), "0.000223");
+        assert_eq!(alignment_deg(Some(0.0512)), "0.0512");
+        assert_eq!(alignment_deg(Some(0.2209)), "0.221");
+        assert_eq!(alignment_deg(Some(0.0)), "0.000");
+        assert_eq!(alignment_deg(None), "-");
+    }
 }

@@ -111,7 +111,10 @@ impl FrfSettings {
             return Err(FieldError::new(
                 "max_frequency_hz",
                 max_frequency_hz.to_string(),
-                format!("<= {nyquist} Hz (half the sample rate 1/step_s)"),
+                format!(
+                    "<= {} Hz (half the sample rate 1/step_s)",
+                    significant(nyquist)
+                ),
             ));
         }
         if segment_s * max_frequency_hz < 2.0 {
@@ -120,7 +123,7 @@ impl FrfSettings {
                 segment_s.to_string(),
                 format!(
                     ">= {} s: at least 2 frequency bins up to max_frequency_hz",
-                    2.0 / max_frequency_hz
+                    significant(2.0 / max_frequency_hz)
                 ),
             ));
         }
@@ -128,7 +131,7 @@ impl FrfSettings {
             return Err(FieldError::new(
                 "segment_s",
                 segment_s.to_string(),
-                format!(">= {} s (16 steps of step_s)", 16.0 * step_s),
+                format!(">= {} s (16 steps of step_s)", significant(16.0 * step_s)),
             ));
         }
         Ok(())

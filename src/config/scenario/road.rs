@@ -100,7 +100,7 @@ impl Source<'_> {
                 None => {}
             }
         }
-        let road = match (read_entries::<RoadTable>(entries), wrong_type) {
+        let mut road = match (read_entries::<RoadTable>(entries), wrong_type) {
             (Err(GrammarError::Missing(missing)), wrong)
                 if wrong
                     .as_ref()
@@ -129,6 +129,11 @@ impl Source<'_> {
                 }
                 _ => {}
             }
+        }
+        // The class letter as ISO 8608 writes it (`class = "c"` is class C,
+        // and every output says "C").
+        if let RoadSpec::Iso8608 { class: Some(c), .. } = &mut road.spec {
+            *c = c.trim().to_ascii_uppercase();
         }
         Ok(road)
     }
