@@ -234,7 +234,7 @@ fn optimize_draws_only_references_that_apply_and_warns_on_bounds() {
         .success();
     let e = stderr_of(&a);
     assert!(
-        e.contains("warning: the optimized design lies on the bounds of 10 of 10 variables"),
+        e.contains("optimized.toml: the optimized design lies on the bounds of 10 of 10 variables"),
         "{e}"
     );
 }

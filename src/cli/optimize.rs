@@ -380,7 +380,8 @@ pub fn run_loaded(
             .map(|(name, side, mm)| format!("{name} at its {side} bound {mm} mm"))
             .collect();
         super::warn(&format!(
-            "the optimized design lies on the bounds of {} of {} variables ({}): the best design may lie outside the search space; widen those bounds (min_mm, max_mm or half_width_mm)",
+            "{}: the optimized design lies on the bounds of {} of {} variables ({}): the best design may lie outside the search space; widen those bounds (min_mm, max_mm or half_width_mm)",
+            out.shown.join("optimized.toml").display(),
             on_bounds.len(),
             config.variables.len(),
             list.join(", ")

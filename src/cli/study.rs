@@ -175,6 +175,11 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         Path::new("optimize-ride").join(&original_design.name),
         Path::new("optimize-nsga2").join(&original_design.name),
     ];
+    // The study's own stage goes beside --out; each part's check cleans
+    // beside the part.
+    for notice in ridesim::io::clean_stale_beside(&args.out) {
+        super::print_notice(&notice);
+    }
     for part in &parts {
         super::prepare_output(&args.out.join(part), &study)?;
     }

@@ -22,7 +22,9 @@ mod stale;
 pub use input::{
     ensure_regular_file, read_input, read_input_text, record_inputs, sha256_hex, InputFile,
 };
-pub use provenance::{read_provenance, Provenance, ProvenanceError, MARKER, PROVENANCE_FILE};
+pub use provenance::{
+    output_folders, read_provenance, Provenance, ProvenanceError, MARKER, PROVENANCE_FILE,
+};
 pub use staged::{check_replaceable, prepare_output, Notice, StagedDir};
 pub use stale::{clean_stale_beside, STALE_AFTER};
 

@@ -169,6 +169,32 @@ pub fn read_provenance(dir: &Path) -> Result<Option<Provenance>, ProvenanceError
     Ok(Some(record))
 }
 
+/// Every output folder ridesim made at or below `root` (those holding a
+/// provenance file it wrote), each with its record, sorted by path; a
+/// folder inside another is listed too (a comparison of designs holds a
+/// run per design). Hidden folders (staging) are skipped; unreadable
+/// records are left out. For a report that reads whatever a tree holds.
+pub fn output_folders(root: &Path) -> Vec<(PathBuf, Provenance)> {
+    let mut out = Vec::new();
+    let mut stack = vec![root.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        if let Ok(Some(record)) = read_provenance(&d) {
+            out.push((d.clone(), record));
+        }
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        for entry in entries.flatten() {
+            let hidden = entry.file_name().to_string_lossy().starts_with('.');
+            if !hidden && entry.file_type().is_ok_and(|t| t.is_dir()) {
+                stack.push(entry.path());
+            }
+        }
+    }
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    out
+}
+
 /// Every entry below `dir` that is not a folder, relative to `dir`,
 /// sorted, the provenance file at `dir`'s top excepted.
 pub(crate) fn files_below(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
@@ -219,6 +245,25 @@ mod tests {
         assert_eq!(back.inputs, p.inputs);
         assert_eq!(back.produced_by, "run");
         assert!(back.input_named("x y.toml").is_some());
+    }
+
+    #[test]
+    fn output_folders_are_found_in_a_tree() {
+        let root = tempfile::tempdir().unwrap();
+        let p = Provenance::new("run", vec!["ridesim".into()], Vec::new());
+        for d in ["cmp", "cmp/a", "k/x"] {
+            std::fs::create_dir_all(root.path().join(d)).unwrap();
+            p.write_into(&root.path().join(d)).unwrap();
+        }
+        std::fs::create_dir_all(root.path().join("mine")).unwrap();
+        let found: Vec<PathBuf> = output_folders(root.path())
+            .into_iter()
+            .map(|(d, _)| d.strip_prefix(root.path()).unwrap().to_path_buf())
+            .collect();
+        assert_eq!(
+            found,
+            [Path::new("cmp"), Path::new("cmp/a"), Path::new("k/x")]
+        );
     }
 
     #[test]

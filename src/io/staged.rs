@@ -282,6 +282,9 @@ impl StagedDir {
         };
         for part in parts {
             let from = stage.path().join(part);
+            if !from.is_dir() {
+                continue;
+            }
             let record = match read_provenance(&from) {
                 Ok(Some(r)) => r,
                 _ => self.provenance.clone(),
