@@ -32,7 +32,7 @@ fn bad_configs_fail_with_file_key_and_value_and_write_nothing() {
             "objectives[0].name",
             "toe_variation_deg",
         ),
-        ("unknown_key.toml", "populaton", "unknown field"),
+        ("unknown_key.toml", "populaton", "unknown key"),
         ("not_toml.toml", "not_toml.toml", "TOML"),
     ];
     for command in ["optimize", "sensitivity"] {
@@ -197,7 +197,8 @@ fn nsga2_run_writes_the_pareto_front_and_honours_pick() {
         .unwrap();
     assert!(line.contains(&format!("{z}")), "{line} vs {z}");
     assert!(design.contains("Pareto pick 0"));
-    // A pick past the front's end is an error naming `pick`, with nothing written.
+    // A pick past the population (so past any front) is refused before
+    // the run, naming `--pick`, with nothing written.
     let bad = dir.path().join("bad");
     let o = ridesim()
         .args([
@@ -217,7 +218,11 @@ fn nsga2_run_writes_the_pareto_front_and_honours_pick() {
         .output()
         .unwrap();
     assert!(!o.status.success());
-    assert!(stderr_of(&o).contains("pick = 500"), "{}", stderr_of(&o));
+    assert!(
+        stderr_of(&o).contains("--pick 500: expected an index below the population (8)"),
+        "{}",
+        stderr_of(&o)
+    );
     assert!(!bad.exists());
 }
 
@@ -400,7 +405,7 @@ fn sweep_errors_name_the_config_key_and_value() {
         let err = fails_with_config(command, lock, &[]);
         assert!(
             err.contains(
-                "[sweep] bump = \"-500:500:1\": design `paper-original` cannot be analysed over it: "
+                "[sweep] bump = \"-500:500:1\": the design scenarios/designs/paper-original.toml cannot be analysed over it: "
             ),
             "{command}: {err}"
         );
@@ -408,7 +413,7 @@ fn sweep_errors_name_the_config_key_and_value() {
     let err = fails_with_config("optimize", "[sweep]\nsteer = \"-500:500:1\"\n", &[]);
     assert!(
         err.contains(
-            "[sweep] steer = \"-500:500:1\": design `paper-original` cannot be analysed over it: "
+            "[sweep] steer = \"-500:500:1\": the design scenarios/designs/paper-original.toml cannot be analysed over it: "
         ),
         "{err}"
     );
@@ -439,7 +444,7 @@ fn default_sweep_is_named_when_no_config_is_given() {
         let err = stderr_of(&out);
         assert!(!out.status.success());
         assert!(
-            err.contains("the default sweep -30:30:1 ([sweep] bump): design `short-tie-rod` cannot be analysed over it"),
+            err.contains("the default sweep -30:30:1 ([sweep] bump): the design tests/data/designs/short_tie_rod.toml cannot be analysed over it"),
             "{command}: {err}"
         );
         assert!(!dir.path().join("o").exists());
@@ -455,7 +460,7 @@ fn config_syntax_errors_are_one_line() {
         ),
         (
             "[ga]\npopulaton = 5\n",
-            "line 2, column 1 (`populaton = 5`): unknown field `populaton`",
+            "unknown key `ga.populaton` at line 2, column 1 (`populaton = 5`): expected one of population, ",
         ),
         ("[sweep]\nbump = 5\n", "line 2, column 8 (`bump = 5`): "),
     ] {

@@ -171,7 +171,10 @@ fn broken_ride_tables_fail_before_any_evaluation() {
     );
     fails(
         &format!("{RIDE_OBJECTIVE}[ride]\nscenario = \"SCENARIOS/paper-coil.toml\"\nspeed = 40\n"),
-        &["unknown field `speed`"],
+        &[
+            "unknown key `ride.speed`",
+            "expected scenario or speeds_kmh",
+        ],
     );
     fails(
         "[[objectives]]\nname = \"toe_ride_deg\"\n",

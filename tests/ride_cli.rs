@@ -79,6 +79,7 @@ fn default_run_writes_the_paper_outputs_with_the_issue_columns() {
             expect.push(format!("{v}/{f}"));
         }
     }
+    expect.push("provenance.toml".into());
     expect.sort();
     assert_eq!(files, expect, "exactly these files, no temporaries left");
     let d = out.path().join("40kmh");
@@ -127,9 +128,13 @@ fn same_seed_gives_byte_identical_outputs_with_any_thread_count() {
     }
     let files = tree(a.path());
     assert_eq!(files, tree(b.path()));
-    // 5 per speed, the 3 overlays, comfort.png and summary.csv.
-    assert_eq!(files.len(), 15);
-    for f in files {
+    // 5 per speed, the 3 overlays, comfort.png, summary.csv and
+    // provenance.toml (which names each run's own --out, so differs).
+    assert_eq!(files.len(), 16);
+    for f in files
+        .into_iter()
+        .filter(|f| f != Path::new("provenance.toml"))
+    {
         let x = std::fs::read(a.path().join(&f)).unwrap();
         let y = std::fs::read(b.path().join(&f)).unwrap();
         assert!(x == y, "{} differs", f.display());

@@ -120,9 +120,11 @@ fn an_interrupted_run_removes_its_temporary_files_and_folders() {
             .unwrap()
             .map(|e| e.unwrap().path())
             .any(|p| {
-                p.file_name()
-                    .is_some_and(|n| n.to_string_lossy().starts_with(".ridesim-stage-out-"))
-                    && p.join("80kmh").exists()
+                p.file_name().is_some_and(|n| {
+                    // `.ridesim-stage-<pid>~<host>~out-XXXXXX`
+                    let n = n.to_string_lossy();
+                    n.starts_with(".ridesim-stage-") && n.contains("~out-")
+                }) && p.join("80kmh").exists()
             })
     };
     let started = std::time::Instant::now();

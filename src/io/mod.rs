@@ -25,7 +25,16 @@ pub use input::{
 pub use provenance::{
     output_folders, read_provenance, Provenance, ProvenanceError, MARKER, PROVENANCE_FILE,
 };
-pub use staged::{check_replaceable, prepare_output, Notice, StagedDir};
+pub use staged::{check_replaceable, prepare_output, StagedDir};
+
+/// What ridesim tells the user about an output folder before a run
+/// writes it: a warning (e.g. the folder about to be replaced was made
+/// from another input) or a note (e.g. a stale staging folder removed).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Notice {
+    Warning(String),
+    Note(String),
+}
 pub use stale::{clean_stale_beside, STALE_AFTER};
 
 use std::io::Write;

@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use super::provenance::{files_below, read_provenance, Provenance, PROVENANCE_FILE};
-use super::{ensure_dir, parent_dir, IoError};
+use super::{ensure_dir, parent_dir, IoError, Notice};
 
 /// Why the existing `dir` may not be replaced by a run reading `inputs`
 /// (Err, one clause naming the blocking file), or the record of the
@@ -67,15 +67,6 @@ pub fn check_replaceable(
         }
     }
     Ok(Some(record))
-}
-
-/// What ridesim tells the user about an output folder before a run
-/// writes it: a warning (e.g. the folder about to be replaced was made
-/// from another input) or a note (e.g. a stale staging folder removed).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Notice {
-    Warning(String),
-    Note(String),
 }
 
 /// Prepares the output folder `dest` of a run recorded by `provenance`,

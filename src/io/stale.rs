@@ -7,8 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, SystemTime};
 
-use super::staged::Notice;
-use super::{parent_dir, IoError};
+use super::{parent_dir, IoError, Notice};
 
 /// The kinds of hidden folder ridesim makes beside an output folder.
 const KINDS: [&str; 2] = ["stage", "old"];
