@@ -52,9 +52,12 @@ impl InputFiles {
                     InputError::read(
                         "design",
                         path,
-                        std::io::Error::new(
-                            std::io::ErrorKind::InvalidData,
-                            "stream did not contain valid UTF-8",
+                        crate::io::IoError::at(
+                            path,
+                            std::io::Error::new(
+                                std::io::ErrorKind::InvalidData,
+                                "stream did not contain valid UTF-8",
+                            ),
                         ),
                     )
                 })?;

@@ -270,7 +270,13 @@ impl StudyConfig {
     /// This configuration with `o` applied and the settings checked again;
     /// an error is the one line `ridesim optimize` prints (naming the
     /// option, its value and what is expected).
-    pub fn apply(&mut self, o: &StudyOverrides) -> Result<(), String> {
+    /// `config_file` is the file the configuration was read from (it names
+    /// a `pick` that the file set).
+    pub fn apply(
+        &mut self,
+        o: &StudyOverrides,
+        config_file: Option<&std::path::Path>,
+    ) -> Result<(), String> {
         use super::settings::Method;
         if let Some(s) = o.seed {
             self.settings.seed = s;
@@ -295,7 +301,22 @@ impl StudyConfig {
         }
         self.settings
             .validate(self.objectives.len())
-            .map_err(|e| format!("command line: {e}"))
+            .map_err(|e| format!("command line: {e}"))?;
+        // The front holds at most a population of designs: an index past
+        // it is refused now, not after the whole run.
+        if let Some(p) = self.pick {
+            let population = self.settings.population;
+            if p >= population {
+                let source = match (o.pick, config_file) {
+                    (Some(_), _) | (None, None) => format!("--pick {p}"),
+                    (None, Some(file)) => format!("{}: pick = {p}", file.display()),
+                };
+                return Err(format!(
+                    "{source}: expected an index below the population ({population}): the Pareto front holds at most that many designs"
+                ));
+            }
+        }
+        Ok(())
     }
 }
 

@@ -80,6 +80,20 @@ impl StudyError {
         }
     }
 
+    /// [`StudyError::message`] with the design named by its file
+    /// (`design_file`) instead of its `name` key (`design_name`).
+    pub fn message_naming(
+        &self,
+        config: Option<&std::path::Path>,
+        design_file: &std::path::Path,
+        design_name: &str,
+    ) -> String {
+        self.message(config).replace(
+            &format!("design `{design_name}`"),
+            &format!("the design {}", design_file.display()),
+        )
+    }
+
     /// Whether the error is about a key of the study configuration (a
     /// variable, an objective, a sweep, the step, the pick) rather than
     /// about the design file or the run.
