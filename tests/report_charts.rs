@@ -588,30 +588,36 @@ fn many_speeds_get_a_panel_each_on_one_y_range() {
             _ => panic!("{name}: stacked panels expected"),
         }
     };
-    // Five speeds: a grid of three columns of FRF-over-coherence cells.
+    // Five speeds: past four, the FRFs are overlaid (a 3 x 2 grid of
+    // cells was 3000 x 1540 px, and 20 speeds 3000 x 5390): one chart
+    // with a line per speed over one chart of the coherences.
     let p = stacked("frf_body_accel.png");
-    assert_eq!(p.charts.len(), 5 * 2);
-    assert_eq!(p.heights, FRF_HEIGHTS);
-    assert_eq!(p.columns, 3);
-    let shared = p.charts[0].y_range.unwrap();
-    let frfs: Vec<&LineChart> = p.charts.iter().step_by(2).collect();
-    assert!(frfs.iter().all(|c| c.y_range == Some(shared)));
-    // The shared range holds every speed's plotted gains.
-    for c in &frfs {
-        let (_, _, lo, hi) = extent(c);
-        assert!(shared.0 < lo && hi < shared.1, "{shared:?} vs {lo}..{hi}");
-    }
-    assert!(p
-        .charts
-        .iter()
-        .skip(1)
-        .step_by(2)
-        .all(|c| c.y_label == "coherence (-)"));
-    // Each speed's own FRF figure has the same y range as in the grid.
+    assert_eq!(p.charts.len(), 2);
+    assert_eq!(p.heights, [5, 2]);
+    assert_eq!(p.columns, 1);
+    let (gains, coherences) = (&p.charts[0], &p.charts[1]);
+    assert_eq!(gains.series.len(), 5);
+    assert_eq!(coherences.series.len(), 5);
+    assert_eq!(coherences.y_label, "coherence (-)");
+    // A line per speed, each the speed's own Welch estimate, in its own
+    // colour along the ramp (as its coherence).
     let own = stacked("40kmh/frf_body_accel.png");
     assert_eq!((own.charts.len(), own.columns), (2, 1));
-    assert_eq!(own.charts[0].y_range, Some(shared));
-    assert_eq!(own.charts[0].series, p.charts[2].series);
+    assert_eq!(gains.series[1].points, own.charts[0].series[0].points);
+    assert!(gains.series[1].label.starts_with("40 km/h"));
+    let colours: Vec<_> = gains.series.iter().map(|s| s.rgb.unwrap()).collect();
+    for k in 1..5 {
+        assert_ne!(colours[k], colours[k - 1]);
+        assert_eq!(coherences.series[k].rgb, Some(colours[k]));
+    }
+    // Each speed's own FRF figures share one y range.
+    let shared = own.charts[0].y_range;
+    let own80 = stacked("80kmh/frf_body_accel.png");
+    assert_eq!(own80.charts[0].y_range, shared);
+    // The overlay's legend (five speeds) lies clear of every line.
+    let layout = &Figure::Stacked(p.clone()).layouts().unwrap()[0];
+    let legend = layout.legend.unwrap();
+    assert_eq!(layout.marks.hits(&legend), 0);
     // The time histories: one panel per speed on one range, each speed's
     // own body_accel.png on that range too.
     let time = stacked("body_accel.png");

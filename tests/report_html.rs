@@ -244,9 +244,11 @@ fn road_psd_and_alignment_in_ride_are_drawn() {
     let html = page();
     let road = &html[html.find("<section id=\"road\">").unwrap()..];
     let road = &road[..road.find("</section>").unwrap()];
+    // The class lines are named by their letters, on the lines.
+    assert!(road.contains("ISO 8608 classes A (k = 0) to H (k = 7): G_d(n0) = 16e-6 m^3 x 4^k"));
     for class in ["A", "B", "C", "D", "E", "F", "G", "H"] {
         assert!(
-            road.contains(&format!("class {class}: G_d(n0)")),
+            road.contains(&format!(">{class}</text>")),
             "class {class} line"
         );
     }
@@ -271,13 +273,27 @@ fn road_psd_and_alignment_in_ride_are_drawn() {
 fn page_refers_to_nothing_outside_itself() {
     let html = page().to_lowercase();
     for bad in [
-        "href=", "src=", "url(", "<script", "<link", "@import", "<img", "<iframe",
+        "href=", "src=", "<script", "<link", "@import", "<img", "<iframe",
     ] {
         assert!(!html.contains(bad), "page contains {bad}");
     }
-    // Its SVGs are inline; text uses a generic family, never a font file.
+    // Its SVGs are inline. The one `url(` is the charts' font, embedded as
+    // a data URL: the bytes of the font the charts are measured with.
     assert!(html.matches("<svg").count() >= 12);
-    assert!(!html.contains("@font-face"));
+    assert_eq!(html.matches("url(").count(), 1);
+    assert_eq!(html.matches("@font-face").count(), 1);
+    let html = page();
+    let start = html.find("url(data:font/ttf;base64,").unwrap() + 25;
+    let len = html[start..].find(')').unwrap();
+    use base64::Engine as _;
+    let font = base64::engine::general_purpose::STANDARD
+        .decode(&html[start..start + len])
+        .unwrap();
+    assert!(
+        font == ridesim::report::chart::glyphs::FONT_TTF,
+        "the embedded font"
+    );
+    assert!(html.contains("svg text{font-family:\"ridesim-chart\""));
     // The header: version, command, seed, date.
     let html = page();
     assert!(html.contains(&format!("ridesim {}", env!("CARGO_PKG_VERSION"))));
@@ -403,4 +419,61 @@ fn chromium_renders_and_prints_the_page() {
         "{pages} pages, {} bytes",
         bytes.len()
     );
+}
+
+/// The page as a review document: hardpoints to 0.01 mm (design files
+/// give hundredths: 4 significant digits printed 146.55 as 146.6), speed
+/// headings in km/h, the 96-row front folded away under its chart, the
+/// body acceleration over the PNG's 10 s window, and one unit per chart
+/// axis in the comfort section.
+#[test]
+fn the_page_reads_as_a_review_document() {
+    let html = page();
+    let start = html.find("<table id=\"hardpoints\">").unwrap();
+    let body = &html[start..start + html[start..].find("</table>").unwrap()];
+    let body = &body[body.find("<tbody>").unwrap()..];
+    // Each row's cells after the point and axis columns.
+    let rows: Vec<Vec<(String, String)>> = body
+        .split("<tr>")
+        .skip(1)
+        .map(|row| {
+            row.split("<td>")
+                .skip(1)
+                .map(|td| (String::new(), td[..td.find("</td>").unwrap()].to_string()))
+                .collect()
+        })
+        .collect();
+    assert!(rows.len() > 30);
+    let two_decimals = |c: &str| {
+        let c = c.trim_start_matches("<b>").trim_end_matches("</b>");
+        c.is_empty()
+            || c == "-"
+            || c.rsplit_once('.').is_some_and(|(i, d)| {
+                d.len() == 2 && i.trim_start_matches('-').parse::<u32>().is_ok()
+            })
+    };
+    for row in &rows {
+        for (_, cell) in row.iter().skip(2) {
+            assert!(two_decimals(cell), "hardpoint cell {cell:?}");
+        }
+    }
+    let ride = &html[html.find("<section id=\"ride\">").unwrap()..];
+    let ride = &ride[..ride.find("</section>").unwrap()];
+    assert!(ride.contains("<h3>40 km/h</h3>") && ride.contains("<h3>80 km/h</h3>"));
+    assert!(!ride.contains("kmh"), "a folder name as a heading");
+    assert!(ride.contains("Body acceleration, 40 km/h, first 10 s of 120 s"));
+    let opt = &html[html.find("<section id=\"optimization\">").unwrap()..];
+    let details = opt.find("<details id=\"pareto-details\">").unwrap();
+    let table = opt.find("<table id=\"pareto\">").unwrap();
+    let closed = opt.find("</details>").unwrap();
+    assert!(
+        details < table && table < closed,
+        "the front's table folded"
+    );
+    assert!(opt[..details].contains("NSGA-II's Pareto front and the GA's design"));
+    let speed = &html[html.find("<section id=\"speed\">").unwrap()..];
+    let speed = &speed[..speed.find("</section>").unwrap()];
+    assert!(speed.contains(">rms travel (mm)<"));
+    assert!(speed.contains(">rms dynamic tyre load / static (%)<"));
+    assert!(!speed.contains("rms travel (mm); rms tyre load"));
 }

@@ -626,22 +626,48 @@ fn nonlinear_design_comparison_adds_alignment_columns_and_panels() {
     );
     let bars = &fig.charts[3].series[1];
     assert!((bars.points[0].1 - want).abs() < 1e-9);
+    // The stop panel: per design its contact bar (labelled with the
+    // design, in its colour) beside its lift-off bar (a light tint,
+    // unlabelled), on a log axis so that 0.003 % shows beside 1.5 %: three
+    // legend entries, not six.
     let stops = &fig.charts[5];
-    assert_eq!(stops.y_label, "time (% of the run)");
+    assert_eq!(stops.y_label, "time (% of the run, log)");
+    assert!(stops.log_y);
     assert_eq!(stops.series.len(), 6, "3 designs x (bump stop, lift-off)");
-    assert!(stops.series[0]
-        .label
-        .starts_with("paper-original bump stop: "));
-    assert!(stops.series[3]
-        .label
-        .starts_with("paper-original lift-off: "));
-    for (s, o) in stops.series[..3].iter().zip([&a, &b, &c]) {
-        assert_eq!(s.style, LineStyle::Bars);
-        for (p, r) in s.points.iter().zip(&o.speeds) {
-            let f = r.corner(Axle::Front).unwrap().bump_stop_contact_fraction;
-            assert_eq!(*p, (r.speed_kmh, 100.0 * f));
+    assert_eq!(
+        labels(stops),
+        [
+            "paper-original",
+            "",
+            "paper-optimized",
+            "",
+            "early-stop",
+            ""
+        ]
+    );
+    for (k, o) in [&a, &b, &c].iter().enumerate() {
+        let (contact, lift) = (&stops.series[2 * k], &stops.series[2 * k + 1]);
+        assert_eq!(
+            (contact.style, lift.style),
+            (LineStyle::Bars, LineStyle::Bars)
+        );
+        for ((p, q), r) in contact.points.iter().zip(&lift.points).zip(&o.speeds) {
+            let f = r.corner(Axle::Front).unwrap();
+            assert_eq!(*p, (r.speed_kmh, 100.0 * f.bump_stop_contact_fraction));
+            assert_eq!(q.0, r.speed_kmh);
         }
     }
+    // Whole decades from under the smallest positive value to a decade
+    // above the largest.
+    let (lo, hi) = stops.y_range.unwrap();
+    let positive: Vec<f64> = stops
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .filter(|v| *v > 0.0)
+        .collect();
+    assert!(positive.iter().all(|v| *v >= lo && *v * 10.0 <= hi));
+    assert!((lo.log10() - lo.log10().round()).abs() < 1e-9, "{lo}");
 
     // The printed comparison: its second block, a row per design and speed.
     let text = design_comparison_text(&runs);

@@ -126,6 +126,17 @@ pub fn fmt_num(v: f64) -> String {
     format!("{v:.decimals$}")
 }
 
+/// A length in mm to 0.01 mm (a hardpoint, or its change): design files
+/// carry hundredths, which 4 significant digits would drop above 100 mm.
+pub fn fmt_mm(v: f64) -> String {
+    let s = format!("{v:.2}");
+    if s == "-0.00" {
+        "0.00".into()
+    } else {
+        s
+    }
+}
+
 /// HTML-escapes `s`.
 pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -234,16 +245,33 @@ caption{text-align:left;font-weight:bold;padding:4px 0}
 figure{margin:0.6em 0}
 svg{max-width:100%;height:auto;display:block}
 .grid{display:grid;grid-template-columns:repeat(auto-fit,minmax(420px,1fr));gap:8px}
+summary{cursor:pointer;font-weight:bold;margin:0.6em 0}
 .missing{background:#fff3cd;border:1px solid #e0c060;padding:6px}
 .finding{background:#eef4ff;border-left:4px solid #4a7bd0;padding:6px 10px}
 @media (max-width:700px){.grid{grid-template-columns:1fr}body{padding:0 6px}}
 @media print{section{break-before:page}section:first-of-type{break-before:auto}figure,table{break-inside:avoid}.scroll{overflow:visible}}
 ";
 
+/// The charts' font, embedded in the page (a data URL): the SVG charts'
+/// text is laid out (legend boxes, label areas) with this font's measures,
+/// so the browser must draw it with the same font.
+pub const CHART_FONT_FAMILY: &str = "ridesim-chart";
+
+/// The `@font-face` rule of [`CHART_FONT_FAMILY`], and the rule that gives
+/// it to every chart's text.
+pub fn chart_font_css() -> String {
+    use base64::Engine as _;
+    format!(
+        "@font-face{{font-family:\"{CHART_FONT_FAMILY}\";src:url(data:font/ttf;base64,{}) format(\"truetype\")}}\nsvg text{{font-family:\"{CHART_FONT_FAMILY}\",sans-serif}}\n",
+        base64::engine::general_purpose::STANDARD.encode(super::chart::glyphs::FONT_TTF)
+    )
+}
+
 /// The whole page.
 pub fn render(input: &ReportInput) -> Result<String, PlotError> {
     let mut s = String::from("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>ridesim study report</title>\n<style>");
     s.push_str(CSS);
+    s.push_str(&chart_font_css());
     s.push_str("</style></head><body>\n<header><h1>ridesim: the ride-comfort study</h1>\n<p>");
     let _ = write!(
         s,
@@ -298,14 +326,14 @@ fn designs_section(input: &ReportInput) -> String {
                 let _ = write!(
                     s,
                     "<td>{}</td>",
-                    v.map(fmt_num).unwrap_or_else(|| "-".into())
+                    v.map(fmt_mm).unwrap_or_else(|| "-".into())
                 );
             }
             for d in input.designs.iter().skip(1) {
                 let dv = d.hardpoints.get(p).map(|v| v[k] - b[k]);
                 let text = match dv {
                     Some(x) if x.abs() < 1e-9 => String::new(),
-                    Some(x) => format!("<b>{}</b>", fmt_num(x)),
+                    Some(x) => format!("<b>{}</b>", fmt_mm(x)),
                     None => "-".into(),
                 };
                 let _ = write!(s, "<td>{text}</td>");
@@ -589,7 +617,15 @@ fn optimization_section(input: &ReportInput) -> Result<String, PlotError> {
         Some(t) => {
             s.push_str(&pareto_chart(t, input.ga_archive.as_ref())?);
             let cols: Vec<&str> = t.headers.iter().map(String::as_str).collect();
+            // The chart above shows the front; its table is there to look
+            // up a design, folded away (no script: details/summary).
+            let _ = writeln!(
+                s,
+                "<details id=\"pareto-details\"><summary>NSGA-II's Pareto front as a table: {} designs (pareto.csv)</summary>",
+                t.rows.len()
+            );
             s.push_str(&csv_table("pareto", "NSGA-II's Pareto front (pareto.csv)", t, &cols));
+            s.push_str("</details>\n");
         }
         None => s.push_str("<p class=\"missing\">No <code>pareto.csv</code> (optimize/ or optimize-nsga2/): no NSGA-II front in this results folder (run <code>ridesim optimize --method nsga2</code>).</p>\n"),
     }

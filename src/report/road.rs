@@ -8,7 +8,7 @@ use std::path::Path;
 use crate::analysis::roughness::{road_roughness, RoadRoughness, ISO8608_FIT_BAND_CYCLE_PER_M};
 use crate::analysis::AnalysisError;
 use crate::report::chart::{
-    Figure, LegendPosition, LineChart, LineStyle, Panels, Series, CHART_SIZE,
+    Figure, LegendPosition, LineChart, LineStyle, Note, Panels, Series, CHART_SIZE,
 };
 use crate::report::output::Output;
 use crate::report::table::{csv_field, Table};
@@ -101,8 +101,8 @@ fn class_line(gd_n0_m3: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// One track's PSD chart: the eight ISO 8608 class lines (H at the top of
-/// the legend, as on the chart), the track's third-octave band PSD (the
+/// One track's PSD chart: the eight ISO 8608 class lines (each named by
+/// its letter on the line), the track's third-octave band PSD (the
 /// fit's data) and its fitted line, log-log over the fit band
 /// 0.011-2.83 cycle/m.
 pub fn psd_chart(track: &RoadTrack) -> LineChart {
@@ -117,18 +117,36 @@ pub fn psd_chart(track: &RoadTrack) -> LineChart {
     );
     chart.log_x = true;
     chart.log_y = true;
-    // Above class H's line at high n the chart is empty: the legend goes there.
-    chart.legend = LegendPosition::UpperRight;
+    // The class lines cross the whole chart: each is named on the line,
+    // near its right end, and the legend (in the empty corner under class
+    // A's line) carries one entry for the eight.
+    chart.legend = LegendPosition::LowerLeft;
+    chart.series.push(
+        Series::new(
+            "ISO 8608 classes A (k = 0) to H (k = 7): G_d(n0) = 16e-6 m^3 x 4^k",
+            Vec::new(),
+        )
+        .color(7)
+        .style(LineStyle::Dashed)
+        .width(1),
+    );
     for (i, (class, gd)) in ISO8608_CLASSES.iter().enumerate().rev() {
+        let line = class_line(*gd);
         chart.series.push(
-            Series::new(
-                format!("class {class}: G_d(n0) = {:.0}e-6 m^3", gd * 1e6),
-                class_line(*gd),
-            )
-            .color(i)
-            .style(LineStyle::Dashed)
-            .width(1),
+            Series::new("", line.clone())
+                .color(i)
+                .style(LineStyle::Dashed)
+                .width(1),
         );
+        // The class's letter just right of its line's end (the lines stop
+        // at the fit band's 2.83 cycle/m; the axis runs on to 4), its box
+        // about centred on the line (its top a fifth of a decade up).
+        let end = line[line.len() - 1];
+        chart.notes.push(Note {
+            x: end.0 * 1.03,
+            y: end.1 * 1.6,
+            text: class.to_string(),
+        });
     }
     let band: Vec<(f64, f64)> = fit
         .band_centre_cycle_per_m
@@ -155,7 +173,8 @@ pub fn psd_chart(track: &RoadTrack) -> LineChart {
         .width(2),
     );
     let (lo, hi) = ISO8608_FIT_BAND_CYCLE_PER_M;
-    chart.x_range = Some((0.01, 3.0));
+    // To 4 cycle/m: room right of the lines' ends for the class letters.
+    chart.x_range = Some((0.01, 4.0));
     // Class A's line at 2.83 cycle/m to class H's at 0.011, and the data.
     let mut y_lo = ISO8608_CLASSES[0].1 * (hi / ISO8608_N0_CYCLE_PER_M).powi(-2) / PSD_UNIT_M3;
     let mut y_hi = ISO8608_CLASSES[ISO8608_CLASSES.len() - 1].1

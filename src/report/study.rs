@@ -417,20 +417,24 @@ pub fn design_comparison_figure(runs: &[(String, &ScenarioOutcome)]) -> Panels {
     }
 }
 
-/// Every design's front bump-stop contact (bars) and front tyre lift-off
-/// (bars, in the colours after the contact's) in % of the time, per
-/// speed; the values in the legend.
+/// Every design's front bump-stop contact and front tyre lift-off in % of
+/// the time, per speed: bars on a log axis (contact reaches 1.5 % where
+/// it starts at 0.003 %: on a linear axis the small bars vanish), side by
+/// side per design, the contact in the design's colour and the lift-off in
+/// a light tint of it; a zero has no bar. One legend entry per design, in
+/// the colours of the other panels (the reference grey).
 pub fn stop_contact_chart(
     runs: &[(String, &ScenarioOutcome)],
     speeds: &[f64],
     spacing: f64,
 ) -> LineChart {
     let mut c = LineChart::new(
-        "front bump-stop contact and tyre lift-off",
+        "front bump-stop contact (dark) and tyre lift-off (light)",
         "speed (km/h)",
-        "time (% of the run)",
+        "time (% of the run, log)",
     );
     c.legend = LegendPosition::UpperLeft;
+    c.log_y = true;
     c.x_ticks = Some(speeds.to_vec());
     let (v0, v1) = speeds
         .iter()
@@ -440,34 +444,42 @@ pub fn stop_contact_chart(
     if v0.is_finite() {
         c.x_range = Some((v0 - spacing * 0.6, v1 + spacing * 0.6));
     }
-    let n = runs.len();
-    let what: [(&str, Value); 2] = [("bump stop", bump_front), ("lift-off", lift_off_front)];
-    for (k, (name, value)) in what.iter().enumerate() {
-        for (i, (label, o)) in runs.iter().enumerate() {
+    let what: [Value; 2] = [bump_front, lift_off_front];
+    for (i, (label, o)) in runs.iter().enumerate() {
+        let palette = if i == 0 { 7 } else { (i - 1) % 10 };
+        let p = crate::report::chart::PALETTE[palette];
+        let (r, g, b) = (p.0, p.1, p.2);
+        let tint = |x: u8| ((x as u16 + 2 * 255) / 3) as u8;
+        for (k, value) in what.iter().enumerate() {
             let pts: Vec<(f64, f64)> = o
                 .speeds
                 .iter()
                 .filter_map(|r| value(r).map(|v| (r.speed_kmh, 100.0 * v)))
                 .collect();
-            let values: Vec<String> = pts
-                .iter()
-                .map(|p| crate::report::ride::text::percent(p.1 / 100.0))
-                .collect();
-            c.series.push(
-                Series::new(format!("{label} {name}: {} %", values.join(", ")), pts)
-                    .style(LineStyle::Bars)
-                    .color((k * n + i) % 10),
-            );
+            let series = if k == 0 {
+                Series::new(label.clone(), pts).color(palette)
+            } else {
+                Series::new("", pts).rgb((tint(r), tint(g), tint(b)))
+            };
+            c.series.push(series.style(LineStyle::Bars));
         }
     }
-    let hi = c
+    let positive = c
         .series
         .iter()
         .flat_map(|s| s.points.iter().map(|p| p.1))
-        .fold(0.0_f64, f64::max);
-    // Room above the bars for the legend (2 lines per design).
-    let hi = if hi > 0.0 { hi } else { 0.1 };
-    c.y_range = Some((0.0, hi * (1.3 + 0.15 * (2 * n) as f64)));
+        .filter(|v| *v > 0.0);
+    let (lo, hi) = positive.fold((f64::INFINITY, 0.0_f64), |(a, b), v| (a.min(v), b.max(v)));
+    // Whole decades: from the one under the smallest value to one decade
+    // above the largest (room for the legend over the small bars).
+    c.y_range = Some(if hi > 0.0 {
+        (
+            10f64.powf(lo.log10().floor()),
+            10f64.powf(hi.log10().ceil() + 1.0),
+        )
+    } else {
+        (1e-3, 1.0)
+    });
     c
 }
 

@@ -8,7 +8,8 @@ use std::path::Path;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::{register_font, PlotError, FONT};
+use super::glyphs::Typeset;
+use super::{register_font, tick_label, PlotError, FONT};
 use crate::io::{temp_path_for, IoError};
 
 /// A table of values to draw as a heat map; `values[row][column]`.
@@ -105,6 +106,60 @@ impl ColourScale {
     }
 }
 
+/// Round values to label the colour bar with (`bar_h` px long), at least
+/// `gap_px` apart: 0 and the limits' signs, then the powers of ten inside
+/// the scale, largest first, then their 2 and 5 multiples while fewer than
+/// five ticks stand (a linear scale: multiples of a 1-2-5 step).
+pub fn colour_bar_ticks(scale: &ColourScale, bar_h: f64, gap_px: f64) -> Vec<f64> {
+    let span = 1.0 - scale.low();
+    let px = |v: f64| scale.position(v) / span * bar_h;
+    let within = |v: f64| v <= scale.limit * (1.0 + 1e-9) && (scale.diverging || v >= 0.0);
+    let signs: &[f64] = if scale.diverging {
+        &[1.0, -1.0]
+    } else {
+        &[1.0]
+    };
+    let top = scale.limit.log10().floor() as i32;
+    let mut candidates = vec![0.0];
+    if scale.log {
+        for mult in [[1.0].as_slice(), &[5.0, 2.0]] {
+            for k in (top - 3..=top).rev() {
+                for m in mult {
+                    for s in signs {
+                        candidates.push(s * m * 10f64.powi(k));
+                    }
+                }
+            }
+        }
+    } else {
+        let raw = scale.limit / 4.0;
+        let decade = 10f64.powi(raw.log10().floor() as i32);
+        let step = [1.0, 2.0, 5.0, 10.0]
+            .iter()
+            .map(|m| m * decade)
+            .find(|s| *s >= raw)
+            .unwrap_or(decade * 10.0);
+        for k in 1..=8 {
+            for s in signs {
+                candidates.push(s * k as f64 * step);
+            }
+        }
+    }
+    let mut ticks: Vec<f64> = Vec::new();
+    for (n, v) in candidates.into_iter().enumerate() {
+        // The 2 and 5 multiples only fill a bar that has few ticks.
+        let fill = scale.log && n > 4 * signs.len();
+        if !within(v) || (fill && ticks.len() >= 5) {
+            continue;
+        }
+        if ticks.iter().all(|t| (px(*t) - px(v)).abs() >= gap_px) {
+            ticks.push(v);
+        }
+    }
+    ticks.sort_by(f64::total_cmp);
+    ticks
+}
+
 fn centred(size: u32, colour: &'static RGBColor) -> TextStyle<'static> {
     TextStyle::from((FONT, size).into_font())
         .color(colour)
@@ -172,7 +227,11 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
         message: e.to_string(),
     };
     {
-        let root = BitMapBackend::new(&tmp, (width, height)).into_drawing_area();
+        let root = Typeset {
+            inner: BitMapBackend::new(&tmp, (width, height)),
+            raster: true,
+        }
+        .into_drawing_area();
         root.fill(&WHITE).map_err(|e| draw_err(&e))?;
         let title = centred(24, &BLACK);
         root.draw_text(&map.title, &title, (width as i32 / 2, 24))
@@ -258,28 +317,16 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
         .map_err(|e| draw_err(&e))?;
         let tick_style =
             TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
-        for k in 0..=6 {
-            let frac = k as f64 / 6.0;
-            let v = scale.value_at(1.0 - frac * (1.0 - scale.low()));
-            let y = bar_top + (frac * bar_h as f64) as i32;
+        for v in colour_bar_ticks(&scale, bar_h as f64, 18.0) {
+            let frac = (1.0 - scale.position(v)) / (1.0 - scale.low());
+            let y = bar_top + (frac * bar_h as f64).round() as i32;
             root.draw(&PathElement::new(
                 vec![(bar_x + bar_w, y), (bar_x + bar_w + 6, y)],
                 BLACK.stroke_width(1),
             ))
             .map_err(|e| draw_err(&e))?;
-            let digits = if v.abs() >= 10.0 {
-                0
-            } else if v.abs() >= 1.0 {
-                1
-            } else {
-                map.decimals.max(2)
-            };
-            root.draw_text(
-                &format_value(v, digits),
-                &tick_style,
-                (bar_x + bar_w + 10, y),
-            )
-            .map_err(|e| draw_err(&e))?;
+            root.draw_text(&tick_label(v), &tick_style, (bar_x + bar_w + 10, y))
+                .map_err(|e| draw_err(&e))?;
         }
         if !map.note.is_empty() {
             let note =
@@ -326,6 +373,31 @@ mod tests {
         }
         // 2 % of the limit sits at ln(3)/ln(101) = 0.238 of the scale, not 0.01.
         assert!((s.position(4.0) - 3f64.ln() / 101f64.ln()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn colour_bar_ticks_are_round_values_apart() {
+        // The sensitivity table's scale: signed log up to 200.26 %. On a
+        // 220 px bar (110 px a side) 1 % sits 10 px from 0 (ln 1.5 / ln 101
+        // of a side) and 100 % 17 px from 200 %: the ticks 18 px apart are
+        // 0, +-10 and +-100, not 200 / 41 / 7.3.
+        let s = ColourScale::fit([-200.26, 199.9].into_iter(), true);
+        assert_eq!(
+            colour_bar_ticks(&s, 220.0, 18.0),
+            [-100.0, -10.0, 0.0, 10.0, 100.0]
+        );
+        // Linear 0..3.4: a step of 1 (3.4 / 4 rounded up to 1-2-5).
+        let l = ColourScale::fit([0.2, 3.4].into_iter(), false);
+        assert_eq!(colour_bar_ticks(&l, 220.0, 18.0), [0.0, 1.0, 2.0, 3.0]);
+        // Every tick is 1, 2 or 5 times a power of ten.
+        let m = ColourScale::fit([-0.37, 0.9].into_iter(), true);
+        for t in colour_bar_ticks(&m, 220.0, 18.0) {
+            let r = t.abs() / 10f64.powf(t.abs().log10().floor());
+            assert!(
+                t == 0.0 || [1.0, 2.0, 5.0].iter().any(|m| (r - m).abs() < 1e-9),
+                "{t}"
+            );
+        }
     }
 
     #[test]

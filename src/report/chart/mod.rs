@@ -6,7 +6,10 @@
 //! numbers, and drawn here. Files are written atomically.
 
 pub mod axes;
+mod draw;
+pub mod glyphs;
 pub mod heatmap;
+pub mod layout;
 pub mod linkage;
 pub mod raster;
 pub mod svg;
@@ -19,10 +22,13 @@ use plotters::prelude::*;
 use plotters::style::FontStyle;
 
 use crate::io::{temp_path_for, IoError};
-use axes::{drawable_range, fitted_range, FixedTicks};
+#[cfg(test)]
+use axes::{drawable_range, fitted_range};
 pub use axes::{log_ticks, tick_label, MIN_SPAN};
+pub(crate) use draw::draw_chart;
+use glyphs::Typeset;
 use heatmap::HeatMap;
-use raster::draw_series_into;
+pub use layout::ChartLayout;
 
 /// The font family name every chart uses.
 pub const FONT: &str = "sans-serif";
@@ -87,6 +93,8 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Index into [`PALETTE`]; `None` = the series' position.
     pub color: Option<usize>,
+    /// A colour of its own (e.g. of a ramp over many speeds), over `color`.
+    pub rgb: Option<(u8, u8, u8)>,
     pub style: LineStyle,
     /// Stroke width in pixels.
     pub width: u32,
@@ -98,8 +106,23 @@ impl Series {
             label: label.into(),
             points,
             color: None,
+            rgb: None,
             style: LineStyle::Solid,
             width: 2,
+        }
+    }
+
+    /// A colour outside the palette.
+    pub fn rgb(mut self, rgb: (u8, u8, u8)) -> Self {
+        self.rgb = Some(rgb);
+        self
+    }
+
+    /// The colour drawn for the series at `index` of its chart.
+    pub fn colour_at(&self, index: usize) -> RGBColor {
+        match self.rgb {
+            Some((r, g, b)) => RGBColor(r, g, b),
+            None => PALETTE[self.color.unwrap_or(index) % PALETTE.len()],
         }
     }
 
@@ -272,10 +295,9 @@ pub fn write_panels(
 
 /// Draws a [`Stacked`] figure to a PNG at `path` (atomically).
 pub fn write_stacked(figure: &Stacked, path: &Path) -> Result<(), PlotError> {
-    let (charts, columns, size) = (&figure.charts, figure.columns, figure.size_px);
     register_font();
     let name = path.display().to_string();
-    if charts.is_empty() {
+    if figure.charts.is_empty() {
         return Err(PlotError::Empty {
             path: name,
             what: "no charts".into(),
@@ -283,41 +305,19 @@ pub fn write_stacked(figure: &Stacked, path: &Path) -> Result<(), PlotError> {
     }
     let tmp = temp_path_for(path)?;
     {
-        let root = BitMapBackend::new(&tmp, size).into_drawing_area();
-        let draw_err = |e: &dyn std::fmt::Display| PlotError::Draw {
+        let root = Typeset {
+            inner: BitMapBackend::new(&tmp, figure.size_px),
+            raster: true,
+        }
+        .into_drawing_area();
+        let right = column_alignment(figure).map_err(|m| PlotError::Draw {
             path: name.clone(),
-            message: e.to_string(),
-        };
-        root.fill(&WHITE).map_err(|e| draw_err(&e))?;
-        let columns = columns.max(1);
-        let per_cell = figure.heights.len().max(1);
-        let rows = charts.len().div_ceil(per_cell).div_ceil(columns);
-        let total: u32 = figure.heights.iter().sum::<u32>().max(1);
-        let mut areas = Vec::new();
-        for cell in root.split_evenly((rows, columns)) {
-            if per_cell == 1 {
-                areas.push(cell);
-                continue;
-            }
-            // Breakpoints between the cell's charts, in pixels.
-            let h = cell.dim_in_pixel().1;
-            let mut acc = 0;
-            let breaks: Vec<i32> = figure.heights[..per_cell - 1]
-                .iter()
-                .map(|w| {
-                    acc += w;
-                    (h as u64 * acc as u64 / total as u64) as i32
-                })
-                .collect();
-            areas.extend(cell.split_by_breakpoints([] as [i32; 0], breaks));
-        }
-        for (chart, area) in charts.iter().zip(areas.iter()) {
-            draw_chart(chart, area).map_err(|m| PlotError::Draw {
-                path: name.clone(),
-                message: m,
-            })?;
-        }
-        root.present().map_err(|e| draw_err(&e))?;
+            message: m,
+        })?;
+        draw_stacked(figure, &root, &right).map_err(|m| PlotError::Draw {
+            path: name.clone(),
+            message: m,
+        })?;
     }
     tmp.persist(path)
         .map_err(|e| IoError::at(path, e.error))
@@ -325,147 +325,114 @@ pub fn write_stacked(figure: &Stacked, path: &Path) -> Result<(), PlotError> {
     Ok(())
 }
 
-pub(crate) fn draw_chart<DB: DrawingBackend>(
-    chart: &LineChart,
-    area: &DrawingArea<DB, Shift>,
-) -> Result<(), String> {
-    let x_range = chart
-        .x_range
-        .or_else(|| {
-            fitted_range(
-                chart
-                    .series
-                    .iter()
-                    .flat_map(|s| s.points.iter().map(|p| p.0)),
-                chart.log_x,
-            )
-        })
-        .unwrap_or((0.0, 1.0));
-    let x_range = drawable_range(x_range, chart.log_x);
-    let y_range = chart
-        .y_range
-        .or_else(|| {
-            fitted_range(
-                chart
-                    .series
-                    .iter()
-                    .flat_map(|s| s.points.iter().map(|p| p.1)),
-                chart.log_y,
-            )
-        })
-        .unwrap_or((0.0, 1.0));
-    let y_range = drawable_range(y_range, chart.log_y);
-    let mut y_range = y_range;
-    let (w, h) = area.dim_in_pixel();
-    if chart.equal_aspect && !chart.log_x && !chart.log_y {
-        // Widen y so that one data unit is the same number of pixels on both axes.
-        let plot_w = (w as f64 - 110.0).max(1.0);
-        let plot_h = (h as f64 - 110.0).max(1.0);
-        let needed = (x_range.1 - x_range.0) * plot_h / plot_w;
-        let have = y_range.1 - y_range.0;
-        if needed > have {
-            let mid = 0.5 * (y_range.0 + y_range.1);
-            y_range = (mid - needed / 2.0, mid + needed / 2.0);
+/// Where the parts of each chart of `figure` go (drawn into a discarded
+/// SVG: the layout depends only on the measured text and the data).
+pub fn stacked_layouts(figure: &Stacked) -> Result<Vec<ChartLayout>, PlotError> {
+    register_font();
+    let mut out = String::new();
+    let root = Typeset {
+        inner: SVGBackend::with_string(&mut out, figure.size_px),
+        raster: false,
+    }
+    .into_drawing_area();
+    let err = |m| PlotError::Draw {
+        path: "<layout>".into(),
+        message: m,
+    };
+    let right = column_alignment(figure).map_err(err)?;
+    draw_stacked(figure, &root, &right).map_err(err)
+}
+
+/// Per chart of `figure`, the pixels to keep free right of its plot: the
+/// most that any chart of its grid column needs for a legend beside its
+/// plot, so that the plots of a column line up (found by a first layout
+/// into a discarded SVG; none for a figure of one chart).
+fn column_alignment(figure: &Stacked) -> Result<Vec<u32>, String> {
+    let n = figure.charts.len();
+    if n < 2 {
+        return Ok(vec![0; n]);
+    }
+    let mut out = String::new();
+    let root = Typeset {
+        inner: SVGBackend::with_string(&mut out, figure.size_px),
+        raster: false,
+    }
+    .into_drawing_area();
+    let first = draw_stacked(figure, &root, &vec![0; n])?;
+    let per_cell = figure.heights.len().max(1);
+    let columns = figure.columns.max(1);
+    let column = |k: usize| (k / per_cell) % columns;
+    let mut need = vec![0u32; columns];
+    for (k, l) in first.iter().enumerate() {
+        need[column(k)] = need[column(k)].max(l.right_px);
+    }
+    Ok((0..n).map(|k| need[column(k)]).collect())
+}
+
+/// Draws `figure` onto `root`: a white background, then each chart in
+/// its cell.
+fn draw_stacked<DB: DrawingBackend>(
+    figure: &Stacked,
+    root: &DrawingArea<DB, Shift>,
+    right_px: &[u32],
+) -> Result<Vec<ChartLayout>, String> {
+    let (charts, columns) = (&figure.charts, figure.columns);
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let columns = columns.max(1);
+    let per_cell = figure.heights.len().max(1);
+    let rows = charts.len().div_ceil(per_cell).div_ceil(columns);
+    let total: u32 = figure.heights.iter().sum::<u32>().max(1);
+    let mut areas = Vec::new();
+    for cell in root.split_evenly((rows, columns)) {
+        if per_cell == 1 {
+            areas.push(cell);
+            continue;
+        }
+        // Breakpoints between the cell's charts, in pixels.
+        let h = cell.dim_in_pixel().1;
+        let mut acc = 0;
+        let breaks: Vec<i32> = figure.heights[..per_cell - 1]
+            .iter()
+            .map(|w| {
+                acc += w;
+                (h as u64 * acc as u64 / total as u64) as i32
+            })
+            .collect();
+        areas.extend(cell.split_by_breakpoints([] as [i32; 0], breaks));
+    }
+    let mut layouts = Vec::new();
+    for (k, (chart, area)) in charts.iter().zip(areas.iter()).enumerate() {
+        layouts.push(draw_chart(
+            chart,
+            area,
+            right_px.get(k).copied().unwrap_or(0),
+        )?);
+    }
+    root.present().map_err(|e| e.to_string())?;
+    Ok(layouts)
+}
+
+impl Figure {
+    /// Where the parts of each line chart go, as [`write`](Figure::write)
+    /// draws them (none for a heat map).
+    pub fn layouts(&self) -> Result<Vec<ChartLayout>, PlotError> {
+        match self {
+            Figure::Chart(c) => stacked_layouts(&Stacked {
+                charts: vec![c.clone()],
+                heights: vec![1],
+                columns: 1,
+                size_px: CHART_SIZE,
+            }),
+            Figure::Panels(p) => stacked_layouts(&Stacked {
+                charts: p.charts.clone(),
+                heights: vec![1],
+                columns: p.columns,
+                size_px: p.size_px,
+            }),
+            Figure::Stacked(s) => stacked_layouts(s),
+            Figure::HeatMap(_) => Ok(Vec::new()),
         }
     }
-    // The title's size follows the panel's height, shrunk (to 13 px at
-    // least) so that a long title fits the width: plotters' Noto Sans
-    // averages under 0.4 of the font size per character.
-    let chars = chart.title.chars().count().max(1) as f64;
-    let fit = (w as f64 - 24.0) / (0.4 * chars);
-    let title_size = (h as f64 * 0.045).clamp(18.0, 30.0).min(fit).max(13.0) as u32;
-    // Tick and axis labels sized by the panel's width too, so that the
-    // short panels of a stack (a coherence under its FRF) keep the same
-    // label areas, and their plots line up with the tall ones.
-    let label_size = (h.max(w * 13 / 20) as f64 * 0.035).clamp(15.0, 24.0) as u32;
-    // About one y tick label per 45 px of height (plotters' 10 at most).
-    let y_labels = (h as usize / 45).clamp(3, 10);
-    let mut builder = ChartBuilder::on(area);
-    builder
-        .caption(&chart.title, (FONT, title_size).into_font())
-        .margin(12)
-        .x_label_area_size(label_size * 3)
-        .y_label_area_size(label_size * 4);
-    let e = |e: &dyn std::fmt::Display| e.to_string();
-    macro_rules! finish {
-        ($ctx:expr) => {{
-            let mut ctx = $ctx;
-            ctx.configure_mesh()
-                .y_labels(y_labels)
-                .x_label_formatter(&|v| tick_label(*v))
-                .y_label_formatter(&|v| tick_label(*v))
-                .x_desc(&chart.x_label)
-                .y_desc(&chart.y_label)
-                .label_style((FONT, label_size))
-                .axis_desc_style((FONT, label_size))
-                .light_line_style(RGBColor(235, 235, 235))
-                .bold_line_style(RGBColor(205, 205, 205))
-                .draw()
-                .map_err(|x| e(&x))?;
-            draw_series_into(&mut ctx, chart).map_err(|x| e(&x))?;
-            let note_font = (FONT, label_size).into_font().color(&RGBColor(60, 60, 60));
-            ctx.draw_series(
-                chart
-                    .notes
-                    .iter()
-                    .map(|n| Text::new(n.text.clone(), (n.x, n.y), note_font.clone())),
-            )
-            .map_err(|x| e(&x))?;
-            if chart.series.iter().any(|s| !s.label.is_empty()) {
-                let pos = match chart.legend {
-                    LegendPosition::UpperLeft => SeriesLabelPosition::UpperLeft,
-                    LegendPosition::UpperRight => SeriesLabelPosition::UpperRight,
-                    LegendPosition::LowerLeft => SeriesLabelPosition::LowerLeft,
-                    LegendPosition::LowerRight => SeriesLabelPosition::LowerRight,
-                };
-                ctx.configure_series_labels()
-                    .position(pos)
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(RGBColor(160, 160, 160))
-                    .label_font((FONT, label_size))
-                    .draw()
-                    .map_err(|x| e(&x))?;
-            }
-        }};
-    }
-    let (x0, x1) = x_range;
-    let (y0, y1) = y_range;
-    // Log axes get their ticks at the decades (see [`log_ticks`]).
-    let log_x = || {
-        let (bold, light) = log_ticks(x0, x1);
-        (x0..x1)
-            .log_scale()
-            .with_key_points(bold)
-            .with_light_points(light)
-    };
-    let log_y = || {
-        let (bold, light) = log_ticks(y0, y1);
-        (y0..y1)
-            .log_scale()
-            .with_key_points(bold)
-            .with_light_points(light)
-    };
-    match (chart.log_x, chart.log_y) {
-        (false, false) if chart.x_ticks.is_some() => {
-            let ticks = chart.x_ticks.clone().unwrap_or_default();
-            finish!(builder
-                .build_cartesian_2d(FixedTicks::new(x0..x1, ticks), y0..y1)
-                .map_err(|x| e(&x))?)
-        }
-        (false, false) => finish!(builder
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(|x| e(&x))?),
-        (true, false) => finish!(builder
-            .build_cartesian_2d(log_x(), y0..y1)
-            .map_err(|x| e(&x))?),
-        (false, true) => finish!(builder
-            .build_cartesian_2d(x0..x1, log_y())
-            .map_err(|x| e(&x))?),
-        (true, true) => finish!(builder
-            .build_cartesian_2d(log_x(), log_y())
-            .map_err(|x| e(&x))?),
-    }
-    Ok(())
 }
 
 #[cfg(test)]

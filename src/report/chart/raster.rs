@@ -4,11 +4,11 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{LineChart, LineStyle, Series, PALETTE};
+use super::{LineChart, LineStyle, Series};
 /// The width of a group of bars (80 % of the smallest spacing of the bar
 /// series' x values; with one x, 40 % of the x axis) and the number of bar
 /// series.
-fn bar_layout(chart: &LineChart) -> (f64, f64) {
+pub(crate) fn bar_layout(chart: &LineChart) -> (f64, f64) {
     let bars: Vec<&Series> = chart
         .series
         .iter()
@@ -31,6 +31,27 @@ fn bar_layout(chart: &LineChart) -> (f64, f64) {
         chart.x_range.map(|(a, b)| (b - a) * 0.5).unwrap_or(1.0)
     };
     (0.8 * spacing, bars.len().max(1) as f64)
+}
+
+/// Where bars start: 0, or on a log y axis the axis' bottom (its fixed
+/// range, else a decade under the smallest positive value).
+pub(crate) fn bar_base(chart: &LineChart) -> f64 {
+    if !chart.log_y {
+        return 0.0;
+    }
+    chart.y_range.map(|r| r.0).unwrap_or_else(|| {
+        let lo = chart
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .filter(|v| *v > 0.0)
+            .fold(f64::INFINITY, f64::min);
+        if lo.is_finite() {
+            lo / 10.0
+        } else {
+            1.0
+        }
+    })
 }
 
 /// The dash pattern of [`LineStyle::Dashed`]: pixels on, pixels off.
@@ -150,9 +171,12 @@ fn stroke_polyline<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Draws the series of `chart`; those in `dashed` (series drawn on an
+/// earlier one) dashed whatever their style.
 pub(crate) fn draw_series_into<'a, DB: DrawingBackend + 'a, X, Y>(
     ctx: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     chart: &LineChart,
+    dashed: &[usize],
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
 where
     X: Ranged<ValueType = f64>,
@@ -161,8 +185,9 @@ where
     let area = ctx.plotting_area().strip_coord_spec();
     let base = area.get_base_pixel();
     let bars = bar_layout(chart);
+    let bar_from = bar_base(chart);
     for (i, s) in chart.series.iter().enumerate() {
-        let color = PALETTE[s.color.unwrap_or(i) % PALETTE.len()];
+        let color = s.colour_at(i);
         let pts: Vec<(f64, f64)> = s
             .points
             .iter()
@@ -196,10 +221,10 @@ where
             let w = group / n;
             ctx.draw_series(pts.iter().map(|&(x, y)| {
                 let x0 = x - group / 2.0 + k * w;
-                Rectangle::new([(x0, 0.0), (x0 + w * 0.92, y)], color.filled())
+                Rectangle::new([(x0, bar_from), (x0 + w * 0.92, y)], color.filled())
             }))?;
         } else if s.style != LineStyle::Markers && pixels.len() >= 2 {
-            let dashed = s.style == LineStyle::Dashed;
+            let dashed = s.style == LineStyle::Dashed || dashed.contains(&i);
             stroke_polyline(&area, &pixels, color, s.width.max(1), dashed)?;
         }
         if markers {
@@ -211,41 +236,6 @@ where
                 area.draw(&Circle::new((p.0 as i32, p.1 as i32), 3, color.filled()))?;
             }
         }
-        if !s.label.is_empty() {
-            let w = s.width.max(1);
-            let marker = s.style == LineStyle::Markers;
-            let dashed = s.style == LineStyle::Dashed;
-            let anno = ctx.draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?;
-            if s.style == LineStyle::Bars {
-                anno.label(s.label.clone()).legend(move |(x, y)| {
-                    Rectangle::new([(x + 4, y - 7), (x + 18, y + 7)], color.filled())
-                });
-                continue;
-            }
-            anno.label(s.label.clone()).legend(move |(x, y)| {
-                let line_style = if marker {
-                    ShapeStyle::from(&color).stroke_width(0)
-                } else {
-                    ShapeStyle::from(&color).stroke_width(w)
-                };
-                let radius = if marker { 4 } else { 0 };
-                // The key shows the dash pattern too: two dashes and a gap.
-                let path = if dashed {
-                    vec![(0, 0), (9, 0)]
-                } else {
-                    vec![(0, 0), (22, 0)]
-                };
-                let second = if dashed {
-                    vec![(14, 0), (23, 0)]
-                } else {
-                    vec![(0, 0), (22, 0)]
-                };
-                EmptyElement::at((x, y))
-                    + PathElement::new(path, line_style)
-                    + PathElement::new(second, line_style)
-                    + Circle::new((11, 0), radius, color.filled())
-            });
-        }
     }
     Ok(())
 }
@@ -253,7 +243,7 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::report::chart::write_line_chart;
+    use crate::report::chart::{write_line_chart, PALETTE};
 
     fn draw(chart: &LineChart) -> image::RgbImage {
         let dir = tempfile::tempdir().unwrap();

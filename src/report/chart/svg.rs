@@ -5,6 +5,7 @@
 
 use plotters::prelude::*;
 
+use super::glyphs::Typeset;
 use super::{draw_chart, register_font, LineChart, PlotError};
 
 /// `chart` as an SVG document of `size` pixels (width, height).
@@ -12,13 +13,17 @@ pub fn line_chart_svg(chart: &LineChart, size: (u32, u32)) -> Result<String, Plo
     register_font();
     let mut out = String::new();
     {
-        let root = SVGBackend::with_string(&mut out, size).into_drawing_area();
+        let root = Typeset {
+            inner: SVGBackend::with_string(&mut out, size),
+            raster: false,
+        }
+        .into_drawing_area();
         let err = |m: String| PlotError::Draw {
             path: format!("<svg: {}>", chart.title),
             message: m,
         };
         root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
-        draw_chart(chart, &root).map_err(err)?;
+        draw_chart(chart, &root, 0).map_err(err)?;
         root.present().map_err(|e| err(e.to_string()))?;
     }
     Ok(out)

@@ -5,6 +5,7 @@ use std::fmt::Write as _;
 
 use super::super::chart::{LegendPosition, LineChart, LineStyle, PlotError, Series};
 use super::{csv_table, escape, figure, fmt_num, min_max, missing, ReportInput, Table};
+use crate::simulate::run::PLOT_WINDOW_S;
 
 /// At most this many points per series in an SVG time history.
 pub const MAX_POINTS: usize = 2000;
@@ -31,6 +32,28 @@ pub fn decimate(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
         }
     }
     out
+}
+
+/// A speed folder's name as a heading: `40kmh` reads "40 km/h" (other
+/// names as they are).
+pub fn speed_heading(folder: &str) -> String {
+    match folder.strip_suffix("kmh") {
+        Some(v) if v.parse::<f64>().is_ok() => format!("{v} km/h"),
+        _ => folder.to_string(),
+    }
+}
+
+/// The first [`PLOT_WINDOW_S`] of a time history, as the run's PNG shows
+/// it, and the history's length.
+pub fn time_window(points: &[(f64, f64)]) -> (Vec<(f64, f64)>, f64) {
+    let start = points.first().map(|p| p.0).unwrap_or(0.0);
+    let end = points.last().map(|p| p.0).unwrap_or(0.0);
+    let window = points
+        .iter()
+        .copied()
+        .take_while(|p| p.0 <= start + PLOT_WINDOW_S + 1e-9)
+        .collect();
+    (window, end - start)
 }
 
 /// The summary columns shown for the ride runs.
@@ -61,17 +84,22 @@ pub(super) fn ride_section(input: &ReportInput) -> Result<String, PlotError> {
         s.push_str(&missing("paper/<speed>/time_history.csv and frf.csv"));
     }
     for sp in &input.paper_speeds {
-        let _ = write!(s, "<h3>{}</h3>\n<div class=\"grid\">", escape(&sp.name));
+        let speed = speed_heading(&sp.name);
+        let _ = write!(s, "<h3>{}</h3>\n<div class=\"grid\">", escape(&speed));
         match &sp.time_history {
             Some(t) => {
-                let pts = decimate(&t.xy("t_s", "body_accel_m_s2", 1.0));
+                let (window, length) = time_window(&t.xy("t_s", "body_accel_m_s2", 1.0));
+                let pts = decimate(&window);
                 let mut c = LineChart::new(
-                    format!("Body acceleration, {}", sp.name),
+                    format!(
+                        "Body acceleration, {speed}, first {} s of {} s",
+                        fmt_num(PLOT_WINDOW_S.min(length)),
+                        fmt_num(length)
+                    ),
                     "time (s)",
                     "body acceleration (m/s²)",
                 );
-                c.series
-                    .push(Series::new("body (min/max per bucket)", pts).width(1));
+                c.series.push(Series::new("body (CG)", pts).width(1));
                 s.push_str(&figure(&c)?);
             }
             None => s.push_str(&missing(&format!("paper/{}/time_history.csv", sp.name))),
@@ -79,7 +107,7 @@ pub(super) fn ride_section(input: &ReportInput) -> Result<String, PlotError> {
         match &sp.frf {
             Some(t) => {
                 let mut c = LineChart::new(
-                    format!("Body-acceleration FRF, {}", sp.name),
+                    format!("Body-acceleration FRF, {speed}"),
                     "frequency (Hz)",
                     "|H| body accel / front road (1/s²)",
                 );
@@ -166,44 +194,47 @@ pub(super) fn speed_section(input: &ReportInput) -> Result<String, PlotError> {
     }
     s.push_str("<div class=\"grid\">");
     s.push_str(&figure(&c)?);
+    // Travel (mm) and tyre load (% of static) on charts of their own: one
+    // unit per axis.
     let mut c = LineChart::new(
-        "Travel and dynamic tyre load against speed",
+        "Suspension travel against speed",
         "speed (km/h)",
-        "rms travel (mm); rms tyre load / static (%)",
+        "rms travel (mm)",
     );
     c.legend = LegendPosition::UpperLeft;
-    c.series.push(
-        Series::new(
-            "travel front (mm)",
-            t.xy("speed_kmh", "rms_travel_front_m", 1000.0),
-        )
-        .color(0)
-        .style(LineStyle::LineMarkers),
+    for (i, (label, col)) in [
+        ("front", "rms_travel_front_m"),
+        ("rear", "rms_travel_rear_m"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        c.series.push(
+            Series::new(label, t.xy("speed_kmh", col, 1000.0))
+                .color(i)
+                .style(LineStyle::LineMarkers),
+        );
+    }
+    s.push_str(&figure(&c)?);
+    let mut c = LineChart::new(
+        "Dynamic tyre load against speed",
+        "speed (km/h)",
+        "rms dynamic tyre load / static (%)",
     );
-    c.series.push(
-        Series::new(
-            "travel rear (mm)",
-            t.xy("speed_kmh", "rms_travel_rear_m", 1000.0),
-        )
-        .color(1)
-        .style(LineStyle::LineMarkers),
-    );
-    c.series.push(
-        Series::new(
-            "tyre load front (%)",
-            t.xy("speed_kmh", "rms_tyre_load_over_static_front", 100.0),
-        )
-        .color(2)
-        .style(LineStyle::LineMarkers),
-    );
-    c.series.push(
-        Series::new(
-            "tyre load rear (%)",
-            t.xy("speed_kmh", "rms_tyre_load_over_static_rear", 100.0),
-        )
-        .color(3)
-        .style(LineStyle::LineMarkers),
-    );
+    c.legend = LegendPosition::UpperLeft;
+    for (i, (label, col)) in [
+        ("front", "rms_tyre_load_over_static_front"),
+        ("rear", "rms_tyre_load_over_static_rear"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        c.series.push(
+            Series::new(label, t.xy("speed_kmh", col, 100.0))
+                .color(i + 2)
+                .style(LineStyle::LineMarkers),
+        );
+    }
     s.push_str(&figure(&c)?);
     s.push_str("</div>\n<p>ISO 2631-1 comfort wording by Wk-weighted rms: below 0.315 not uncomfortable; 0.315-0.63 a little uncomfortable; 0.5-1.0 fairly uncomfortable; 0.8-1.6 uncomfortable; 1.25-2.5 very uncomfortable; above 2 extremely uncomfortable (m/s²).</p>\n");
     let mut cols = SUMMARY.to_vec();

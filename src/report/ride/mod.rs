@@ -24,6 +24,7 @@ pub mod alignment;
 pub mod charts;
 pub mod history;
 pub mod measures;
+pub mod overlay;
 pub mod tables;
 pub mod text;
 
@@ -46,6 +47,7 @@ use alignment::{
 };
 use charts::{frf_cells, speed_report_charts, time_charts, FrfKind};
 use history::CsvHistory;
+use overlay::{alignment_frf_overlay, frf_overlay, OVERLAY_SIZE_PX};
 use tables::{frf_table, summary_table};
 
 /// Everything a run produced, for the summary table.
@@ -58,7 +60,9 @@ pub struct ScenarioOutcome {
 }
 
 /// Up to this many speeds are stacked in one column (one panel, or one
-/// FRF and its coherence, per speed); more fill a grid.
+/// FRF and its coherence, per speed); past it the time histories fill a
+/// grid and the FRFs are overlaid (a chart per output, a line per speed:
+/// [`overlay`]).
 pub const MAX_ONE_COLUMN_SPEEDS: usize = 4;
 
 /// Columns of the grid for more than [`MAX_ONE_COLUMN_SPEEDS`] speeds.
@@ -266,18 +270,39 @@ pub fn outputs(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<Output> {
         "body_accel.png",
         speed_stack(time, vec![1], TIME_PANEL_PX),
     ));
-    out.push(Output::figure(
-        "frf_body_accel.png",
-        speed_stack(body, FRF_HEIGHTS.to_vec(), FRF_CELL_PX),
-    ));
-    out.push(Output::figure(
-        "frf_travel.png",
-        speed_stack(travel, FRF_HEIGHTS.to_vec(), FRF_CELL_PX),
-    ));
+    // Past a few speeds, one chart per output with a line per speed.
+    let overlaid = results.len() > MAX_ONE_COLUMN_SPEEDS;
+    let overlay_of = |charts: Vec<LineChart>| {
+        let mut heights = vec![5; charts.len() - 1];
+        heights.push(2);
+        Figure::Stacked(Stacked {
+            charts,
+            heights,
+            columns: 1,
+            size_px: OVERLAY_SIZE_PX,
+        })
+    };
+    for (name, kind, cells) in [
+        ("frf_body_accel.png", FrfKind::BodyAccel, body),
+        ("frf_travel.png", FrfKind::Travel, travel),
+    ] {
+        out.push(Output::figure(
+            name,
+            if overlaid {
+                overlay_of(frf_overlay(scenario, results, kind))
+            } else {
+                speed_stack(cells, FRF_HEIGHTS.to_vec(), FRF_CELL_PX)
+            },
+        ));
+    }
     if let Some(cells) = align_frf {
         out.push(Output::figure(
             "frf_alignment.png",
-            speed_stack(cells, FRF_HEIGHTS.to_vec(), FRF_CELL_PX),
+            if overlaid {
+                overlay_of(alignment_frf_overlay(scenario, results))
+            } else {
+                speed_stack(cells, FRF_HEIGHTS.to_vec(), FRF_CELL_PX)
+            },
         ));
     }
     if results.len() >= 2 {
