@@ -135,7 +135,7 @@ fn linkage_names_sit_beside_the_members_and_the_legend_clear_of_them() {
 #[test]
 fn kinematic_curves_of_four_designs_keep_the_legend_off_the_data() {
     // The page's charts: four designs' camber, toe and caster over bump
-    // (two pairs nearly on top of each other, as the GA designs are).
+    // (two pairs on top of each other, as the GA designs nearly are).
     let sweep = |name: &str| {
         let d = load_design(manifest().join("scenarios/designs").join(name)).unwrap();
         Linkage::new(&d)
@@ -156,8 +156,8 @@ fn kinematic_curves_of_four_designs_keep_the_legend_off_the_data() {
         for (i, (name, s, dy)) in [
             ("paper-original", &a, 0.0),
             ("paper-optimized", &b, 0.0),
-            ("copy", &a, 1e-4),
-            ("copy-2", &b, 2e-4),
+            ("copy", &a, 0.0),
+            ("copy-2", &b, 0.0),
         ]
         .iter()
         .enumerate()

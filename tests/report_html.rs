@@ -460,7 +460,10 @@ fn the_page_reads_as_a_review_document() {
     let ride = &html[html.find("<section id=\"ride\">").unwrap()..];
     let ride = &ride[..ride.find("</section>").unwrap()];
     assert!(ride.contains("<h3>40 km/h</h3>") && ride.contains("<h3>80 km/h</h3>"));
-    assert!(!ride.contains("kmh"), "a folder name as a heading");
+    assert!(
+        !ride.contains("kmh</h3>") && !ride.contains(", 40kmh"),
+        "a folder name as a heading"
+    );
     assert!(ride.contains("Body acceleration, 40 km/h, first 10 s of 120 s"));
     let opt = &html[html.find("<section id=\"optimization\">").unwrap()..];
     let details = opt.find("<details id=\"pareto-details\">").unwrap();

@@ -56,6 +56,11 @@ pub fn time_window(points: &[(f64, f64)]) -> (Vec<(f64, f64)>, f64) {
     (window, end - start)
 }
 
+/// A duration in s as a title gives it: to the ms, no trailing zeros.
+fn seconds(t: f64) -> String {
+    format!("{}", (t * 1000.0).round() / 1000.0)
+}
+
 /// The summary columns shown for the ride runs.
 const SUMMARY: [&str; 12] = [
     "speed_kmh",
@@ -93,8 +98,8 @@ pub(super) fn ride_section(input: &ReportInput) -> Result<String, PlotError> {
                 let mut c = LineChart::new(
                     format!(
                         "Body acceleration, {speed}, first {} s of {} s",
-                        fmt_num(PLOT_WINDOW_S.min(length)),
-                        fmt_num(length)
+                        seconds(PLOT_WINDOW_S.min(length)),
+                        seconds(length)
                     ),
                     "time (s)",
                     "body acceleration (m/s²)",
