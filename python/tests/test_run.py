@@ -66,12 +66,22 @@ def test_run_with_out_writes_exactly_the_cli_files(tmp_path) -> None:
 
     def same(c) -> None:
         assert not c.left_only and not c.right_only, (c.left_only, c.right_only)
-        _, mismatch, errors = filecmp.cmpfiles(c.left, c.right, c.common_files, shallow=False)
+        # provenance.toml records the command that made the folder, so it
+        # differs by design (`ridesim run ...` against `ridesim.run`);
+        # every other file is byte-identical.
+        data = [n for n in c.common_files if n != "provenance.toml"]
+        _, mismatch, errors = filecmp.cmpfiles(c.left, c.right, data, shallow=False)
         assert not mismatch and not errors, (mismatch, errors)
         for sub in c.subdirs.values():
             same(sub)
 
     same(cmp)
+    # Both folders carry the marker that lets a later run replace them, and
+    # the API's names the call that wrote it.
+    cli_record = (tmp_path / "cli/provenance.toml").read_text()
+    api_record = (tmp_path / "api/provenance.toml").read_text()
+    assert 'produced_by = "run"' in cli_record and 'produced_by = "run"' in api_record
+    assert '"ridesim.run"' in api_record
     assert_tables_equal(r.summary, read_csv(tmp_path / "api/summary.csv"))
     assert_tables_equal(r.time_history(80), read_csv(tmp_path / "api/80kmh/time_history.csv"))
 
