@@ -37,6 +37,16 @@ fn study() -> &'static (tempfile::TempDir, PathBuf) {
     })
 }
 
+/// `html` with the SVG backend's text layout undone: plotters writes each
+/// chart text as `<text ...>\nWORDS\n</text>` and escapes `'` as `&apos;`;
+/// the page's own HTML has neither, so a search for a chart's words reads
+/// this form.
+fn plain_text(html: &str) -> String {
+    html.replace(">\n", ">")
+        .replace("\n<", "<")
+        .replace("&apos;", "'")
+}
+
 fn page() -> String {
     std::fs::read_to_string(study().1.join("report.html")).unwrap()
 }
@@ -241,7 +251,7 @@ fn ga_against_nsga2_is_drawn_and_its_front_tabulated() {
 /// in both the toe and the camber chart).
 #[test]
 fn road_psd_and_alignment_in_ride_are_drawn() {
-    let html = page();
+    let html = plain_text(&page());
     let road = &html[html.find("<section id=\"road\">").unwrap()..];
     let road = &road[..road.find("</section>").unwrap()];
     // The class lines are named by their letters, on the lines.
@@ -428,7 +438,7 @@ fn chromium_renders_and_prints_the_page() {
 /// axis in the comfort section.
 #[test]
 fn the_page_reads_as_a_review_document() {
-    let html = page();
+    let html = plain_text(&page());
     let start = html.find("<table id=\"hardpoints\">").unwrap();
     let body = &html[start..start + html[start..].find("</table>").unwrap()];
     let body = &body[body.find("<tbody>").unwrap()..];
