@@ -345,9 +345,10 @@ fn hand_made(mods: &str) -> String {
 
 #[test]
 fn a_hand_made_text_file_reads_as_the_c_api_reads_it() {
-    // The missing value: an error naming its line (the third data line)
+    // The missing value, in a file whose (empty) modifier section replaces
+    // the C API's defaults: an error naming its line (the third data line)
     // and its v, unless GRID_NAN_MODE says how to replace it.
-    let text = hand_made("");
+    let text = hand_made("$ROAD_CRG_MODS\n$\n");
     let missing_line = text.lines().position(|l| l.contains("*missing*")).unwrap() + 1;
     let e = parse_crg(text.as_bytes(), "hand.crg").unwrap_err();
     assert_eq!(e.place, CrgPlace::Line(missing_line), "{e}");
@@ -390,6 +391,135 @@ fn a_hand_made_text_file_reads_as_the_c_api_reads_it() {
     .unwrap();
     assert!((s.elevation_m(2.0, -1.0) - (0.5 + 5.3 - 5.0)).abs() < 1e-12);
     assert!((s.elevation_m(2.0, 0.0) - (0.04 + 5.3 - 5.0)).abs() < 1e-12);
+}
+
+/// A binary KRBI file laid out as ASAM's own samples (`belgian_block.crg`,
+/// `handmade_curved_banked_sloped.crg`): lower-case keys, x/y and WGS84
+/// placement, a virtual u channel, a phi channel and numbered long
+/// sections, no `$ROAD_CRG_MODS` section (unless `mods` gives one), and
+/// NaN where the measurement did not reach: the outer long sections of the
+/// first and last cross sections, as a scanned road's ragged edges. Grid
+/// z(i, j) = 0.001 (i + 1) + 0.01 j on v = -1, -0.5, 0, 0.5, 1 m, u = 10..14
+/// m; `start_z` adds REFERENCE_LINE_START_Z.
+fn asam_style_binary(mods: &str, start_z: Option<f64>) -> Vec<u8> {
+    let key = |k: &str, x: f64| format!("{k:<25}= {x:24.16e}\n");
+    let mut text = String::from("$CT\nASAM-style sample with NaN at the edges\n$\n$ROAD_CRG\n");
+    text += &key("reference_line_start_u", 10.0);
+    text += &key("reference_line_end_u", 14.0);
+    text += &key("reference_line_increment", 1.0);
+    text += &key("long_section_v_right", -1.0);
+    text += &key("long_section_v_left", 1.0);
+    text += &key("long_section_v_increment", 0.5);
+    text += &key("reference_line_start_s", 0.0);
+    text += &key("reference_line_end_s", 0.0);
+    text += &key("reference_line_start_x", 233.99);
+    text += &key("reference_line_start_y", 77.71);
+    text += &key("reference_line_start_phi", 2.65);
+    text += &key("reference_line_end_phi", 2.65);
+    if let Some(z) = start_z {
+        text += &key("reference_line_start_z", z);
+        text += &key("reference_line_end_z", z);
+    }
+    text += &key("reference_line_start_lon", 9.2328);
+    text += &key("reference_line_start_lat", 48.7857);
+    text += "$\n";
+    text += mods;
+    text += "* written by crg_write\n$KD_DEFINITION\n#:KRBI\n";
+    text += "U:reference line u,m,10.000,1.000\nD:reference line phi,rad\n";
+    for n in 1..=5 {
+        text += &format!("D:long section {n},m\n");
+    }
+    text += "$\n";
+    text += &"$".repeat(72);
+    text += "\n";
+    let mut bytes = text.into_bytes();
+    for i in 0..5 {
+        bytes.extend_from_slice(&2.65f32.to_be_bytes());
+        for j in 0..5 {
+            let edge = (i == 0 || i == 4) && (j == 0 || j == 4);
+            let z = if edge {
+                f32::NAN
+            } else {
+                0.001 * (i + 1) as f32 + 0.01 * j as f32
+            };
+            bytes.extend_from_slice(&z.to_be_bytes());
+        }
+    }
+    // 30 values: 10 NaN to fill two 80-byte records.
+    for _ in 0..10 {
+        bytes.extend_from_slice(&f32::NAN.to_be_bytes());
+    }
+    bytes
+}
+
+#[test]
+fn files_without_a_modifier_section_get_the_c_api_default_modifiers() {
+    // ASAM's samples have NaN at the grid's edges and no $ROAD_CRG_MODS:
+    // the C API starts every data set with its default modifiers
+    // (crgOptionSetDefaultModifiers: GRID_NAN_MODE = 2 "keep last",
+    // REFPOINT_X/Y/Z/PHI = 0), which a modifier section replaces whole.
+    let expect = |s: &RoadSurface, i: usize, j: usize, want: f64| {
+        let got = s.grid_z_m(i, j);
+        assert!(
+            (got - want).abs() < 1e-8,
+            "z[{i}][{j}] = {got}, expected {want}"
+        );
+    };
+    // START_Z given, no slope: REFPOINT_Z = 0 moves only header values
+    // the C API does not use (its reference-line z is not computed), so
+    // the grid is as written, the NaNs replaced by their neighbours: the
+    // rightmost (v = 1) copies v = 0.5, the leftmost (v = -1) the first
+    // value to its left, v = -0.5.
+    let s = parse_crg(&asam_style_binary("", Some(0.0)), "belgian.crg").unwrap();
+    expect(&s, 0, 4, 0.001 + 0.03);
+    expect(&s, 0, 0, 0.001 + 0.01);
+    expect(&s, 4, 4, 0.005 + 0.03);
+    expect(&s, 4, 0, 0.005 + 0.01);
+    expect(&s, 2, 2, 0.003 + 0.02);
+    expect(&s, 2, 0, 0.003);
+    // Without START_Z the default REFPOINT_Z = 0 moves the whole road so
+    // that z(u_first, v = 0) = 0: by -(0.001 + 0.02) m.
+    let s = parse_crg(&asam_style_binary("", None), "sample.crg").unwrap();
+    assert!(s.elevation_m(10.0, 0.0).abs() < 1e-8);
+    expect(&s, 2, 2, 0.003 + 0.02 - 0.021);
+    expect(&s, 0, 4, 0.001 + 0.03 - 0.021);
+    // A modifier section, even one that only scales, gets no defaults: the
+    // first NaN is an error (the first cross section's v = -1, at the first
+    // z value after the phi) and nothing is moved.
+    let data = data_start(&asam_style_binary(
+        "$ROAD_CRG_MODS\nSCALE_Z_GRID = 1\n$\n",
+        None,
+    ));
+    let e = parse_crg(
+        &asam_style_binary("$ROAD_CRG_MODS\nSCALE_Z_GRID = 1\n$\n", None),
+        "mods.crg",
+    )
+    .unwrap_err();
+    assert_eq!(e.place, CrgPlace::Byte(data + 4), "{e}");
+    assert!(
+        e.what.contains("missing elevation (NaN)") && e.what.contains("v = -1 m"),
+        "{e}"
+    );
+    assert!(e.expected.contains("replaces the C API's defaults"), "{e}");
+    let s = parse_crg(
+        &asam_style_binary("$ROAD_CRG_MODS\nGRID_NAN_MODE = 2\n$\n", None),
+        "mods.crg",
+    )
+    .unwrap();
+    expect(&s, 2, 2, 0.003 + 0.02);
+    expect(&s, 0, 4, 0.001 + 0.03);
+
+    // The hand-made text file (START_Z = 5 and a slope channel, so the C
+    // API computes its reference-line z) without a section: its missing
+    // value copies its neighbour (0.02 m at u = 2, v = -1), and REFPOINT_Z
+    // = 0 moves the reference line by -z(0, 0) = -(0.02 + 5) m.
+    let s = parse_crg(hand_made("").as_bytes(), "hand.crg").unwrap();
+    assert!(s.elevation_m(0.0, 0.0).abs() < 1e-12);
+    assert!((s.elevation_m(2.0, -1.0) - (0.02 + 5.3 - 5.02)).abs() < 1e-12);
+    // Files ridesim writes carry an empty section: read back unmoved.
+    let written = crg_bytes(&s, CrgFormat::Kdbi, "round trip");
+    assert!(String::from_utf8_lossy(&written).contains("\n$ROAD_CRG_MODS\n"));
+    assert_eq!(parse_crg(&written, "w.crg").unwrap().grid_m(), s.grid_m());
 }
 
 #[test]

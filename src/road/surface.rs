@@ -263,6 +263,24 @@ impl RoadSurface {
         Ok(self)
     }
 
+    /// The same surface with every elevation moved by `dz_m` (m): the
+    /// reference line's elevation when there is one, else the grid. A
+    /// non-finite `dz_m` is an error (key `dz_m`).
+    pub fn shifted_m(mut self, dz_m: f64) -> Result<Self, FieldError> {
+        if !dz_m.is_finite() {
+            return Err(FieldError::new(
+                "dz_m",
+                dz_m.to_string(),
+                "a finite elevation shift in m",
+            ));
+        }
+        match &mut self.reference_elevation_m {
+            Some(zr) => zr.iter_mut().for_each(|z| *z += dz_m),
+            None => self.z_m.iter_mut().for_each(|z| *z += dz_m),
+        }
+        Ok(self)
+    }
+
     /// The u positions of the cross sections.
     pub fn u_axis(&self) -> &UAxis {
         &self.u

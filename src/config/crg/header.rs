@@ -139,6 +139,9 @@ pub(super) struct Channel {
 pub(super) struct Header {
     pub road: HashMap<&'static str, Entry>,
     pub mods: HashMap<&'static str, Entry>,
+    /// Whether the file has a `$ROAD_CRG_MODS` section (even an empty
+    /// one): without it the C API's default modifiers apply.
+    pub has_mods_section: bool,
     pub format: Option<CrgFormat>,
     pub channels: Vec<Channel>,
     /// Byte offset of the first data byte.
@@ -444,6 +447,7 @@ pub(super) fn parse_header(bytes: &[u8], path: &str) -> Result<Header, CrgError>
         };
         if is_keyword {
             section = parser.keyword(trimmed)?;
+            parser.header.has_mods_section |= section == Section::Mods;
             continue;
         }
         if matches!(

@@ -37,14 +37,21 @@
 //!   (0 keep, 1 replace by GRID_NAN_OFFSET, 2 replace by the neighbour
 //!   towards the right, as `crgLoaderHandleNaNs`); modifiers that only move
 //!   the road in x/y (REFLINE_OFFSET_X/Y/PHI, REFLINE_ROTCENTER_X/Y,
-//!   SCALE_CURVATURE) are accepted and unused. The C API's *default*
-//!   modifiers (applied only by an explicit `crgDataSetModifiersApply`) are
-//!   not applied.
+//!   SCALE_CURVATURE) are accepted and unused;
+//! - a file **without** a `$ROAD_CRG_MODS` section gets the C API's default
+//!   modifiers (`crgOptionSetDefaultModifiers`, which every data set starts
+//!   with and which a modifier section replaces whole, `setSection` in
+//!   `crgLoader.c`): GRID_NAN_MODE = 2 ("keep last") and REFPOINT_Z = 0
+//!   (every elevation moved by -z(u_first, 0); not when START_Z is given
+//!   without a slope, where the C API moves only unused header values);
+//!   REFPOINT_X / Y / PHI = 0 only place the road in x / y. A file with the
+//!   section, even an empty one, gets exactly what it says.
 //!
 //! Missing values (`*...` placeholders in text, NaN in binary) in the grid
-//! are an error naming the first one, unless `GRID_NAN_MODE` 1 or 2 says how
-//! to replace them. `**unused**` reads as 0, as in the C API (it marks
-//! values that are not used, e.g. the first phi).
+//! are an error naming the first one when the file's own modifier section
+//! does not say how to replace them (`GRID_NAN_MODE` 1 or 2).
+//! `**unused**` reads as 0, as in the C API (it marks values that are not
+//! used, e.g. the first phi).
 //!
 //! Refused with an error naming the feature: file references
 //! (`$ROAD_CRG_FILE`), reference lines given by x/y channels, other

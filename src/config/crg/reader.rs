@@ -7,6 +7,10 @@ use super::{CrgError, CrgErrorKind, CrgFormat, CrgPlace};
 use crate::road::surface::{reference_elevation_from_slope, RoadSurface, UAxis};
 use std::path::Path;
 
+/// GRID_NAN_MODE of the C API's default modifiers ("keep last",
+/// `dCrgGridNaNKeepLast`), for a file without a `$ROAD_CRG_MODS` section.
+pub const DEFAULT_GRID_NAN_MODE: f64 = 2.0;
+
 /// Reads the OpenCRG file at `path` (see [`parse_crg`]).
 pub fn read_crg(path: &Path) -> Result<RoadSurface, CrgError> {
     let name = path.display().to_string();
@@ -272,7 +276,7 @@ impl Context<'_> {
                     i + 1,
                     u.at(i)
                 ),
-                "a number, or GRID_NAN_MODE = 1 (replace by GRID_NAN_OFFSET) or 2 (by the neighbour towards the right) in $ROAD_CRG_MODS",
+                "a number, or GRID_NAN_MODE = 1 (replace by GRID_NAN_OFFSET) or 2 (by the neighbour towards the right) in $ROAD_CRG_MODS (the file's modifier section replaces the C API's defaults, whose GRID_NAN_MODE is 2)",
             ));
         }
         if let Some(k) = z.iter().position(|x| !x.is_finite()) {
@@ -341,7 +345,32 @@ impl Context<'_> {
         if let Some(b) = banking {
             surface = surface.with_banking(b).map_err(field)?;
         }
+        if !self.header.has_mods_section {
+            surface = self.default_reference_point_z(surface).map_err(field)?;
+        }
         Ok(surface)
+    }
+
+    /// The C API's default REFPOINT_Z = 0 (`crgOptionSetDefaultModifiers`,
+    /// applied by `crgDataApplyTransformations`) for a file without a
+    /// `$ROAD_CRG_MODS` section: every elevation moves by -z(u_first, 0),
+    /// so the reference line starts at z = 0 (v = 0 clipped to the grid,
+    /// as its default border mode). The C API moves its reference-line
+    /// elevation when it has one (a slope channel or START_S), else its
+    /// grid, unless START_Z is given: then only the unused header values
+    /// move, and so does nothing here. The default REFPOINT_X / Y / PHI
+    /// only place the road in x / y.
+    fn default_reference_point_z(
+        &self,
+        surface: RoadSurface,
+    ) -> Result<RoadSurface, crate::field::FieldError> {
+        if surface.reference_elevation_m().is_none()
+            && self.road("REFERENCE_LINE_START_Z").is_some()
+        {
+            return Ok(surface);
+        }
+        let dz = -surface.elevation_m(surface.u_start_m(), 0.0);
+        surface.shifted_m(dz)
     }
 
     fn u_axis(&self, layout: &Layout, data: &Data, format: CrgFormat) -> Result<UAxis, CrgError> {
@@ -434,12 +463,16 @@ impl Context<'_> {
 
     /// GRID_NAN_MODE: 0 keeps NaN, 1 sets it to GRID_NAN_OFFSET, 2 copies
     /// the neighbour towards lower v, leading NaNs the first value to their
-    /// left (`crgLoaderHandleNaNs`, per cross section).
+    /// left (`crgLoaderHandleNaNs`, per cross section). A file without a
+    /// `$ROAD_CRG_MODS` section gets the C API's default, 2 ("keep last",
+    /// [`DEFAULT_GRID_NAN_MODE`]); one with the section (even empty) only
+    /// what it says.
     fn replace_missing(&self, z: &mut [f64], nv: usize) -> Result<(), CrgError> {
         let mode = self.modifier("GRID_NAN_MODE");
         let offset = self.modifier("GRID_NAN_OFFSET");
         let mode_value = match (mode, offset) {
-            (None, None) => return Ok(()),
+            (None, None) if self.header.has_mods_section => return Ok(()),
+            (None, None) => DEFAULT_GRID_NAN_MODE,
             (Some(m), _) if ![0.0, 1.0, 2.0].contains(&m.value) => {
                 return Err(self.error(
                     CrgPlace::Line(m.line),

@@ -4,7 +4,8 @@
 //!
 //! Written: `$CT` (the comment), `$ROAD_CRG` (START_U, END_U, INCREMENT,
 //! V_RIGHT, V_LEFT, START_PHI, and START_Z with a reference elevation),
-//! `$KD_DEFINITION` with the channels `reference line u` (only for an
+//! an empty `$ROAD_CRG_MODS` (no modifiers: the ASAM C API would otherwise
+//! apply its defaults, moving the elevations), `$KD_DEFINITION` with the channels `reference line u` (only for an
 //! explicit u axis), `reference line phi` (only if the heading varies),
 //! `reference line slope` (from the reference elevation: slope_i =
 //! (z_i - z_i-1) / (u_i - u_i-1), which the reader integrates back;
@@ -70,6 +71,11 @@ pub fn crg_bytes(surface: &RoadSurface, format: CrgFormat, comment: &str) -> Vec
     if let Some(zr) = surface.reference_elevation_m() {
         let _ = writeln!(text, "REFERENCE_LINE_START_Z   = {}", zr[0]);
     }
+    text.push_str("$!**********************************************************************\n");
+    // An empty modifier block: the grid is read as written (without the
+    // block the C API applies its default modifiers, REFPOINT_Z = 0 among
+    // them, which would move every elevation).
+    text.push_str("$ROAD_CRG_MODS\n");
     text.push_str("$!**********************************************************************\n");
     text.push_str("$KD_DEFINITION\n");
     let _ = writeln!(text, "#:{}", format.code());
