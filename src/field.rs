@@ -58,6 +58,25 @@ pub fn check_folder_name(key: &str, name: &str) -> Result<(), FieldError> {
     Ok(())
 }
 
+/// A number with 4 significant digits, in scientific notation when very
+/// small or large (for limits and values in messages).
+pub fn significant(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && !(1e-3..1e6).contains(&a) {
+        format!("{x:.3e}")
+    } else if a == 0.0 {
+        "0".to_string()
+    } else {
+        let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
+        let s = format!("{x:.decimals$}");
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -85,9 +85,13 @@ fn oversized_runs_are_refused_naming_the_key() {
 
 #[test]
 fn a_run_that_fails_part_way_leaves_no_folder() {
-    // G_d(n0) = 1e300 m^3 passes the road's checks but overflows the
-    // simulation: the error comes after the speed folders were made.
-    let (code, stderr, out_exists) = run_edited(&[("class = \"C\"", "gd_n0_m3 = 1e300")]);
+    // A 1e300 m step is only warned about (a deterministic test input) but
+    // overflows the simulation: the error comes after the speed folders
+    // were made. (A random road that large is refused up front.)
+    let (code, stderr, out_exists) = run_edited(&[
+        ("kind = \"iso8608\"", "kind = \"step\""),
+        ("class = \"C\"", "height_m = 1e300\nstart_m = 5.0"),
+    ]);
     assert_eq!(code, 1, "{stderr}");
     assert!(stderr.contains("non-finite"), "{stderr}");
     assert!(!out_exists, "the created folders are removed: {stderr}");

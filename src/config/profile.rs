@@ -3,7 +3,7 @@
 //! per line, distances strictly increasing, read into a
 //! [`crate::road::profile::Profile`] (linear between points).
 
-use crate::road::profile::Profile;
+use crate::road::profile::{Profile, SLOPE_BASE_M};
 use std::path::Path;
 
 /// A profile CSV that cannot be used: the file, the line and column where
@@ -48,7 +48,8 @@ pub fn read_profile_csv(path: &Path) -> Result<Profile, ProfileFileError> {
 /// The profile in CSV `bytes` (`path` names the file in errors): exactly the
 /// columns `distance_m` and one of `elevation_m` / `elevation_mm`, in any
 /// order, at least two points, every value a finite number, distances
-/// strictly increasing.
+/// strictly increasing, and a possible road ([`Profile::check_plausible`]:
+/// its rms slope over 0.25 m at most 1).
 pub fn parse_profile_csv(bytes: &[u8], path: &str) -> Result<Profile, ProfileFileError> {
     let error =
         |line: Option<u64>, column: Option<&str>, value: String, expected: &str| ProfileFileError {
@@ -161,8 +162,23 @@ pub fn parse_profile_csv(bytes: &[u8], path: &str) -> Result<Profile, ProfileFil
             "at least 2 points under the header",
         ));
     }
-    Profile::new(distances, elevations)
-        .map_err(|e| error(None, None, e.to_string(), "a valid profile"))
+    let profile = Profile::new(distances, elevations)
+        .map_err(|e| error(None, None, e.to_string(), "a valid profile"))?;
+    // A road's plausibility, checked where it is read (an `elevation_m`
+    // column holding mm is refused here, naming the column).
+    if let Err(why) = profile.check_plausible() {
+        let rms = profile.rms_slope(SLOPE_BASE_M).unwrap_or(f64::NAN);
+        return Err(error(
+            None,
+            Some(&elevation_name),
+            format!(
+                "rms slope {} over {SLOPE_BASE_M} m",
+                crate::field::significant(rms)
+            ),
+            &why,
+        ));
+    }
+    Ok(profile)
 }
 
 #[cfg(test)]
@@ -206,5 +222,32 @@ mod tests {
         assert!(parse("distance_m,elevation_m\n0,0\n1,inf\n").is_err());
         assert!(parse("").is_err());
         assert!(parse_profile_csv(b"distance_m,elevation_m\n0,0\n1,\xff\n", "p").is_err());
+    }
+
+    #[test]
+    fn millimetres_under_an_elevation_m_header_are_refused() {
+        // A 10 mm x 5 m sine every 1 cm, its values written in mm under
+        // `elevation_m`: an amplitude of 10 m. Its rms slope over b = 0.25
+        // m is sqrt(2) A sin(pi b / L) / b = 8.849 (0.008849 in metres),
+        // over the 4 whole periods its slopes are taken on.
+        let csv = |column: &str| {
+            let mut s = format!("distance_m,{column}\n");
+            for k in 0..=2025 {
+                let x = k as f64 * 0.01;
+                let z_mm = 10.0 * (2.0 * std::f64::consts::PI * x / 5.0).sin();
+                s += &format!("{x},{z_mm}\n");
+            }
+            s
+        };
+        let e = parse(&csv("elevation_m")).unwrap_err();
+        assert_eq!(e.column.as_deref(), Some("elevation_m"), "{e}");
+        assert!(
+            e.value.starts_with("rms slope 8.8") && e.value.ends_with("over 0.25 m"),
+            "{e}"
+        );
+        assert!(e.expected.contains("elevation_mm"), "{e}");
+        let p = parse(&csv("elevation_mm")).unwrap();
+        let rms = p.rms_slope(0.25).unwrap();
+        assert!((rms - 0.008849).abs() < 1e-5, "{rms}");
     }
 }

@@ -347,7 +347,8 @@ impl Source<'_> {
             .vehicle
             .as_ref()
             .ok_or_else(|| self.missing("vehicle", "a [vehicle] table"))?;
-        let (vehicle, front_design, rear_design) = self.vehicle(&vehicle.value, model, dynamics)?;
+        let (vehicle, front_design, rear_design, vehicle_keys) =
+            self.vehicle(&vehicle.value, model, dynamics)?;
         let road = raw
             .road
             .as_ref()
@@ -386,6 +387,7 @@ impl Source<'_> {
             frf,
             front_design,
             rear_design,
+            vehicle_keys,
         })
     }
 }

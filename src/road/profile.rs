@@ -187,6 +187,75 @@ impl Profile {
     }
 }
 
+/// The base over which a road's slope is judged (m): the IRI's moving
+/// average (ASTM E1926), so texture finer than a tyre's footprint does not
+/// count.
+pub const SLOPE_BASE_M: f64 = 0.25;
+/// The rms slope over [`SLOPE_BASE_M`] beyond which a profile is no road
+/// (an average 45 degrees: the elevations of a mm profile read as m give
+/// 1000 times a road's, e.g. 14 for class C) and beyond which it is rougher
+/// than ISO 8608 class G ([`iso8608_rms_slope`]: 0.23; class H 0.46).
+pub const RMS_SLOPE_POSSIBLE: f64 = 1.0;
+pub const RMS_SLOPE_USUAL: f64 = 0.3;
+
+/// The rms slope over [`SLOPE_BASE_M`], (z(x + b) - z(x)) / b, of an ISO
+/// 8608 road of `gd_n0_m3` (G_d(n) = G_d(n0) (n0/n)^2): the integral of
+/// G_d(n) 4 sin^2(pi n b) / b^2 over n is 2 pi^2 G_d(n0) n0^2 / b
+/// (0.0142 for class C).
+pub fn iso8608_rms_slope(gd_n0_m3: f64) -> f64 {
+    let n0 = super::ISO8608_N0_CYCLE_PER_M;
+    (2.0 * std::f64::consts::PI.powi(2) * gd_n0_m3 * n0 * n0 / SLOPE_BASE_M).sqrt()
+}
+
+impl Profile {
+    /// The rms of the slope over `base_m`, (z(x + b) - z(x)) / b, taken at
+    /// every point x of the profile with x + b on it; `None` for a profile
+    /// shorter than `base_m`.
+    pub fn rms_slope(&self, base_m: f64) -> Option<f64> {
+        let end = self.end_m();
+        let mut ahead = self.sampler();
+        let (mut sum, mut n) = (0.0, 0usize);
+        for (&x, &z) in self.distance_m.iter().zip(&self.elevation_m) {
+            if x + base_m > end + 1e-12 {
+                break;
+            }
+            let slope = (ahead.elevation_at_m(x + base_m) - z) / base_m;
+            sum += slope * slope;
+            n += 1;
+        }
+        (n > 0).then(|| (sum / n as f64).sqrt())
+    }
+
+    /// Whether this can be a road, by its rms slope over [`SLOPE_BASE_M`]:
+    /// `Err(why)` above [`RMS_SLOPE_POSSIBLE`], `Ok(Some(why))` above
+    /// [`RMS_SLOPE_USUAL`], else `Ok(None)`. `why` reads after "expected".
+    pub fn check_plausible(&self) -> Result<Option<String>, String> {
+        let Some(rms) = self.rms_slope(SLOPE_BASE_M) else {
+            return Ok(None);
+        };
+        let classes = format!(
+            "ISO 8608 class C has {:.3}, class H {:.2}",
+            iso8608_rms_slope(256e-6),
+            iso8608_rms_slope(262144e-6)
+        );
+        let found = format!(
+            "an rms slope over {SLOPE_BASE_M} m of {}",
+            crate::field::significant(rms)
+        );
+        if rms > RMS_SLOPE_POSSIBLE {
+            Err(format!(
+                "a road: {found}, where at most {RMS_SLOPE_POSSIBLE} (45 degrees) is possible and {classes} (elevations in mm? give them as elevation_mm)"
+            ))
+        } else if rms > RMS_SLOPE_USUAL {
+            Ok(Some(format!(
+                "a road no rougher than ISO 8608 class G: {found}, above {RMS_SLOPE_USUAL} ({classes}); is it meant?"
+            )))
+        } else {
+            Ok(None)
+        }
+    }
+}
+
 /// Forward-walking reader of a [`Profile`] (see [`Profile::sampler`]).
 /// Reading behind the last position is still correct, only slower.
 #[derive(Debug, Clone)]

@@ -5,7 +5,7 @@
 use super::profile::{Profile, ProfileRoad};
 use super::{
     iso8608_class_gd_n0_m3, require_finite, require_positive, BandLimitedWhiteNoiseRoad,
-    HalfSineBump, Iso8608Road, ProfileGenerator, RoadError, Sine, Step,
+    HalfSineBump, Iso8608Road, ProfileGenerator, RoadError, Sine, Step, ISO8608_CLASSES,
 };
 use crate::field::FieldError;
 use serde::{Deserialize, Serialize};
@@ -281,6 +281,85 @@ impl RoadSpec {
                 Ok(())
             }
         }
+    }
+
+    /// The plausibility of the road's size (the rule beside the parameter
+    /// checks of [`RoadSpec::validate`]): `Err` for no road at all, `Ok`
+    /// with warnings for an unusual one. Keys as in a scenario (`road.`):
+    /// - `gd_n0_m3` above twice class H's (524288e-6 m^3, where H's band
+    ///   ends) is refused, above class E's band (8192e-6) or 16 times below
+    ///   class A's (1e-6) a warning (a class letter is taken as meant);
+    /// - a measured road by its rms slope ([`Profile::check_plausible`]);
+    /// - a sine or bump steeper than 1 (45 degrees) at its steepest, a step
+    ///   higher than 0.3 m (a high kerb), a warning.
+    pub fn check_plausible(&self) -> Result<Vec<FieldError>, FieldError> {
+        let mut warnings = Vec::new();
+        let h = ISO8608_CLASSES[ISO8608_CLASSES.len() - 1].1;
+        match self {
+            RoadSpec::Iso8608 {
+                class: None,
+                gd_n0_m3: Some(g),
+            } => {
+                let key = "road.gd_n0_m3";
+                let classes =
+                    "ISO 8608's classes run from A, 16e-6, to H, 262144e-6 m^3 (class C is 256e-6)";
+                if *g > 2.0 * h {
+                    return Err(FieldError::new(
+                        key,
+                        g.to_string(),
+                        format!("a road: G_d(n0) at most {}e-6 m^3, where class H's band ends; {classes} (given in 1e-6 m^3?)", 2.0 * h * 1e6),
+                    ));
+                }
+                if *g > 8192e-6 || *g < 1e-6 {
+                    warnings.push(FieldError::new(
+                        key,
+                        g.to_string(),
+                        format!("a road between 1e-6 and 8192e-6 m^3 (class E's band ends there); {classes}: is it meant?"),
+                    ));
+                }
+            }
+            RoadSpec::Measured(m) => match m.profile.check_plausible() {
+                Err(why) => return Err(FieldError::new("road.file", format!("{:?}", m.file), why)),
+                Ok(Some(why)) => {
+                    warnings.push(FieldError::new("road.file", format!("{:?}", m.file), why))
+                }
+                Ok(None) => {}
+            },
+            RoadSpec::Sine {
+                amplitude_m,
+                wavelength_m,
+            } => {
+                let slope = 2.0 * std::f64::consts::PI * amplitude_m.abs() / wavelength_m;
+                if slope > 1.0 {
+                    warnings.push(FieldError::new(
+                        "road.amplitude_m",
+                        amplitude_m.to_string(),
+                        format!("a road no steeper than 1 (45 degrees): this sine's steepest slope is 2 pi amplitude / wavelength = {} (amplitude in mm? m is asked)", crate::field::significant(slope)),
+                    ));
+                }
+            }
+            RoadSpec::Bump {
+                height_m, length_m, ..
+            } => {
+                let slope = std::f64::consts::PI * height_m.abs() / (2.0 * length_m);
+                if slope > 1.0 {
+                    warnings.push(FieldError::new(
+                        "road.height_m",
+                        height_m.to_string(),
+                        format!("a road no steeper than 1 (45 degrees): this half-sine bump's steepest slope is pi height / (2 length) = {} (height in mm? m is asked)", crate::field::significant(slope)),
+                    ));
+                }
+            }
+            RoadSpec::Step { height_m, .. } if height_m.abs() > 0.3 => {
+                warnings.push(FieldError::new(
+                    "road.height_m",
+                    height_m.to_string(),
+                    "a step no higher than 0.3 m (a high kerb; height in mm? m is asked)",
+                ));
+            }
+            _ => {}
+        }
+        Ok(warnings)
     }
 
     /// A file kind used before its file was read.

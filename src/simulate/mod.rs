@@ -101,24 +101,7 @@ pub fn check_step_s(vehicle: &Vehicle, step_s: f64) -> Result<(), FieldError> {
     })
 }
 
-/// A number with 4 significant digits, in scientific notation when very
-/// small or large (for limits in messages).
-pub(crate) fn significant(x: f64) -> String {
-    let a = x.abs();
-    if a != 0.0 && !(1e-3..1e6).contains(&a) {
-        format!("{x:.3e}")
-    } else if a == 0.0 {
-        "0".to_string()
-    } else {
-        let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
-        let s = format!("{x:.decimals$}");
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s
-        }
-    }
-}
+pub(crate) use crate::field::significant;
 
 /// A model's continuous dynamics `x' = f(x, u)` and outputs `y = g(x, u)`:
 /// the interface the ODE steppers integrate (linear now, nonlinear later).

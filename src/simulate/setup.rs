@@ -9,7 +9,7 @@ use crate::field::FieldError;
 use crate::kinematics::Axle;
 use crate::road::RoadSpec;
 use crate::vehicle::nonlinear::NonlinearModel;
-use crate::vehicle::{Channel, Vehicle};
+use crate::vehicle::{Channel, Vehicle, VehicleKeys};
 
 use super::coupled::{self, AxleDesign};
 
@@ -164,11 +164,16 @@ pub struct RideSetup {
     pub front_design: Option<AxleDesign>,
     /// The rear axle's design when its wheel rates come from one.
     pub rear_design: Option<AxleDesign>,
+    /// Where the scenario gives each vehicle value (for the plausibility
+    /// messages, [`Vehicle::check_plausible`]).
+    pub vehicle_keys: VehicleKeys,
 }
 
 impl RideSetup {
     /// Checks the setup is runnable: a folder-safe name, speeds up to
-    /// [`MAX_SPEED_KMH`] with distinct folders, a valid vehicle, a step that
+    /// [`MAX_SPEED_KMH`] with distinct folders, a valid and physically
+    /// possible vehicle and road (the plausibility rules, before the step
+    /// rule, so a slip is named by its key), a step that
     /// resolves its fastest mode, whole steps per duration and history row,
     /// a valid road that generates at every speed, the FRF settings, and a
     /// run of bounded size. The error names the key as a scenario file does.
@@ -176,6 +181,8 @@ impl RideSetup {
         check_name(&self.name)?;
         self.check_speeds()?;
         self.vehicle.validate().map_err(|e| e.within("vehicle"))?;
+        self.vehicle.check_plausible(&self.vehicle_keys)?;
+        self.road.check_plausible()?;
         super::check_step_s(&self.stiffest_vehicle()?, self.step_s)?;
         self.check_steps()?;
         self.road
@@ -443,13 +450,21 @@ impl RideSetup {
     }
 
     /// What is merely odd about a valid setup, one sentence each (the cli
-    /// prints them as `warning: ...`): a bump or step the rear wheel never
+    /// prints them as `warning: ...`): unusual vehicle and road values
+    /// ([`Vehicle::check_plausible`], [`RoadSpec::check_plausible`]), a bump or step the rear wheel never
     /// meets at some speed, a step the front wheel starts on (it is part of
     /// the initial equilibrium), a bump covered by fewer than 4 road
     /// samples, and a road grid too coarse for the FRF band (above
     /// v / (2 dx) the road holds nothing, so the estimate there is noise).
     pub fn warnings(&self) -> Vec<String> {
-        let mut out = Vec::new();
+        let mut out: Vec<String> = self
+            .vehicle
+            .check_plausible(&self.vehicle_keys)
+            .unwrap_or_default()
+            .into_iter()
+            .chain(self.road.check_plausible().unwrap_or_default())
+            .map(|w| w.to_string())
+            .collect();
         let dx = self.road_spacing_m;
         if let Some((start, _)) = self.deterministic_span_m() {
             if start <= 0.0 && matches!(self.road, RoadSpec::Step { .. }) {

@@ -17,6 +17,7 @@ pub mod curve;
 pub mod frf;
 pub mod modes;
 pub mod nonlinear;
+pub mod plausibility;
 pub mod state_space;
 
 use nalgebra::DMatrix;
@@ -27,6 +28,7 @@ use crate::kinematics::Axle;
 pub use channel::{Channel, Wheel};
 pub use frf::{frequency_response, FrequencyResponse};
 pub use modes::{natural_modes, NaturalMode};
+pub use plausibility::{AxleKeys, KeyName, VehicleKeys};
 pub use state_space::StateSpace;
 
 /// Standard gravity (m/s^2), for the static axle loads.

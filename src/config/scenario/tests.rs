@@ -200,3 +200,122 @@ fn design_keys_follow_the_axle_tables() {
         "{m}"
     );
 }
+
+#[test]
+fn impossible_values_are_refused_by_their_key_not_by_the_step_rule() {
+    // Issue 16's slips, each caught where the scenario is read, naming the
+    // key as the file gives it (the step rule used to answer with step_s).
+    for (from, to, key) in [
+        (
+            "sprung_mass_kg = 480.0",
+            "sprung_mass_kg = 0.48",
+            "vehicle.sprung_mass_kg = 0.48",
+        ),
+        (
+            "cg_to_front_axle_m = 1.2",
+            "cg_to_front_axle_m = 1200.0",
+            "vehicle.cg_to_front_axle_m = 1200",
+        ),
+        (
+            "[vehicle]\n",
+            "[vehicle]\npitch_inertia_kg_m2 = 1.0\n",
+            "vehicle.pitch_inertia_kg_m2 = 1",
+        ),
+        // 16 N/m: a body frequency of 0.04 Hz, 150 m of static sag.
+        (
+            "spring_rate_n_per_m = 16000.0",
+            "spring_rate_n_per_m = 16.0",
+            "vehicle.spring_rate_n_per_m = 16",
+        ),
+        (
+            "unsprung_mass_kg = 36.0",
+            "unsprung_mass_kg = 1e6",
+            "vehicle.unsprung_mass_kg = 1000000",
+        ),
+        // 1000 m^3: 4e6 times class C.
+        ("class = \"C\"", "gd_n0_m3 = 1000.0", "road.gd_n0_m3 = 1000"),
+    ] {
+        let text = PAPER.replace(from, to);
+        assert_ne!(text, PAPER, "{from}");
+        let m = message(&text);
+        assert!(m.starts_with(&format!("test.toml: {key}: expected")), "{m}");
+        assert!(!m.contains("step_s"), "{m}");
+    }
+    // A per-axle value is named in the table that gives it.
+    let m = message(&PAPER.replace(
+        "[road]",
+        "[vehicle.rear]\nspring_rate_n_per_m = 16.0\ndamping_n_s_per_m = 1400.0\n[road]",
+    ));
+    assert!(
+        m.starts_with("test.toml: vehicle.rear.spring_rate_n_per_m = 16: expected"),
+        "{m}"
+    );
+    // A coil-over's own rate, as written, behind a design-coupled axle.
+    let t = PAPER.replace(
+        "spring_rate_n_per_m = 16000.0\ndamping_n_s_per_m = 1400.0\n",
+        "",
+    )
+    .replace(
+        "[road]",
+        &format!(
+            "[vehicle.front]\n{}[vehicle.rear]\nspring_rate_n_per_m = 16000.0\ndamping_n_s_per_m = 1400.0\n[road]",
+            COUPLED.replace("30000.0", "30.0")
+        ),
+    );
+    let m = parse_in_scenarios(&t).unwrap_err().to_string();
+    assert!(
+        m.contains("vehicle.front.coil_spring_rate_n_per_m = 30.0: expected"),
+        "{m}"
+    );
+    // The unusual is kept and warned about: 1.4 N s/m (N s/mm meant).
+    let s = parse(&PAPER.replace("damping_n_s_per_m = 1400.0", "damping_n_s_per_m = 1.4")).unwrap();
+    let w = s.warnings();
+    assert!(
+        w.iter()
+            .any(|w| w.starts_with("vehicle.damping_n_s_per_m = 1.4: expected a damping ratio")),
+        "{w:?}"
+    );
+    // The paper's own scenario has nothing to warn about.
+    assert!(parse(PAPER).unwrap().warnings().is_empty());
+}
+
+#[test]
+fn the_plausibility_messages_docs_ride_md_quotes_are_the_loaders() {
+    // docs/ride.md quotes, under "Plausibility", the errors of four slips
+    // (`error: s.toml: KEY = VALUE: ...`): each line is what the loader
+    // says when the paper scenario gets that value.
+    let docs = include_str!("../../../docs/ride.md");
+    let quoted: Vec<&str> = docs
+        .lines()
+        .filter(|l| {
+            (l.starts_with("error: s.toml: ") && l.contains("possible for a road vehicle"))
+                || l.starts_with("error: s.toml: road.gd_n0_m3")
+        })
+        .collect();
+    assert_eq!(quoted.len(), 4, "{quoted:?}");
+    for line in quoted {
+        let message = line.trim_start_matches("error: ");
+        let (key, rest) = message["s.toml: ".len()..].split_once(" = ").unwrap();
+        let value = rest.split(':').next().unwrap();
+        let name = key.rsplit('.').next().unwrap();
+        // As a TOML float.
+        let value = if value.contains('.') {
+            value.to_string()
+        } else {
+            format!("{value}.0")
+        };
+        let text = if name == "gd_n0_m3" {
+            PAPER.replace("class = \"C\"", &format!("gd_n0_m3 = {value}"))
+        } else {
+            let old = PAPER
+                .lines()
+                .find(|l| l.starts_with(&format!("{name} = ")))
+                .unwrap();
+            PAPER.replace(old, &format!("{name} = {value}"))
+        };
+        let got = parse_scenario(&text, Path::new("s.toml"))
+            .unwrap_err()
+            .to_string();
+        assert_eq!(got, message);
+    }
+}

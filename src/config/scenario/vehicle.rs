@@ -12,7 +12,9 @@ use crate::simulate::{AxleDesign, DynamicsKind, ModelKind};
 use crate::vehicle::coupling::{coil_over_wheel_rates, CoilOver, CouplingError};
 use crate::vehicle::curve::{points_text, Curve};
 use crate::vehicle::nonlinear::Stop;
-use crate::vehicle::{AxleParams, HalfCar, QuarterCar, Vehicle, GRAVITY_M_S2};
+use crate::vehicle::{
+    AxleKeys, AxleParams, HalfCar, KeyName, QuarterCar, Vehicle, VehicleKeys, GRAVITY_M_S2,
+};
 
 use super::raw::{RawAxle, RawHalfBody, RawQuarterBody, Written};
 use super::{ScenarioError, Source};
@@ -140,8 +142,12 @@ impl<'a> AxleTable<'a> {
     }
 }
 
-/// The vehicle and its design-coupled axles (front, rear).
-type VehicleRead = (Vehicle, Option<AxleDesign>, Option<AxleDesign>);
+/// The vehicle, its design-coupled axles (front, rear) and the keys its
+/// values were read from.
+type VehicleRead = (Vehicle, Option<AxleDesign>, Option<AxleDesign>, VehicleKeys);
+
+/// An axle as read: its wheel rates, its design if coupled, its keys.
+type AxleRead = (AxleParams, Option<AxleDesign>, AxleKeys);
 
 impl Source<'_> {
     /// The `[vehicle]` table of a `model` and the design-coupled axles.
@@ -172,16 +178,15 @@ impl Source<'_> {
                     at: "vehicle".into(),
                 };
                 let load = sprung_mass_kg * GRAVITY_M_S2;
-                let (axle, design) =
+                let (axle, design, axle_keys) =
                     self.axle(&shared, None, Axle::Front, false, load, dynamics)?;
-                Ok((
-                    Vehicle::Quarter(QuarterCar {
-                        sprung_mass_kg,
-                        axle,
-                    }),
-                    design,
-                    None,
-                ))
+                let vehicle = Vehicle::Quarter(QuarterCar {
+                    sprung_mass_kg,
+                    axle,
+                });
+                let mut keys = VehicleKeys::of(&vehicle);
+                keys.axles = vec![axle_keys];
+                Ok((vehicle, design, None, keys))
             }
             ModelKind::HalfCar => {
                 let (body, shared): (RawHalfBody, RawAxle) = self.read_split(value, "vehicle")?;
@@ -225,7 +230,7 @@ impl Source<'_> {
                     };
                 let front = own(&body.front, "vehicle.front")?;
                 let rear = own(&body.rear, "vehicle.rear")?;
-                let (front_axle, front_design) = self.axle(
+                let (front_axle, front_design, front_keys) = self.axle(
                     &shared,
                     AxleTable::of(&front, "vehicle.front").as_ref(),
                     Axle::Front,
@@ -233,7 +238,7 @@ impl Source<'_> {
                     m * GRAVITY_M_S2 * b / (a + b),
                     dynamics,
                 )?;
-                let (rear_axle, rear_design) = self.axle(
+                let (rear_axle, rear_design, rear_keys) = self.axle(
                     &shared,
                     AxleTable::of(&rear, "vehicle.rear").as_ref(),
                     Axle::Rear,
@@ -241,18 +246,17 @@ impl Source<'_> {
                     m * GRAVITY_M_S2 * a / (a + b),
                     dynamics,
                 )?;
-                Ok((
-                    Vehicle::Half(HalfCar {
-                        sprung_mass_kg: m,
-                        pitch_inertia_kg_m2: inertia,
-                        cg_to_front_axle_m: a,
-                        cg_to_rear_axle_m: b,
-                        front: front_axle,
-                        rear: rear_axle,
-                    }),
-                    front_design,
-                    rear_design,
-                ))
+                let vehicle = Vehicle::Half(HalfCar {
+                    sprung_mass_kg: m,
+                    pitch_inertia_kg_m2: inertia,
+                    cg_to_front_axle_m: a,
+                    cg_to_rear_axle_m: b,
+                    front: front_axle,
+                    rear: rear_axle,
+                });
+                let mut keys = VehicleKeys::of(&vehicle);
+                keys.axles = vec![front_keys, rear_keys];
+                Ok((vehicle, front_design, rear_design, keys))
             }
         }
     }
@@ -303,7 +307,7 @@ impl Source<'_> {
         check_axle: bool,
         static_load_n: f64,
         dynamics: DynamicsKind,
-    ) -> Result<(AxleParams, Option<AxleDesign>), ScenarioError> {
+    ) -> Result<AxleRead, ScenarioError> {
         let axle_name = axle.name();
         let override_design = match axle {
             Axle::Front => self.overrides.front.as_deref(),
@@ -369,6 +373,15 @@ impl Source<'_> {
         };
         let unsprung = get("unsprung_mass_kg", shared)?;
         let tyre = get("tyre_rate_n_per_m", shared)?;
+        // The key a value was read from (as held, else where it is missing).
+        let key_of = |k: &str| KeyName::plain(holder(k).unwrap_or(report).key(k));
+        let written_key = |k: &str| {
+            let t = holder(k).unwrap_or(report);
+            match t.written(k) {
+                Some(v) => KeyName::written(t.key(k), v.to_string()),
+                None => KeyName::plain(t.key(k)),
+            }
+        };
         let kind = match kind {
             Some(k) => k,
             None => {
@@ -398,7 +411,13 @@ impl Source<'_> {
                 damping_n_s_per_m: get("damping_n_s_per_m", report)?,
                 tyre_rate_n_per_m: tyre,
             };
-            return Ok((params, None));
+            let keys = AxleKeys {
+                unsprung_mass: key_of("unsprung_mass_kg"),
+                spring: key_of("spring_rate_n_per_m"),
+                damping: key_of("damping_n_s_per_m"),
+                tyre: key_of("tyre_rate_n_per_m"),
+            };
+            return Ok((params, None, keys));
         }
         // The damper: a rate, or a curve (whose slope at rest is the rate).
         let damper_curve = match (holder("damper_rate_n_s_per_m"), holder("damper_curve")) {
@@ -556,6 +575,16 @@ impl Source<'_> {
                 Some(Arc::new(table))
             }
         };
+        let keys = AxleKeys {
+            unsprung_mass: key_of("unsprung_mass_kg"),
+            spring: written_key("coil_spring_rate_n_per_m"),
+            damping: written_key(if damper_curve.is_some() {
+                "damper_curve"
+            } else {
+                "damper_rate_n_s_per_m"
+            }),
+            tyre: key_of("tyre_rate_n_per_m"),
+        };
         Ok((
             params,
             Some(AxleDesign {
@@ -569,6 +598,7 @@ impl Source<'_> {
                 rebound_stop: rebound_stop.map(|(s, _)| s),
                 table,
             }),
+            keys,
         ))
     }
 
