@@ -324,7 +324,11 @@ fn road_command_on_a_sine_profile_gives_the_check_value_iri() {
             "rms_elevation_mm",
             "iri_m_per_km",
             "gd_n0_m3",
-            "iso8608_class"
+            "iso8608_class",
+            "fit_band_low_cycle_per_m",
+            "fit_band_high_cycle_per_m",
+            "fit_r_squared",
+            "waviness"
         ]
     );
     assert_eq!(rows.len(), 1);
@@ -337,6 +341,20 @@ fn road_command_on_a_sine_profile_gives_the_check_value_iri() {
     }
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(stdout.contains("5.96"), "{stdout}");
+    // A sine is one spectral line: its "class" is that of a line fitted
+    // through another shape, which the table's R^2 and a warning say.
+    assert!(
+        stdout.contains("fit band c/m") && stdout.contains("R^2"),
+        "{stdout}"
+    );
+    let r2: f64 = rows[0][8].parse().unwrap();
+    assert!(r2 < 0.5, "R^2 = {r2}");
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("warning: ")
+            && stderr.contains("profile: the spectrum is not ISO 8608-like"),
+        "{stderr}"
+    );
 }
 
 #[test]

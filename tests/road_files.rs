@@ -160,6 +160,44 @@ fn a_generated_class_c_road_is_classed_c() {
     assert!((all.rms_elevation_m / 0.01912 - 1.0).abs() < 0.25);
 }
 
+#[test]
+fn the_class_fit_gives_its_band_and_quality_and_says_when_not_to_trust_it() {
+    // 1 km of class C at 1 cm: segments of 163.84 m, bins every 0.0061035
+    // cycle/m; the fit uses bin 2 (0.012207) up to the last below 2.83
+    // (bin 463, 2.8259). The first-order road is the ISO line but for its
+    // roll-off below ~0.05 cycle/m, so the slope -2 line explains nearly
+    // all of the log-PSD's variance across the bands and the free slope is
+    // close to 2. Nothing to warn about.
+    let fit = fit_iso8608(&class_c_km(), 0.01).unwrap();
+    let (lo, hi) = fit.fit_band_cycle_per_m;
+    assert!((lo - 2.0 / 163.84).abs() < 1e-12, "{lo}");
+    assert!((hi - 463.0 / 163.84).abs() < 1e-12, "{hi}");
+    assert!(fit.r_squared > 0.98, "R^2 = {}", fit.r_squared);
+    let w = fit.waviness.unwrap();
+    assert!((1.8..2.1).contains(&w), "waviness {w}");
+    assert!(fit.concerns().is_empty(), "{:?}", fit.concerns());
+
+    // The first 60 m of it: 6001 samples, segments of 1024 (10.24 m), so
+    // the PSD starts at 2 / 10.24 = 0.1953 cycle/m, above n0 = 0.1:
+    // G_d(n0) is extrapolated (the 60 m road drawn from 0.011).
+    let short = &class_c_km()[..6001];
+    let fit = fit_iso8608(short, 0.01).unwrap();
+    assert!((fit.fit_band_cycle_per_m.0 - 2.0 / 10.24).abs() < 1e-12);
+    let c = fit.concerns();
+    assert!(
+        c.iter()
+            .any(|c| c.contains("too short") && c.contains("0.195 cycle/m")),
+        "{c:?}"
+    );
+
+    // A 10 mm x 5 m sine (the "class A", IRI 9.3 m/km): one
+    // spectral line at 0.2 cycle/m, nothing like (n/n0)^-2.
+    let fit = fit_iso8608(&sine(0.01, 5.0, 500.0, 0.01), 0.01).unwrap();
+    assert!(fit.r_squared < 0.5, "R^2 = {}", fit.r_squared);
+    let c = fit.concerns();
+    assert!(c.iter().any(|c| c.contains("not ISO 8608-like")), "{c:?}");
+}
+
 // ---------------------------------------------------------------- OpenCRG
 
 /// Grid part of the round-trip road (m): a few mm of waviness plus a

@@ -183,6 +183,19 @@ pub struct Iso8608Fit {
     pub band_psd_m3: Vec<f64>,
     /// Number of PSD bins in each band used (the band's weight in the fit).
     pub band_bins: Vec<usize>,
+    /// The spatial frequencies the fit used (cycle/m): its lowest and
+    /// highest PSD bin within 0.011-2.83 cycle/m. A short profile starts
+    /// above n0 = 0.1, and G_d(n0) is then extrapolated.
+    pub fit_band_cycle_per_m: (f64, f64),
+    /// R^2 of the fit in log-log (the bins-weighted share of the variance
+    /// of ln(band PSD) across the bands that the line of slope -2
+    /// explains): about 1 for an ISO 8608-like road, low or negative for a
+    /// spectrum of another shape (a sine's single line).
+    pub r_squared: f64,
+    /// The waviness w of the best free-slope line G_d(n0) (n/n0)^-w over
+    /// the same bands (ISO 8608 takes w = 2); `None` from fewer than two
+    /// bands.
+    pub waviness: Option<f64>,
     /// The Welch displacement PSD (frequency in cycle/m, density in m^3,
     /// one-sided) the bands average.
     pub psd: PsdEstimate,
@@ -217,7 +230,10 @@ pub fn iso8608_class_of(gd_n0_m3: f64) -> &'static str {
 ///    ln G_d(n0) = sum_b N_b r_b / sum_b N_b, r_b = ln(mean of the PSD over
 ///    band b's N_b bins) - ln(mean of (n/n0)^-2 over the same bins), which
 ///    is exact for a PSD of the fitted shape;
-/// 3. the class is [`iso8608_class_of`] the fitted G_d(n0).
+/// 3. the class is [`iso8608_class_of`] the fitted G_d(n0);
+/// 4. the fit's quality: the band it used, its R^2 in log-log and the
+///    free-slope waviness ([`Iso8608Fit::concerns`] says when the class
+///    should not be taken at its word).
 ///
 /// Equal weights per band instead would let the few, noisy bins of the
 /// lowest octaves decide: on 1 km of the crate's class C road that scatters
@@ -257,16 +273,20 @@ pub fn fit_iso8608(elevation_m: &[f64], spacing_m: f64) -> Result<Iso8608Fit, An
     }
     let (mut band_centre, mut band_psd, mut band_bins) = (Vec::new(), Vec::new(), Vec::new());
     let (mut weighted_log, mut total_bins) = (0.0, 0usize);
+    let mut band_log: Vec<BandLog> = Vec::new();
     for b in 0..BANDS {
         if bins[b] == 0 {
             continue;
         }
         let g_mean = g_sum[b] / bins[b] as f64;
-        band_centre.push(2f64.powf((b as i32 + FIRST_BAND) as f64 / 3.0));
+        let centre = 2f64.powf((b as i32 + FIRST_BAND) as f64 / 3.0);
+        band_centre.push(centre);
         band_psd.push(g_mean);
         band_bins.push(bins[b]);
-        weighted_log += bins[b] as f64 * (g_mean.ln() - (shape_sum[b] / bins[b] as f64).ln());
+        let ln_shape = (shape_sum[b] / bins[b] as f64).ln();
+        weighted_log += bins[b] as f64 * (g_mean.ln() - ln_shape);
         total_bins += bins[b];
+        band_log.push((bins[b] as f64, (centre / n0).ln(), g_mean.ln(), ln_shape));
     }
     if total_bins == 0 {
         return Err(invalid(
@@ -275,15 +295,93 @@ pub fn fit_iso8608(elevation_m: &[f64], spacing_m: f64) -> Result<Iso8608Fit, An
             "a profile long and fine enough for PSD bins within 0.011-2.83 cycle/m",
         ));
     }
-    let gd_n0_m3 = (weighted_log / total_bins as f64).exp();
+    let ln_gd = weighted_log / total_bins as f64;
+    let gd_n0_m3 = ln_gd.exp();
+    let (r_squared, waviness) = fit_quality(&band_log, ln_gd);
+    let used = |f: &f64| *f >= lo && *f < hi;
+    let mut in_band = psd.frequency_hz.iter().skip(2).filter(|f| used(f));
+    let first = in_band.next().copied().unwrap_or(lo);
+    let last = in_band.next_back().copied().unwrap_or(first);
     Ok(Iso8608Fit {
         gd_n0_m3,
         class: iso8608_class_of(gd_n0_m3),
         band_centre_cycle_per_m: band_centre,
         band_psd_m3: band_psd,
         band_bins,
+        fit_band_cycle_per_m: (first, last),
+        r_squared,
+        waviness,
         psd,
     })
+}
+
+/// One band of the fit in logs: (weight N_b, ln(n_b / n0) of its centre,
+/// ln of its mean PSD, ln of the mean of (n/n0)^-2 over its bins).
+type BandLog = (f64, f64, f64, f64);
+
+/// R^2 of the slope -2 line through `ln_gd` and the free-slope waviness,
+/// both bins-weighted over `bands` ([`Iso8608Fit::r_squared`],
+/// [`Iso8608Fit::waviness`]).
+fn fit_quality(bands: &[BandLog], ln_gd: f64) -> (f64, Option<f64>) {
+    if !bands.iter().all(|b| b.2.is_finite()) {
+        // A band without power (a flat profile): no line to judge.
+        return (f64::NAN, None);
+    }
+    let total: f64 = bands.iter().map(|b| b.0).sum();
+    let mean = |f: &dyn Fn(&BandLog) -> f64| bands.iter().map(|b| b.0 * f(b)).sum::<f64>() / total;
+    let y_mean = mean(&|b| b.2);
+    let ss_tot = mean(&|b| (b.2 - y_mean).powi(2));
+    let ss_res = mean(&|b| (b.2 - ln_gd - b.3).powi(2));
+    let r_squared = if ss_tot > 0.0 {
+        1.0 - ss_res / ss_tot
+    } else if ss_res == 0.0 {
+        1.0
+    } else {
+        f64::NEG_INFINITY
+    };
+    let x_mean = mean(&|b| b.1);
+    let sxx = mean(&|b| (b.1 - x_mean).powi(2));
+    let sxy = mean(&|b| (b.1 - x_mean) * (b.2 - y_mean));
+    let waviness = (bands.len() >= 2 && sxx > 0.0).then(|| -sxy / sxx);
+    (r_squared, waviness)
+}
+
+/// The fit's R^2 below which the spectrum is not ISO 8608-like.
+pub const ISO_LIKE_MIN_R_SQUARED: f64 = 0.9;
+/// The waviness range of ISO 8608-like roads (ISO 8608 takes 2; measured
+/// roads lie within about 1.5-3).
+pub const ISO_LIKE_WAVINESS: (f64, f64) = (1.5, 3.0);
+
+impl Iso8608Fit {
+    /// Why the class should not be taken at its word, one sentence each:
+    /// a spectrum not ISO 8608-like (R^2 below [`ISO_LIKE_MIN_R_SQUARED`]
+    /// or a waviness outside [`ISO_LIKE_WAVINESS`]: the class of a line
+    /// fitted through another shape), and a profile too short to reach
+    /// n0 = 0.1 cycle/m (G_d(n0) extrapolated from higher frequencies).
+    pub fn concerns(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let w = self.waviness;
+        let wavy = w.is_some_and(|w| !(ISO_LIKE_WAVINESS.0..=ISO_LIKE_WAVINESS.1).contains(&w));
+        if self.r_squared < ISO_LIKE_MIN_R_SQUARED || wavy {
+            out.push(format!(
+                "the spectrum is not ISO 8608-like: the (n/n0)^-2 line explains R^2 = {:.2} of it (ISO-like: >= {ISO_LIKE_MIN_R_SQUARED}){}, so class {} is the class of a line fitted through another shape",
+                self.r_squared,
+                w.map_or(String::new(), |w| format!(
+                    ", its best slope is n^-{w:.2} (ISO-like: {}-{})",
+                    ISO_LIKE_WAVINESS.0, ISO_LIKE_WAVINESS.1
+                )),
+                self.class
+            ));
+        }
+        let (lo, hi) = self.fit_band_cycle_per_m;
+        if lo > ISO8608_N0_CYCLE_PER_M {
+            out.push(format!(
+                "the profile is too short for its class: its PSD starts at {lo:.3} cycle/m, above n0 = {ISO8608_N0_CYCLE_PER_M} cycle/m, so G_d(n0) is extrapolated from {lo:.3}-{hi:.2} cycle/m (reaching n0 takes at least {:.0} m: the Welch segments are a quarter of the profile, the lowest bin used 2 / segment)",
+                8.0 / ISO8608_N0_CYCLE_PER_M
+            ));
+        }
+        out
+    }
 }
 
 /// Every roughness measure of one profile (one row of a roughness table).

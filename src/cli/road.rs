@@ -13,7 +13,7 @@ use ridesim::config::crg::read_crg;
 use ridesim::config::profile::read_profile_csv;
 use ridesim::config::scenario::load_scenario;
 use ridesim::report::output::write_outputs;
-use ridesim::report::road::{outputs, summary, RoadTrack};
+use ridesim::report::road::{outputs, summary, warnings, RoadTrack};
 use ridesim::road::profile::Profile;
 use ridesim::road::DEFAULT_SPACING_M;
 use ridesim::simulate::speed_m_s;
@@ -75,6 +75,9 @@ pub fn run(args: RoadArgs) -> anyhow::Result<()> {
     });
     write_outputs(&out, &outputs(&shown, &tracks))?;
     print!("{}", summary(&shown, &note, &tracks, &out));
+    for w in warnings(&shown, &tracks) {
+        super::warn(&w);
+    }
     Ok(())
 }
 

@@ -49,14 +49,19 @@ impl RoadTrack {
     }
 }
 
-/// Columns of roughness.csv.
-pub const ROUGHNESS_HEADER: [&str; 6] = [
+/// Columns of roughness.csv: the roughness, then the class fit's quality
+/// (the band it used, its R^2 in log-log, the free-slope waviness).
+pub const ROUGHNESS_HEADER: [&str; 10] = [
     "track",
     "length_m",
     "rms_elevation_mm",
     "iri_m_per_km",
     "gd_n0_m3",
     "iso8608_class",
+    "fit_band_low_cycle_per_m",
+    "fit_band_high_cycle_per_m",
+    "fit_r_squared",
+    "waviness",
 ];
 
 /// roughness.csv: one row per track.
@@ -73,6 +78,10 @@ pub fn roughness_table(tracks: &[RoadTrack]) -> Table {
                 csv_field(r.iri_m_per_km),
                 csv_field(r.iso8608.gd_n0_m3),
                 r.iso8608.class.to_string(),
+                csv_field(r.iso8608.fit_band_cycle_per_m.0),
+                csv_field(r.iso8608.fit_band_cycle_per_m.1),
+                csv_field(r.iso8608.r_squared),
+                r.iso8608.waviness.map_or(String::new(), csv_field),
             ]
         })
         .collect();
@@ -87,9 +96,9 @@ const FIT_COLOUR: usize = 9;
 /// The PSD chart's unit, 1e-6 m^3 (ISO 8608 tabulates G_d(n0) in it).
 const PSD_UNIT_M3: f64 = 1e-6;
 
-/// G_d(n) = G_d(n0) (n / n0)^-2 at the ends of the fit band, in 1e-6 m^3.
-fn class_line(gd_n0_m3: f64) -> Vec<(f64, f64)> {
-    let (lo, hi) = ISO8608_FIT_BAND_CYCLE_PER_M;
+/// G_d(n) = G_d(n0) (n / n0)^-2 at the ends of `band` (cycle/m), in
+/// 1e-6 m^3.
+fn class_line(gd_n0_m3: f64, (lo, hi): (f64, f64)) -> Vec<(f64, f64)> {
     [lo, hi]
         .iter()
         .map(|&n| {
@@ -102,9 +111,10 @@ fn class_line(gd_n0_m3: f64) -> Vec<(f64, f64)> {
 }
 
 /// One track's PSD chart: the eight ISO 8608 class lines (H at the top of
-/// the legend, as on the chart), the track's third-octave band PSD (the
-/// fit's data) and its fitted line, log-log over the fit band
-/// 0.011-2.83 cycle/m.
+/// the legend, as on the chart) over the fit band 0.011-2.83 cycle/m, the
+/// track's third-octave band PSD (the fit's data) and its fitted line over
+/// the frequencies the fit used (a short road has no data at the band's low
+/// end), log-log.
 pub fn psd_chart(track: &RoadTrack) -> LineChart {
     let fit = &track.roughness.iso8608;
     let mut chart = LineChart::new(
@@ -123,7 +133,7 @@ pub fn psd_chart(track: &RoadTrack) -> LineChart {
         chart.series.push(
             Series::new(
                 format!("class {class}: G_d(n0) = {:.0}e-6 m^3", gd * 1e6),
-                class_line(*gd),
+                class_line(*gd, ISO8608_FIT_BAND_CYCLE_PER_M),
             )
             .color(i)
             .style(LineStyle::Dashed)
@@ -142,14 +152,19 @@ pub fn psd_chart(track: &RoadTrack) -> LineChart {
             .style(LineStyle::LineMarkers)
             .width(3),
     );
+    // The fitted line only over the frequencies the fit used.
+    let (f_lo, f_hi) = fit.fit_band_cycle_per_m;
     chart.series.push(
         Series::new(
             format!(
-                "fit: G_d(n0) = {:.1}e-6 m^3 (n/n0)^-2, class {}",
+                "fit over {}-{} cycle/m: G_d(n0) = {:.1}e-6 m^3 (n/n0)^-2, class {}, R^2 = {:.2}",
+                sig(f_lo),
+                sig(f_hi),
                 fit.gd_n0_m3 * 1e6,
-                fit.class
+                fit.class,
+                fit.r_squared
             ),
-            class_line(fit.gd_n0_m3),
+            class_line(fit.gd_n0_m3, fit.fit_band_cycle_per_m),
         )
         .color(FIT_COLOUR)
         .width(2),
@@ -248,6 +263,28 @@ pub fn outputs(source: &str, tracks: &[RoadTrack]) -> Vec<Output> {
     ]
 }
 
+/// Why a track's class should not be taken at its word
+/// ([`crate::analysis::roughness::Iso8608Fit::concerns`]), one line per
+/// concern, naming the track (printed as `warning: ...`).
+pub fn warnings(source: &str, tracks: &[RoadTrack]) -> Vec<String> {
+    tracks
+        .iter()
+        .flat_map(|t| {
+            t.roughness
+                .iso8608
+                .concerns()
+                .into_iter()
+                .map(move |c| format!("{source}: {}: {c}", t.name))
+        })
+        .collect()
+}
+
+/// A spatial frequency for labels: 3 significant digits.
+fn sig(n: f64) -> String {
+    let digits = (2 - n.abs().log10().floor() as i32).max(0) as usize;
+    format!("{n:.digits$}")
+}
+
 /// The printed table: what was analysed, one line per track, the files.
 pub fn summary(source: &str, note: &str, tracks: &[RoadTrack], out: &Path) -> String {
     let mut s = String::new();
@@ -257,30 +294,35 @@ pub fn summary(source: &str, note: &str, tracks: &[RoadTrack], out: &Path) -> St
     }
     outln!(
         s,
-        "{:<24} {:>10} {:>10} {:>10} {:>12} {:>6}",
+        "{:<24} {:>10} {:>10} {:>10} {:>12} {:>6} {:>15} {:>6}",
         "track",
         "length m",
         "rms mm",
         "IRI m/km",
         "Gd(n0) 1e-6",
-        "class"
+        "class",
+        "fit band c/m",
+        "R^2"
     );
     for t in tracks {
         let r = &t.roughness;
+        let (lo, hi) = r.iso8608.fit_band_cycle_per_m;
         outln!(
             s,
-            "{:<24} {:>10.2} {:>10.3} {:>10.3} {:>12.1} {:>6}",
+            "{:<24} {:>10.2} {:>10.3} {:>10.3} {:>12.1} {:>6} {:>15} {:>6.2}",
             t.name,
             r.length_m,
             1e3 * r.rms_elevation_m,
             r.iri_m_per_km,
             1e6 * r.iso8608.gd_n0_m3,
-            r.iso8608.class
+            r.iso8608.class,
+            format!("{}-{}", sig(lo), sig(hi)),
+            r.iso8608.r_squared
         );
     }
     outln!(
         s,
-        "IRI: ASTM E1926 golden car at 80 km/h; class: ISO 8608 fit of G_d(n0) (n/n0)^-2 over 0.011-2.83 cycle/m."
+        "IRI: ASTM E1926 golden car at 80 km/h; class: ISO 8608 fit of G_d(n0) (n/n0)^-2 over the band shown (within 0.011-2.83 cycle/m), R^2 of the fit in log-log."
     );
     outln!(
         s,
@@ -333,7 +375,19 @@ mod tests {
         assert_eq!(labels[5], "class C: G_d(n0) = 256e-6 m^3");
         assert_eq!(labels[7], "class A: G_d(n0) = 16e-6 m^3");
         assert_eq!(labels[8], "centre v=0m: third-octave band PSD");
-        assert!(labels[9].starts_with("fit: G_d(n0) = "));
+        assert!(labels[9].starts_with("fit over "), "{}", labels[9]);
+        // The fitted line runs over the frequencies the fit used only: a
+        // 200 m road's segments of 40.96 m give bins from 2 / 40.96 =
+        // 0.0488 cycle/m, not the band's 0.011.
+        let fit_line = &c.series[9].points;
+        let (f_lo, f_hi) = t.roughness.iso8608.fit_band_cycle_per_m;
+        assert!((f_lo - 2.0 / 40.96).abs() < 1e-12, "{f_lo}");
+        assert_eq!((fit_line[0].0, fit_line[1].0), (f_lo, f_hi));
+        assert!(
+            labels[9].contains("0.0488-2.81 cycle/m") && labels[9].contains("R^2 = "),
+            "{}",
+            labels[9]
+        );
         // Each class line: G_d(n0) (in 1e-6 m^3) at n0 = 0.1 on the
         // (n/n0)^-2 line, over
         // the fit band 2^-6.5 .. 2^1.5 cycle/m.

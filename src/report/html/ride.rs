@@ -361,12 +361,20 @@ pub(super) fn road_section(input: &ReportInput) -> Result<String, PlotError> {
     match &input.road {
         Some((note, track)) => {
             let fit = &track.roughness.iso8608;
+            let (lo, hi) = fit.fit_band_cycle_per_m;
             let _ = writeln!(
                 s,
-                "<p>The displacement PSD of the paper run's road ({}), in third-octave bands, against the eight ISO 8608 class lines, with its fit: G_d(n0) = {} m³, class {} (as <code>ridesim road scenarios/paper.toml</code> draws it in psd.png).</p>",
+                "<p>The displacement PSD of the paper run's road ({}), in third-octave bands, against the eight ISO 8608 class lines, with its fit over the {}-{} cycle/m its PSD covers: G_d(n0) = {} m³, class {}, R² = {:.3} in log-log (as <code>ridesim road scenarios/paper.toml</code> draws it in psd.png).{}</p>",
                 escape(note),
+                fmt_num(lo),
+                fmt_num(hi),
                 fmt_num(fit.gd_n0_m3),
-                escape(fit.class)
+                escape(fit.class),
+                fit.r_squared,
+                fit.concerns()
+                    .iter()
+                    .map(|c| format!(" Note: {}.", escape(c)))
+                    .collect::<String>()
             );
             s.push_str(&figure(&crate::report::road::psd_chart(track))?);
         }
