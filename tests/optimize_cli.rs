@@ -303,9 +303,14 @@ fn sensitivity_writes_the_table_and_heat_maps() {
     assert!(
         out.join("sensitivity.png").exists() && out.join("sensitivity_derivative.png").exists()
     );
+    // The printed tables leave out the static responses, which do not
+    // move with these variables (sensitivity.csv keeps them), and say so.
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(
-        stdout.contains("Table 2") && stdout.contains("n/a"),
+        stdout.contains("Table 2")
+            && stdout.contains("left out, zero by construction")
+            && stdout
+                .contains("toe_static_deg, camber_static_deg, kpi_static_deg, caster_static_deg"),
         "{stdout}"
     );
 }

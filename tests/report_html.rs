@@ -134,18 +134,36 @@ fn every_table_number_equals_its_csv() {
     n += check_table(&html, "road-paper", &r.join("paper/summary.csv"));
     n += check_table(&html, "road-speed", &r.join("speed-sweep/summary.csv"));
     // 2 speeds x 12 + 13 speeds x 13 + (4 designs x 2 speeds) x 7 twice
-    // (compare, delta) + 8 x 8 (the front corner) + 4 x 7 (the ride check)
-    // + 2 x 3 + 13 x 3 cells.
-    assert_eq!(n, 24 + 169 + 56 + 56 + 64 + 28 + 6 + 39);
+    // (compare, delta) + 8 x 11 (the front corner, with its means from
+    // static) + 4 x 7 (the ride check) + 2 x 3 + 13 x 3 cells.
+    assert_eq!(n, 24 + 169 + 56 + 56 + 88 + 28 + 6 + 39);
     // The last convergence row.
     let (h, rows) = csv(&r.join("optimize/paper-original/convergence.csv"));
     let last = rows.last().unwrap();
     for (col, text) in &table_cells(&html, "convergence-last")[0] {
         assert_cell(text, &last[h.iter().position(|x| x == col).unwrap()], col);
     }
-    // The sensitivity table's cells, in (variable, response) order of the file.
+    // The sensitivity table's cells, in (variable, response) order of the
+    // file, without the responses zero by construction (every derivative
+    // exactly 0: the four static alignment values, which the page names as
+    // left out), a `*` after a cell that is not differentiable.
     let (h, rows) = csv(&r.join("sensitivity/paper-original/sensitivity.csv"));
     let ei = h.iter().position(|x| x == "effect_pct").unwrap();
+    let di = h.iter().position(|x| x == "derivative_per_mm").unwrap();
+    let ki = h.iter().position(|x| x == "differentiable").unwrap();
+    let moving: Vec<String> = rows
+        .iter()
+        .filter(|r| r[di] != "0")
+        .map(|r| r[1].clone())
+        .collect();
+    let rows: Vec<Vec<String>> = rows
+        .into_iter()
+        .filter(|r| moving.contains(&r[1]))
+        .collect();
+    assert_eq!(rows.len(), 10 * 4, "10 variables x the 4 ranges");
+    assert!(html.contains(
+        "Left out: toe_static_deg, camber_static_deg, kpi_static_deg, caster_static_deg, zero by construction"
+    ));
     let cells: Vec<String> = table_cells(&html, "sensitivity-table")
         .into_iter()
         .flatten()
@@ -179,6 +197,16 @@ fn every_table_number_equals_its_csv() {
     });
     for (cell, row) in cells.iter().zip(sorted) {
         let expected = if row[ei].is_empty() { "n/a" } else { &row[ei] };
+        let cell = match cell.strip_suffix('*') {
+            Some(c) => {
+                assert_eq!(row[ki], "false", "a * only where not differentiable");
+                c
+            }
+            None => {
+                assert_eq!(row[ki], "true", "not differentiable without a *: {cell}");
+                cell.as_str()
+            }
+        };
         assert_cell(cell, expected, "effect_pct");
     }
 }

@@ -120,7 +120,7 @@ fn nonlinear_run_writes_alignment_columns_and_charts() {
     assert_eq!(o.speeds.len(), 2, "speeds 40 and 80 km/h");
 
     // summary.csv: a linear coupled run's 23 columns, unchanged and in
-    // order, then the front corner's six (the rear axle has no design).
+    // order, then the front corner's nine (the rear axle has no design).
     let (header, rows) = read_csv(&dir.join("summary.csv"));
     let mut expected: Vec<&str> = LINEAR_COUPLED_HEADER.to_vec();
     expected.extend([
@@ -130,6 +130,9 @@ fn nonlinear_run_writes_alignment_columns_and_charts() {
         "max_abs_toe_change_front_deg",
         "bump_stop_contact_fraction_front",
         "rebound_stop_contact_fraction_front",
+        "mean_travel_front_m",
+        "mean_camber_change_front_deg",
+        "mean_toe_change_front_deg",
     ]);
     assert_eq!(header, expected);
     assert_eq!(ALIGNMENT_COLUMNS_FRONT[..], expected[23..]);
@@ -273,7 +276,16 @@ fn nonlinear_run_writes_alignment_columns_and_charts() {
         .lines()
         .find(|l| l.split_whitespace().take(2).eq(["40", "rear"]))
         .unwrap();
-    assert_eq!(rear40.split_whitespace().filter(|f| *f == "-").count(), 6);
+    // The rear's mean travel, camber (rms, max) and toe (rms, mean, max)
+    // and stops: 8 dashes.
+    assert_eq!(rear40.split_whitespace().filter(|f| *f == "-").count(), 8);
+    assert!(
+        front40.contains(&format!(
+            "{:.2}",
+            1e3 * ridesim::report::ride::measures::travel_mean(&o.speeds[0], Axle::Front).unwrap()
+        )),
+        "{front40}"
+    );
 }
 
 #[test]
@@ -539,7 +551,7 @@ fn nonlinear_design_comparison_adds_alignment_columns_and_panels() {
     let files = write_design_comparison(&dir, &runs).unwrap();
     assert_eq!(files.len(), 3);
 
-    // compare.csv: the linear comparison's 7 columns, then the 6 of the
+    // compare.csv: the linear comparison's 7 columns, then the 9 of the
     // front corner, per design and speed (3 x 2 rows), the runs' values.
     let (header, rows) = read_csv(&dir.join("compare.csv"));
     let mut expected: Vec<&str> = DESIGN_COMPARISON_HEADER.to_vec();
@@ -550,6 +562,9 @@ fn nonlinear_design_comparison_adds_alignment_columns_and_panels() {
         "max_abs_camber_change_front_deg",
         "bump_stop_contact_fraction_front",
         "tyre_lift_off_fraction_front",
+        "mean_travel_front_m",
+        "mean_toe_change_front_deg",
+        "mean_camber_change_front_deg",
     ]);
     assert_eq!(header, expected);
     assert_eq!(NONLINEAR_COMPARISON_COLUMNS[..], expected[7..]);
@@ -572,6 +587,10 @@ fn nonlinear_design_comparison_adds_alignment_columns_and_panels() {
         assert_eq!(
             num(row, "tyre_lift_off_fraction_front"),
             r.tyre_lift_off_fraction_of(Axle::Front).unwrap()
+        );
+        assert_eq!(
+            num(row, "mean_toe_change_front_deg"),
+            cf.mean_toe_change_deg
         );
     }
     // A bump stop met 5 mm earlier is touched at least as often (more
@@ -656,4 +675,45 @@ fn nonlinear_design_comparison_adds_alignment_columns_and_panels() {
         "{}",
         block[3]
     );
+}
+
+#[test]
+fn the_rms_about_static_holds_the_mean_a_rebound_heavy_damper_jacks_in() {
+    // paper-coil-nonlinear's front damper pulls 3 times harder in rebound
+    // than in bump: averaged over the road's cycles the net damper force
+    // pulls the body down, the corner sits in bump on average ("jacking
+    // down"), and its travel rms about the static position holds that mean:
+    // rms^2 = mean^2 + (rms about the mean)^2. The paper-coil [ride]
+    // scenario's linear damper, run through the same kinematics, does not
+    // jack: its mean travel is a sampling wobble, under a tenth of its rms.
+    let setup = nonlinear_setup();
+    let tmp = common::temp_dir();
+    let o = run(&setup, &tmp.path().join("digressive"));
+    let (header, rows) = read_csv(&tmp.path().join("digressive").join("summary.csv"));
+    assert!(header.iter().any(|h| h == "mean_travel_front_m"));
+    for (row, r) in rows.iter().zip(&o.speeds) {
+        let mean = num(row, "mean_travel_front_m");
+        let rms = num(row, "rms_travel_front_m");
+        assert!(
+            mean > 0.2 * rms && mean < rms,
+            "{mean} of {rms} at {} km/h",
+            r.speed_kmh
+        );
+        let c = r.corner(Axle::Front).unwrap();
+        assert_eq!(num(row, "mean_toe_change_front_deg"), c.mean_toe_change_deg);
+        assert!(c.mean_toe_change_deg.abs() < c.rms_toe_change_deg);
+    }
+    let mut linear = shortened(load_scenario(&scenario("paper-coil.toml")).unwrap());
+    linear.dynamics = DynamicsKind::Nonlinear;
+    linear.validate().unwrap();
+    let o = run(&linear, &tmp.path().join("linear-damper"));
+    for r in &o.speeds {
+        let mean = ridesim::report::ride::measures::travel_mean(r, Axle::Front).unwrap();
+        let rms = ridesim::report::ride::measures::travel_rms(r, Axle::Front).unwrap();
+        assert!(
+            mean.abs() < 0.1 * rms,
+            "{mean} of {rms} at {} km/h",
+            r.speed_kmh
+        );
+    }
 }

@@ -256,3 +256,74 @@ fn a_spring_response_of_a_design_without_spring_is_an_error() {
     let e = r.unwrap_err().to_string();
     assert!(e.contains("motion_ratio_range"), "{e}");
 }
+
+#[test]
+fn the_report_leaves_out_what_is_zero_by_construction_and_marks_the_kinks() {
+    use ridesim::report::sensitivity::{
+        derivative_heatmap, effect_heatmap, shown_responses, summary, EFFECT_DEFINITION,
+    };
+    // The four static responses do not move with the ten body-side
+    // variables at all (the test above): exactly 0, by construction, so
+    // the tables and heat maps show the four ranges only, and say so.
+    let t = table(0.5);
+    assert_eq!(
+        t.zero_by_construction(),
+        [false, false, false, false, true, true, true, true]
+    );
+    assert_eq!(shown_responses(&t), [0, 1, 2, 3]);
+    let map = effect_heatmap("paper-original", &t);
+    assert_eq!(map.column_labels.len(), 4);
+    assert!(map.values.iter().all(|r| r.len() == 4));
+    assert!(
+        map.title
+            .contains("effect of +1 mm, % of the nominal value"),
+        "{}",
+        map.title
+    );
+    assert!(
+        map.note.starts_with(
+            "Effect of +1 mm, % of the nominal value: 100 x derivative x 1 mm / nominal"
+        ),
+        "{}",
+        map.note
+    );
+    assert!(EFFECT_DEFINITION.starts_with("effect of +1 mm, % of the nominal value: "));
+    // The caster range's kinks (4 of the 80 entries, all in the shown
+    // columns) carry their `*` in both heat maps, as in the printed table.
+    let marked: usize = map.marked.iter().flatten().filter(|m| **m).count();
+    assert_eq!(marked, t.kinks());
+    assert_eq!(marked, 4);
+    let j = col(&t, "caster_range_deg");
+    for i in 0..t.variables.len() {
+        assert_eq!(map.is_marked(i, j), !t.differentiable[i][j]);
+    }
+    assert_eq!(derivative_heatmap("paper-original", &t).marked, map.marked);
+    assert!(
+        map.note.contains("*: not differentiable (4 cells)"),
+        "{}",
+        map.note
+    );
+    assert!(
+        map.note.contains("left out, zero by construction")
+            && map
+                .note
+                .contains("toe_static_deg, camber_static_deg, kpi_static_deg, caster_static_deg"),
+        "{}",
+        map.note
+    );
+    let text = summary(
+        "paper-original",
+        &SweepRange::paper_bump(),
+        &t,
+        std::path::Path::new("out"),
+    );
+    assert!(
+        text.contains("Effect of +1 mm, % of the nominal value: 100 x derivative x 1 mm / nominal"),
+        "{text}"
+    );
+    let header = text.lines().find(|l| l.starts_with("variable")).unwrap();
+    assert!(
+        header.contains("caster_range_deg") && !header.contains("toe_static_deg"),
+        "{header}"
+    );
+}

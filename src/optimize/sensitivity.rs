@@ -27,6 +27,13 @@ use super::suspension::{variable_value, StudyError};
 /// Nominal values smaller than this (deg or mm) get no percentage.
 pub const NEAR_ZERO: f64 = 1e-3;
 
+/// A difference below this (response unit per mm) is round-off, not a
+/// change: the bound under which sensitivity.csv writes 0
+/// (`report::table::CSV_ZERO_BELOW`), far above the ~1e-14 the solver
+/// leaves on a response that does not move and far below the smallest
+/// real derivative of the paper design (~1e-6 deg/mm).
+pub const UNMOVED_PER_MM: f64 = 1e-10;
+
 /// The smallest step: the kinematic solver converges to ~1e-10 mm, so a
 /// response carries ~1e-10 deg of noise; over 1e-3 mm that is ~1e-7 deg/mm,
 /// far below the derivatives of interest (1e-4..1e-1 deg/mm). At 1e-12 mm
@@ -211,6 +218,25 @@ impl SensitivityTable {
             .flatten()
             .filter(|ok| !**ok)
             .count()
+    }
+
+    /// Per response, whether it does not move at all with any of the
+    /// variables: its central and one-sided differences all stay below
+    /// [`UNMOVED_PER_MM`], the solver's round-off (the static alignment
+    /// against the body-side points, whose upright stays where the design
+    /// file puts it at travel 0: ~1e-14 deg/mm). Such a column is zero by
+    /// construction, not a finding.
+    pub fn zero_by_construction(&self) -> Vec<bool> {
+        let unmoved = |d: f64| d.abs() < UNMOVED_PER_MM;
+        (0..self.responses.len())
+            .map(|j| {
+                (0..self.variables.len()).all(|i| {
+                    unmoved(self.derivative_per_mm[i][j])
+                        && unmoved(self.derivative_minus_per_mm[i][j])
+                        && unmoved(self.derivative_plus_per_mm[i][j])
+                })
+            })
+            .collect()
     }
 }
 

@@ -418,22 +418,55 @@ fn sensitivity_section(input: &ReportInput) -> String {
         return s;
     };
     let mut vars: Vec<&str> = Vec::new();
-    let mut resps: Vec<&str> = Vec::new();
+    let mut all: Vec<&str> = Vec::new();
     for r in &t.rows {
         let (v, q) = (r[vi].as_str(), r[ri].as_str());
         if !vars.contains(&v) {
             vars.push(v);
         }
-        if !resps.contains(&q) {
-            resps.push(q);
+        if !all.contains(&q) {
+            all.push(q);
         }
     }
-    let max = t
-        .numbers("effect_pct")
+    // A response whose differences are exactly 0 for every variable is
+    // zero by construction: left out, and named.
+    let zero = |q: &str| {
+        let cols: Vec<usize> = [
+            "derivative_per_mm",
+            "derivative_minus_per_mm",
+            "derivative_plus_per_mm",
+        ]
         .iter()
+        .filter_map(|c| t.col(c))
+        .collect();
+        !cols.is_empty()
+            && t.rows
+                .iter()
+                .filter(|r| r[ri] == q)
+                .all(|r| cols.iter().all(|&c| r[c].parse::<f64>() == Ok(0.0)))
+    };
+    let (left_out, resps): (Vec<&str>, Vec<&str>) = all.iter().partition(|q| zero(q));
+    let di = t.col("differentiable");
+    let max = t
+        .rows
+        .iter()
+        .filter(|r| resps.contains(&r[ri].as_str()))
+        .filter_map(|r| r[ei].parse::<f64>().ok())
         .filter(|x| x.is_finite())
         .fold(0.0f64, |m, x| m.max(x.abs()));
-    s.push_str("<p>Effect of each design variable on each response, in % of the response per 1 % of the variable's range (effect_pct of sensitivity.csv); the colour grows with the magnitude (red +, blue -); n/a where the response does not change over the step (no effect in % of a zero change).</p>\n");
+    let _ = writeln!(
+        s,
+        "<p>The {}, of each design variable on each response (effect_pct of sensitivity.csv, from the central difference); the colour grows with the magnitude (red +, blue -); n/a where the nominal value is below 0.001 (a percentage of about zero is undefined); * where the response is not differentiable (its backward and forward differences disagree: read effect_minus_pct and effect_plus_pct of sensitivity.csv).{}</p>",
+        crate::report::sensitivity::EFFECT_DEFINITION,
+        if left_out.is_empty() {
+            String::new()
+        } else {
+            format!(
+                " Left out: {}, zero by construction (no variable moves them: every difference in sensitivity.csv is 0); sensitivity.csv keeps them.",
+                escape(&left_out.join(", "))
+            )
+        }
+    );
     s.push_str("<div class=\"scroll\"><table id=\"sensitivity-table\"><caption>Effect (%)</caption><thead><tr><th>variable</th>");
     for q in &resps {
         let _ = write!(s, "<th>{} (%)</th>", escape(q));
@@ -442,18 +475,19 @@ fn sensitivity_section(input: &ReportInput) -> String {
     for v in &vars {
         let _ = write!(s, "<tr><td>{}</td>", escape(v));
         for q in &resps {
-            let cell = t
-                .rows
-                .iter()
-                .find(|r| r[vi] == *v && r[ri] == *q)
-                .map(|r| r[ei].as_str());
-            match cell {
-                Some(c) => {
+            let row = t.rows.iter().find(|r| r[vi] == *v && r[ri] == *q);
+            match row.map(|r| (r[ei].as_str(), r)) {
+                Some((c, r)) => {
                     let x: f64 = c.parse().unwrap_or(f64::NAN);
                     let bg = if x.is_finite() {
                         heat(x, max)
                     } else {
                         "#f4f4f4".into()
+                    };
+                    let mark = if di.is_some_and(|d| r[d] == "false") {
+                        "*"
+                    } else {
+                        ""
                     };
                     let text = if c.is_empty() {
                         "n/a".into()
@@ -462,7 +496,7 @@ fn sensitivity_section(input: &ReportInput) -> String {
                     };
                     let _ = write!(
                         s,
-                        "<td data-col=\"effect_pct\" style=\"background:{bg}\">{text}</td>"
+                        "<td data-col=\"effect_pct\" style=\"background:{bg}\">{text}{mark}</td>"
                     );
                 }
                 None => s.push_str("<td>-</td>"),

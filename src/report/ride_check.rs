@@ -1,10 +1,15 @@
-//! The ride check of an optimization on ride objectives (issue 10,
-//! ride_check.csv): the alignment change in ride that the objectives
-//! predicted (Gauss-Hermite over the analytic travel spread) against the
-//! nonlinear time-domain run through each design's kinematics, driven
-//! [`RIDE_CHECK_DURATION_S`] per speed on the ride scenario's road (over
-//! 120 s the sampling error of an rms is several per cent; over 600 s
-//! about 2 %).
+//! The ride check of an optimization on ride objectives (ride_check.csv):
+//! the alignment change in ride that the objectives predicted (the linear
+//! half car's travel spread, Gauss-Hermite through the kinematics: the rms
+//! about the design position of a zero-mean travel) against the
+//! time-domain run through each design's kinematics (the nonlinear model)
+//! with the ride scenario's own coil-over, driven [`RIDE_CHECK_DURATION_S`]
+//! per speed on its road (over 120 s the sampling error of an rms is
+//! several per cent; over 600 s about 2 %). The run is nonlinear in the
+//! kinematics and the tyres; its damper and stops are the scenario's (for
+//! scenarios/optimize-ride.toml, paper-coil.toml's linear damper and no
+//! stops, not paper-coil-nonlinear.toml's digressive damper and stops),
+//! which [`RideCheckRow::simulated_with`] states.
 
 use std::sync::Arc;
 
@@ -48,6 +53,39 @@ pub struct RideCheckRow {
     pub camber_ride_rms_simulated_deg: f64,
     /// The simulated front travel rms (mm), printed beside the prediction.
     pub travel_rms_front_simulated_mm: f64,
+    /// What the simulation ran ([`simulated_with`]).
+    pub simulated_with: String,
+}
+
+/// The simulation of a check on `base`, in words: the run's length, the
+/// scenario, its front damper (linear rate or curve) and stops.
+pub fn simulated_with(base: &RideSetup) -> String {
+    let file = base
+        .source
+        .file_name()
+        .map_or_else(|| base.name.clone(), |f| f.to_string_lossy().into_owned());
+    let corner = match &base.front_design {
+        Some(d) => {
+            let damper = match &d.damper_curve {
+                Some(_) => "its damper curve".to_string(),
+                None => format!(
+                    "a linear damper of {} N s/m",
+                    crate::report::text::fixed(d.coil.damper_rate_n_s_per_m, 0)
+                ),
+            };
+            let stops = match (&d.bump_stop, &d.rebound_stop) {
+                (None, None) => "no stops",
+                (Some(_), None) => "a bump stop",
+                (None, Some(_)) => "a rebound stop",
+                (Some(_), Some(_)) => "bump and rebound stops",
+            };
+            format!("{damper}, {stops}")
+        }
+        None => "no coupled front corner".into(),
+    };
+    format!(
+        "{RIDE_CHECK_DURATION_S:.0} s runs through each design's kinematics (the nonlinear model: unilateral tyres) with {file}'s coil-over ({corner})"
+    )
 }
 
 /// Why the check could not run.
@@ -104,6 +142,7 @@ pub fn ride_check(
     progress: &dyn Progress,
 ) -> Result<Vec<RideCheckRow>, RideCheckError> {
     let mut jobs = Vec::new();
+    let with = simulated_with(base);
     for (label, design, predicted) in designs {
         let speeds: Vec<f64> = predicted.speeds.iter().map(|s| s.speed_kmh).collect();
         let setup =
@@ -142,6 +181,7 @@ pub fn ride_check(
                     .output_rms_of(crate::vehicle::Channel::Travel(Axle::Front))
                     .unwrap_or(f64::NAN)
                     * 1e3,
+                simulated_with: with.clone(),
             })
         })
         .collect::<Result<Vec<_>, RideCheckError>>();
@@ -176,7 +216,11 @@ pub fn ride_check_table(rows: &[RideCheckRow]) -> Table {
 /// The check as printed: predicted against simulated, with the deviation.
 pub fn ride_check_text(rows: &[RideCheckRow]) -> String {
     let mut s = format!(
-        "Ride check: predicted (Gauss-Hermite over the analytic travel) against {RIDE_CHECK_DURATION_S:.0} s nonlinear runs:\n"
+        "Ride check: predicted (the linear half car's travel spread, Gauss-Hermite through the kinematics; rms about the design position) against {} (rms about the static position):\n",
+        rows.first().map_or_else(
+            || format!("{RIDE_CHECK_DURATION_S:.0} s runs"),
+            |r| r.simulated_with.clone()
+        )
     );
     s.push_str(
         "design       speed   travel rms mm      toe rms deg                camber rms deg\n",

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use crate::kinematics::SweepRange;
-use crate::optimize::sensitivity::{SensitivityTable, KINK_REL_TOL, NEAR_ZERO};
+use crate::optimize::sensitivity::{SensitivityTable, KINK_REL_TOL, NEAR_ZERO, UNMOVED_PER_MM};
 use crate::report::chart::heatmap::HeatMap;
 use crate::report::chart::Figure;
 use crate::report::output::Output;
@@ -72,15 +72,49 @@ pub fn kink_note(t: &SensitivityTable) -> String {
     )
 }
 
-/// Why some effects are n/a (responses whose nominal value is about zero);
-/// empty when all are defined.
-pub fn undefined_note(t: &SensitivityTable) -> String {
-    let undefined: Vec<String> = t
-        .responses
+/// The one definition of the effect, as the CLI, the PNG, the page and
+/// docs/optimize.md state it.
+pub const EFFECT_DEFINITION: &str =
+    "effect of +1 mm, % of the nominal value: 100 x derivative x 1 mm / nominal (the paper's Table 2)";
+
+/// The responses shown in the tables and heat maps: all but those zero by
+/// construction ([`SensitivityTable::zero_by_construction`]), which
+/// sensitivity.csv keeps and [`left_out_note`] names.
+pub fn shown_responses(t: &SensitivityTable) -> Vec<usize> {
+    t.zero_by_construction()
         .iter()
-        .zip(&t.nominal)
-        .filter(|(_, n)| n.abs() < NEAR_ZERO)
-        .map(|(r, _)| r.name())
+        .enumerate()
+        .filter(|(_, zero)| !**zero)
+        .map(|(j, _)| j)
+        .collect()
+}
+
+/// Which responses are left out of the tables and heat maps, and why;
+/// empty when none are.
+pub fn left_out_note(t: &SensitivityTable) -> String {
+    let out: Vec<String> = t
+        .zero_by_construction()
+        .iter()
+        .zip(&t.responses)
+        .filter(|(zero, _)| **zero)
+        .map(|(_, r)| r.name())
+        .collect();
+    if out.is_empty() {
+        return String::new();
+    }
+    format!(
+        "left out, zero by construction (no variable moves them: every difference below {UNMOVED_PER_MM:e} per mm, the solver's round-off; sensitivity.csv keeps them):\n  {}",
+        out.join(", ")
+    )
+}
+
+/// Why some effects are n/a (responses whose nominal value is about zero)
+/// among the shown ones; empty when all are defined.
+pub fn undefined_note(t: &SensitivityTable) -> String {
+    let undefined: Vec<String> = shown_responses(t)
+        .into_iter()
+        .filter(|&j| t.nominal[j].abs() < NEAR_ZERO)
+        .map(|j| t.responses[j].name())
         .collect();
     if undefined.is_empty() {
         String::new()
@@ -101,28 +135,76 @@ fn two_line(label: &str) -> String {
 }
 
 fn columns(t: &SensitivityTable) -> Vec<String> {
-    t.responses.iter().map(|r| two_line(&r.label())).collect()
+    shown_responses(t)
+        .into_iter()
+        .map(|j| two_line(&t.responses[j].label()))
+        .collect()
+}
+
+/// The shown columns of one row of a per-(variable, response) table.
+fn shown<T: Clone>(t: &SensitivityTable, rows: &[Vec<T>]) -> Vec<Vec<T>> {
+    let cols = shown_responses(t);
+    rows.iter()
+        .map(|r| cols.iter().map(|&j| r[j].clone()).collect())
+        .collect()
+}
+
+/// The heat maps' note: the `*` cells, the n/a cells, the left-out
+/// columns, one line each.
+fn heatmap_note(t: &SensitivityTable) -> String {
+    let kinks = t.kinks();
+    let mut lines = vec![capitalised(EFFECT_DEFINITION)];
+    if kinks > 0 {
+        lines.push(format!(
+            "*: not differentiable ({kinks} cells): the one-sided differences disagree; read effect_minus_pct / effect_plus_pct in sensitivity.csv"
+        ));
+    }
+    lines.extend([undefined_note(t), left_out_note(t)]);
+    lines.retain(|l| !l.is_empty());
+    lines.join("\n")
 }
 
 /// The effect of +1 mm on each response, % of nominal (sensitivity.png).
 pub fn effect_heatmap(design_name: &str, t: &SensitivityTable) -> HeatMap {
     HeatMap {
         title: format!(
-            "{design_name}: effect of +1 mm on each response, % of nominal (central difference +-{} mm)",
+            "{design_name}: effect of +1 mm, % of the nominal value (central difference +-{} mm)",
             t.step_mm
         ),
         row_labels: t.variables.clone(),
         column_labels: columns(t),
-        values: t.effect_pct.clone(),
+        values: shown(t, &t.effect_pct),
         value_label: "effect (%)".into(),
         decimals: 2,
-        note: undefined_note(t),
+        note: heatmap_note(t),
         log_colour: true,
+        marked: shown(t, &not_differentiable(t)),
     }
+}
+
+/// `true` where a cell is not differentiable.
+fn not_differentiable(t: &SensitivityTable) -> Vec<Vec<bool>> {
+    t.differentiable
+        .iter()
+        .map(|r| r.iter().map(|ok| !ok).collect())
+        .collect()
 }
 
 /// The derivative of each response per mm (sensitivity_derivative.png).
 pub fn derivative_heatmap(design_name: &str, t: &SensitivityTable) -> HeatMap {
+    let values: Vec<Vec<Option<f64>>> = t
+        .derivative_per_mm
+        .iter()
+        .map(|r| r.iter().map(|v| Some(*v)).collect())
+        .collect();
+    let mut note = heatmap_note(t);
+    // The derivative is defined where the percentage is not; the effect's
+    // definition is not this map's.
+    note = note
+        .lines()
+        .filter(|l| !l.starts_with("n/a") && !l.starts_with("Effect"))
+        .collect::<Vec<_>>()
+        .join("\n");
     HeatMap {
         title: format!(
             "{design_name}: derivative of each response per mm of hardpoint motion (central difference +-{} mm)",
@@ -130,15 +212,12 @@ pub fn derivative_heatmap(design_name: &str, t: &SensitivityTable) -> HeatMap {
         ),
         row_labels: t.variables.clone(),
         column_labels: columns(t),
-        values: t
-            .derivative_per_mm
-            .iter()
-            .map(|r| r.iter().map(|v| Some(*v)).collect())
-            .collect(),
+        values: shown(t, &values),
         value_label: "deg/mm".into(),
         decimals: 4,
-        note: String::new(),
+        note,
         log_colour: true,
+        marked: shown(t, &not_differentiable(t)),
     }
 }
 
@@ -154,6 +233,14 @@ pub fn outputs(design_name: &str, t: &SensitivityTable) -> Vec<Output> {
         )
         .drawing("drawing the derivative heat map"),
     ]
+}
+
+/// `text` with its first letter upper case.
+fn capitalised(text: &str) -> String {
+    let mut c = text.chars();
+    c.next()
+        .map(|f| f.to_uppercase().chain(c).collect())
+        .unwrap_or_default()
 }
 
 /// `*` after a cell that is not differentiable, a space otherwise (so the
@@ -180,7 +267,8 @@ fn push_table(
         .max()
         .unwrap_or(8)
         .max(8);
-    let headers: Vec<String> = t.responses.iter().map(|r| r.name()).collect();
+    let cols = shown_responses(t);
+    let headers: Vec<String> = cols.iter().map(|&j| t.responses[j].name()).collect();
     let widths: Vec<usize> = headers.iter().map(|h| h.len().max(10)).collect();
     s.push_str(&format!("{:<w0$}", "variable"));
     for (h, w) in headers.iter().zip(&widths) {
@@ -189,7 +277,7 @@ fn push_table(
     outln!(s);
     for (i, v) in t.variables.iter().enumerate() {
         s.push_str(&format!("{v:<w0$}"));
-        for (j, w) in widths.iter().enumerate() {
+        for (&j, w) in cols.iter().zip(&widths) {
             s.push_str(&format!("  {:>w$}", cell(i, j)));
         }
         outln!(s);
@@ -214,7 +302,7 @@ pub fn summary(design_name: &str, bump: &SweepRange, t: &SensitivityTable, out: 
     push_table(
         &mut s,
         t,
-        "Effect of +1 mm, % of the nominal value (as the paper's Table 2):",
+        &format!("{}:", capitalised(EFFECT_DEFINITION)),
         |i, j| t.effect_pct[i][j].map_or("n/a".to_string(), |v| fixed(v, 2)) + mark(t, i, j),
     );
     push_table(
@@ -223,7 +311,7 @@ pub fn summary(design_name: &str, bump: &SweepRange, t: &SensitivityTable, out: 
         "Derivative per mm (deg/mm for angles):",
         |i, j| fixed(t.derivative_per_mm[i][j], 5) + mark(t, i, j),
     );
-    for note in [undefined_note(t), kink_note(t)] {
+    for note in [undefined_note(t), kink_note(t), left_out_note(t)] {
         if !note.is_empty() {
             outln!(s, "{note}\n");
         }

@@ -34,30 +34,51 @@ pub const DESIGN_COMPARISON_HEADER: [&str; 7] = [
 ];
 
 /// Columns appended to compare.csv for runs through the kinematics, with
-/// the values of [`NONLINEAR_VALUES`]: the front corner's rms and max |.|
-/// toe and camber change about static (deg), the fraction of the time in
-/// contact with its bump stop and the fraction with its tyre off the road.
-pub const NONLINEAR_COMPARISON_COLUMNS: [&str; 6] = [
+/// the values of [`NONLINEAR_VALUES`]: the front corner's rms (about the
+/// static position) and max |.| toe and camber change (deg), the fraction
+/// of the time in contact with its bump stop and the fraction with its
+/// tyre off the road, then the means from static of its travel (m), toe
+/// and camber (deg), which the rms about static holds (a rebound-heavy
+/// damper jacks the corner into bump).
+pub const NONLINEAR_COMPARISON_COLUMNS: [&str; 9] = [
     "rms_toe_change_front_deg",
     "max_abs_toe_change_front_deg",
     "rms_camber_change_front_deg",
     "max_abs_camber_change_front_deg",
     "bump_stop_contact_fraction_front",
     "tyre_lift_off_fraction_front",
+    "mean_travel_front_m",
+    "mean_toe_change_front_deg",
+    "mean_camber_change_front_deg",
 ];
 
 /// A measure of one speed's result, if the run has it.
 pub type Value = fn(&SpeedResult) -> Option<f64>;
 
 /// The values of [`NONLINEAR_COMPARISON_COLUMNS`], in order.
-pub const NONLINEAR_VALUES: [Value; 6] = [
+pub const NONLINEAR_VALUES: [Value; 9] = [
     toe_rms_front,
     toe_max_front,
     camber_rms_front,
     camber_max_front,
     bump_front,
     lift_off_front,
+    travel_mean_front,
+    toe_mean_front,
+    camber_mean_front,
 ];
+
+fn travel_mean_front(r: &SpeedResult) -> Option<f64> {
+    crate::report::ride::measures::travel_mean(r, Axle::Front)
+}
+
+fn toe_mean_front(r: &SpeedResult) -> Option<f64> {
+    r.corner(Axle::Front).map(|c| c.mean_toe_change_deg)
+}
+
+fn camber_mean_front(r: &SpeedResult) -> Option<f64> {
+    r.corner(Axle::Front).map(|c| c.mean_camber_change_deg)
+}
 
 fn toe_rms_front(r: &SpeedResult) -> Option<f64> {
     r.corner(Axle::Front).map(|c| c.rms_toe_change_deg)
@@ -495,8 +516,9 @@ pub fn write_design_comparison(
 /// The designs' ride side by side, as printed: per design and speed, the
 /// plain and Wk-weighted rms body acceleration, front travel and front
 /// tyre load, and the comfort wording; for runs through the kinematics a
-/// second block with the front toe and camber change (rms and max |.|
-/// about static), the bump-stop contact and the tyre lift-off.
+/// second block with the front toe (rms, mean and max |.| about static)
+/// and camber change, the mean front travel, the bump-stop contact and the
+/// tyre lift-off.
 pub fn design_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
     let mut t = format!(
         "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}  {}\n",
@@ -529,18 +551,21 @@ pub fn design_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
 /// The second block of [`design_comparison_text`].
 fn alignment_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
     use crate::report::ride::text::percent;
-    let line = |c: [&str; 8]| {
+    let line = |c: [&str; 10]| {
         format!(
-            "{:<22} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n",
-            c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]
+            "{:<22} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n",
+            c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9]
         )
     };
-    let mut t = String::from("front corner through the kinematics (change about static):\n");
+    let mut t = String::from(
+        "front corner through the kinematics (change about the static position; the rms holds the mean):\n",
+    );
     t.push_str(&line([
-        "design", "km/h", "toe", "toe", "camber", "camber", "bump", "lift-off",
+        "design", "km/h", "toe", "toe", "toe", "camber", "camber", "travel", "bump", "lift-off",
     ]));
     t.push_str(&line([
-        "", "", "deg rms", "deg max", "deg rms", "deg max", "% time", "% time",
+        "", "", "deg rms", "deg mean", "deg max", "deg rms", "deg max", "mm mean", "% time",
+        "% time",
     ]));
     for (name, o) in runs {
         for r in &o.speeds {
@@ -551,9 +576,11 @@ fn alignment_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
                 name.clone(),
                 r.speed_kmh.to_string(),
                 deg(v[0]),
+                deg(v[7]),
                 deg(v[1]),
                 deg(v[2]),
                 deg(v[3]),
+                fmt_scaled(v[6], 1e3, 2),
                 pct(v[4]),
                 pct(v[5]),
             ];

@@ -104,9 +104,15 @@ pub struct CornerInRide {
     pub toe_design_deg: f64,
     pub camber_static_deg: f64,
     pub toe_static_deg: f64,
-    /// rms and max |.| of camber and toe about the static value (deg).
+    /// rms and max |.| of camber and toe about the static value (deg): the
+    /// rms about the static position includes the change's mean (a corner
+    /// jacked by a rebound-heavy damper sits away from static on average).
     pub rms_camber_change_deg: f64,
     pub rms_toe_change_deg: f64,
+    /// The mean camber and toe change from the static value (deg); the rms
+    /// about the mean is sqrt(rms^2 - mean^2).
+    pub mean_camber_change_deg: f64,
+    pub mean_toe_change_deg: f64,
     pub max_abs_camber_change_deg: f64,
     pub max_abs_toe_change_deg: f64,
     /// Fractions of the time steps in contact with each stop.
@@ -139,6 +145,10 @@ pub struct SpeedResult {
     pub input_rms: Vec<f64>,
     /// rms of each output, about its static value (the units of its column).
     pub output_rms: Vec<f64>,
+    /// mean of each output's change from its static value: 0 for a linear
+    /// run but for sampling; a nonlinear run's travel jacked by a
+    /// rebound-heavy damper (+ bump) shows here, and is part of its rms.
+    pub output_mean: Vec<f64>,
     /// max |output - static value| of each output.
     pub output_max_abs: Vec<f64>,
     /// Nonlinear runs: each design-coupled corner's alignment and stops.
@@ -177,6 +187,14 @@ pub struct SpeedResult {
 }
 
 impl SpeedResult {
+    /// mean change from static of the output `channel`, if the model has it.
+    pub fn output_mean_of(&self, channel: Channel) -> Option<f64> {
+        self.channels
+            .iter()
+            .position(|c| *c == channel)
+            .map(|i| self.output_mean[i])
+    }
+
     /// rms of the output `channel`, if the model has it.
     pub fn output_rms_of(&self, channel: Channel) -> Option<f64> {
         self.channels

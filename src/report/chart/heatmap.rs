@@ -23,11 +23,26 @@ pub struct HeatMap {
     pub value_label: String,
     /// Decimals written in the cells.
     pub decimals: usize,
-    /// A note printed under the grid (e.g. why some cells are n/a).
+    /// A note printed under the grid (e.g. why some cells are n/a), one
+    /// line per `\n`.
     pub note: String,
     /// Colour by a signed logarithm (linear below 1 % of the largest |value|),
     /// so that a few large values do not wash out the others.
     pub log_colour: bool,
+    /// `marked[row][column]`: cells whose number gets a `*` (e.g. not
+    /// differentiable, explained by the note); empty for none.
+    pub marked: Vec<Vec<bool>>,
+}
+
+impl HeatMap {
+    /// Whether cell (`i`, `j`) carries a `*`.
+    pub fn is_marked(&self, i: usize, j: usize) -> bool {
+        self.marked
+            .get(i)
+            .and_then(|r| r.get(j))
+            .copied()
+            .unwrap_or(false)
+    }
 }
 
 const BLUE: (f64, f64, f64) = (33.0, 102.0, 172.0);
@@ -162,8 +177,25 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
         .unwrap_or(1) as i32;
     let top = 64 + header_lines * 22;
     let legend_w = 170;
-    let note_h = if map.note.is_empty() { 16 } else { 48 };
-    let width = (left + cols as i32 * cell_w + legend_w) as u32;
+    // The note's lines (`\n`), 22 px each.
+    let note_lines = map.note.lines().count() as i32;
+    let note_h = if map.note.is_empty() {
+        16
+    } else {
+        26 + 22 * note_lines
+    };
+    // Wide enough for the grid and legend, the title (24 px: about 9 px a
+    // character) and the note's longest line (15 px: about 7 px).
+    let title_w = map.title.chars().count() as i32 * 9 + 40;
+    let note_w = map
+        .note
+        .lines()
+        .map(|l| l.chars().count() as i32 * 7 + 24)
+        .max()
+        .unwrap_or(0);
+    let width = (left + cols as i32 * cell_w + legend_w)
+        .max(title_w)
+        .max(note_w) as u32;
     let height = (top + (rows as i32 * cell_h).max(260) + note_h) as u32;
 
     let tmp = temp_path_for(path)?;
@@ -196,13 +228,16 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
                 .map_err(|e| draw_err(&e))?;
             for j in 0..cols {
                 let x0 = left + j as i32 * cell_w;
-                let (fill, text, white) = match map.values[i][j] {
+                let (fill, mut text, white) = match map.values[i][j] {
                     Some(v) => {
                         let (c, white) = scale.colour(v);
                         (c, format_value(v, map.decimals), white)
                     }
                     None => (NONE_GREY, "n/a".to_string(), false),
                 };
+                if map.is_marked(i, j) {
+                    text.push('*');
+                }
                 root.draw(&Rectangle::new(
                     [(x0, y0), (x0 + cell_w, y0 + cell_h)],
                     fill.filled(),
@@ -281,11 +316,10 @@ pub fn write_heatmap(map: &HeatMap, path: &Path) -> Result<(), PlotError> {
             )
             .map_err(|e| draw_err(&e))?;
         }
-        if !map.note.is_empty() {
-            let note =
-                TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
-            let y = height as i32 - note_h / 2;
-            root.draw_text(&map.note, &note, (12, y))
+        let note = TextStyle::from((FONT, 15).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+        for (k, line) in map.note.lines().enumerate() {
+            let y = height as i32 - note_h + 24 + 22 * k as i32;
+            root.draw_text(line, &note, (12, y))
                 .map_err(|e| draw_err(&e))?;
         }
         root.present().map_err(|e| draw_err(&e))?;
@@ -346,6 +380,7 @@ mod tests {
             value_label: "effect (%)".into(),
             decimals: 2,
             note: "n/a: nominal value 0".into(),
+            marked: Vec::new(),
             log_colour: true,
         };
         write_heatmap(&map, &path).unwrap();

@@ -218,6 +218,14 @@ pub(super) fn speed_section(input: &ReportInput) -> Result<String, PlotError> {
     Ok(s)
 }
 
+/// The means from static a nonlinear comparison's compare.csv adds after
+/// [`CORNER_COMPARE_COLUMNS`] (shown when present).
+const CORNER_MEAN_COLUMNS: [&str; 3] = [
+    "mean_travel_front_m",
+    "mean_toe_change_front_deg",
+    "mean_camber_change_front_deg",
+];
+
 /// The columns of compare.csv a nonlinear comparison adds (CONVENTIONS §7).
 const CORNER_COMPARE_COLUMNS: [&str; 6] = [
     "rms_toe_change_front_deg",
@@ -271,7 +279,7 @@ fn alignment_chart(t: &Table, col: &str, what: &str) -> LineChart {
 }
 
 pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotError> {
-    let mut s = String::from("<section id=\"designs-ride\"><h2>7. The designs in ride (nonlinear, through each design's kinematics: paper-coil-nonlinear.toml)</h2>\n<p>Each design's front corner is driven through its own tables of coil-over length, motion ratio, camber and toe against travel, with the digressive damper, the bump and rebound stops and tyres that may leave the road (CONVENTIONS §7); changes are about the static position. The fractions are of the run's time.</p>\n");
+    let mut s = String::from("<section id=\"designs-ride\"><h2>7. The designs in ride (nonlinear, through each design's kinematics: paper-coil-nonlinear.toml)</h2>\n<p>Each design's front corner is driven through its own tables of coil-over length, motion ratio, camber and toe against travel, with the digressive damper (rebound 3x bump), the bump and rebound stops and tyres that may leave the road (CONVENTIONS §7). Travel and alignment changes are about the static position, and each rms holds the change's mean: the rebound-heavy damper pulls the front corner into bump on average (the mean travel below), so these rms values exceed the linear model's (section 5) and the ride check's (below, a linear damper without stops). The fractions are of the run's time.</p>\n");
     match &input.ride_compare {
         Some(t) => {
             let mut cols = vec![
@@ -284,6 +292,11 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotEr
                 "comfort",
             ];
             let corner = CORNER_COMPARE_COLUMNS.iter().all(|c| t.col(c).is_some());
+            // The means from static, in a compare.csv that has them.
+            let means: Vec<&str> = CORNER_MEAN_COLUMNS
+                .into_iter()
+                .filter(|c| t.col(c).is_some())
+                .collect();
             s.push_str(&csv_table(
                 "ride-compare",
                 "ride-designs/compare.csv",
@@ -293,9 +306,10 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotEr
             if corner {
                 cols.truncate(2);
                 cols.extend(CORNER_COMPARE_COLUMNS);
+                cols.extend(means);
                 s.push_str(&csv_table(
                     "ride-corner",
-                    "ride-designs/compare.csv: the front corner in ride (alignment change, bump-stop contact, tyre lift-off)",
+                                        "ride-designs/compare.csv: the front corner in ride (alignment change about the static position, bump-stop contact, tyre lift-off, means from static)",
                     t,
                     &cols,
                 ));
@@ -325,7 +339,7 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotEr
     s.push_str("<h3>Alignment change in ride against speed (optimize-ride)</h3>\n");
     match &input.alignment_in_ride {
         Some(t) => {
-            s.push_str("<p>The ride objectives' values (issue 10): at each speed the front travel's spread from the linear half car with the delay and each design's full wheel rate, then the rms toe and camber change over a Gaussian travel of that spread (Gauss-Hermite quadrature through the kinematic solver).</p>\n");
+            s.push_str("<p>The ride objectives' values: at each speed the front travel's spread from the linear half car with the delay and each design's full wheel rate, then the rms toe and camber change about the design position over a zero-mean Gaussian travel of that spread (Gauss-Hermite quadrature through the kinematic solver).</p>\n");
             s.push_str(&figure(&alignment_chart(t, "toe_ride_rms_deg", "toe"))?);
             s.push_str(&figure(&alignment_chart(
                 t,
@@ -338,7 +352,7 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotEr
     match &input.ride_check {
         Some(t) => s.push_str(&csv_table(
             "ride-check",
-            "optimize-ride/<design>/ride_check.csv: predicted against nonlinear runs of 1200 s per speed",
+            "optimize-ride/<design>/ride_check.csv: predicted (the linear half car, rms about the design position) against 1200 s runs per speed through each design's kinematics with the [ride] scenario's coil-over (rms about the static position; the study's optimize-ride.toml names paper-coil.toml: a linear damper, no stops, so no jacking: smaller than section 7's values, which the digressive damper and stops raise)",
             t,
             &[
                 "design",

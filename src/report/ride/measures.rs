@@ -24,9 +24,22 @@ pub fn pitch_accel_rms(r: &SpeedResult) -> Option<f64> {
     r.output_rms_of(Channel::PitchAccel)
 }
 
-/// rms suspension travel of an axle (m).
+/// rms suspension travel of an axle (m), about the static position (a
+/// nonlinear run's includes the travel's mean, [`travel_mean`]).
 pub fn travel_rms(r: &SpeedResult, axle: Axle) -> Option<f64> {
     r.output_rms_of(Channel::Travel(axle))
+}
+
+/// mean suspension travel of an axle from the static position (m, + bump):
+/// a rebound-heavy damper jacks a nonlinear run's corner into bump.
+pub fn travel_mean(r: &SpeedResult, axle: Axle) -> Option<f64> {
+    r.output_mean_of(Channel::Travel(axle))
+}
+
+/// The rms about the mean from the rms about a reference and the mean
+/// from it: sqrt(rms^2 - mean^2) (0 if rounding makes it negative).
+pub fn rms_about_mean(rms: f64, mean: f64) -> f64 {
+    (rms * rms - mean * mean).max(0.0).sqrt()
 }
 
 /// rms dynamic tyre load over the static load of an axle (-).

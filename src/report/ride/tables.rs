@@ -164,7 +164,7 @@ pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
             row.extend(road_fields(scenario, r.speed_kmh));
             row.extend(design.iter().cloned());
             for axle in &alignment {
-                row.extend(alignment_fields(r.corner(*axle)));
+                row.extend(alignment_fields(r, *axle));
             }
             row
         })
@@ -172,28 +172,37 @@ pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
     t
 }
 
-/// The front axle's [`alignment_columns`].
-pub const ALIGNMENT_COLUMNS_FRONT: [&str; 6] = [
+/// The front axle's [`alignment_columns`]: the rms (about the static
+/// position) and max |.| of the camber and toe change, the stop contact,
+/// then the means from static of the travel, camber and toe (the rms about
+/// static holds them: the rms about the mean is sqrt(rms^2 - mean^2)).
+pub const ALIGNMENT_COLUMNS_FRONT: [&str; 9] = [
     "rms_camber_change_front_deg",
     "rms_toe_change_front_deg",
     "max_abs_camber_change_front_deg",
     "max_abs_toe_change_front_deg",
     "bump_stop_contact_fraction_front",
     "rebound_stop_contact_fraction_front",
+    "mean_travel_front_m",
+    "mean_camber_change_front_deg",
+    "mean_toe_change_front_deg",
 ];
 
 /// The rear axle's [`alignment_columns`].
-pub const ALIGNMENT_COLUMNS_REAR: [&str; 6] = [
+pub const ALIGNMENT_COLUMNS_REAR: [&str; 9] = [
     "rms_camber_change_rear_deg",
     "rms_toe_change_rear_deg",
     "max_abs_camber_change_rear_deg",
     "max_abs_toe_change_rear_deg",
     "bump_stop_contact_fraction_rear",
     "rebound_stop_contact_fraction_rear",
+    "mean_travel_rear_m",
+    "mean_camber_change_rear_deg",
+    "mean_toe_change_rear_deg",
 ];
 
-/// The six alignment and stop columns of one axle.
-pub fn alignment_columns_of(axle: Axle) -> [&'static str; 6] {
+/// The nine alignment and stop columns of one axle.
+pub fn alignment_columns_of(axle: Axle) -> [&'static str; 9] {
     match axle {
         Axle::Front => ALIGNMENT_COLUMNS_FRONT,
         Axle::Rear => ALIGNMENT_COLUMNS_REAR,
@@ -215,9 +224,9 @@ pub fn alignment_axles(scenario: &RideSetup) -> Vec<Axle> {
 
 /// Columns appended to summary.csv by a nonlinear run: per design-coupled
 /// axle (front, then rear) the rms and max |.| of the camber and toe
-/// change about the static value (deg) and the fractions of the time
-/// steps in contact with the bump and the rebound stop. None for a linear
-/// run.
+/// change about the static value (deg), the fractions of the time steps
+/// in contact with the bump and the rebound stop, and the means from
+/// static of the travel (m), camber and toe (deg). None for a linear run.
 pub fn alignment_columns(scenario: &RideSetup) -> Vec<&'static str> {
     alignment_axles(scenario)
         .into_iter()
@@ -225,9 +234,10 @@ pub fn alignment_columns(scenario: &RideSetup) -> Vec<&'static str> {
         .collect()
 }
 
-/// The [`alignment_columns_of`] fields of one corner (empty without it).
-pub fn alignment_fields(corner: Option<&CornerInRide>) -> Vec<String> {
-    let values = corner.map(|c| {
+/// The [`alignment_columns_of`] fields of `axle`'s corner (empty without
+/// it).
+pub fn alignment_fields(r: &SpeedResult, axle: Axle) -> Vec<String> {
+    let values = r.corner(axle).map(|c: &CornerInRide| {
         [
             c.rms_camber_change_deg,
             c.rms_toe_change_deg,
@@ -235,9 +245,12 @@ pub fn alignment_fields(corner: Option<&CornerInRide>) -> Vec<String> {
             c.max_abs_toe_change_deg,
             c.bump_stop_contact_fraction,
             c.rebound_stop_contact_fraction,
+            super::measures::travel_mean(r, axle).unwrap_or(f64::NAN),
+            c.mean_camber_change_deg,
+            c.mean_toe_change_deg,
         ]
     });
-    (0..6)
+    (0..9)
         .map(|i| values.map(|v| csv_field(v[i])).unwrap_or_default())
         .collect()
 }

@@ -84,24 +84,28 @@ pub fn percent(fraction: f64) -> String {
     fixed(pct, decimals)
 }
 
-/// A nonlinear run's corners, per speed and axle: the rms and max |.|
-/// camber and toe change about the static value (deg; `-` for an axle
-/// without a design), the time in contact with the bump and rebound stop
-/// and the time the tyre was off the road (% of the run).
+/// A nonlinear run's corners, per speed and axle: the mean travel from
+/// static (mm), the rms and max |.| camber and toe change about the static
+/// value and the toe's mean (deg; `-` for an axle without a design; the
+/// rms about static holds the mean), the time in contact with the bump and
+/// rebound stop and the time the tyre was off the road (% of the run).
 pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
-    let line = |c: [&str; 9]| {
+    let line = |c: [&str; 11]| {
         format!(
-            "{:>7} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n",
-            c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]
+            "{:>7} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n",
+            c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10]
         )
     };
-    let mut t =
-        String::from("corners through the kinematics (change about the static position):\n");
+    let mut t = String::from(
+        "corners through the kinematics (change about the static position; the rms holds the mean):\n",
+    );
     t.push_str(&line([
-        "speed", "axle", "camber", "camber", "toe", "toe", "bump", "rebound", "lift-off",
+        "speed", "axle", "travel", "camber", "camber", "toe", "toe", "toe", "bump", "rebound",
+        "lift-off",
     ]));
     t.push_str(&line([
-        "km/h", "", "deg rms", "deg max", "deg rms", "deg max", "% time", "% time", "% time",
+        "km/h", "", "mm mean", "deg rms", "deg max", "deg rms", "deg mean", "deg max", "% time",
+        "% time", "% time",
     ]));
     for r in &o.speeds {
         for &axle in axles_of(s.model) {
@@ -115,9 +119,13 @@ pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
             let cols = [
                 r.speed_kmh.to_string(),
                 axle.name().to_string(),
+                c.and_then(|_| super::measures::travel_mean(r, axle))
+                    .map(|m| fixed(1e3 * m, 2))
+                    .unwrap_or_else(|| "-".into()),
                 deg(|c| c.rms_camber_change_deg),
                 deg(|c| c.max_abs_camber_change_deg),
                 deg(|c| c.rms_toe_change_deg),
+                deg(|c| c.mean_toe_change_deg),
                 deg(|c| c.max_abs_toe_change_deg),
                 pct(|c| c.bump_stop_contact_fraction),
                 pct(|c| c.rebound_stop_contact_fraction),
