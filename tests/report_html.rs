@@ -161,6 +161,10 @@ fn every_table_number_equals_its_csv() {
         .filter(|r| moving.contains(&r[1]))
         .collect();
     assert_eq!(rows.len(), 10 * 4, "10 variables x the 4 ranges");
+    // One definition of the effect, the CLI's and the PNG's (not "% per
+    // 1 % of range").
+    assert!(html.contains(ridesim::report::sensitivity::EFFECT_DEFINITION));
+    assert!(!html.contains("1 % of the variable's range"));
     assert!(html.contains(
         "Left out: toe_static_deg, camber_static_deg, kpi_static_deg, caster_static_deg, zero by construction"
     ));
@@ -209,6 +213,49 @@ fn every_table_number_equals_its_csv() {
         };
         assert_cell(cell, expected, "effect_pct");
     }
+}
+
+/// The numbers and counts the shipped files and the page quote about the
+/// study, read from this run of it.
+#[test]
+fn the_study_is_what_its_files_and_page_say() {
+    let html = page();
+    let r = &study().1;
+    // The page's comfort wording names the axis the label is for (there is
+    // no seat point: pitch is not in it).
+    assert!(html.contains(ridesim::report::ride::text::COMFORT_AXIS));
+    // paper-coil-nonlinear.toml's header counts the designs the study runs
+    // it for (ride-designs/compare.csv, two speeds each), and quotes the
+    // original design's front travel at 40 and 80 km/h from its run, and
+    // the linear paper-coil.toml's (= paper.toml's, which it reproduces).
+    let toml = std::fs::read_to_string(project().join("scenarios/paper-coil-nonlinear.toml"))
+        .unwrap()
+        .lines()
+        .take_while(|l| l.starts_with('#'))
+        .map(|l| l.trim_start_matches('#').trim())
+        .collect::<Vec<_>>()
+        .join(" ");
+    let (h, rows) = csv(&r.join("ride-designs/compare.csv"));
+    let di = h.iter().position(|x| x == "design").unwrap();
+    let mut designs: Vec<&str> = rows.iter().map(|r| r[di].as_str()).collect();
+    designs.dedup();
+    let words = ["no", "one", "two", "three", "four", "five", "six"];
+    let said = format!("each of its {} designs", words[designs.len()]);
+    assert!(toml.contains(&said), "{said}: {designs:?}");
+    let travel_mm = |file: &str| -> Vec<String> {
+        let (h, rows) = csv(&r.join(file));
+        let i = h.iter().position(|x| x == "rms_travel_front_m").unwrap();
+        rows.iter()
+            .map(|r| format!("{:.2}", 1e3 * r[i].parse::<f64>().unwrap()))
+            .collect()
+    };
+    let nonlinear = travel_mm("ride-designs/paper-original/summary.csv");
+    let linear = travel_mm("paper/summary.csv");
+    let quoted = format!(
+        "Measured front travel: {} mm rms at 40 km/h, {} mm at 80 km/h, against {} and {} mm of the linear paper-coil.toml",
+        nonlinear[0], nonlinear[1], linear[0], linear[1]
+    );
+    assert!(toml.contains(&quoted), "{quoted}");
 }
 
 #[test]

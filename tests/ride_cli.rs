@@ -57,6 +57,23 @@ fn default_run_writes_the_paper_outputs_with_the_issue_columns() {
         stdout.contains("0.2250") && stdout.contains("0.1125"),
         "{stdout}"
     );
+    // docs/ride.md quotes this run's table: its heading (the comfort label
+    // is for the CG's vertical axis) and rows are the run's, line for line.
+    let doc = std::fs::read_to_string(project_dir().join("docs/ride.md")).unwrap();
+    let block: Vec<&str> = doc
+        .lines()
+        .skip_while(|l| !l.starts_with("paper (half-car, ISO 8608 class C"))
+        .skip(1)
+        .take_while(|l| !l.starts_with("```"))
+        .collect();
+    assert_eq!(block.len(), 4, "docs/ride.md's table: {block:?}");
+    for line in block {
+        assert!(
+            stdout.lines().any(|l| l == line),
+            "docs/ride.md quotes a line the run does not print:\n{line}\n{stdout}"
+        );
+    }
+    assert!(stdout.contains("CG vertical only"), "{stdout}");
     let files: Vec<String> = tree(out.path())
         .iter()
         .map(|p| p.display().to_string())

@@ -431,7 +431,7 @@ fn a_random_road_keeps_the_rms_label() {
     // 9): the basic method applies and the label is the rms band's, and
     // VDV / (a_w T^1/4) = (E[a^4] / sigma^4)^(1/4) = 3^(1/4) = 1.32 (< 1.75).
     // (MTVV / a_w, the largest of 120 one-second rms estimates of a
-    // narrow-band response, lies near 1.5 and may qualify the label.)
+    // narrow-band response, lies near 1.5: it does not qualify the label.)
     let case = Case {
         speeds_kmh: "[40.0]",
         ..Case::half_car()
@@ -448,6 +448,39 @@ fn a_random_road_keeps_the_rms_label() {
         r.comfort
     );
     assert!(!r.comfort.contains("not valid"));
+}
+
+#[test]
+fn the_label_on_a_stationary_road_has_no_qualifier_at_any_speed() {
+    // Class C, 30-70 km/h, 120 s each: a stationary Gaussian response at
+    // every speed. Its VDV ratio is the fourth root of the kurtosis,
+    // 3^(1/4) = 1.32 at every speed (within the sampling error of 120 s),
+    // under ISO 2631-1's 1.75: the label is the rms band's alone. The MTVV
+    // ratio (the largest 1 s rms over the mean) scatters about 1.5 from
+    // speed to speed (1.58 at 40 km/h): a qualifier based on it switched on
+    // and off with speed on this one road.
+    let case = Case {
+        speeds_kmh: "[30.0, 40.0, 50.0, 60.0, 70.0]",
+        ..Case::half_car()
+    };
+    let s = case.scenario();
+    let mut mtvv_ratios = Vec::new();
+    for v in [30.0, 40.0, 50.0, 60.0, 70.0] {
+        let r = run_speed(&s, v, &mut NoHistory, &NoProgress).unwrap();
+        let aw = r.wk_rms_m_s2.unwrap();
+        let vdv_ratio = r.vdv_m_s1_75.unwrap() / (aw * 120f64.powf(0.25));
+        assert!(
+            (vdv_ratio - 3f64.powf(0.25)).abs() < 0.05,
+            "{v} km/h: {vdv_ratio}"
+        );
+        assert_eq!(r.comfort, ridesim::analysis::comfort_label(aw), "{v} km/h");
+        mtvv_ratios.push(r.mtvv_m_s2.unwrap() / aw);
+    }
+    // The MTVV ratio lies on both sides of 1.5 over these speeds.
+    assert!(
+        mtvv_ratios.iter().any(|r| *r > 1.5) && mtvv_ratios.iter().any(|r| *r < 1.5),
+        "{mtvv_ratios:?}"
+    );
 }
 
 fn refused(case: &Case) -> String {

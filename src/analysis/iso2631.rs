@@ -379,20 +379,39 @@ impl ShockSummary {
         (!why.is_empty()).then(|| why.join(", "))
     }
 
-    /// The comfort wording: `not valid: <why>; see MTVV/VDV` where the rms
-    /// method does not apply (crest factor > 9, with any exceeded ratio);
-    /// else the rms label of [`comfort_label`], followed by
-    /// ` (may underestimate: <ratios>)` where §6.3.3's ratios are exceeded.
-    /// A stationary random road gives ratios near 1.5 (the largest of many
-    /// 1 s rms estimates of a narrow-band response), so the ratios alone
-    /// qualify the label rather than void it.
+    /// The qualifier of an rms label: the VDV ratio of §6.3.3 eq. (9) where
+    /// it exceeds 1.75, or `None`. It is a statistic stable on a stationary
+    /// road: VDV / (a_w T^(1/4)) = (E[a_w^4])^(1/4) / (E[a_w^2])^(1/2) is the
+    /// fourth root of the kurtosis, which converges with the run's length
+    /// (3^(1/4) = 1.32 for any Gaussian signal) and exceeds 1.75 for shocks
+    /// (a pulse in 10 s of rest: 3.16). The MTVV ratio is not used here:
+    /// the largest of T / 1 s one-second rms estimates of a narrow-band
+    /// response, it grows with the run's length and changes with the
+    /// response's bandwidth, so on one stationary Gaussian road it crosses
+    /// 1.5 at some speeds and not at others (class C, 30-70 km/h).
+    pub fn label_qualifier(&self) -> Option<String> {
+        self.vdv_ratio()
+            .filter(|r| *r > VDV_RATIO_LIMIT)
+            .map(|r| format!("VDV/(a_w T^1/4) {r:.2} > {VDV_RATIO_LIMIT}"))
+    }
+
+    /// The comfort wording of the Wk-weighted signal (the CG's vertical
+    /// axis where the signal is the body's: no seat point, no pitch):
+    /// `not valid: <why>; see MTVV/VDV` where the rms method does not
+    /// apply (crest factor > 9, with any of §6.3.3's exceeded ratios, the
+    /// MTVV ratio among them); else the rms label of [`comfort_label`],
+    /// followed by ` (may underestimate: <ratio>)` where
+    /// [`ShockSummary::label_qualifier`] says so. The MTVV and its ratio
+    /// stay in the outputs (summary.csv's `mtvv_body_accel_m_s2`).
     pub fn comfort(&self) -> String {
         let ratios = self.may_underestimate();
         match (self.rms_method_invalid(), ratios) {
             (Some(why), Some(r)) => format!("not valid: {why}, {r}; see MTVV/VDV"),
             (Some(why), None) => format!("not valid: {why}; see MTVV/VDV"),
-            (None, Some(r)) => format!("{} (may underestimate: {r})", comfort_label(self.rms)),
-            (None, None) => comfort_label(self.rms).to_string(),
+            (None, _) => match self.label_qualifier() {
+                Some(r) => format!("{} (may underestimate: {r})", comfort_label(self.rms)),
+                None => comfort_label(self.rms).to_string(),
+            },
         }
     }
 }

@@ -456,7 +456,7 @@ fn sensitivity_section(input: &ReportInput) -> String {
         .fold(0.0f64, |m, x| m.max(x.abs()));
     let _ = writeln!(
         s,
-        "<p>The {}, of each design variable on each response (effect_pct of sensitivity.csv, from the central difference); the colour grows with the magnitude (red +, blue -); n/a where the nominal value is below 0.001 (a percentage of about zero is undefined); * where the response is not differentiable (its backward and forward differences disagree: read effect_minus_pct and effect_plus_pct of sensitivity.csv).{}</p>",
+        "<p>Each design variable's effect on each response, the {} (effect_pct of sensitivity.csv, from the central difference); the colour grows with the magnitude (red +, blue -); n/a where the nominal value is below 0.001 (a percentage of about zero is undefined); * where the response is not differentiable (its backward and forward differences disagree: read effect_minus_pct and effect_plus_pct of sensitivity.csv).{}</p>",
         crate::report::sensitivity::EFFECT_DEFINITION,
         if left_out.is_empty() {
             String::new()

@@ -525,8 +525,14 @@ pub fn design_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
         "design", "km/h", "body acc", "Wk acc", "travel f", "tyre f", "comfort"
     );
     t.push_str(&format!(
-        "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}\n",
-        "", "", "m/s^2 rms", "m/s^2", "mm rms", "rms/stat"
+        "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}  {}\n",
+        "",
+        "",
+        "m/s^2 rms",
+        "m/s^2",
+        "mm rms",
+        "rms/stat",
+        crate::report::ride::text::COMFORT_AXIS_SHORT
     ));
     for (name, o) in runs {
         for r in &o.speeds {

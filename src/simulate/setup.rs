@@ -32,7 +32,7 @@ pub const MAX_DELAY_SAMPLES: f64 = 1e7;
 /// speed (`road.spacing_m <= v / (k f_fast)`): 10, as the step rule asks
 /// of time steps, so that a mode sees its input as a curve, not a
 /// staircase (the default 0.01 m grid allows 4 km/h on the paper car,
-/// whose fastest mode is the 11.1 Hz wheel hop).
+/// whose fastest mode is the 10.91 Hz wheel hop).
 pub const ROAD_SAMPLES_PER_FASTEST_PERIOD: f64 = 10.0;
 
 /// Which ride model a scenario runs.
@@ -354,8 +354,10 @@ impl RideSetup {
         Ok(())
     }
 
-    /// The model's fastest mode (Hz): for the paper vehicles the wheel hop,
-    /// sqrt((k_s + k_t) / m_u) / 2 pi = 11.1 Hz.
+    /// The model's fastest mode (Hz), the step rule's: the largest
+    /// |eigenvalue| of the linear model over 2 pi; for the paper half car
+    /// the wheel hop, 10.91 Hz (the uncoupled sqrt((k_s + k_t) / m_u) / 2 pi
+    /// is 11.13 Hz).
     fn fastest_mode_hz(&self) -> Option<f64> {
         let ss = crate::vehicle::StateSpace::from_model(&self.vehicle.linear_model())?;
         Some(ss.fastest_mode_rad_s() / (2.0 * std::f64::consts::PI))

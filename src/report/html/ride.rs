@@ -205,7 +205,11 @@ pub(super) fn speed_section(input: &ReportInput) -> Result<String, PlotError> {
         .style(LineStyle::LineMarkers),
     );
     s.push_str(&figure(&c)?);
-    s.push_str("</div>\n<p>ISO 2631-1 comfort wording by Wk-weighted rms: below 0.315 not uncomfortable; 0.315-0.63 a little uncomfortable; 0.5-1.0 fairly uncomfortable; 0.8-1.6 uncomfortable; 1.25-2.5 very uncomfortable; above 2 extremely uncomfortable (m/s²).</p>\n");
+    let _ = writeln!(
+        s,
+        "</div>\n<p>ISO 2631-1 comfort wording by Wk-weighted rms, for {}: below 0.315 not uncomfortable; 0.315-0.63 a little uncomfortable; 0.5-1.0 fairly uncomfortable; 0.8-1.6 uncomfortable; 1.25-2.5 very uncomfortable; above 2 extremely uncomfortable (m/s²). A label is qualified \"may underestimate\" where VDV/(a_w T^1/4) exceeds 1.75 (ISO 2631-1 eq. 9: the fourth root of the kurtosis, 1.32 for a Gaussian road at any speed), and void (\"not valid\") where the crest factor exceeds 9.</p>",
+        crate::report::ride::text::COMFORT_AXIS
+    );
     let mut cols = SUMMARY.to_vec();
     cols.insert(11, "tyre_lift_off_fraction_rear");
     s.push_str(&csv_table(

@@ -9,6 +9,16 @@ use super::measures::{axles_of, body_accel_rms, travel_rms, tyre_load_ratio};
 use super::tables::axles;
 use super::ScenarioOutcome;
 
+/// Where the comfort label applies, in words: the body's vertical
+/// acceleration at the CG, Wk-weighted. There is no seat point yet: the
+/// label leaves out pitch (a wave twice the wheelbase pitches the body
+/// while the CG barely moves) and any other axis.
+pub const COMFORT_AXIS: &str =
+    "the CG's vertical axis only (Wk-weighted body acceleration at the CG; no seat point: pitch not included)";
+
+/// [`COMFORT_AXIS`] as a column heading.
+pub const COMFORT_AXIS_SHORT: &str = "(ISO 2631-1, Wk: CG vertical only)";
+
 /// The printed summary: per speed tau, rms body acceleration, rms travels,
 /// rms dynamic tyre load over static, and the ISO 2631-1 comfort measures
 /// (the tyre lift-off warning is [`run_warning`], for stderr); a nonlinear
@@ -45,7 +55,7 @@ pub fn run_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
         "mm rms",
         "rms/stat",
         "rms/stat",
-        "(ISO 2631-1, Wk acc)",
+        COMFORT_AXIS_SHORT,
     ]));
     for r in &o.speeds {
         let travel_r = if half {
