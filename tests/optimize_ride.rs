@@ -41,6 +41,15 @@ fn shipped_ride_optimization_checks_its_prediction_against_nonlinear_runs() {
         .success();
     let stdout = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
     assert!(stdout.contains("Ride check: predicted"), "{stdout}");
+    // The check names what it simulated: the [ride] scenario's own
+    // coil-over (paper-coil.toml: the linear damper of 1400 / MR0^2 N s/m,
+    // no stops), not the digressive damper of section 7's runs; and which
+    // rms each side is.
+    assert!(
+        stdout.contains("with paper-coil.toml's coil-over (a linear damper of 2522 N s/m, no stops) (rms about the static position)")
+            && stdout.contains("rms about the design position"),
+        "{stdout}"
+    );
     assert!(stdout.contains("wrote"), "{stdout}");
     let (header, rows) = csv(&out.join("ride_check.csv"));
     assert_eq!(
@@ -180,4 +189,27 @@ fn broken_ride_tables_fail_before_any_evaluation() {
             "toe_ride_rms_deg, camber_ride_rms_deg, wk_rms_body_accel_m_s2",
         ],
     );
+}
+
+#[test]
+fn the_ride_check_names_the_damper_and_stops_it_runs() {
+    // paper-coil-nonlinear.toml's front coil-over has a damper curve and
+    // both stops: a check on it says so, as the one on paper-coil.toml
+    // says "a linear damper ... no stops" (above).
+    let load =
+        |f: &str| ridesim::config::scenario::load_scenario(&common::project_dir().join(f)).unwrap();
+    let with =
+        ridesim::report::ride_check::simulated_with(&load("scenarios/paper-coil-nonlinear.toml"));
+    assert!(
+        with.ends_with(
+            "with paper-coil-nonlinear.toml's coil-over (its damper curve, bump and rebound stops)"
+        ),
+        "{with}"
+    );
+    let with = ridesim::report::ride_check::simulated_with(&load("scenarios/paper-coil.toml"));
+    assert!(
+        with.contains("(a linear damper of 2522 N s/m, no stops)"),
+        "{with}"
+    );
+    assert!(with.starts_with("1200 s runs"), "{with}");
 }

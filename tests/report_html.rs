@@ -224,6 +224,20 @@ fn the_study_is_what_its_files_and_page_say() {
     // The page's comfort wording names the axis the label is for (there is
     // no seat point: pitch is not in it).
     assert!(html.contains(ridesim::report::ride::text::COMFORT_AXIS));
+    // The two "toe change in ride" numbers are named for what they are:
+    // section 7's rms about the static position (holding the mean the
+    // digressive damper jacks in), the ride check's prediction about the
+    // design position, its run with the [ride] scenario's linear damper.
+    for words in [
+        "Travel and alignment changes are about the static position, and each rms holds the change's mean",
+        "with the digressive damper (rebound 3x bump)",
+        "predicted (the linear half car, rms about the design position)",
+        "a linear damper, no stops, so no jacking",
+        "the rms toe and camber change about the design position over a zero-mean Gaussian travel",
+    ] {
+        assert!(html.contains(words), "{words}");
+    }
+    assert!(!html.contains("(issue 10)") && !html.contains("nonlinear runs of 1200 s"));
     // paper-coil-nonlinear.toml's header counts the designs the study runs
     // it for (ride-designs/compare.csv, two speeds each), and quotes the
     // original design's front travel at 40 and 80 km/h from its run, and
