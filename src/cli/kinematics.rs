@@ -11,11 +11,12 @@ use anyhow::Context;
 use clap::Args;
 
 use ridesim::config::design::load_design;
-use ridesim::kinematics::{Axle, BumpSweep, Design, Linkage, SweepRange};
+use ridesim::io::{record_inputs, Provenance};
+use ridesim::kinematics::{BumpSweep, Design, SweepRange};
 use ridesim::progress::Progress;
 use ridesim::report::kinematics::{
-    comparison_outputs, comparison_summary, outputs, pose_label, pose_travels, summary, Compared,
-    DesignKinematics,
+    comparison_outputs, comparison_summary, design_sweeps, outputs, pose_label, pose_travels,
+    solve_bump, summary, Compared, DesignKinematics,
 };
 use ridesim::report::output::write_folder;
 
@@ -71,20 +72,14 @@ pub(crate) struct Solved {
     /// The file it came from, or the design's name.
     origin: String,
     design: Design,
-    linkage: Linkage,
     bump: BumpSweep,
 }
 
 fn solve_design(design: Design, origin: String, range: &SweepRange) -> anyhow::Result<Solved> {
-    let linkage =
-        Linkage::new(&design).with_context(|| format!("{origin}: design does not solve"))?;
-    let bump = linkage
-        .bump_sweep(range)
-        .with_context(|| format!("{origin}: bump sweep {range}"))?;
+    let (_, bump) = solve_bump(&design, &origin, range)?;
     Ok(Solved {
         origin,
         design,
-        linkage,
         bump,
     })
 }
@@ -104,37 +99,30 @@ fn emit(text: &str) -> anyhow::Result<()> {
 
 /// `ridesim kinematics DESIGN`: bump.csv, steer.csv, PNGs and a table.
 pub fn run(args: KinematicsArgs) -> anyhow::Result<()> {
-    super::input_file(&args.design)?;
-    let design = load_design(&args.design)?;
+    let (design, inputs) = record_inputs(|| load_design(&args.design));
+    let design = design?;
     let out = OutDir::direct(
         args.out
             .clone()
             .unwrap_or_else(|| PathBuf::from("results/kinematics").join(&design.name)),
     );
-    run_loaded(&design, &args, &out)
+    let provenance = super::provenance("kinematics", inputs);
+    super::prepare_output(&out.path, &provenance)?;
+    run_loaded(&design, &args, &out, &provenance)
 }
 
-/// [`run`] on a design already loaded from `args.design`, written to `out`.
-pub fn run_loaded(design: &Design, args: &KinematicsArgs, out: &OutDir) -> anyhow::Result<()> {
-    let solved = solve_design(
-        design.clone(),
-        args.design.display().to_string(),
-        &args.bump,
-    )?;
-    let file = &solved.origin;
-    let linkage = &solved.linkage;
-    let steer_range = args.steer.unwrap_or_else(SweepRange::default_steer);
-    let steer = match (design.axle, &args.steer) {
-        (Axle::Front, _) => Some(
-            linkage
-                .steer_sweep(&steer_range)
-                .with_context(|| format!("{file}: steer sweep {steer_range}"))?,
-        ),
-        (Axle::Rear, None) => None,
-        (Axle::Rear, Some(range)) => anyhow::bail!(
-            "--steer {range}: {file} is a rear design (axle = \"rear\"), which has no steering; leave out --steer"
-        ),
-    };
+/// [`run`] on a design already loaded from `args.design`, written to `out`
+/// with the record `provenance`.
+pub fn run_loaded(
+    design: &Design,
+    args: &KinematicsArgs,
+    out: &OutDir,
+    provenance: &Provenance,
+) -> anyhow::Result<()> {
+    let file = args.design.display().to_string();
+    let sweeps = design_sweeps(design, &file, &args.bump, args.steer.as_ref())?;
+    let linkage = &sweeps.linkage;
+    let (steer_range, steer) = (sweeps.steer_range, sweeps.steer);
     let pose_at = |t: f64| -> anyhow::Result<_> {
         let s = linkage
             .solve(t, 0.0)
@@ -149,41 +137,48 @@ pub fn run_loaded(design: &Design, args: &KinematicsArgs, out: &OutDir) -> anyho
         design,
         hardpoints: linkage.hardpoints(),
         bump_range: &args.bump,
-        bump: &solved.bump,
+        bump: &sweeps.bump,
         steer_range: &steer_range,
         steer: steer.as_ref(),
         poses: &poses,
     };
     // Everything is computed; now write.
-    write_folder(&out.path, &outputs(&report))?;
+    write_folder(&out.path, &outputs(&report), provenance)?;
     emit(&summary(&report, &out.shown))
 }
 
 /// `ridesim compare DESIGN DESIGN...`: overlaid camber and toe curves
 /// (the paper's Figs. 9-10), compare.csv and ranges side by side.
 pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
-    let designs = args
-        .designs
-        .iter()
-        .map(|path| {
-            super::input_file(path)?;
-            Ok((path.display().to_string(), load_design(path)?))
-        })
-        .collect::<anyhow::Result<Vec<_>>>()?;
-    run_compare_loaded(&designs, &args, &OutDir::direct(args.out.clone()))
+    let (designs, inputs) = record_inputs(|| {
+        args.designs
+            .iter()
+            .map(|path| Ok((path.display().to_string(), load_design(path)?)))
+            .collect::<anyhow::Result<Vec<_>>>()
+    });
+    let designs = designs?;
+    let provenance = super::provenance("compare", inputs);
+    super::prepare_output(&args.out, &provenance)?;
+    run_compare_loaded(
+        &designs,
+        &args,
+        &OutDir::direct(args.out.clone()),
+        &provenance,
+    )
 }
 
 /// [`run_compare`] on designs already loaded, each with its file name,
-/// written to `out`.
+/// written to `out` with the record `provenance`.
 pub fn run_compare_loaded(
     designs: &[(String, Design)],
     args: &CompareArgs,
     out: &OutDir,
+    provenance: &Provenance,
 ) -> anyhow::Result<()> {
     let progress = super::TerminalProgress::new(args.quiet);
     let solved = solve_designs(designs, &args.bump, &progress)?;
     let compared = compared(&solved);
-    write_folder(&out.path, &comparison_outputs(&compared))?;
+    write_folder(&out.path, &comparison_outputs(&compared), provenance)?;
     emit(&comparison_summary(&compared, &args.bump, &out.shown))
 }
 

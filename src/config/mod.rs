@@ -4,6 +4,7 @@
 
 pub mod crg;
 pub mod design;
+pub mod files;
 pub mod optimize;
 mod optimize_ride;
 pub mod profile;
@@ -27,6 +28,9 @@ pub enum InputError {
     Parse { file: String, message: String },
     #[error("{file}: key `{}` = {}: expected {}", .field.key, .field.value, .field.expected)]
     Invalid { file: String, field: FieldError },
+    /// A path that is not a regular file ("is a folder", "is a FIFO").
+    #[error(transparent)]
+    File(crate::io::IoError),
 }
 
 impl InputError {
@@ -42,12 +46,15 @@ impl InputError {
     pub(crate) fn read(
         kind: &'static str,
         path: &std::path::Path,
-        e: std::io::Error,
+        e: crate::io::IoError,
     ) -> InputError {
-        InputError::Read {
-            kind,
-            path: path.display().to_string(),
-            message: e.to_string(),
+        match e {
+            crate::io::IoError::Io { error, .. } => InputError::Read {
+                kind,
+                path: path.display().to_string(),
+                message: error.to_string(),
+            },
+            other => InputError::File(other),
         }
     }
 }
@@ -75,6 +82,44 @@ impl TomlSyntax {
             )
         }
     }
+}
+
+/// serde's "unknown field `k`, expected one of `a`, `b`" (or "expected
+/// `a`", or "there are no fields") as the key `k` and what is expected
+/// ("one of a, b"); `None` for any other message.
+pub(crate) fn unknown_field(message: &str) -> Option<(String, String)> {
+    let rest = message.strip_prefix("unknown field `")?;
+    let (key, rest) = rest.split_once('`')?;
+    let rest = rest.trim_start_matches(',').trim();
+    let expected = if let Some(list) = rest.strip_prefix("expected one of ") {
+        format!("one of {}", list.replace('`', ""))
+    } else if let Some(one) = rest.strip_prefix("expected ") {
+        one.replace('`', "")
+    } else {
+        "no key here".to_string()
+    };
+    Some((key.to_string(), expected))
+}
+
+/// The name of the `[table]` or `[[array]]` header nearest above line
+/// `line` (1-based) of `text`; `None` at the top level.
+pub(crate) fn table_at(text: &str, line: usize) -> Option<String> {
+    text.lines()
+        .take(line)
+        .collect::<Vec<_>>()
+        .iter()
+        .rev()
+        .find_map(|l| {
+            let l = l.trim();
+            l.starts_with('[').then(|| {
+                l.trim_start_matches('[')
+                    .split(']')
+                    .next()
+                    .unwrap_or("")
+                    .trim()
+                    .to_string()
+            })
+        })
 }
 
 /// The one TOML entry point of every loader: parses `text` into `T` (a raw

@@ -324,11 +324,7 @@ pub fn summary(source: &str, note: &str, tracks: &[RoadTrack], out: &Path) -> St
         s,
         "IRI: ASTM E1926 golden car at 80 km/h; class: ISO 8608 fit of G_d(n0) (n/n0)^-2 over the band shown (within 0.011-2.83 cycle/m), R^2 of the fit in log-log."
     );
-    outln!(
-        s,
-        "Wrote {}/{{roughness.csv, psd.png, profile.png}}",
-        out.display()
-    );
+    outln!(s, "wrote {}", out.display());
     s
 }
 

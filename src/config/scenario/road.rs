@@ -4,8 +4,6 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use crate::config::crg::read_crg;
-use crate::config::profile::read_profile_csv;
 use crate::road::{MeasuredRoad, RoadSpec, RoadTable};
 
 use super::raw::{kind_keys_of, kinds_of, read_entries, GrammarError, Scalar};
@@ -100,7 +98,7 @@ impl Source<'_> {
                 None => {}
             }
         }
-        let road = match (read_entries::<RoadTable>(entries), wrong_type) {
+        let mut road = match (read_entries::<RoadTable>(entries), wrong_type) {
             (Err(GrammarError::Missing(missing)), wrong)
                 if wrong
                     .as_ref()
@@ -129,6 +127,11 @@ impl Source<'_> {
                 }
                 _ => {}
             }
+        }
+        // The class letter as ISO 8608 writes it (`class = "c"` is class C,
+        // and every output says "C").
+        if let RoadSpec::Iso8608 { class: Some(c), .. } = &mut road.spec {
+            *c = c.trim().to_ascii_uppercase();
         }
         Ok(road)
     }
@@ -165,13 +168,18 @@ impl Source<'_> {
             error,
         };
         let profile = if kind == "opencrg" {
-            let surface = read_crg(&path).map_err(|e| file_error(e.to_string()))?;
+            let surface = self
+                .files
+                .crg(&path)
+                .map_err(|e| file_error(e.to_string()))?;
             let v = lateral_offset_m.unwrap_or(0.0);
             surface
                 .track(v)
                 .map_err(|e| file_error(format!("{}: {}", path.display(), e.within("road"))))?
         } else {
-            read_profile_csv(&path).map_err(|e| file_error(e.to_string()))?
+            self.files
+                .profile(&path)
+                .map_err(|e| file_error(e.to_string()))?
         };
         Ok(RoadSpec::Measured(MeasuredRoad {
             kind,
