@@ -63,8 +63,10 @@ fn the_psd_legend_and_class_names_lie_clear_of_the_lines() {
         !crossed(&legend, &layout.marks),
         "legend over a line: {legend:?}"
     );
-    // Inside the plot (the corner under class A's line), not beside it.
-    assert!(!layout.legend_outside);
+    // The fit's entry names its band, class and R^2, too long for the
+    // corner under class A's line: the legend goes below the plot, where it
+    // covers nothing (the check above holds either way).
+    assert!(layout.legend_outside);
     // One legend entry for the eight class lines, each named on the chart.
     let labelled = chart.series.iter().filter(|s| !s.label.is_empty()).count();
     assert_eq!(labelled, 3);

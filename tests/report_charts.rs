@@ -335,8 +335,26 @@ fn sensitivity_heat_maps_hold_the_table() {
     let effect = effect_heatmap(&d.name, &t);
     assert_eq!(effect.row_labels, t.variables);
     assert_eq!(effect.row_labels.len(), 10);
-    assert_eq!(effect.column_labels.len(), t.responses.len());
-    for (col, r) in effect.column_labels.iter().zip(&t.responses) {
+    // The static responses no variable moves (zero by construction) are
+    // left out of the maps; sensitivity.csv keeps every response.
+    let shown = ridesim::report::sensitivity::shown_responses(&t);
+    let moved = t.zero_by_construction();
+    assert_eq!(
+        shown,
+        (0..t.responses.len())
+            .filter(|&j| !moved[j])
+            .collect::<Vec<_>>()
+    );
+    assert!(
+        shown.len() < t.responses.len(),
+        "the paper's static responses are unmoved"
+    );
+    assert_eq!(effect.column_labels.len(), shown.len());
+    for (col, r) in effect
+        .column_labels
+        .iter()
+        .zip(shown.iter().map(|&j| &t.responses[j]))
+    {
         assert_eq!(col.replacen('\n', " ", 1), r.label(), "two-line header");
     }
     assert_eq!(effect.value_label, "effect (%)");
@@ -345,7 +363,8 @@ fn sensitivity_heat_maps_hold_the_table() {
     // and n/a where the nominal is about 0, as the note says.
     let mut undefined = Vec::new();
     for (i, row) in effect.values.iter().enumerate() {
-        for (j, v) in row.iter().enumerate() {
+        for (k, v) in row.iter().enumerate() {
+            let j = shown[k];
             let nominal = t.nominal[j];
             match v {
                 Some(v) => assert!(
@@ -368,11 +387,16 @@ fn sensitivity_heat_maps_hold_the_table() {
     for name in &undefined {
         assert!(effect.note.contains(name.as_str()), "{}", effect.note);
     }
-    assert_eq!(effect.note.is_empty(), undefined.is_empty());
+    if !undefined.is_empty() {
+        assert!(!effect.note.is_empty());
+    }
 
     let derivative = derivative_heatmap(&d.name, &t);
     assert_eq!(derivative.value_label, "deg/mm");
-    assert_eq!(derivative.values[3][1], Some(t.derivative_per_mm[3][1]));
+    assert_eq!(
+        derivative.values[3][1],
+        Some(t.derivative_per_mm[3][shown[1]])
+    );
 
     let out = outputs(&d.name, &t);
     let csv = find(&out, "sensitivity.csv").unwrap().as_table().unwrap();

@@ -144,18 +144,40 @@ fn every_table_number_equals_its_csv() {
     n += check_table(&html, "road-paper", &r.join("paper/summary.csv"));
     n += check_table(&html, "road-speed", &r.join("speed-sweep/summary.csv"));
     // 2 speeds x 12 + 13 speeds x 13 + (4 designs x 2 speeds) x 7 twice
-    // (compare, delta) + 8 x 8 (the front corner) + 4 x 7 (the ride check)
-    // + 2 x 3 + 13 x 3 cells.
-    assert_eq!(n, 24 + 169 + 56 + 56 + 64 + 28 + 6 + 39);
+    // (compare, delta) + 8 x 11 (the front corner, with its means from
+    // static) + 4 x 7 (the ride check) + 2 x 3 + 13 x 3 cells.
+    assert_eq!(n, 24 + 169 + 56 + 56 + 88 + 28 + 6 + 39);
     // The last convergence row.
     let (h, rows) = csv(&r.join("optimize/paper-original/convergence.csv"));
     let last = rows.last().unwrap();
     for (col, text) in &table_cells(&html, "convergence-last")[0] {
         assert_cell(text, &last[h.iter().position(|x| x == col).unwrap()], col);
     }
-    // The sensitivity table's cells, in (variable, response) order of the file.
+    // The sensitivity table's cells, in (variable, response) order of the
+    // file, without the responses zero by construction (every derivative
+    // exactly 0: the four static alignment values, which the page names as
+    // left out), a `*` after a cell that is not differentiable.
     let (h, rows) = csv(&r.join("sensitivity/paper-original/sensitivity.csv"));
     let ei = h.iter().position(|x| x == "effect_pct").unwrap();
+    let di = h.iter().position(|x| x == "derivative_per_mm").unwrap();
+    let ki = h.iter().position(|x| x == "differentiable").unwrap();
+    let moving: Vec<String> = rows
+        .iter()
+        .filter(|r| r[di] != "0")
+        .map(|r| r[1].clone())
+        .collect();
+    let rows: Vec<Vec<String>> = rows
+        .into_iter()
+        .filter(|r| moving.contains(&r[1]))
+        .collect();
+    assert_eq!(rows.len(), 10 * 4, "10 variables x the 4 ranges");
+    // One definition of the effect, the CLI's and the PNG's (not "% per
+    // 1 % of range").
+    assert!(html.contains(ridesim::report::sensitivity::EFFECT_DEFINITION));
+    assert!(!html.contains("1 % of the variable's range"));
+    assert!(html.contains(
+        "Left out: toe_static_deg, camber_static_deg, kpi_static_deg, caster_static_deg, zero by construction"
+    ));
     let cells: Vec<String> = table_cells(&html, "sensitivity-table")
         .into_iter()
         .flatten()
@@ -189,8 +211,75 @@ fn every_table_number_equals_its_csv() {
     });
     for (cell, row) in cells.iter().zip(sorted) {
         let expected = if row[ei].is_empty() { "n/a" } else { &row[ei] };
+        let cell = match cell.strip_suffix('*') {
+            Some(c) => {
+                assert_eq!(row[ki], "false", "a * only where not differentiable");
+                c
+            }
+            None => {
+                assert_eq!(row[ki], "true", "not differentiable without a *: {cell}");
+                cell.as_str()
+            }
+        };
         assert_cell(cell, expected, "effect_pct");
     }
+}
+
+/// The numbers and counts the shipped files and the page quote about the
+/// study, read from this run of it.
+#[test]
+fn the_study_is_what_its_files_and_page_say() {
+    let html = page();
+    let r = &study().1;
+    // The page's comfort wording names the axis the label is for (there is
+    // no seat point: pitch is not in it).
+    assert!(html.contains(ridesim::report::ride::text::COMFORT_AXIS));
+    // The two "toe change in ride" numbers are named for what they are:
+    // section 7's rms about the static position (holding the mean the
+    // digressive damper jacks in), the ride check's prediction about the
+    // design position, its run with the [ride] scenario's linear damper.
+    for words in [
+        "Travel and alignment changes are about the static position, and each rms holds the change's mean",
+        "with the digressive damper (rebound 3x bump)",
+        "predicted (the linear half car, rms about the design position)",
+        "a linear damper, no stops, so no jacking",
+        "the rms toe and camber change about the design position over a zero-mean Gaussian travel",
+    ] {
+        assert!(html.contains(words), "{words}");
+    }
+    assert!(!html.contains("(issue 10)") && !html.contains("nonlinear runs of 1200 s"));
+    // paper-coil-nonlinear.toml's header counts the designs the study runs
+    // it for (ride-designs/compare.csv, two speeds each), and quotes the
+    // original design's front travel at 40 and 80 km/h from its run, and
+    // the linear paper-coil.toml's (= paper.toml's, which it reproduces).
+    let toml = std::fs::read_to_string(project().join("scenarios/paper-coil-nonlinear.toml"))
+        .unwrap()
+        .lines()
+        .take_while(|l| l.starts_with('#'))
+        .map(|l| l.trim_start_matches('#').trim())
+        .collect::<Vec<_>>()
+        .join(" ");
+    let (h, rows) = csv(&r.join("ride-designs/compare.csv"));
+    let di = h.iter().position(|x| x == "design").unwrap();
+    let mut designs: Vec<&str> = rows.iter().map(|r| r[di].as_str()).collect();
+    designs.dedup();
+    let words = ["no", "one", "two", "three", "four", "five", "six"];
+    let said = format!("each of its {} designs", words[designs.len()]);
+    assert!(toml.contains(&said), "{said}: {designs:?}");
+    let travel_mm = |file: &str| -> Vec<String> {
+        let (h, rows) = csv(&r.join(file));
+        let i = h.iter().position(|x| x == "rms_travel_front_m").unwrap();
+        rows.iter()
+            .map(|r| format!("{:.2}", 1e3 * r[i].parse::<f64>().unwrap()))
+            .collect()
+    };
+    let nonlinear = travel_mm("ride-designs/paper-original/summary.csv");
+    let linear = travel_mm("paper/summary.csv");
+    let quoted = format!(
+        "Measured front travel: {} mm rms at 40 km/h, {} mm at 80 km/h, against {} and {} mm of the linear paper-coil.toml",
+        nonlinear[0], nonlinear[1], linear[0], linear[1]
+    );
+    assert!(toml.contains(&quoted), "{quoted}");
 }
 
 #[test]

@@ -13,7 +13,7 @@ use ridesim::config::profile::read_profile_csv;
 use ridesim::config::scenario::load_scenario;
 use ridesim::io::record_inputs;
 use ridesim::report::output::write_folder;
-use ridesim::report::road::{outputs, summary, RoadTrack};
+use ridesim::report::road::{outputs, summary, warnings, RoadTrack};
 use ridesim::report::road_tracks::{
     profile_tracks, road_file_kind, scenario_tracks, surface_tracks, RoadFileKind,
 };
@@ -67,6 +67,9 @@ pub fn run(args: RoadArgs) -> anyhow::Result<()> {
     super::prepare_output(&out, &provenance)?;
     write_folder(&out, &outputs(&shown, &tracks), &provenance)?;
     print!("{}", summary(&shown, &note, &tracks, &out));
+    for w in warnings(&shown, &tracks) {
+        super::warn(&w);
+    }
     Ok(())
 }
 

@@ -241,7 +241,11 @@ pub(super) fn speed_section(input: &ReportInput) -> Result<String, PlotError> {
         );
     }
     s.push_str(&figure(&c)?);
-    s.push_str("</div>\n<p>ISO 2631-1 comfort wording by Wk-weighted rms: below 0.315 not uncomfortable; 0.315-0.63 a little uncomfortable; 0.5-1.0 fairly uncomfortable; 0.8-1.6 uncomfortable; 1.25-2.5 very uncomfortable; above 2 extremely uncomfortable (m/s²).</p>\n");
+    let _ = writeln!(
+        s,
+        "</div>\n<p>ISO 2631-1 comfort wording by Wk-weighted rms, for {}: below 0.315 not uncomfortable; 0.315-0.63 a little uncomfortable; 0.5-1.0 fairly uncomfortable; 0.8-1.6 uncomfortable; 1.25-2.5 very uncomfortable; above 2 extremely uncomfortable (m/s²). A label is qualified \"may underestimate\" where VDV/(a_w T^1/4) exceeds 1.75 (ISO 2631-1 eq. 9: the fourth root of the kurtosis, 1.32 for a Gaussian road at any speed), and void (\"not valid\") where the crest factor exceeds 9.</p>",
+        crate::report::ride::text::COMFORT_AXIS
+    );
     let mut cols = SUMMARY.to_vec();
     cols.insert(11, "tyre_lift_off_fraction_rear");
     s.push_str(&csv_table(
@@ -253,6 +257,14 @@ pub(super) fn speed_section(input: &ReportInput) -> Result<String, PlotError> {
     s.push_str("</section>\n");
     Ok(s)
 }
+
+/// The means from static a nonlinear comparison's compare.csv adds after
+/// [`CORNER_COMPARE_COLUMNS`] (shown when present).
+const CORNER_MEAN_COLUMNS: [&str; 3] = [
+    "mean_travel_front_m",
+    "mean_toe_change_front_deg",
+    "mean_camber_change_front_deg",
+];
 
 /// The columns of compare.csv a nonlinear comparison adds (CONVENTIONS §7).
 const CORNER_COMPARE_COLUMNS: [&str; 6] = [
@@ -307,7 +319,7 @@ fn alignment_chart(t: &Table, col: &str, what: &str) -> LineChart {
 }
 
 pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotError> {
-    let mut s = String::from("<section id=\"designs-ride\"><h2>7. The designs in ride (nonlinear, through each design's kinematics: paper-coil-nonlinear.toml)</h2>\n<p>Each design's front corner is driven through its own tables of coil-over length, motion ratio, camber and toe against travel, with the digressive damper, the bump and rebound stops and tyres that may leave the road (CONVENTIONS §7); changes are about the static position. The fractions are of the run's time.</p>\n");
+    let mut s = String::from("<section id=\"designs-ride\"><h2>7. The designs in ride (nonlinear, through each design's kinematics: paper-coil-nonlinear.toml)</h2>\n<p>Each design's front corner is driven through its own tables of coil-over length, motion ratio, camber and toe against travel, with the digressive damper (rebound 3x bump), the bump and rebound stops and tyres that may leave the road (CONVENTIONS §7). Travel and alignment changes are about the static position, and each rms holds the change's mean: the rebound-heavy damper pulls the front corner into bump on average (the mean travel below), so these rms values exceed the linear model's (section 5) and the ride check's (below, a linear damper without stops). The fractions are of the run's time.</p>\n");
     match &input.ride_compare {
         Some(t) => {
             let mut cols = vec![
@@ -320,6 +332,11 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotEr
                 "comfort",
             ];
             let corner = CORNER_COMPARE_COLUMNS.iter().all(|c| t.col(c).is_some());
+            // The means from static, in a compare.csv that has them.
+            let means: Vec<&str> = CORNER_MEAN_COLUMNS
+                .into_iter()
+                .filter(|c| t.col(c).is_some())
+                .collect();
             s.push_str(&csv_table(
                 "ride-compare",
                 "ride-designs/compare.csv",
@@ -329,9 +346,10 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotEr
             if corner {
                 cols.truncate(2);
                 cols.extend(CORNER_COMPARE_COLUMNS);
+                cols.extend(means);
                 s.push_str(&csv_table(
                     "ride-corner",
-                    "ride-designs/compare.csv: the front corner in ride (alignment change, bump-stop contact, tyre lift-off)",
+                                        "ride-designs/compare.csv: the front corner in ride (alignment change about the static position, bump-stop contact, tyre lift-off, means from static)",
                     t,
                     &cols,
                 ));
@@ -361,7 +379,7 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotEr
     s.push_str("<h3>Alignment change in ride against speed (optimize-ride)</h3>\n");
     match &input.alignment_in_ride {
         Some(t) => {
-            s.push_str("<p>The ride objectives' values (issue 10): at each speed the front travel's spread from the linear half car with the delay and each design's full wheel rate, then the rms toe and camber change over a Gaussian travel of that spread (Gauss-Hermite quadrature through the kinematic solver).</p>\n");
+            s.push_str("<p>The ride objectives' values: at each speed the front travel's spread from the linear half car with the delay and each design's full wheel rate, then the rms toe and camber change about the design position over a zero-mean Gaussian travel of that spread (Gauss-Hermite quadrature through the kinematic solver).</p>\n");
             s.push_str(&figure(&alignment_chart(t, "toe_ride_rms_deg", "toe"))?);
             s.push_str(&figure(&alignment_chart(
                 t,
@@ -374,7 +392,7 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotEr
     match &input.ride_check {
         Some(t) => s.push_str(&csv_table(
             "ride-check",
-            "optimize-ride/<design>/ride_check.csv: predicted against nonlinear runs of 1200 s per speed",
+            "optimize-ride/<design>/ride_check.csv: predicted (the linear half car, rms about the design position) against 1200 s runs per speed through each design's kinematics with the [ride] scenario's coil-over (rms about the static position; the study's optimize-ride.toml names paper-coil.toml: a linear damper, no stops, so no jacking: smaller than section 7's values, which the digressive damper and stops raise)",
             t,
             &[
                 "design",
@@ -397,12 +415,20 @@ pub(super) fn road_section(input: &ReportInput) -> Result<String, PlotError> {
     match &input.road {
         Some((note, track)) => {
             let fit = &track.roughness.iso8608;
+            let (lo, hi) = fit.fit_band_cycle_per_m;
             let _ = writeln!(
                 s,
-                "<p>The displacement PSD of the paper run's road ({}), in third-octave bands, against the eight ISO 8608 class lines, with its fit: G_d(n0) = {} m³, class {} (as <code>ridesim road scenarios/paper.toml</code> draws it in psd.png).</p>",
+                "<p>The displacement PSD of the paper run's road ({}), in third-octave bands, against the eight ISO 8608 class lines, with its fit over the {}-{} cycle/m its PSD covers: G_d(n0) = {} m³, class {}, R² = {:.3} in log-log (as <code>ridesim road scenarios/paper.toml</code> draws it in psd.png).{}</p>",
                 escape(note),
+                fmt_num(lo),
+                fmt_num(hi),
                 fmt_num(fit.gd_n0_m3),
-                escape(fit.class)
+                escape(fit.class),
+                fit.r_squared,
+                fit.concerns()
+                    .iter()
+                    .map(|c| format!(" Note: {}.", escape(c)))
+                    .collect::<String>()
             );
             s.push_str(&figure(&crate::report::road::psd_chart(track))?);
         }
