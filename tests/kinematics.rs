@@ -632,3 +632,77 @@ fn newton_reports_an_unreachable_point() {
     let n = NewtonSolver::new(&d).unwrap();
     assert!(n.solve(2000.0, 0.0, &n.design_pose()).is_err());
 }
+
+/// The upright's twist per mm of travel (the interface the suspension
+/// summary builds on): the velocity it gives every upright point equals
+/// the central difference of that point over the solved poses at travel
+/// +-1e-3 mm (O(h^2) ~ 1e-8), rack held, also off centre (rack 15 mm);
+/// at K it is the contact velocity the roll centre uses.
+fn twist_matches_finite_differences(d: &Design, upright: &[Hardpoint]) {
+    let l = Linkage::new(d).unwrap();
+    for (t, r) in [(-30.0, 0.0), (0.0, 0.0), (25.0, 0.0), (10.0, 15.0)] {
+        let s = l.solve(t, r).unwrap();
+        let twist = l.upright_twist(&s);
+        let h = 1e-3;
+        let up = l.pose(&l.step(&s, t + h, r).unwrap());
+        let down = l.pose(&l.step(&s, t - h, r).unwrap());
+        let now = l.pose(&s);
+        for p in upright {
+            let fd = (up[*p] - down[*p]) / (2.0 * h);
+            let v = twist.velocity_of(&now[*p]);
+            assert!(
+                (fd - v).norm() < 1e-6,
+                "{} t={t} r={r} {p}: {fd:?} vs {v:?}",
+                d.name
+            );
+        }
+        let vk = twist.velocity_of(&now.contact_point);
+        let vk_ref = l.contact_velocity_per_travel(&s);
+        assert!((vk - vk_ref).norm() < 1e-12, "{vk:?} vs {vk_ref:?}");
+        assert!((vk.z - 1.0).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn the_upright_twist_gives_every_upright_point_its_velocity() {
+    use Hardpoint::*;
+    for name in ["paper-original", "paper-optimized"] {
+        twist_matches_finite_differences(
+            &paper(name),
+            &[
+                LowerBallJoint,
+                UpperBallJoint,
+                TieRodOuter,
+                WheelCenter,
+                SpindlePoint,
+            ],
+        );
+    }
+}
+
+#[test]
+fn the_kingpin_axis_and_spring_state_of_a_double_wishbone() {
+    // CONVENTIONS §1: k = E - B; the spring's length is |spring_upper -
+    // spring_lower| of the pose, its travel L - L0 and MR bump.csv's.
+    let d = paper("paper-original");
+    let l = Linkage::new(&d).unwrap();
+    assert_eq!(l.suspension(), SuspensionKind::DoubleWishbone);
+    assert!(l.has_spring());
+    let l0 = (d.hardpoints[Hardpoint::SpringUpper] - d.hardpoints[Hardpoint::SpringLower]).norm();
+    for t in [-20.0, 0.0, 20.0] {
+        let s = l.solve(t, 5.0).unwrap();
+        let pose = l.pose(&s);
+        let (lower, upper) = pose.kingpin_axis();
+        assert_eq!(lower, pose[Hardpoint::LowerBallJoint]);
+        assert_eq!(upper, pose[Hardpoint::UpperBallJoint]);
+        let spring = l.spring(&s).unwrap();
+        let len = (pose[Hardpoint::SpringUpper] - pose[Hardpoint::SpringLower]).norm();
+        assert!((spring.length_mm - len).abs() < 1e-12);
+        assert!((spring.travel_mm - (len - l0)).abs() < 1e-12);
+        assert_eq!(Some(spring.motion_ratio), l.bump_point(&s).motion_ratio);
+    }
+    let mut bare = d.clone();
+    bare.hardpoints.remove_spring();
+    let l = Linkage::new(&bare).unwrap();
+    assert!(!l.has_spring() && l.spring(&l.design_state()).is_none());
+}

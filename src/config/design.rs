@@ -13,7 +13,8 @@ use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::Deserialize;
 
 use crate::field::FieldError;
-use crate::kinematics::{Axle, Design, Hardpoint, Hardpoints, SpringArm, Wheel};
+use crate::kinematics::hardpoints::foreign_point;
+use crate::kinematics::{Axle, Design, Hardpoint, Hardpoints, SpringArm, SuspensionKind, Wheel};
 
 use super::{parse_toml, InputError, TomlSyntax};
 
@@ -25,14 +26,18 @@ struct RawDesign {
     #[serde(default)]
     description: String,
     axle: String,
+    /// The suspension type; absent: a double wishbone.
+    suspension: Option<String>,
     hardpoints: RawHardpoints,
     wheel: RawWheel,
     spring: Option<RawSpring>,
 }
 
 /// `[hardpoints]`: one `[x, y, z]` per key of [`Hardpoint`]'s name table,
-/// by [`Hardpoint`] index; the required ones are present. Unknown keys are
-/// rejected (as by `deny_unknown_fields`), the table's keys expected.
+/// by [`Hardpoint`] index. Unknown keys are rejected (as by
+/// `deny_unknown_fields`), the table's keys expected; which keys a design
+/// must give and may give follows from its `suspension` (checked in
+/// [`Design::try_from`]).
 struct RawHardpoints([Option<Vec<f64>>; Hardpoint::COUNT]);
 
 #[derive(Deserialize)]
@@ -86,27 +91,15 @@ impl<'de> Deserialize<'de> for RawHardpoints {
                     }
                     points[point as usize] = Some(map.next_value()?);
                 }
-                match Hardpoint::ALL
-                    .into_iter()
-                    .find(|p| p.is_required() && points[*p as usize].is_none())
-                {
-                    Some(missing) => Err(de::Error::missing_field(missing.name())),
-                    None => Ok(RawHardpoints(points)),
-                }
+                Ok(RawHardpoints(points))
             }
             fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<RawHardpoints, A::Error> {
                 let mut points: [Option<Vec<f64>>; Hardpoint::COUNT] = Default::default();
-                for (i, slot) in points.iter_mut().enumerate() {
-                    *slot = match seq.next_element::<Option<Vec<f64>>>()? {
-                        Some(Some(v)) => Some(v),
-                        Some(None) if !Hardpoint::ALL[i].is_required() => None,
-                        _ => {
-                            return Err(de::Error::invalid_length(
-                                i,
-                                &"struct RawHardpoints with 12 elements",
-                            ))
-                        }
-                    };
+                for slot in points.iter_mut() {
+                    match seq.next_element::<Option<Vec<f64>>>()? {
+                        Some(v) => *slot = v,
+                        None => break,
+                    }
                 }
                 Ok(RawHardpoints(points))
             }
@@ -137,22 +130,44 @@ impl TryFrom<RawDesign> for Design {
         let axle = Axle::from_name(&raw.axle).ok_or_else(|| {
             FieldError::new("axle", format!("{:?}", raw.axle), "\"front\" or \"rear\"")
         })?;
-        let mut points = [None; Hardpoint::COUNT];
+        let kind = match &raw.suspension {
+            None => SuspensionKind::DoubleWishbone,
+            Some(name) => SuspensionKind::from_name(name).ok_or_else(|| {
+                FieldError::new(
+                    "suspension",
+                    format!("{name:?}"),
+                    SuspensionKind::ALL
+                        .map(|k| format!("\"{}\"", k.name()))
+                        .join(" or "),
+                )
+            })?,
+        };
+        let mut points = Vec::new();
         for p in Hardpoint::ALL {
             if let Some(v) = &raw.hardpoints.0[p as usize] {
-                points[p as usize] = Some(point(p, v)?);
+                if !kind.has_point(p) {
+                    return Err(foreign_point(kind, p, &format!("{v:?}")).within("hardpoints"));
+                }
+                points.push((p, point(p, v)?));
             }
         }
-        // Present by the grammar (a missing one is a parse error).
-        let required = std::array::from_fn(|i| points[i].unwrap_or_default());
-        let hardpoints = Hardpoints::new(
-            required,
-            [points[SpringLower as usize], points[SpringUpper as usize]],
-        );
+        let hardpoints =
+            Hardpoints::from_points(kind, points).map_err(|e| e.within("hardpoints"))?;
         let spring_arm = match &raw.spring {
             None => SpringArm::Lower,
             Some(sp) => {
                 let arm = format!("{:?}", sp.arm);
+                if !kind.takes_spring_arm() {
+                    return Err(FieldError::new(
+                        "spring.arm",
+                        arm,
+                        format!(
+                            "no [spring] table in a {} design (suspension = \"{}\"): its spring seats need no arm",
+                            kind.label(),
+                            kind.name()
+                        ),
+                    ));
+                }
                 if hardpoints.get(SpringLower).is_none() || hardpoints.get(SpringUpper).is_none() {
                     return Err(FieldError::new(
                         "spring.arm",
@@ -235,7 +250,7 @@ fn syntax_message(text: &str, syntax: &TomlSyntax, e: &toml::de::Error) -> Strin
             None => msg += &format!(" (line {line_no})"),
         }
     }
-    msg + "; expected the keys and values of docs/kinematics.md (name, description, axle, [hardpoints] points as [x, y, z] mm, [wheel] loaded_radius_mm, optional [spring] arm)"
+    msg + "; expected the keys and values of docs/kinematics.md (name, description, axle, optional suspension, [hardpoints] points as [x, y, z] mm, [wheel] loaded_radius_mm, optional [spring] arm)"
 }
 
 /// Parses and validates a design from TOML text; `source_name` (usually
@@ -290,6 +305,12 @@ pub fn design_to_toml(design: &Design) -> String {
         toml_string(&design.description)
     ));
     out.push_str(&format!("axle = \"{}\"\n", design.axle.name()));
+    if design.suspension() != SuspensionKind::DoubleWishbone {
+        out.push_str(&format!(
+            "suspension = \"{}\"\n",
+            design.suspension().name()
+        ));
+    }
     out.push_str("\n[hardpoints]  # mm; x rearward, y outboard, z up\n");
     for (point, p) in design.hardpoints.iter() {
         out.push_str(&format!(
@@ -304,7 +325,7 @@ pub fn design_to_toml(design: &Design) -> String {
         "\n[wheel]\nloaded_radius_mm = {}\n",
         toml_float(design.wheel.loaded_radius_mm)
     ));
-    if design.has_spring() {
+    if design.has_spring() && design.suspension().takes_spring_arm() {
         out.push_str(&format!(
             "\n[spring]\narm = \"{}\"\n",
             design.spring_arm.name()
@@ -369,6 +390,32 @@ mod tests {
         let back = parse_design(&text, "round trip").unwrap();
         assert_eq!(back, d);
         assert_eq!(design_to_toml(&back), text);
+    }
+
+    #[test]
+    fn the_suspension_key_names_the_type() {
+        // Absent means a double wishbone: today's files keep their meaning.
+        let implicit = parse_design(PAPER, "x").unwrap();
+        assert_eq!(implicit.suspension(), SuspensionKind::DoubleWishbone);
+        let text = PAPER.replace(
+            "axle = \"front\"",
+            "axle = \"front\"\nsuspension = \"double-wishbone\"",
+        );
+        assert_ne!(text, PAPER);
+        assert_eq!(parse_design(&text, "x").unwrap(), implicit);
+        // A double wishbone is written without the key (files unchanged).
+        assert!(!design_to_toml(&implicit).contains("suspension"));
+        let bad = PAPER.replace(
+            "axle = \"front\"",
+            "axle = \"front\"\nsuspension = \"trailing-arm\"",
+        );
+        let e = parse_design(&bad, "f.toml").unwrap_err().to_string();
+        assert!(
+            e.starts_with(
+                "f.toml: key `suspension` = \"trailing-arm\": expected \"double-wishbone\""
+            ),
+            "{e}"
+        );
     }
 
     #[test]

@@ -11,7 +11,7 @@
 //! [`SLOPE_STEP_MM`]. On a 1 mm grid the interpolation error at the cell
 //! midpoints is below 1e-8 deg and 1e-7 mm for the paper's designs.
 
-use super::{Hardpoint, KinematicsError, Linkage, SolverState};
+use super::{KinematicsError, Linkage, SolverState};
 
 /// Grid spacing of a table (mm): at most this, the range split evenly.
 pub const TABLE_STEP_MM: f64 = 1.0;
@@ -127,9 +127,7 @@ impl CornerTable {
         linkage: &Linkage,
         range_mm: Option<(f64, f64)>,
     ) -> Result<CornerTable, CornerTableError> {
-        if linkage.hardpoints().get(Hardpoint::SpringLower).is_none()
-            || linkage.hardpoints().get(Hardpoint::SpringUpper).is_none()
-        {
+        if !linkage.has_spring() {
             return Err(CornerTableError::NoSpring);
         }
         let (min_mm, max_mm) = match range_mm {
@@ -384,14 +382,7 @@ impl CornerTable {
 /// The tabulated values of a solved state, and its MR.
 fn columns(linkage: &Linkage, state: &SolverState) -> ([f64; COLUMNS], f64) {
     let p = linkage.bump_point(state);
-    let pose = linkage.pose(state);
-    let length = match (
-        pose.points.get(Hardpoint::SpringUpper),
-        pose.points.get(Hardpoint::SpringLower),
-    ) {
-        (Some(u), Some(l)) => (u - l).norm(),
-        _ => f64::NAN,
-    };
+    let length = linkage.spring(state).map_or(f64::NAN, |s| s.length_mm);
     (
         [
             length,

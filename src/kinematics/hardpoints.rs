@@ -10,6 +10,7 @@ use std::ops::{Index, IndexMut};
 use nalgebra::Vector3;
 
 use super::hardpoint::{Axis, Hardpoint};
+use super::suspension::SuspensionKind;
 use crate::field::FieldError;
 
 /// Distances below this (mm) count as coincident points.
@@ -65,87 +66,160 @@ impl SpringArm {
 }
 
 /// The hardpoints of a front-right corner, mm, x rearward, y outboard,
-/// z up (CONVENTIONS §1-2), indexed by [`Hardpoint`]:
-/// `hardpoints[Hardpoint::UpperBallJoint]`. The required points are always
-/// there; the spring ends may be absent ([`Hardpoints::get`] says so;
-/// indexing an absent one panics, as indexing a map by a missing key).
+/// z up (CONVENTIONS §1-2), of one suspension type and indexed by
+/// [`Hardpoint`]: `hardpoints[Hardpoint::UpperBallJoint]`. The type's
+/// required points are always there; its optional ones (the spring seats)
+/// may be absent, and another type's never are ([`Hardpoints::get`] says
+/// so; indexing an absent one panics, as indexing a map by a missing key).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hardpoints {
-    /// A..J, in [`Hardpoint`] order.
-    required: [Vector3<f64>; Hardpoint::REQUIRED_COUNT],
-    /// The spring ends, lower (on the arm named by [`Design::spring_arm`])
-    /// then upper (on the body).
-    spring: [Option<Vector3<f64>>; Hardpoint::COUNT - Hardpoint::REQUIRED_COUNT],
+    kind: SuspensionKind,
+    /// By [`Hardpoint`] index; `None` where absent.
+    points: [Option<Vector3<f64>>; Hardpoint::COUNT],
 }
 
 impl Hardpoints {
-    /// The required points in [`Hardpoint::ALL`] order and the optional
-    /// spring ends, lower then upper.
+    /// A double wishbone's points: the required ones (A..J) in
+    /// [`Hardpoint::ALL`] order and the optional spring ends, lower then
+    /// upper.
     pub fn new(
         required: [Vector3<f64>; Hardpoint::REQUIRED_COUNT],
         spring: [Option<Vector3<f64>>; 2],
     ) -> Hardpoints {
-        Hardpoints { required, spring }
+        let mut points = [None; Hardpoint::COUNT];
+        for (slot, p) in points.iter_mut().zip(required) {
+            *slot = Some(p);
+        }
+        points[Hardpoint::SpringLower as usize] = spring[0];
+        points[Hardpoint::SpringUpper as usize] = spring[1];
+        Hardpoints {
+            kind: SuspensionKind::DoubleWishbone,
+            points,
+        }
     }
 
-    /// The point, or `None` for an absent spring end.
-    pub fn get(&self, point: Hardpoint) -> Option<&Vector3<f64>> {
-        let i = point as usize;
-        match i.checked_sub(Hardpoint::REQUIRED_COUNT) {
-            None => Some(&self.required[i]),
-            Some(s) => self.spring[s].as_ref(),
+    /// The points of a design of type `kind`, from (point, position)
+    /// pairs in any order. The error names the first point of another
+    /// type, or the first required point missing (key, value, expected).
+    pub fn from_points(
+        kind: SuspensionKind,
+        given: impl IntoIterator<Item = (Hardpoint, Vector3<f64>)>,
+    ) -> Result<Hardpoints, FieldError> {
+        let mut points = [None; Hardpoint::COUNT];
+        for (point, at) in given {
+            if !kind.has_point(point) {
+                return Err(foreign_point(kind, point, &fmt_point(&at)));
+            }
+            points[point as usize] = Some(at);
         }
+        if let Some(missing) = kind
+            .points()
+            .iter()
+            .find(|r| r.required && points[r.point as usize].is_none())
+        {
+            return Err(FieldError::new(
+                missing.point.name(),
+                "missing",
+                format!(
+                    "a point [x, y, z] mm: every {} design gives {} ({})",
+                    kind.label(),
+                    kind.points()
+                        .iter()
+                        .filter(|r| r.required)
+                        .map(|r| r.point.name())
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    missing.point.description()
+                ),
+            ));
+        }
+        Ok(Hardpoints { kind, points })
+    }
+
+    /// The suspension type whose points these are.
+    pub fn kind(&self) -> SuspensionKind {
+        self.kind
+    }
+
+    /// The point, or `None` for an absent one (an optional spring seat, or
+    /// a point of another suspension type).
+    pub fn get(&self, point: Hardpoint) -> Option<&Vector3<f64>> {
+        self.points[point as usize].as_ref()
     }
 
     /// Mutable access, as [`Hardpoints::get`].
     pub fn get_mut(&mut self, point: Hardpoint) -> Option<&mut Vector3<f64>> {
-        let i = point as usize;
-        match i.checked_sub(Hardpoint::REQUIRED_COUNT) {
-            None => Some(&mut self.required[i]),
-            Some(s) => self.spring[s].as_mut(),
-        }
+        self.points[point as usize].as_mut()
     }
 
-    /// Sets a point (a spring end is present afterwards).
+    /// Sets a point of the type (an optional one is present afterwards).
+    ///
+    /// Panics for a point the suspension type does not have (a
+    /// programming error, as indexing an absent point; a design variable
+    /// sets through [`Hardpoints::get_mut`]).
     pub fn set(&mut self, point: Hardpoint, position: Vector3<f64>) {
-        let i = point as usize;
-        match i.checked_sub(Hardpoint::REQUIRED_COUNT) {
-            None => self.required[i] = position,
-            Some(s) => self.spring[s] = Some(position),
-        }
+        assert!(
+            self.kind.has_point(point),
+            "a {} design has no {point}",
+            self.kind.label()
+        );
+        self.points[point as usize] = Some(position);
     }
 
     /// Removes both spring ends (a design without a spring).
     pub fn remove_spring(&mut self) {
-        self.spring = [None, None];
+        self.points[Hardpoint::SpringLower as usize] = None;
+        self.points[Hardpoint::SpringUpper as usize] = None;
     }
 
-    /// One coordinate of a point, or `None` for an absent spring end.
+    /// One coordinate of a point, or `None` for an absent one.
     pub fn coordinate(&self, point: Hardpoint, axis: Axis) -> Option<f64> {
         self.get(point).map(|p| p[axis.index()])
     }
 
-    /// The points present, in [`Hardpoint::ALL`] order.
+    /// The points present, in the type's design-file order.
     pub fn iter(&self) -> impl Iterator<Item = (Hardpoint, &Vector3<f64>)> {
-        Hardpoint::ALL
-            .into_iter()
-            .filter_map(|p| self.get(p).map(|v| (p, v)))
+        self.kind
+            .points()
+            .iter()
+            .filter_map(|r| self.get(r.point).map(|v| (r.point, v)))
     }
 
     /// The mirror image (y -> -y), e.g. the front-left corner.
     pub fn mirrored(&self) -> Hardpoints {
         let m = |v: Vector3<f64>| Vector3::new(v.x, -v.y, v.z);
         Hardpoints {
-            required: self.required.map(m),
-            spring: self.spring.map(|s| s.map(m)),
+            kind: self.kind,
+            points: self.points.map(|p| p.map(m)),
         }
     }
+}
+
+/// The error of a point that the declared type does not have: names the
+/// type it belongs to and the declared type's keys.
+pub fn foreign_point(kind: SuspensionKind, point: Hardpoint, value: &str) -> FieldError {
+    let belongs = match kind.other_kind_with(point) {
+        Some(other) => format!(
+            "it is a {} key, and this design declares suspension = \"{}\"",
+            other.label(),
+            kind.name()
+        ),
+        None => format!("it is no point of a {} design", kind.label()),
+    };
+    FieldError::new(
+        point.name(),
+        value,
+        format!(
+            "no {point}: {belongs} (its keys: {})",
+            kind.keys().join(", ")
+        ),
+    )
 }
 
 impl Index<Hardpoint> for Hardpoints {
     type Output = Vector3<f64>;
 
-    /// Panics for an absent spring end (use [`Hardpoints::get`] there).
+    /// Panics for an absent point (use [`Hardpoints::get`] there).
     fn index(&self, point: Hardpoint) -> &Vector3<f64> {
         match self.get(point) {
             Some(p) => p,
@@ -155,7 +229,7 @@ impl Index<Hardpoint> for Hardpoints {
 }
 
 impl IndexMut<Hardpoint> for Hardpoints {
-    /// Panics for an absent spring end (use [`Hardpoints::get_mut`] there).
+    /// Panics for an absent point (use [`Hardpoints::get_mut`] there).
     fn index_mut(&mut self, point: Hardpoint) -> &mut Vector3<f64> {
         match self.get_mut(point) {
             Some(p) => p,
@@ -180,8 +254,9 @@ pub struct Design {
     pub axle: Axle,
     pub hardpoints: Hardpoints,
     pub wheel: Wheel,
-    /// The arm carrying the spring's lower end; meaningful only when the
-    /// spring points are given.
+    /// The arm carrying the spring's lower end; meaningful only for a type
+    /// that takes a `[spring] arm` (a double wishbone) with the spring
+    /// points given.
     pub spring_arm: SpringArm,
 }
 
@@ -242,87 +317,41 @@ impl Design {
                 "a finite radius > 0 mm",
             ));
         }
+        let kind = hp.kind();
         // Pairs that must not coincide (zero-length axes and links).
-        let pairs: [(Hardpoint, Hardpoint, &str); 5] = [
-            (
-                LowerRearPivot,
-                LowerFrontPivot,
-                "distinct lower pivots (the lower arm's pivot axis has zero length)",
-            ),
-            (
-                UpperRearPivot,
-                UpperFrontPivot,
-                "distinct upper pivots (the upper arm's pivot axis has zero length)",
-            ),
-            (
-                UpperBallJoint,
-                LowerBallJoint,
-                "distinct ball joints (the kingpin axis has zero length)",
-            ),
-            (
-                TieRodInner,
-                TieRodOuter,
-                "distinct tie-rod ends (the tie rod has zero length)",
-            ),
-            (
-                SpindlePoint,
-                WheelCenter,
-                "distinct points (the spin axis has zero length)",
-            ),
-        ];
-        for (point, other, expected) in pairs {
-            let (p, q) = (hp[point], hp[other]);
+        for d in kind.distinct() {
+            let (p, q) = (hp[d.point], hp[d.other]);
             if (p - q).norm() < COINCIDENT_MM {
                 return Err(FieldError::new(
-                    point.name(),
-                    format!("{} (coincides with {other})", fmt_point(&p)),
-                    expected,
+                    d.point.name(),
+                    format!("{} (coincides with {})", fmt_point(&p), d.other),
+                    d.expected,
                 ));
             }
         }
-        // A point off the axis a-b: (point, a, b, the axis, why).
-        let off_axis: [(Hardpoint, Hardpoint, Hardpoint, &str, &str); 3] = [
-            (
-                LowerBallJoint,
-                LowerFrontPivot,
-                LowerRearPivot,
-                "lower pivot",
-                "",
-            ),
-            (
-                UpperBallJoint,
-                UpperFrontPivot,
-                UpperRearPivot,
-                "upper pivot",
-                "",
-            ),
-            (
-                TieRodOuter,
-                LowerBallJoint,
-                UpperBallJoint,
-                "kingpin",
-                ", so that the tie rod can hold the upright",
-            ),
-        ];
-        for (point, a, b, axis, why) in off_axis {
-            let p = hp[point];
-            let d = distance_to_line(&p, &hp[a], &hp[b]);
+        // Points off an axis.
+        for o in kind.off_axis() {
+            let p = hp[o.point];
+            let d = distance_to_line(&p, &hp[o.a], &hp[o.b]);
             if d.is_nan() || d < COINCIDENT_MM {
                 return Err(FieldError::new(
-                    point.name(),
+                    o.point.name(),
                     format!("{} ({d} mm from the axis)", fmt_point(&p)),
-                    format!("a point off the {axis} axis ({a} - {b}){why}"),
+                    format!(
+                        "a point off the {} axis ({} - {}){}",
+                        o.axis, o.a, o.b, o.why
+                    ),
                 ));
             }
         }
-        if hp[UpperBallJoint].z - hp[LowerBallJoint].z < COINCIDENT_MM {
-            return Err(FieldError::new(
-                UpperBallJoint.name(),
-                fmt_point(&hp[UpperBallJoint]),
-                format!(
-                    "a point above {LowerBallJoint} (z larger), so the kingpin axis meets the ground"
-                ),
-            ));
+        for a in kind.above() {
+            if hp[a.upper].z - hp[a.lower].z < COINCIDENT_MM {
+                return Err(FieldError::new(
+                    a.upper.name(),
+                    fmt_point(&hp[a.upper]),
+                    a.expected,
+                ));
+            }
         }
         let spin = hp[WheelCenter] - hp[SpindlePoint];
         if spin.y <= 0.5 * spin.norm() {
@@ -352,6 +381,11 @@ impl Design {
             }
         }
         Ok(())
+    }
+
+    /// The design's suspension type (its hardpoints').
+    pub fn suspension(&self) -> SuspensionKind {
+        self.hardpoints.kind()
     }
 
     /// Whether the design carries a spring (spring travel, motion ratio).

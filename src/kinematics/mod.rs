@@ -13,18 +13,23 @@
 //! ```
 
 pub mod alignment;
+mod assembly;
 pub mod corner_table;
+mod double_wishbone;
 pub mod hardpoint;
 pub mod hardpoints;
 pub mod newton;
+mod pose;
 pub mod solver;
+pub mod suspension;
 pub mod sweep;
 
 pub use alignment::BumpPoint;
 pub use corner_table::{CornerColumn, CornerSample, CornerTable, CornerTableError};
 pub use hardpoint::{Axis, Hardpoint};
 pub use hardpoints::{Axle, Design, DesignError, Hardpoints, SpringArm, Wheel, COINCIDENT_MM};
-pub use solver::{AssemblyFailure, Linkage, Pose, SolverState};
+pub use solver::{AssemblyFailure, Linkage, Pose, SolverState, SpringState, UprightTwist};
+pub use suspension::{PointRow, SuspensionKind};
 pub use sweep::{
     bump_sweep, steer_sweep, BumpSweep, Quantity, SteerPoint, SteerSweep, SweepError, SweepRange,
     BUMP_CSV_COLUMNS, MAX_SWEEP_POINTS, STEER_CSV_COLUMNS,
