@@ -1,5 +1,6 @@
-//! Speed targets of the kinematics issue: one solved point with all
-//! outputs <= 1 us, a 61-point bump sweep <= 50 us, one core.
+//! Speed targets of the kinematics issues: one solved point with all
+//! outputs <= 1 us (a double wishbone's and a MacPherson strut's), a
+//! 61-point bump sweep <= 50 us, one core.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use ridesim::config::design::load_design;
@@ -28,6 +29,18 @@ fn benches(c: &mut Criterion) {
             black_box(l.bump_sweep(&bump).unwrap());
             black_box(l.steer_sweep(&steer).unwrap())
         })
+    });
+    let strut = load_design("scenarios/designs/macpherson-front.toml").expect("strut design");
+    let strut = Linkage::new(&strut).expect("strut linkage");
+    let from = strut.solve(10.0, 0.0).expect("solve");
+    c.bench_function("strut: one point, all outputs (travel 10 -> 11 mm)", |b| {
+        b.iter(|| {
+            let s = strut.step(black_box(&from), black_box(11.0), 0.0).unwrap();
+            black_box(strut.bump_point(&s))
+        })
+    });
+    c.bench_function("strut: bump sweep -30..30 step 1 (61 points)", |b| {
+        b.iter(|| black_box(strut.bump_sweep(black_box(&bump)).unwrap()))
     });
 }
 

@@ -419,9 +419,22 @@ fn degenerate_designs_are_errors_never_panics() {
 #[test]
 fn hardpoints_are_indexed_by_the_named_points() {
     let mut d = paper("paper-original");
-    // Every point of the paper design, the spring's included, in file order.
+    // Every point of the paper design, the spring's included, in file
+    // order: the double wishbone's table; no strut mount.
     let present: Vec<Hardpoint> = d.hardpoints.iter().map(|(p, _)| p).collect();
-    assert_eq!(present, Hardpoint::ALL.to_vec());
+    assert_eq!(present, Hardpoint::ALL[..12].to_vec());
+    let table: Vec<Hardpoint> = SuspensionKind::DoubleWishbone
+        .points()
+        .iter()
+        .map(|r| r.point)
+        .collect();
+    assert_eq!(present, table);
+    assert_eq!(d.hardpoints.get(Hardpoint::StrutTopMount), None);
+    // A strut's points in its own file order.
+    let s = paper("macpherson-front");
+    let strut: Vec<&str> = s.hardpoints.iter().map(|(p, _)| p.name()).collect();
+    assert_eq!(strut, SuspensionKind::MacPherson.keys());
+    assert_eq!(s.hardpoints.get(Hardpoint::UpperBallJoint), None);
     assert_eq!(d.hardpoints[Hardpoint::LowerFrontPivot].y, 196.2);
     assert_eq!(
         d.hardpoints.coordinate(Hardpoint::LowerFrontPivot, Axis::Z),

@@ -144,9 +144,11 @@ fn comparison_overlays_each_design_and_names_shared_names_by_file() {
     assert_eq!(toe.series[1].style, LineStyle::Dashed);
     assert_eq!(toe.series[1].points, sb.curve(Quantity::Toe));
 
-    // compare.csv: one row per design and quantity; `range` is max - min.
+    // compare.csv: one row per design and quantity it reports (a double
+    // wishbone's 14, no strut quantities); `range` is max - min.
     let csv = find(&out, "compare.csv").unwrap().as_table().unwrap();
-    assert_eq!(csv.rows.len(), 2 * Quantity::ALL.len());
+    assert_eq!(csv.rows.len(), 2 * 14);
+    assert_eq!(sa.quantities().len(), 14);
     let row = csv
         .rows
         .iter()

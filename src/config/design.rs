@@ -418,6 +418,94 @@ mod tests {
         );
     }
 
+    const STRUT: &str = include_str!("../../scenarios/designs/macpherson-front.toml");
+
+    #[test]
+    fn a_strut_parses_and_round_trips_exactly() {
+        let d = parse_design(STRUT, "macpherson-front.toml").unwrap();
+        assert_eq!(d.suspension(), SuspensionKind::MacPherson);
+        assert_eq!(
+            d.hardpoints[Hardpoint::StrutTopMount],
+            Vector3::new(28.0, 578.0, 680.0)
+        );
+        assert!(d.hardpoints.get(Hardpoint::UpperBallJoint).is_none());
+        assert!(d.has_spring());
+        let text = design_to_toml(&d);
+        assert!(text.contains("suspension = \"macpherson\"") && !text.contains("[spring]"));
+        assert_eq!(parse_design(&text, "round trip").unwrap(), d);
+    }
+
+    /// A key of the other type names it and the type the file declares;
+    /// a missing one names itself; a strut takes no [spring] arm.
+    #[test]
+    fn keys_follow_the_declared_type() {
+        let extra = STRUT.replace(
+            "strut_lower_mount =",
+            "upper_front_pivot = [-146.6, 261.5, 75.7]\nstrut_lower_mount =",
+        );
+        let e = parse_design(&extra, "f.toml").unwrap_err().to_string();
+        assert!(
+            e.starts_with("f.toml: key `hardpoints.upper_front_pivot` = [-146.6, 261.5, 75.7]: expected no upper_front_pivot: it is a double wishbone key, and this design declares suspension = \"macpherson\""),
+            "{e}"
+        );
+        let dw_with_strut = PAPER.replace(
+            "spindle_point",
+            "strut_lower_mount = [0.0, 600.0, 300.0]\nspindle_point",
+        );
+        let e = parse_design(&dw_with_strut, "f.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("hardpoints.strut_lower_mount")
+                && e.contains("a MacPherson strut key")
+                && e.contains("suspension = \"double-wishbone\""),
+            "{e}"
+        );
+        let missing: String = STRUT
+            .lines()
+            .filter(|l| !l.starts_with("strut_top_mount"))
+            .map(|l| format!("{l}\n"))
+            .collect();
+        let e = parse_design(&missing, "f.toml").unwrap_err().to_string();
+        assert!(
+            e.starts_with("f.toml: key `hardpoints.strut_top_mount` = missing: expected a point"),
+            "{e}"
+        );
+        let arm = format!("{STRUT}\n[spring]\narm = \"lower\"\n");
+        let e = parse_design(&arm, "f.toml").unwrap_err().to_string();
+        assert!(
+            e.contains("spring.arm") && e.contains("no [spring] table"),
+            "{e}"
+        );
+        // Declared a strut, given a double wishbone's points: the first
+        // double-wishbone key is named.
+        let declared = PAPER.replace(
+            "axle = \"front\"",
+            "axle = \"front\"\nsuspension = \"macpherson\"",
+        );
+        let e = parse_design(&declared, "f.toml").unwrap_err().to_string();
+        assert!(
+            e.contains("hardpoints.upper_front_pivot") && e.contains("double wishbone key"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_strut_top_mount_below_the_ball_joint_is_refused() {
+        let low = STRUT.replace("[28.0, 578.0, 680.0]", "[28.0, 578.0, 120.0]");
+        let e = parse_design(&low, "f.toml").unwrap_err().to_string();
+        assert!(
+            e.starts_with("f.toml: key `strut_top_mount` = [28, 578, 120]: expected a point above lower_ball_joint"),
+            "{e}"
+        );
+        let coincident = STRUT.replace("[11.0, 633.0, 350.0]", "[28.0, 578.0, 680.0]");
+        let e = parse_design(&coincident, "f.toml").unwrap_err().to_string();
+        assert!(
+            e.contains("strut_lower_mount") && e.contains("strut axis"),
+            "{e}"
+        );
+    }
+
     #[test]
     fn integers_are_accepted_as_coordinates() {
         let text = PAPER.replace("[0.0, 622.0, 0.0]", "[0, 622, 0]");

@@ -24,7 +24,8 @@ pub fn toe_deg(s: &Vector3<f64>) -> f64 {
     (-s.x / s.y).atan().to_degrees()
 }
 
-/// Caster = atan2(k_x, k_z) of the kingpin axis k = E - B, + = top rearward.
+/// Caster = atan2(k_x, k_z) of the kingpin axis k (E - B; a strut's
+/// T - B), + = top rearward.
 pub fn caster_deg(k: &Vector3<f64>) -> f64 {
     k.x.atan2(k.z).to_degrees()
 }
@@ -76,6 +77,15 @@ pub struct BumpPoint {
     pub spring_travel_mm: Option<f64>,
     /// -dL/d(travel); `None` without a spring.
     pub motion_ratio: Option<f64>,
+    /// A strut's length L = |T - S| (CONVENTIONS §10); `None` for a type
+    /// without a strut.
+    pub strut_length_mm: Option<f64>,
+    /// L - L0, + = extension.
+    pub strut_travel_mm: Option<f64>,
+    /// -dL/d(travel) of the strut (the spring's is `motion_ratio`).
+    pub strut_motion_ratio: Option<f64>,
+    /// atan2(-u_y, u_z) of the strut axis, + = top inboard.
+    pub strut_inclination_deg: Option<f64>,
 }
 
 #[cfg(test)]

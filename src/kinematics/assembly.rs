@@ -25,6 +25,10 @@ pub enum AssemblyFailure {
     UpperArmCannotReach,
     /// The tie rod cannot reach the upright's steering-arm circle.
     TieRodCannotReach,
+    /// A strut's axis cannot pass through its top mount: the top mount is
+    /// nearer the lower ball joint than the ball joint's offset from the
+    /// strut axis.
+    StrutCannotReach,
     /// The linkage sits at a toggle (dead-centre) position, where travel no
     /// longer changes with the arm angle.
     LockUp,
@@ -44,6 +48,10 @@ impl std::fmt::Display for AssemblyFailure {
             AssemblyFailure::TieRodCannotReach => write!(
                 f,
                 "the tie rod cannot reach the upright ({TieRodOuter} circle about the kingpin axis misses the sphere |{TieRodInner} - {TieRodOuter}| about {TieRodInner})"
+            ),
+            AssemblyFailure::StrutCannotReach => write!(
+                f,
+                "the strut cannot reach its top mount (|{StrutTopMount} - {LowerBallJoint}| is less than the lower ball joint's offset from the strut axis)"
             ),
             AssemblyFailure::LockUp => f.write_str(
                 "the linkage locks up (toggle position: the contact point no longer moves vertically with the arms)",
@@ -195,17 +203,20 @@ fn newton<S: ArmSolver>(
     // quadratically on a reachable target, so a run of slow steps
     // means the target lies beyond a fold of K_z(theta) (lock-up).
     let mut slow = 0;
+    // The last assembly failure met in this solve: the reason given when
+    // the target cannot be met (a tie rod at its dead centre ends the
+    // poses there; only where every pose assembles is it a lock-up).
+    let mut last_err = AssemblyFailure::LockUp;
     for _ in 0..MAX_NEWTON_ITERATIONS {
         if f.abs() < TRAVEL_TOL_MM {
             return Ok(done(ev));
         }
         let slope = S::contact_rate_z(&ev);
         if !(slope.abs() > 1e-6) {
-            return Err(AssemblyFailure::LockUp);
+            return Err(last_err);
         }
         let mut step = (-f / slope).clamp(-0.2, 0.2);
         let mut next_ev = None;
-        let mut last_err = AssemblyFailure::LockUp;
         for _ in 0..MAX_STEP_HALVINGS {
             match solver.eval(S::theta(&ev) + step, rack_mm) {
                 Ok(next) if (S::contact_z(&next) - target).abs() < f.abs() => {
@@ -241,7 +252,7 @@ fn newton<S: ArmSolver>(
     if f.abs() < 1e-7 {
         Ok(done(ev))
     } else {
-        Err(AssemblyFailure::LockUp)
+        Err(last_err)
     }
 }
 

@@ -433,6 +433,7 @@ mod tests {
         for file in [
             "scenarios/designs/paper-original.toml",
             "scenarios/designs/paper-optimized.toml",
+            "scenarios/designs/macpherson-front.toml",
         ] {
             let linkage = Linkage::new(&load_design(file).unwrap()).unwrap();
             let t = CornerTable::tabulate(&linkage, Some((-80.0, 80.0))).unwrap();

@@ -1,13 +1,17 @@
-//! The names of a double-wishbone corner's points (CONVENTIONS §2), kept
-//! in one table, in the manner of Chrono::Vehicle's suspension templates
-//! (an enum of point ids, one name per id): every design-file key, paper
-//! letter and description is read from [`Hardpoint`]'s table, nowhere else.
+//! The names of a corner's points (CONVENTIONS §2 and §10), kept in one
+//! table, in the manner of Chrono::Vehicle's suspension templates (an enum
+//! of point ids, one name per id): every design-file key, letter and
+//! description is read from [`Hardpoint`]'s table, nowhere else. Which
+//! points a suspension type has is its own point table
+//! ([`super::suspension`]); a point two types share is one id.
 
 use std::fmt;
 
-/// A hardpoint of a front-right corner: the ten required points (paper
-/// letters A, C, B, D, F, E, G, I, H, J) and the two optional spring ends.
-/// The order is the design file's.
+/// A hardpoint of a front-right corner: the double wishbone's ten
+/// required points (paper letters A, C, B, D, F, E, G, I, H, J), the two
+/// optional spring ends, then the strut's top and lower mounts (§10's T
+/// and S). The order is the double-wishbone design file's, the strut's
+/// points last.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Hardpoint {
     LowerFrontPivot,
@@ -22,6 +26,8 @@ pub enum Hardpoint {
     SpindlePoint,
     SpringLower,
     SpringUpper,
+    StrutTopMount,
+    StrutLowerMount,
 }
 
 /// One row of the name table.
@@ -29,7 +35,8 @@ struct Names {
     point: Hardpoint,
     /// The design-file key (and the name in messages, variables, columns).
     key: &'static str,
-    /// The seed paper's letter; `None` for the spring ends.
+    /// The seed paper's letter (CONVENTIONS §10's for the strut's mounts);
+    /// `None` for the spring ends.
     letter: Option<char>,
     description: &'static str,
 }
@@ -100,24 +107,36 @@ const TABLE: [Names; Hardpoint::COUNT] = [
         point: Hardpoint::SpringLower,
         key: "spring_lower",
         letter: None,
-        description: "spring (coil-over) end on the arm named by the spring's arm",
+        description: "spring (coil-over) end on the arm named by the spring's arm; a strut's lower spring seat, on the strut tube (upright)",
     },
     Names {
         point: Hardpoint::SpringUpper,
         key: "spring_upper",
         letter: None,
-        description: "spring (coil-over) end on the body",
+        description: "spring (coil-over) end on the body; a strut's upper spring seat, carried by the top mount",
+    },
+    Names {
+        point: Hardpoint::StrutTopMount,
+        key: "strut_top_mount",
+        letter: Some('T'),
+        description: "strut top mount, its centre on the strut axis (body)",
+    },
+    Names {
+        point: Hardpoint::StrutLowerMount,
+        key: "strut_lower_mount",
+        letter: Some('S'),
+        description: "a point of the strut axis fixed in the upright (strut tube)",
     },
 ];
 
 impl Hardpoint {
     /// Every hardpoint.
-    pub const COUNT: usize = 12;
-    /// The required ones (A..J), which come first.
+    pub const COUNT: usize = 14;
+    /// A double wishbone's required ones (A..J), which come first.
     pub const REQUIRED_COUNT: usize = 10;
 
-    /// Every hardpoint, in design-file order (required first, then the
-    /// spring ends).
+    /// Every hardpoint, in enum order (a double wishbone's required points,
+    /// the spring ends, the strut's mounts).
     pub const ALL: [Hardpoint; Hardpoint::COUNT] = {
         let mut all = [Hardpoint::LowerFrontPivot; Hardpoint::COUNT];
         let mut i = 0;
@@ -144,7 +163,8 @@ impl Hardpoint {
         TABLE[self as usize].key
     }
 
-    /// The seed paper's letter (A..J); `None` for the spring ends.
+    /// The seed paper's letter (A..J), §10's T and S for the strut's
+    /// mounts; `None` for the spring ends.
     pub fn letter(self) -> Option<char> {
         TABLE[self as usize].letter
     }
@@ -159,7 +179,8 @@ impl Hardpoint {
         Hardpoint::ALL.into_iter().find(|p| p.name() == name)
     }
 
-    /// Whether every design must give the point (all but the spring ends).
+    /// Whether a double-wishbone design must give the point (the first
+    /// ten); any type's rule is [`super::SuspensionKind::requires`].
     pub fn is_required(self) -> bool {
         (self as usize) < Hardpoint::REQUIRED_COUNT
     }
@@ -212,7 +233,14 @@ mod tests {
             assert_eq!(Hardpoint::NAMES[i], p.name());
             assert_eq!(p.to_string(), p.name());
             assert!(!p.description().is_empty());
-            assert_eq!(p.is_required(), p.letter().is_some(), "{p:?}");
+            // The ten required points of a double wishbone and the strut's
+            // two mounts carry letters; the spring ends do not.
+            assert_eq!(
+                p.is_required()
+                    || matches!(p, Hardpoint::StrutTopMount | Hardpoint::StrutLowerMount),
+                p.letter().is_some(),
+                "{p:?}"
+            );
         }
         assert_eq!(Hardpoint::from_name("nonsense"), None);
         assert_eq!(Hardpoint::from_name("Lower_front_pivot"), None);
@@ -230,9 +258,10 @@ mod tests {
                 }
             }
         }
-        // CONVENTIONS §2: the paper letters in design-file order.
+        // CONVENTIONS §2: the paper letters in design-file order; §10's
+        // T and S after them.
         let letters: String = Hardpoint::ALL.iter().filter_map(|p| p.letter()).collect();
-        assert_eq!(letters, "ACBDFEGIHJ");
+        assert_eq!(letters, "ACBDFEGIHJTS");
         assert_eq!(Hardpoint::UpperBallJoint.name(), "upper_ball_joint");
         assert_eq!(Hardpoint::UpperBallJoint.letter(), Some('E'));
     }

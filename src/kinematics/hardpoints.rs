@@ -121,7 +121,8 @@ impl Hardpoints {
                 missing.point.name(),
                 "missing",
                 format!(
-                    "a point [x, y, z] mm: every {} design gives {} ({})",
+                    "a point [x, y, z] mm, {}: every {} design gives {}",
+                    missing.point.description(),
                     kind.label(),
                     kind.points()
                         .iter()
@@ -129,7 +130,6 @@ impl Hardpoints {
                         .map(|r| r.point.name())
                         .collect::<Vec<_>>()
                         .join(", "),
-                    missing.point.description()
                 ),
             ));
         }

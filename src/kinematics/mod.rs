@@ -1,5 +1,6 @@
-//! Double-wishbone kinematics from hardpoints (paper section 2, eqs. 1-4):
-//! the linkage solved over bump and rack travel, with the wheel-alignment
+//! Suspension kinematics from hardpoints: the double wishbone (paper
+//! section 2, eqs. 1-4) and the MacPherson strut (CONVENTIONS §10), one
+//! [`Linkage`] solved over bump and rack travel, with the wheel-alignment
 //! metrics of CONVENTIONS §1.
 //!
 //! Typical use, e.g. in an optimizer evaluating many designs:
@@ -20,7 +21,9 @@ pub mod hardpoint;
 pub mod hardpoints;
 pub mod newton;
 mod pose;
+pub mod quantity;
 pub mod solver;
+mod strut;
 pub mod suspension;
 pub mod sweep;
 
@@ -28,7 +31,9 @@ pub use alignment::BumpPoint;
 pub use corner_table::{CornerColumn, CornerSample, CornerTable, CornerTableError};
 pub use hardpoint::{Axis, Hardpoint};
 pub use hardpoints::{Axle, Design, DesignError, Hardpoints, SpringArm, Wheel, COINCIDENT_MM};
-pub use solver::{AssemblyFailure, Linkage, Pose, SolverState, SpringState, UprightTwist};
+pub use solver::{
+    AssemblyFailure, Linkage, Pose, SolverState, SpringState, StrutState, UprightTwist,
+};
 pub use suspension::{PointRow, SuspensionKind};
 pub use sweep::{
     bump_sweep, steer_sweep, BumpSweep, Quantity, SteerPoint, SteerSweep, SweepError, SweepRange,

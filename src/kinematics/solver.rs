@@ -1,7 +1,8 @@
 //! [`Linkage`]: the one solver type every caller uses, for any suspension
 //! type. It holds the type's closed-form solver (a double wishbone's in
-//! [`super::double_wishbone`]) and dispatches to it; nothing outside the
-//! solvers and the linkage drawing asks which type a design is.
+//! [`super::double_wishbone`], a MacPherson strut's in [`super::strut`])
+//! and dispatches to it; nothing outside the solvers and the linkage
+//! drawing asks which type a design is.
 //!
 //! Per solved state ([`SolverState`], stepped by continuation in travel
 //! and rack) it gives the pose (every point by id, the spin axis, the
@@ -9,8 +10,9 @@
 //! ([`Pose::kingpin_axis`]), the upright's instantaneous twist per mm of
 //! travel with the rack held ([`Linkage::upright_twist`]: the velocity of
 //! any point fixed in the upright), the spring's length, travel and
-//! motion ratio ([`Linkage::spring`]) and every CONVENTIONS §1 metric
-//! ([`Linkage::bump_point`]).
+//! motion ratio ([`Linkage::spring`]), a strut's own length, travel,
+//! motion ratio and inclination ([`Linkage::strut`]) and every CONVENTIONS
+//! §1 metric ([`Linkage::bump_point`]).
 //!
 //! Bump travel is defined at the contact point K (CONVENTIONS §1): each
 //! solver poses the linkage in closed form at a lower-arm angle theta, and
@@ -28,10 +30,12 @@ use super::alignment::{
     camber_deg, caster_deg, contact_point, ground_offsets_mm, kpi_deg, mechanical_trail_mm,
     roll_center_height_ground_mm, toe_deg, BumpPoint,
 };
+use super::assembly::ArmSolver;
 use super::assembly::{advance, Solved};
 use super::double_wishbone::{self, DoubleWishbone};
 use super::hardpoint::Hardpoint;
 use super::hardpoints::{Axle, Design, Hardpoints};
+use super::strut::{self, Strut};
 use super::suspension::SuspensionKind;
 use super::KinematicsError;
 
@@ -44,12 +48,14 @@ type V3 = Vector3<f64>;
 #[derive(Debug, Clone)]
 enum Solver {
     DoubleWishbone(DoubleWishbone),
+    MacPherson(Strut),
 }
 
 /// A type's solved pose.
 #[derive(Debug, Clone, Copy)]
 enum Eval {
     DoubleWishbone(double_wishbone::Eval),
+    MacPherson(strut::Eval),
 }
 
 /// The state of a solved point, from which the next point continues and
@@ -76,6 +82,7 @@ impl SolverState {
     pub fn lower_arm_angle_rad(&self) -> f64 {
         match &self.ev {
             Eval::DoubleWishbone(ev) => ev.theta,
+            Eval::MacPherson(ev) => ev.theta,
         }
     }
 }
@@ -110,6 +117,19 @@ pub struct SpringState {
     pub travel_mm: f64,
     /// MR = -dL/d(travel) (the ride's, CONVENTIONS §7).
     pub motion_ratio: f64,
+}
+
+/// A strut's own outputs at a solved state (CONVENTIONS §10).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StrutState {
+    /// L = |T - S|, mm.
+    pub length_mm: f64,
+    /// L - L0, + = extension, mm.
+    pub travel_mm: f64,
+    /// -dL/d(travel) (about 0.9-1.0).
+    pub motion_ratio: f64,
+    /// atan2(-u_y, u_z) of the strut axis u = unit(T - S), + = top inboard, deg.
+    pub inclination_deg: f64,
 }
 
 /// A prepared solver for one design: every constant length, axis and
@@ -154,6 +174,10 @@ impl Linkage {
             SuspensionKind::DoubleWishbone => {
                 let (s, ev) = DoubleWishbone::new(design).map_err(fail)?;
                 (Solver::DoubleWishbone(s), Eval::DoubleWishbone(ev))
+            }
+            SuspensionKind::MacPherson => {
+                let (s, ev) = Strut::new(design).map_err(fail)?;
+                (Solver::MacPherson(s), Eval::MacPherson(ev))
             }
         };
         let spin = (hp[WheelCenter] - hp[SpindlePoint]).normalize();
@@ -217,23 +241,27 @@ impl Linkage {
             return Err(fail(AssemblyFailure::Degenerate));
         }
         let k0_z = self.k0.z;
-        let (t0, r0) = (from.travel_mm, from.rack_mm);
-        let wrap = |s: Solved<_>, f: fn(_) -> Eval| SolverState {
-            travel_mm: s.travel_mm,
-            rack_mm: s.rack_mm,
-            ev: f(s.ev),
-        };
         match (&self.solver, &from.ev) {
             (Solver::DoubleWishbone(solver), Eval::DoubleWishbone(ev)) => {
-                let from = Solved {
-                    travel_mm: t0,
-                    rack_mm: r0,
-                    ev: *ev,
-                };
-                advance(solver, k0_z, &from, travel_mm, rack_mm, 0)
-                    .map(|s| wrap(s, Eval::DoubleWishbone))
+                continue_from(solver, k0_z, from, ev, travel_mm, rack_mm)
+                    .map(|(t, r, ev)| SolverState {
+                        travel_mm: t,
+                        rack_mm: r,
+                        ev: Eval::DoubleWishbone(ev),
+                    })
                     .map_err(fail)
             }
+            (Solver::MacPherson(solver), Eval::MacPherson(ev)) => {
+                continue_from(solver, k0_z, from, ev, travel_mm, rack_mm)
+                    .map(|(t, r, ev)| SolverState {
+                        travel_mm: t,
+                        rack_mm: r,
+                        ev: Eval::MacPherson(ev),
+                    })
+                    .map_err(fail)
+            }
+            // A state of another linkage (another type).
+            _ => Err(fail(AssemblyFailure::Degenerate)),
         }
     }
 
@@ -242,14 +270,23 @@ impl Linkage {
         self.step(&self.design, travel_mm, rack_mm)
     }
 
-    /// The pose of a solved state.
+    /// The pose of a solved state (of a state of another type's linkage:
+    /// the design pose).
     pub fn pose(&self, state: &SolverState) -> Pose {
         let mut points = self.hardpoints;
-        let (s, k) = match (&self.solver, &state.ev) {
-            (Solver::DoubleWishbone(solver), Eval::DoubleWishbone(ev)) => {
+        let (s, k) = match (&self.solver, &state.ev, &self.design.ev) {
+            (Solver::DoubleWishbone(solver), Eval::DoubleWishbone(ev), _)
+            | (Solver::DoubleWishbone(solver), _, Eval::DoubleWishbone(ev)) => {
                 solver.place(ev, &mut points);
                 (ev.s, ev.k)
             }
+            (Solver::MacPherson(solver), Eval::MacPherson(ev), _)
+            | (Solver::MacPherson(solver), _, Eval::MacPherson(ev)) => {
+                solver.place(ev, &mut points);
+                (ev.s, ev.k)
+            }
+            // The design state is always the linkage's own type.
+            _ => (V3::y(), self.k0),
         };
         Pose {
             travel_mm: state.travel_mm,
@@ -261,10 +298,17 @@ impl Linkage {
     }
 
     /// The geometry of a state that every metric reads.
-    fn corner<'a>(&self, state: &'a SolverState) -> Corner<'a> {
+    fn corner<'a>(&'a self, state: &'a SolverState) -> Corner<'a> {
         match &state.ev {
             Eval::DoubleWishbone(ev) => Corner {
                 kingpin: (&ev.b, &ev.e),
+                h: &ev.h,
+                s: &ev.s,
+                k: &ev.k,
+                k_rate: &ev.k_rate,
+            },
+            Eval::MacPherson(ev) => Corner {
+                kingpin: (&ev.b, &self.hardpoints[Hardpoint::StrutTopMount]),
                 h: &ev.h,
                 s: &ev.s,
                 k: &ev.k,
@@ -285,6 +329,7 @@ impl Linkage {
     pub fn upright_twist(&self, state: &SolverState) -> UprightTwist {
         let (origin, b_rate, omega, kz) = match &state.ev {
             Eval::DoubleWishbone(ev) => (ev.b, ev.b_rate, ev.omega, ev.k_rate.z),
+            Eval::MacPherson(ev) => (ev.b, ev.b_rate, ev.omega, ev.k_rate.z),
         };
         UprightTwist {
             origin,
@@ -293,10 +338,13 @@ impl Linkage {
         }
     }
 
-    /// Whether the design has a spring (its seats given).
+    /// Whether the design has a spring: a double wishbone's seats given;
+    /// always for a strut (without seats its spring is the strut,
+    /// CONVENTIONS §10).
     pub fn has_spring(&self) -> bool {
         match &self.solver {
             Solver::DoubleWishbone(s) => s.has_spring(),
+            Solver::MacPherson(_) => true,
         }
     }
 
@@ -305,12 +353,31 @@ impl Linkage {
     pub fn spring(&self, state: &SolverState) -> Option<SpringState> {
         let at = match (&self.solver, &state.ev) {
             (Solver::DoubleWishbone(solver), Eval::DoubleWishbone(ev)) => solver.spring(ev)?,
+            (Solver::MacPherson(solver), Eval::MacPherson(ev)) => solver.spring(ev),
+            _ => return None,
         };
         Some(SpringState {
             length_mm: at.length_mm,
             travel_mm: at.travel_mm,
             motion_ratio: at.motion_ratio,
         })
+    }
+
+    /// A strut's length, travel, motion ratio and inclination; `None` for
+    /// a type without a strut.
+    pub fn strut(&self, state: &SolverState) -> Option<StrutState> {
+        match (&self.solver, &state.ev) {
+            (Solver::MacPherson(solver), Eval::MacPherson(ev)) => {
+                let at = solver.strut(ev);
+                Some(StrutState {
+                    length_mm: at.length_mm,
+                    travel_mm: at.travel_mm,
+                    motion_ratio: at.motion_ratio,
+                    inclination_deg: at.inclination_deg,
+                })
+            }
+            _ => None,
+        }
     }
 
     /// Every CONVENTIONS §1 metric of a solved state (travel is the
@@ -327,6 +394,7 @@ impl Linkage {
         let dx = c.k.x - self.k0.x;
         let rc_ground = roll_center_height_ground_mm(c.k, c.k_rate);
         let spring = self.spring(state);
+        let strut = self.strut(state);
         BumpPoint {
             travel_mm: state.travel_mm,
             wheel_center_travel_mm: c.h.z - self.h0.z,
@@ -346,6 +414,28 @@ impl Linkage {
             roll_center_height_body_mm: rc_ground + state.travel_mm,
             spring_travel_mm: spring.map(|s| s.travel_mm),
             motion_ratio: spring.map(|s| s.motion_ratio),
+            strut_length_mm: strut.map(|s| s.length_mm),
+            strut_travel_mm: strut.map(|s| s.travel_mm),
+            strut_motion_ratio: strut.map(|s| s.motion_ratio),
+            strut_inclination_deg: strut.map(|s| s.inclination_deg),
         }
     }
+}
+
+/// One continuation step of a type's solver from `from` (whose pose is
+/// `ev`): (travel, rack, pose).
+fn continue_from<S: ArmSolver>(
+    solver: &S,
+    k0_z: f64,
+    from: &SolverState,
+    ev: &S::Eval,
+    travel_mm: f64,
+    rack_mm: f64,
+) -> Result<(f64, f64, S::Eval), AssemblyFailure> {
+    let from = Solved {
+        travel_mm: from.travel_mm,
+        rack_mm: from.rack_mm,
+        ev: *ev,
+    };
+    advance(solver, k0_z, &from, travel_mm, rack_mm, 0).map(|s| (s.travel_mm, s.rack_mm, s.ev))
 }

@@ -20,6 +20,11 @@ pub enum SuspensionKind {
     /// Short-long arm (the seed paper's): two wishbones, the kingpin axis
     /// through the two ball joints.
     DoubleWishbone,
+    /// MacPherson strut (CONVENTIONS §10): the upper arm replaced by a
+    /// strut, rigid with the upright, sliding and turning in a top mount
+    /// on the body; the kingpin axis through the lower ball joint and the
+    /// top mount.
+    MacPherson,
 }
 
 /// One row of a type's point table.
@@ -107,8 +112,27 @@ const DOUBLE_WISHBONE_POINTS: [PointRow; 12] = [
     optional(SpringUpper),
 ];
 
+/// The strut's points (CONVENTIONS §10): the double wishbone's with the
+/// upper arm replaced by the top mount T and a point S of the strut axis;
+/// the spring seats on the strut tube and the top mount.
+const MACPHERSON_POINTS: [PointRow; 11] = [
+    required(LowerFrontPivot),
+    required(LowerRearPivot),
+    required(LowerBallJoint),
+    required(StrutTopMount),
+    required(StrutLowerMount),
+    required(TieRodOuter),
+    required(TieRodInner),
+    required(WheelCenter),
+    required(SpindlePoint),
+    optional(SpringLower),
+    optional(SpringUpper),
+];
+
 /// The one table per type, in [`SuspensionKind`] order.
-const TABLES: [Table; SuspensionKind::COUNT] = [Table {
+const TABLES: [Table; SuspensionKind::COUNT] = [DOUBLE_WISHBONE, MACPHERSON];
+
+const DOUBLE_WISHBONE: Table = Table {
     name: "double-wishbone",
     label: "double wishbone",
     points: &DOUBLE_WISHBONE_POINTS,
@@ -169,13 +193,77 @@ const TABLES: [Table; SuspensionKind::COUNT] = [Table {
         lower: LowerBallJoint,
         expected: "a point above lower_ball_joint (z larger), so the kingpin axis meets the ground",
     }],
-}];
+};
+
+const MACPHERSON: Table = Table {
+    name: "macpherson",
+    label: "MacPherson strut",
+    points: &MACPHERSON_POINTS,
+    kingpin_upper: StrutTopMount,
+    spring_arm: false,
+    distinct: &[
+        Distinct {
+            point: LowerRearPivot,
+            other: LowerFrontPivot,
+            expected: "distinct lower pivots (the lower arm's pivot axis has zero length)",
+        },
+        Distinct {
+            point: StrutTopMount,
+            other: LowerBallJoint,
+            expected: "distinct points (the kingpin axis lower_ball_joint - strut_top_mount has zero length)",
+        },
+        Distinct {
+            point: StrutLowerMount,
+            other: StrutTopMount,
+            expected: "distinct points (the strut axis strut_lower_mount - strut_top_mount has zero length)",
+        },
+        Distinct {
+            point: TieRodInner,
+            other: TieRodOuter,
+            expected: "distinct tie-rod ends (the tie rod has zero length)",
+        },
+        Distinct {
+            point: SpindlePoint,
+            other: WheelCenter,
+            expected: "distinct points (the spin axis has zero length)",
+        },
+    ],
+    off_axis: &[
+        OffAxis {
+            point: LowerBallJoint,
+            a: LowerFrontPivot,
+            b: LowerRearPivot,
+            axis: "lower pivot",
+            why: "",
+        },
+        OffAxis {
+            point: TieRodOuter,
+            a: LowerBallJoint,
+            b: StrutTopMount,
+            axis: "kingpin",
+            why: ", so that the tie rod can hold the upright",
+        },
+    ],
+    above: &[
+        Above {
+            upper: StrutTopMount,
+            lower: LowerBallJoint,
+            expected: "a point above lower_ball_joint (z larger): the top mount above the lower ball joint, so the kingpin axis meets the ground",
+        },
+        Above {
+            upper: StrutTopMount,
+            lower: StrutLowerMount,
+            expected: "a point above strut_lower_mount (z larger), so that the strut axis strut_lower_mount -> strut_top_mount points up",
+        },
+    ],
+};
 
 impl SuspensionKind {
     /// The number of types.
-    pub const COUNT: usize = 1;
+    pub const COUNT: usize = 2;
     /// Every type, in table order.
-    pub const ALL: [SuspensionKind; SuspensionKind::COUNT] = [SuspensionKind::DoubleWishbone];
+    pub const ALL: [SuspensionKind; SuspensionKind::COUNT] =
+        [SuspensionKind::DoubleWishbone, SuspensionKind::MacPherson];
 
     fn table(self) -> &'static Table {
         &TABLES[self as usize]
@@ -217,7 +305,8 @@ impl SuspensionKind {
     }
 
     /// The top of the kingpin axis (its bottom is `lower_ball_joint`):
-    /// the upper ball joint E of a double wishbone.
+    /// the upper ball joint E of a double wishbone, the top mount T of a
+    /// strut (CONVENTIONS §10: not the strut axis).
     pub fn kingpin_upper(self) -> Hardpoint {
         self.table().kingpin_upper
     }
@@ -300,5 +389,38 @@ mod tests {
         assert!(!k.requires(Hardpoint::SpringLower) && k.has_point(Hardpoint::SpringLower));
         assert_eq!(k.kingpin_upper(), Hardpoint::UpperBallJoint);
         assert!(k.takes_spring_arm());
+    }
+
+    #[test]
+    fn the_strut_table_is_conventions_section_10() {
+        let k = SuspensionKind::MacPherson;
+        assert_eq!(
+            k.keys(),
+            [
+                "lower_front_pivot",
+                "lower_rear_pivot",
+                "lower_ball_joint",
+                "strut_top_mount",
+                "strut_lower_mount",
+                "tie_rod_outer",
+                "tie_rod_inner",
+                "wheel_center",
+                "spindle_point",
+                "spring_lower",
+                "spring_upper"
+            ]
+        );
+        assert_eq!(k.kingpin_upper(), Hardpoint::StrutTopMount);
+        assert!(!k.takes_spring_arm());
+        assert!(!k.has_point(Hardpoint::UpperBallJoint));
+        // A key of the other type names that type.
+        assert_eq!(
+            k.other_kind_with(Hardpoint::UpperFrontPivot),
+            Some(SuspensionKind::DoubleWishbone)
+        );
+        assert_eq!(
+            SuspensionKind::DoubleWishbone.other_kind_with(Hardpoint::StrutTopMount),
+            Some(k)
+        );
     }
 }

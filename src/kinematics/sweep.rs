@@ -7,8 +7,9 @@
 
 use std::str::FromStr;
 
+pub use super::quantity::{Quantity, BUMP_CSV_COLUMNS};
 use super::solver::{Linkage, SolverState};
-use super::{Axle, BumpPoint, Design, KinematicsError};
+use super::{Axle, BumpPoint, Design, KinematicsError, SuspensionKind};
 
 /// Most points a sweep may have.
 pub const MAX_SWEEP_POINTS: usize = 1_000_000;
@@ -156,197 +157,6 @@ impl std::fmt::Display for SweepRange {
     }
 }
 
-/// A quantity of a bump sweep (every `bump.csv` column but travel).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Quantity {
-    WheelCenterTravel,
-    Camber,
-    Toe,
-    Caster,
-    Kpi,
-    ScrubRadius,
-    CasterOffset,
-    MechanicalTrail,
-    HalfTrackChange,
-    WheelbaseChange,
-    RollCenterHeightGround,
-    RollCenterHeightBody,
-    SpringTravel,
-    MotionRatio,
-}
-
-/// One row of the quantity table.
-struct QuantityNames {
-    quantity: Quantity,
-    /// The `bump.csv` column.
-    column: &'static str,
-    /// "deg", "mm" or "-" (a ratio).
-    unit: &'static str,
-    /// A human label with unit, for tables and plots.
-    label: &'static str,
-}
-
-/// The one quantity table, in [`Quantity`] (and `bump.csv` column) order.
-const QUANTITIES: [QuantityNames; Quantity::COUNT] = [
-    QuantityNames {
-        quantity: Quantity::WheelCenterTravel,
-        column: "wheel_center_travel_mm",
-        unit: "mm",
-        label: "wheel-centre travel (mm)",
-    },
-    QuantityNames {
-        quantity: Quantity::Camber,
-        column: "camber_deg",
-        unit: "deg",
-        label: "camber (deg, + top out)",
-    },
-    QuantityNames {
-        quantity: Quantity::Toe,
-        column: "toe_deg",
-        unit: "deg",
-        label: "toe (deg, + toe-in)",
-    },
-    QuantityNames {
-        quantity: Quantity::Caster,
-        column: "caster_deg",
-        unit: "deg",
-        label: "caster (deg, + top rearward)",
-    },
-    QuantityNames {
-        quantity: Quantity::Kpi,
-        column: "kpi_deg",
-        unit: "deg",
-        label: "KPI (deg, + top inboard)",
-    },
-    QuantityNames {
-        quantity: Quantity::ScrubRadius,
-        column: "scrub_radius_mm",
-        unit: "mm",
-        label: "scrub radius (mm, + axis inboard of K)",
-    },
-    QuantityNames {
-        quantity: Quantity::CasterOffset,
-        column: "caster_offset_mm",
-        unit: "mm",
-        label: "caster offset (mm)",
-    },
-    QuantityNames {
-        quantity: Quantity::MechanicalTrail,
-        column: "mechanical_trail_mm",
-        unit: "mm",
-        label: "mechanical trail (mm)",
-    },
-    QuantityNames {
-        quantity: Quantity::HalfTrackChange,
-        column: "half_track_change_mm",
-        unit: "mm",
-        label: "half-track change (mm)",
-    },
-    QuantityNames {
-        quantity: Quantity::WheelbaseChange,
-        column: "wheelbase_change_mm",
-        unit: "mm",
-        label: "wheelbase change (mm)",
-    },
-    QuantityNames {
-        quantity: Quantity::RollCenterHeightGround,
-        column: "roll_center_height_ground_mm",
-        unit: "mm",
-        label: "roll-centre height to ground (mm)",
-    },
-    QuantityNames {
-        quantity: Quantity::RollCenterHeightBody,
-        column: "roll_center_height_body_mm",
-        unit: "mm",
-        label: "roll-centre height to body (mm)",
-    },
-    QuantityNames {
-        quantity: Quantity::SpringTravel,
-        column: "spring_travel_mm",
-        unit: "mm",
-        label: "spring travel (mm)",
-    },
-    QuantityNames {
-        quantity: Quantity::MotionRatio,
-        column: "motion_ratio",
-        unit: "-",
-        label: "motion ratio (-)",
-    },
-];
-
-impl Quantity {
-    /// The number of quantities.
-    pub const COUNT: usize = 14;
-
-    /// Every quantity, in `bump.csv` column order.
-    pub const ALL: [Quantity; Quantity::COUNT] = {
-        let mut all = [Quantity::WheelCenterTravel; Quantity::COUNT];
-        let mut i = 0;
-        while i < Quantity::COUNT {
-            all[i] = QUANTITIES[i].quantity;
-            i += 1;
-        }
-        all
-    };
-
-    /// The `bump.csv` column name, e.g. "camber_deg".
-    pub fn name(self) -> &'static str {
-        QUANTITIES[self as usize].column
-    }
-
-    /// The quantity of a column name.
-    pub fn from_name(name: &str) -> Option<Quantity> {
-        Quantity::ALL.into_iter().find(|q| q.name() == name)
-    }
-
-    /// The unit: "deg", "mm" or "-" (a ratio).
-    pub fn unit(self) -> &'static str {
-        QUANTITIES[self as usize].unit
-    }
-
-    /// A human label with unit, for tables and plots.
-    pub fn label(self) -> &'static str {
-        QUANTITIES[self as usize].label
-    }
-
-    /// The label's name part, without unit and sign note (chart titles).
-    pub fn title(self) -> &'static str {
-        let l = self.label();
-        l.split(" (").next().unwrap_or(l)
-    }
-
-    /// The value at one point (`None`: spring quantities without a spring).
-    pub fn value(self, p: &BumpPoint) -> Option<f64> {
-        Some(match self {
-            Quantity::WheelCenterTravel => p.wheel_center_travel_mm,
-            Quantity::Camber => p.camber_deg,
-            Quantity::Toe => p.toe_deg,
-            Quantity::Caster => p.caster_deg,
-            Quantity::Kpi => p.kpi_deg,
-            Quantity::ScrubRadius => p.scrub_radius_mm,
-            Quantity::CasterOffset => p.caster_offset_mm,
-            Quantity::MechanicalTrail => p.mechanical_trail_mm,
-            Quantity::HalfTrackChange => p.half_track_change_mm,
-            Quantity::WheelbaseChange => p.wheelbase_change_mm,
-            Quantity::RollCenterHeightGround => p.roll_center_height_ground_mm,
-            Quantity::RollCenterHeightBody => p.roll_center_height_body_mm,
-            Quantity::SpringTravel => return p.spring_travel_mm,
-            Quantity::MotionRatio => return p.motion_ratio,
-        })
-    }
-}
-
-/// The `bump.csv` header: travel, then every [`Quantity`]'s column.
-pub const BUMP_CSV_COLUMNS: [&str; Quantity::COUNT + 1] = {
-    let mut columns = ["travel_mm"; Quantity::COUNT + 1];
-    let mut i = 0;
-    while i < Quantity::COUNT {
-        columns[i + 1] = QUANTITIES[i].column;
-        i += 1;
-    }
-    columns
-};
-
 /// A `steer.csv` column: its name and its value at a point.
 type SteerColumn = (&'static str, fn(&SteerPoint) -> f64);
 
@@ -377,9 +187,23 @@ pub struct BumpSweep {
     pub points: Vec<BumpPoint>,
     /// The design position (travel 0), solved whether or not 0 is on the grid.
     pub design_point: BumpPoint,
+    /// The design's suspension type (which quantities it reports).
+    pub suspension: SuspensionKind,
 }
 
 impl BumpSweep {
+    /// The quantities the design reports, in `bump.csv` column order.
+    pub fn quantities(&self) -> Vec<Quantity> {
+        Quantity::of(self.suspension)
+    }
+
+    /// The design's `bump.csv` header: travel, then its quantities.
+    pub fn csv_columns(&self) -> Vec<&'static str> {
+        std::iter::once("travel_mm")
+            .chain(self.quantities().into_iter().map(Quantity::name))
+            .collect()
+    }
+
     /// The static value (at travel 0, the design position).
     pub fn static_value(&self, q: Quantity) -> Option<f64> {
         q.value(&self.design_point)
@@ -477,6 +301,7 @@ impl Linkage {
         Ok(BumpSweep {
             points,
             design_point: self.bump_point(&self.design_state()),
+            suspension: self.suspension(),
         })
     }
 
@@ -622,27 +447,6 @@ mod tests {
         ));
         let e = "0:1:0".parse::<SweepRange>().unwrap_err().to_string();
         assert!(e.contains("step 0 mm") && e.contains("> 0"), "{e}");
-    }
-
-    #[test]
-    fn quantity_names_round_trip_and_match_csv_columns() {
-        assert_eq!(BUMP_CSV_COLUMNS[0], "travel_mm");
-        for (i, (q, col)) in Quantity::ALL.iter().zip(&BUMP_CSV_COLUMNS[1..]).enumerate() {
-            assert_eq!(*q as usize, i, "{q:?}");
-            assert_eq!(q.name(), *col);
-            assert_eq!(Quantity::from_name(col), Some(*q));
-            assert!(
-                col.ends_with(&format!("_{}", q.unit())) || q.unit() == "-",
-                "{col}"
-            );
-            assert!(q.label().contains(q.unit()), "{q:?}");
-        }
-        for a in Quantity::ALL {
-            for b in Quantity::ALL {
-                assert!(a == b || a.name() != b.name());
-            }
-        }
-        assert_eq!(Quantity::from_name("travel_mm"), None);
     }
 
     #[test]

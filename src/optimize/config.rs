@@ -288,7 +288,8 @@ mod tests {
                 "a hardpoint key before the dot (`tie_rod_outr` is unknown): one of \
                  lower_front_pivot, lower_rear_pivot, lower_ball_joint, upper_front_pivot, \
                  upper_rear_pivot, upper_ball_joint, tie_rod_outer, tie_rod_inner, \
-                 wheel_center, spindle_point, spring_lower, spring_upper"
+                 wheel_center, spindle_point, spring_lower, spring_upper, strut_top_mount, \
+                 strut_lower_mount"
                     .to_string()
             )
         );

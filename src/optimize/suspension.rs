@@ -119,8 +119,11 @@ pub(crate) fn variable_value(
             format!("variables[{index}].name"),
             format!("\"{}\"", spec.name()),
             format!(
-                "a hardpoint that design `{}` has (it has no {})",
-                design.name, spec.variable.point
+                "a hardpoint that design `{}` has (it has no {}; a {} design's points are {})",
+                design.name,
+                spec.variable.point,
+                design.suspension().label(),
+                design.suspension().keys().join(", ")
             ),
         ))
     })

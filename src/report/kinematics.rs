@@ -7,7 +7,7 @@ use std::path::Path;
 
 use crate::kinematics::{
     BumpSweep, Design, Hardpoints, Pose, Quantity, SteerPoint, SteerSweep, SweepRange,
-    BUMP_CSV_COLUMNS, STEER_CSV_COLUMNS,
+    STEER_CSV_COLUMNS,
 };
 use crate::report::chart::linkage::linkage_views;
 use crate::report::chart::{Figure, LegendPosition, LineChart, LineStyle, Panels, Series};
@@ -35,15 +35,18 @@ pub struct DesignKinematics<'a> {
     pub poses: &'a [(String, Pose)],
 }
 
-/// bump.csv: travel and every [`Quantity`], one row per sweep point.
+/// bump.csv: travel and every [`Quantity`] the design reports (a strut's
+/// four strut columns last; a double wishbone has none), one row per
+/// sweep point.
 pub fn bump_table(bump: &BumpSweep) -> Table {
-    let mut t = Table::new(&BUMP_CSV_COLUMNS);
+    let quantities = bump.quantities();
+    let mut t = Table::new(&bump.csv_columns());
     t.rows = bump
         .points
         .iter()
         .map(|p| {
             let mut row = vec![csv_number(Some(p.travel_mm))];
-            row.extend(Quantity::ALL.iter().map(|q| csv_number(q.value(p))));
+            row.extend(quantities.iter().map(|q| csv_number(q.value(p))));
             row
         })
         .collect();
@@ -292,7 +295,7 @@ pub fn summary(k: &DesignKinematics, out: &Path) -> String {
         "max",
         "range"
     );
-    for q in Quantity::ALL {
+    for q in b.quantities() {
         outln!(
             t,
             "{:<30} {} {} {} {}",
@@ -365,7 +368,7 @@ pub fn comparison_outputs(designs: &[Compared]) -> Vec<Output> {
     };
     let mut table = Table::new(&["design", "quantity", "static", "min", "max", "range"]);
     for (s, label) in designs.iter().zip(&labels) {
-        for q in Quantity::ALL {
+        for q in s.bump.quantities() {
             table.rows.push(vec![
                 label.clone(),
                 q.name().to_string(),
@@ -401,7 +404,12 @@ pub fn comparison_summary(designs: &[Compared], bump: &SweepRange, out: &Path) -
         t.push_str(&format!(" {label:>width$}"));
     }
     outln!(t);
-    for q in Quantity::ALL {
+    // Every quantity some design reports (a strut's own beside a double
+    // wishbone's shown as "-" there).
+    let shown = Quantity::ALL
+        .into_iter()
+        .filter(|q| designs.iter().any(|s| s.bump.quantities().contains(q)));
+    for q in shown {
         t.push_str(&format!("{:<30}", q.name()));
         for s in designs {
             t.push_str(&format!(" {}", fmt_opt(s.bump.range(q), width)));

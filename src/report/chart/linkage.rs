@@ -1,5 +1,7 @@
 //! Drawings of the linkage: front view (y-z) and side view (x-z), several
-//! poses overlaid, as [`LineChart`]s with equal axis scales.
+//! poses overlaid, as [`LineChart`]s with equal axis scales. The members
+//! drawn are the suspension type's (the one place besides the solvers that
+//! asks which type a design is).
 
 // `!(a <= b)` is deliberate: NaN bounds skip the fit.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -10,7 +12,7 @@ use super::{LegendPosition, LineChart, LineStyle, Note, Series};
 
 /// Palette index of the ground line (grey).
 pub const GROUND_COLOUR: usize = 7;
-use crate::kinematics::{Hardpoint, Hardpoints, Pose};
+use crate::kinematics::{Hardpoint, Hardpoints, Pose, SuspensionKind};
 
 type V3 = Vector3<f64>;
 
@@ -28,7 +30,8 @@ fn wheel_outline(h: &V3, s: &V3, r: f64) -> Vec<V3> {
         .collect()
 }
 
-/// The members of a pose, drawn one by one, with their names.
+/// The members of a double-wishbone pose, drawn one by one, with their
+/// names.
 pub const MEMBERS: [&str; 7] = [
     "lower arm",
     "upper arm",
@@ -39,10 +42,71 @@ pub const MEMBERS: [&str; 7] = [
     "spring",
 ];
 
+/// The members of a MacPherson strut's pose: the strut from its lower
+/// mount S to the top mount T, the top mount on the body, and the kingpin
+/// axis B-T from the ground plane through the contact point up to T
+/// (CONVENTIONS §10: not the strut axis).
+pub const STRUT_MEMBERS: [&str; 9] = [
+    "lower arm",
+    "strut",
+    "upright",
+    "tie rod",
+    "spindle",
+    "wheel",
+    "spring",
+    "top mount",
+    "kingpin axis",
+];
+
+/// Half the width of the top mount's cross, mm.
+const TOP_MOUNT_HALF_MM: f64 = 25.0;
+
 /// The segments of one pose, each with its member's name (see
-/// [`MEMBERS`]): arms, upright, tie rod, spin axis, wheel outline and
-/// spring (when the design has one).
+/// [`MEMBERS`], [`STRUT_MEMBERS`]): arms or strut, upright, tie rod, spin
+/// axis, wheel outline and spring (when the design has one); a strut's
+/// top mount and kingpin axis.
 fn segments(hp: &Hardpoints, p: &Pose, radius: f64) -> Vec<(&'static str, Vec<V3>)> {
+    match hp.kind() {
+        SuspensionKind::DoubleWishbone => double_wishbone_segments(hp, p, radius),
+        SuspensionKind::MacPherson => strut_segments(hp, p, radius),
+    }
+}
+
+fn strut_segments(hp: &Hardpoints, p: &Pose, radius: f64) -> Vec<(&'static str, Vec<V3>)> {
+    use Hardpoint::*;
+    let (b, s, g, t) = (
+        p[LowerBallJoint],
+        p[StrutLowerMount],
+        p[TieRodOuter],
+        hp[StrutTopMount],
+    );
+    let m = STRUT_MEMBERS;
+    let mut out = vec![
+        (m[0], vec![hp[LowerFrontPivot], b, hp[LowerRearPivot]]),
+        (m[1], vec![s, t]),
+        (m[2], vec![b, s, g, b]),
+        (m[3], vec![p[TieRodInner], g]),
+        (m[4], vec![p[SpindlePoint], p[WheelCenter]]),
+        (m[5], wheel_outline(&p[WheelCenter], &p.spin_axis, radius)),
+    ];
+    if let (Some(l), Some(u)) = (p.points.get(SpringLower), p.points.get(SpringUpper)) {
+        out.push((m[6], vec![*l, *u]));
+    }
+    let (dx, dy) = (V3::x() * TOP_MOUNT_HALF_MM, V3::y() * TOP_MOUNT_HALF_MM);
+    out.push((m[7], vec![t - dx, t + dx, t, t - dy, t + dy]));
+    // The kingpin axis meets the ground plane through K at g (CONVENTIONS §1).
+    let (lower, upper) = p.kingpin_axis();
+    let k = upper - lower;
+    let ground = lower + k * ((p.contact_point.z - lower.z) / k.z);
+    out.push((m[8], vec![ground, upper]));
+    out
+}
+
+fn double_wishbone_segments(
+    hp: &Hardpoints,
+    p: &Pose,
+    radius: f64,
+) -> Vec<(&'static str, Vec<V3>)> {
     use Hardpoint::*;
     let (b, e, g) = (p[LowerBallJoint], p[UpperBallJoint], p[TieRodOuter]);
     let mut out = vec![
@@ -63,8 +127,12 @@ fn segments(hp: &Hardpoints, p: &Pose, radius: f64) -> Vec<(&'static str, Vec<V3
 }
 
 /// Where a member's name goes: the middle of a link, the middle of an
-/// arm's inner pivots and its ball joint, the wheel's top.
+/// arm's inner pivots and its ball joint, the wheel's top, the kingpin
+/// axis's foot on the ground.
 fn note_anchor(name: &str, seg: &[V3]) -> V3 {
+    if name == "kingpin axis" {
+        return seg[0];
+    }
     match seg.len() {
         3 if name.ends_with("arm") => (seg[0] + seg[2]) * 0.25 + seg[1] * 0.5,
         n if n > 8 => seg
@@ -138,16 +206,28 @@ pub fn linkage_views(
             } else {
                 String::new()
             };
-            front.series.push(
-                Series::new(name.clone(), seg.iter().map(|v| (v.y, v.z)).collect())
-                    .color(n)
-                    .style(style),
-            );
-            side.series.push(
-                Series::new(name, seg.iter().map(|v| (v.x, v.z)).collect())
-                    .color(n)
-                    .style(style),
-            );
+            // The kingpin axis with a marker at each end (the ground point
+            // and the top mount), the strut and its top mount thick.
+            let (style, width) = match *member {
+                "kingpin axis" => (LineStyle::LineMarkers, 1),
+                "strut" => (style, 2),
+                "top mount" => (style, 3),
+                _ => (style, 1),
+            };
+            let series = |name: String, pts: Vec<(f64, f64)>| {
+                let s = Series::new(name, pts).color(n).style(style);
+                if width > 1 {
+                    s.width(width)
+                } else {
+                    s
+                }
+            };
+            front.series.push(series(
+                name.clone(),
+                seg.iter().map(|v| (v.y, v.z)).collect(),
+            ));
+            side.series
+                .push(series(name, seg.iter().map(|v| (v.x, v.z)).collect()));
             // The members are named on the first pose (the design), except
             // the spindle (a short stub inside the wheel).
             if n == 0 && *member != "spindle" {
