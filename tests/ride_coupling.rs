@@ -26,6 +26,7 @@ fn ridesim() -> Command {
 const ORIGINAL: &str = "scenarios/designs/paper-original.toml";
 const OPTIMIZED: &str = "scenarios/designs/paper-optimized.toml";
 const COIL: &str = "scenarios/paper-coil.toml";
+const STRUT: &str = "scenarios/designs/macpherson-front.toml";
 
 /// The paper-coil scenario with the front design replaced by `design`.
 fn coil_scenario(design: Option<&str>) -> RideSetup {
@@ -97,13 +98,15 @@ fn column(header: &[String], rows: &[Vec<String>], name: &str) -> Vec<String> {
 /// F_w do the same work, F_w dt = F_s (-dL), so F_w = MR F_s and k_w =
 /// dF_w/dt at t = 0 = k_coil (dL/dt)^2 + F_s0 dMR/dt, F_s0 = W / MR (the
 /// damper: c_damper (dL/dt)^2). The scenario's wheel rates must equal
-/// that, for both shipped designs (1e-6: the second difference's error
-/// on the 145 N/m geometric term).
+/// that, for both shipped double wishbones and the shipped MacPherson
+/// strut (CONVENTIONS §10: its spring through its seats), each through
+/// paper-coil.toml's coil-over (1e-6: the second difference's error on
+/// the geometric term, 145 N/m of a double wishbone, 1.7 kN/m of the strut).
 #[test]
 fn wheel_rates_equal_finite_difference_virtual_work() {
     let s = coil_scenario(None);
     let coil = s.front_design.as_ref().unwrap().coil;
-    for design in [ORIGINAL, OPTIMIZED] {
+    for design in [ORIGINAL, OPTIMIZED, STRUT] {
         let s = coil_scenario(Some(design));
         let (k, c) = front_rates(&s);
         let dl = spring_length_rate(design);
@@ -258,6 +261,69 @@ fn front_design_option_scales_the_wheel_rate_by_the_motion_ratio_squared() {
         num(&hb, &rb, "rms_travel_front_m"),
     );
     assert!(fb[0] > fa[0] * 1.01, "softer front travels more");
+    let (ta, tb) = (
+        num(&ha, &ra, "rms_travel_rear_m"),
+        num(&hb, &rb, "rms_travel_rear_m"),
+    );
+    for (x, y) in ta.iter().zip(&tb) {
+        assert!((x - y).abs() <= 1e-9 * x, "rear travel {x} vs {y}");
+    }
+}
+
+/// `--front-design macpherson-front` on the linear paper-coil.toml: the
+/// strut's spring (CONVENTIONS §10) takes the paper corner's coil-over, so
+/// the front wheel rate is its full rate k_coil MR0^2 + F_s0 dMR/ds from
+/// the finite differences (docs/kinematics.md: 27164 N/m, 2247 N s/m, a
+/// stiffer front than Table 4's 16000 / 1400 since MR0 = 0.944 > 0.745),
+/// and with I = M a b the rear travel is unchanged.
+#[test]
+fn front_design_option_takes_a_macpherson_strut() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (a, b) = (tmp.path().join("orig"), tmp.path().join("strut"));
+    ridesim()
+        .args(["run", COIL, "--quiet", "--out"])
+        .arg(&a)
+        .assert()
+        .success();
+    let out = ridesim()
+        .args(["run", COIL, "--quiet", "--front-design", STRUT, "--out"])
+        .arg(&b)
+        .assert()
+        .success();
+    let stdout = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    assert!(
+        stdout.contains(&format!("front: design {STRUT} (macpherson-front)")),
+        "{stdout}"
+    );
+    let coil = coil_scenario(None).front_design.unwrap().coil;
+    let k_fd = full_wheel_rate(coil.coil_spring_rate_n_per_m, STRUT);
+    let dl = spring_length_rate(STRUT);
+    let c_fd = coil.damper_rate_n_s_per_m * dl * dl;
+    let (ha, ra) = summary(&a);
+    let (hb, rb) = summary(&b);
+    let num = |h: &[String], r: &[Vec<String>], n: &str| -> Vec<f64> {
+        column(h, r, n).iter().map(|v| v.parse().unwrap()).collect()
+    };
+    for (k, c) in num(&hb, &rb, "front_wheel_rate_n_per_m").iter().zip(num(
+        &hb,
+        &rb,
+        "front_wheel_damping_n_s_per_m",
+    )) {
+        assert!((k / k_fd - 1.0).abs() < 1e-6, "rate: {k} vs {k_fd}");
+        assert!((c / c_fd - 1.0).abs() < 1e-7, "damping: {c} vs {c_fd}");
+        assert!(
+            (k - 27164.0).abs() < 0.5 && (c - 2247.0).abs() < 0.5,
+            "{k} {c}"
+        );
+    }
+    let (fa, fb) = (
+        num(&ha, &ra, "rms_travel_front_m"),
+        num(&hb, &rb, "rms_travel_front_m"),
+    );
+    assert!(
+        fb[0] < fa[0],
+        "a stiffer front travels less: {fb:?} vs {fa:?}"
+    );
     let (ta, tb) = (
         num(&ha, &ra, "rms_travel_rear_m"),
         num(&hb, &rb, "rms_travel_rear_m"),
