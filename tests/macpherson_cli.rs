@@ -7,19 +7,9 @@ mod common;
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use common::{ridesim, temp_dir};
+use common::{read_csv, ridesim, temp_dir};
 
 const STRUT: &str = "scenarios/designs/macpherson-front.toml";
-
-fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut r = csv::Reader::from_path(path).unwrap();
-    let header = r.headers().unwrap().iter().map(String::from).collect();
-    let rows = r
-        .records()
-        .map(|x| x.unwrap().iter().map(String::from).collect())
-        .collect();
-    (header, rows)
-}
 
 /// A double wishbone's bump.csv header (unchanged by the strut), then the
 /// strut's own four columns.

@@ -207,129 +207,86 @@ fn paper_coil_run_reproduces_paper_run() {
     }
 }
 
-/// `--front-design paper-optimized`: the same coil-over, so the front wheel
-/// damping scales by (MR_opt / MR0)^2 (both MR = -dL/dt from the finite
-/// difference) and the wheel rate is the full rate of the optimized
-/// design; with I = M a b (dynamic index 1) the rear axle is decoupled
-/// from the front, so the rear travel stays the same.
+/// `--front-design`: the same coil-over on another design, so the front
+/// wheel damping is c_damper MR^2 and the wheel rate the design's full
+/// rate k_coil MR^2 + F_s0 dMR/ds (MR = -dL/dt and dMR/dt from the finite
+/// differences); with I = M a b (dynamic index 1) the rear axle is
+/// decoupled from the front, so the rear travel stays the same.
+/// paper-optimized (MR 0.7315 < 0.7451) gives a softer front; the
+/// MacPherson strut (CONVENTIONS §10, its spring through its seats, MR0
+/// 0.944) a stiffer one (docs/kinematics.md: 27164 N/m, 2247 N s/m).
 #[test]
-fn front_design_option_scales_the_wheel_rate_by_the_motion_ratio_squared() {
+fn front_design_option_gives_the_design_its_full_wheel_rate() {
     let tmp = tempfile::tempdir().unwrap();
-    let (a, b) = (tmp.path().join("orig"), tmp.path().join("opt"));
-    ridesim()
-        .args(["run", COIL, "--quiet", "--out"])
-        .arg(&a)
-        .assert()
-        .success();
-    let out = ridesim()
-        .args(["run", COIL, "--quiet", "--front-design", OPTIMIZED, "--out"])
-        .arg(&b)
-        .assert()
-        .success();
-    let stdout = String::from_utf8(out.get_output().stdout.clone()).unwrap();
-    assert!(
-        stdout.contains(&format!("front: design {OPTIMIZED} (paper-optimized)")),
-        "{stdout}"
-    );
-    let ratio = (spring_length_rate(OPTIMIZED) / spring_length_rate(ORIGINAL)).powi(2);
-    let (ha, ra) = summary(&a);
-    let (hb, rb) = summary(&b);
-    assert_eq!(ha, hb);
-    assert_eq!(column(&hb, &rb, "front_design"), [OPTIMIZED, OPTIMIZED]);
+    let run = |front: Option<&str>, name: &str| {
+        let out = tmp.path().join(name);
+        let mut args = vec!["run", COIL, "--quiet"];
+        if let Some(d) = front {
+            args.extend(["--front-design", d]);
+        }
+        let res = ridesim()
+            .args(&args)
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .success();
+        let stdout = String::from_utf8(res.get_output().stdout.clone()).unwrap();
+        let (header, rows) = summary(&out);
+        (stdout, header, rows)
+    };
     let num = |h: &[String], r: &[Vec<String>], n: &str| -> Vec<f64> {
         column(h, r, n).iter().map(|v| v.parse().unwrap()).collect()
     };
-    for (x, y) in num(&ha, &ra, "front_wheel_damping_n_s_per_m")
-        .iter()
-        .zip(num(&hb, &rb, "front_wheel_damping_n_s_per_m"))
-    {
-        assert!((y / x / ratio - 1.0).abs() < 1e-7, "damping: {y} / {x}");
-    }
-    let k_coil = coil_scenario(None)
-        .front_design
-        .unwrap()
-        .coil
-        .coil_spring_rate_n_per_m;
-    let k_opt = full_wheel_rate(k_coil, OPTIMIZED);
-    for y in num(&hb, &rb, "front_wheel_rate_n_per_m") {
-        assert!((y / k_opt - 1.0).abs() < 1e-6, "rate: {y} vs {k_opt}");
-    }
-    // A softer front (MR 0.7315 < 0.7451): a different ride, an unchanged rear.
-    assert!(ratio < 0.97 && ratio > 0.95, "{ratio}");
-    let (fa, fb) = (
-        num(&ha, &ra, "rms_travel_front_m"),
-        num(&hb, &rb, "rms_travel_front_m"),
-    );
-    assert!(fb[0] > fa[0] * 1.01, "softer front travels more");
-    let (ta, tb) = (
-        num(&ha, &ra, "rms_travel_rear_m"),
-        num(&hb, &rb, "rms_travel_rear_m"),
-    );
-    for (x, y) in ta.iter().zip(&tb) {
-        assert!((x - y).abs() <= 1e-9 * x, "rear travel {x} vs {y}");
-    }
-}
-
-/// `--front-design macpherson-front` on the linear paper-coil.toml: the
-/// strut's spring (CONVENTIONS §10) takes the paper corner's coil-over, so
-/// the front wheel rate is its full rate k_coil MR0^2 + F_s0 dMR/ds from
-/// the finite differences (docs/kinematics.md: 27164 N/m, 2247 N s/m, a
-/// stiffer front than Table 4's 16000 / 1400 since MR0 = 0.944 > 0.745),
-/// and with I = M a b the rear travel is unchanged.
-#[test]
-fn front_design_option_takes_a_macpherson_strut() {
-    let tmp = tempfile::tempdir().unwrap();
-    let (a, b) = (tmp.path().join("orig"), tmp.path().join("strut"));
-    ridesim()
-        .args(["run", COIL, "--quiet", "--out"])
-        .arg(&a)
-        .assert()
-        .success();
-    let out = ridesim()
-        .args(["run", COIL, "--quiet", "--front-design", STRUT, "--out"])
-        .arg(&b)
-        .assert()
-        .success();
-    let stdout = String::from_utf8(out.get_output().stdout.clone()).unwrap();
-    assert!(
-        stdout.contains(&format!("front: design {STRUT} (macpherson-front)")),
-        "{stdout}"
-    );
+    let (_, ha, ra) = run(None, "orig");
     let coil = coil_scenario(None).front_design.unwrap().coil;
-    let k_fd = full_wheel_rate(coil.coil_spring_rate_n_per_m, STRUT);
-    let dl = spring_length_rate(STRUT);
-    let c_fd = coil.damper_rate_n_s_per_m * dl * dl;
-    let (ha, ra) = summary(&a);
-    let (hb, rb) = summary(&b);
-    let num = |h: &[String], r: &[Vec<String>], n: &str| -> Vec<f64> {
-        column(h, r, n).iter().map(|v| v.parse().unwrap()).collect()
-    };
-    for (k, c) in num(&hb, &rb, "front_wheel_rate_n_per_m").iter().zip(num(
-        &hb,
-        &rb,
-        "front_wheel_damping_n_s_per_m",
-    )) {
-        assert!((k / k_fd - 1.0).abs() < 1e-6, "rate: {k} vs {k_fd}");
-        assert!((c / c_fd - 1.0).abs() < 1e-7, "damping: {c} vs {c_fd}");
+    for (design, name, softer) in [
+        (OPTIMIZED, "paper-optimized", true),
+        (STRUT, "macpherson-front", false),
+    ] {
+        let (stdout, hb, rb) = run(Some(design), name);
         assert!(
-            (k - 27164.0).abs() < 0.5 && (c - 2247.0).abs() < 0.5,
-            "{k} {c}"
+            stdout.contains(&format!("front: design {design} ({name})")),
+            "{stdout}"
         );
-    }
-    let (fa, fb) = (
-        num(&ha, &ra, "rms_travel_front_m"),
-        num(&hb, &rb, "rms_travel_front_m"),
-    );
-    assert!(
-        fb[0] < fa[0],
-        "a stiffer front travels less: {fb:?} vs {fa:?}"
-    );
-    let (ta, tb) = (
-        num(&ha, &ra, "rms_travel_rear_m"),
-        num(&hb, &rb, "rms_travel_rear_m"),
-    );
-    for (x, y) in ta.iter().zip(&tb) {
-        assert!((x - y).abs() <= 1e-9 * x, "rear travel {x} vs {y}");
+        assert_eq!(ha, hb);
+        assert_eq!(column(&hb, &rb, "front_design"), [design, design]);
+        let dl = spring_length_rate(design);
+        let c_fd = coil.damper_rate_n_s_per_m * dl * dl;
+        let k_fd = full_wheel_rate(coil.coil_spring_rate_n_per_m, design);
+        for (k, c) in num(&hb, &rb, "front_wheel_rate_n_per_m").iter().zip(num(
+            &hb,
+            &rb,
+            "front_wheel_damping_n_s_per_m",
+        )) {
+            assert!((k / k_fd - 1.0).abs() < 1e-6, "{name} rate: {k} vs {k_fd}");
+            assert!(
+                (c / c_fd - 1.0).abs() < 1e-7,
+                "{name} damping: {c} vs {c_fd}"
+            );
+        }
+        let (fa, fb) = (
+            num(&ha, &ra, "rms_travel_front_m"),
+            num(&hb, &rb, "rms_travel_front_m"),
+        );
+        if softer {
+            // MR ratio^2 0.95-0.97: a softer front travels more.
+            let ratio = (dl / spring_length_rate(ORIGINAL)).powi(2);
+            assert!(ratio < 0.97 && ratio > 0.95, "{ratio}");
+            assert!(fb[0] > fa[0] * 1.01, "softer front travels more");
+        } else {
+            assert!((k_fd - 27164.0).abs() < 0.5 && (c_fd - 2247.0).abs() < 0.5);
+            assert!(
+                fb[0] < fa[0],
+                "a stiffer front travels less: {fb:?} vs {fa:?}"
+            );
+        }
+        let (ta, tb) = (
+            num(&ha, &ra, "rms_travel_rear_m"),
+            num(&hb, &rb, "rms_travel_rear_m"),
+        );
+        for (x, y) in ta.iter().zip(&tb) {
+            assert!((x - y).abs() <= 1e-9 * x, "{name} rear travel {x} vs {y}");
+        }
     }
 }
 
