@@ -180,8 +180,11 @@ pub fn run<'py>(
             run_result(py, &setup, &tables.speeds, histories)
         }
         Some(dir) => {
+            let provenance = run_provenance(scenario, front_design, rear_design);
             let outcome = interruptible(py, |progress| {
-                on_threads(threads, || run_scenario(&setup, &dir, progress))
+                on_threads(threads, || {
+                    run_scenario(&setup, &dir, progress, &provenance)
+                })
             })?;
             let outcome = match outcome {
                 Ok(o) => o,
@@ -248,13 +251,16 @@ pub fn optimize<'py>(
         None => StudyConfig::paper(),
     };
     config
-        .apply(&StudyOverrides {
-            seed: Some(seed),
-            population,
-            generations,
-            method: Some(method.to_string()),
-            pick: None,
-        })
+        .apply(
+            &StudyOverrides {
+                seed: Some(seed),
+                population,
+                generations,
+                method: Some(method.to_string()),
+                pick: None,
+            },
+            config_path.as_deref(),
+        )
         .map_err(input_error)?;
     let optimized = interruptible(py, |progress| {
         optimize_design(&design.design, &config, progress)
@@ -346,4 +352,35 @@ pub fn road_roughness_arrays<'py>(
         .detach(|| profile_tracks("profile", &profile))
         .map_err(|e| input_error_of(&e))?;
     table_to_py(py, &roughness_table(&tracks))
+}
+
+/// What `run(out=...)` records in the folder's `provenance.toml`: the call,
+/// the scenario file it names, and the design and road files the scenario
+/// read (held in memory since loading, hashed as held). A design made or
+/// changed in memory is named as such in the command, not as an input.
+fn run_provenance(
+    scenario: &PyScenario,
+    front_design: Option<&PyDesign>,
+    rear_design: Option<&PyDesign>,
+) -> ridesim::io::Provenance {
+    let mut command = vec![
+        "python".to_string(),
+        "ridesim.run".to_string(),
+        scenario.path.display().to_string(),
+    ];
+    for (flag, design) in [("front_design", front_design), ("rear_design", rear_design)] {
+        if let Some(d) = design {
+            let origin = d
+                .origin
+                .clone()
+                .unwrap_or_else(|| format!("<in memory: {}>", d.design.name));
+            command.push(format!("{flag}={origin}"));
+        }
+    }
+    let inputs = scenario
+        .files
+        .iter()
+        .map(|(path, bytes)| ridesim::io::InputFile::of(path, bytes))
+        .collect();
+    ridesim::io::Provenance::new("run", command, inputs)
 }

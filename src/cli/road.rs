@@ -11,7 +11,8 @@ use clap::Args;
 use ridesim::config::crg::read_crg;
 use ridesim::config::profile::read_profile_csv;
 use ridesim::config::scenario::load_scenario;
-use ridesim::report::output::write_outputs;
+use ridesim::io::record_inputs;
+use ridesim::report::output::write_folder;
 use ridesim::report::road::{outputs, summary, RoadTrack};
 use ridesim::report::road_tracks::{
     profile_tracks, road_file_kind, scenario_tracks, surface_tracks, RoadFileKind,
@@ -31,27 +32,40 @@ pub struct RoadArgs {
     /// road's width holds.
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub lateral_offset: Option<f64>,
-    /// Output folder [default: results/road/<file stem>].
+    /// Output folder [default: results/road/<file stem>]; replaced as a
+    /// whole on success.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// No progress bar (road draws none; taken as every command takes it).
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 pub fn run(args: RoadArgs) -> anyhow::Result<()> {
     let file = &args.file;
     let shown = file.display().to_string();
-    let (tracks, note) = match road_file_kind(file, &shown, args.lateral_offset)? {
-        RoadFileKind::Crg => surface_tracks(&read_crg(file)?, &shown, args.lateral_offset)?,
-        RoadFileKind::Profile => (
-            profile_tracks(&shown, &read_profile_csv(file)?)?,
-            String::new(),
-        ),
-        RoadFileKind::Scenario => scenario_track(file)?,
-    };
+    // A folder, a FIFO, a device: the uniform message, before the name's
+    // extension is looked at.
+    ridesim::io::ensure_regular_file(file)?;
+    let kind = road_file_kind(file, &shown, args.lateral_offset)?;
+    let (tracks, inputs) = record_inputs(|| -> anyhow::Result<_> {
+        Ok(match kind {
+            RoadFileKind::Crg => surface_tracks(&read_crg(file)?, &shown, args.lateral_offset)?,
+            RoadFileKind::Profile => (
+                profile_tracks(&shown, &read_profile_csv(file)?)?,
+                String::new(),
+            ),
+            RoadFileKind::Scenario => scenario_track(file)?,
+        })
+    });
+    let (tracks, note) = tracks?;
     let out = args.out.clone().unwrap_or_else(|| {
         let stem = file.file_stem().map(|s| s.to_string_lossy().into_owned());
         PathBuf::from("results/road").join(stem.unwrap_or_else(|| "road".into()))
     });
-    write_outputs(&out, &outputs(&shown, &tracks))?;
+    let provenance = super::provenance("road", inputs);
+    super::prepare_output(&out, &provenance)?;
+    write_folder(&out, &outputs(&shown, &tracks), &provenance)?;
     print!("{}", summary(&shown, &note, &tracks, &out));
     Ok(())
 }
