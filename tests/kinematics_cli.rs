@@ -3,8 +3,6 @@
 
 mod common;
 
-use std::path::Path;
-
 use common::{project_dir, read_csv, ridesim, temp_dir};
 
 const BUMP_HEADER: &str = "travel_mm,wheel_center_travel_mm,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_radius_mm,caster_offset_mm,mechanical_trail_mm,half_track_change_mm,wheelbase_change_mm,roll_center_height_ground_mm,roll_center_height_body_mm,spring_travel_mm,motion_ratio";
