@@ -255,6 +255,65 @@ fn wk_filter_steady_state_gain_matches_the_analog_weighting() {
 }
 
 #[test]
+fn wd_and_we_magnitudes_match_check_values() {
+    // CHECK-VALUES.md "Full car", ISO 2631-1 weighting magnitudes (Annex A
+    // with f3 = f4 = 2 Hz (Wd) or 1 Hz (We), Q4 = 0.63, no H_s), to 1e-3
+    // relative (the table's 4 digits).
+    use ridesim::analysis::{weighting_magnitude, Weighting};
+    let freqs = [0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
+    let wd = [0.8528, 1.0110, 0.8902, 0.5119, 0.2531, 0.1254];
+    let we = [0.8624, 0.8798, 0.5115, 0.2531, 0.1254, 0.0625];
+    for (i, &f) in freqs.iter().enumerate() {
+        for (w, expect) in [(Weighting::Wd, wd[i]), (Weighting::We, we[i])] {
+            let got = weighting_magnitude(w, f);
+            assert!(
+                (got / expect - 1.0).abs() < 1e-3,
+                "{w:?}({f}) = {got}, expected {expect}"
+            );
+        }
+    }
+    // Wk through the general weighting is the Wk of the ride runs.
+    assert_eq!(weighting_magnitude(Weighting::Wk, 6.3), wk_magnitude(6.3));
+}
+
+#[test]
+fn a_sine_of_known_amplitude_reads_back_through_each_weighting() {
+    // A sine of amplitude A at f, filtered from rest at 1 kHz: after the
+    // 0.4 Hz high-pass transient (time constant 0.56 s) has decayed, the
+    // weighted rms over whole periods is A |W(f)| / sqrt 2, within 1 %
+    // (bilinear transform, pre-warped per section).
+    use ridesim::analysis::{weighting_magnitude, Weighting, WkFilter};
+    let fs = 1000.0;
+    let amplitude = 0.7;
+    for w in [Weighting::Wk, Weighting::Wd, Weighting::We] {
+        for &f in &[0.5, 1.0, 2.0, 5.0, 10.0] {
+            let mut filt = WkFilter::with_weighting(w, fs).unwrap();
+            let n = 30_000;
+            let y: Vec<f64> = (0..n)
+                .map(|i| filt.process(amplitude * (2.0 * PI * f * i as f64 / fs).sin()))
+                .collect();
+            let got = rms(&y[20_000..]);
+            let expect = amplitude * weighting_magnitude(w, f) / 2f64.sqrt();
+            assert!(
+                (got / expect - 1.0).abs() < 0.01,
+                "{w:?} {f} Hz: rms {got} vs {expect}"
+            );
+        }
+    }
+}
+
+#[test]
+fn point_vibration_total_value_combines_the_axes_with_their_factors() {
+    // a_v = sqrt(ax^2 + ay^2 + az^2 + (0.63 arx)^2 + (0.40 ary)^2): with
+    // ax = ay = 0, az = 0.6, arx = 1, ary = 0.5: sqrt(0.36 + 0.3969 + 0.04)
+    // = 0.89269...
+    use ridesim::analysis::point_vibration_total_m_s2;
+    let av = point_vibration_total_m_s2(0.0, 0.0, 0.6, 1.0, 0.5);
+    assert!((av - (0.36f64 + 0.3969 + 0.04).sqrt()).abs() < 1e-15);
+    assert_eq!(point_vibration_total_m_s2(0.3, 0.4, 0.0, 0.0, 0.0), 0.5);
+}
+
+#[test]
 fn weighted_rms_time_domain_matches_frequency_domain() {
     // White noise sigma = 1 at 1 kHz: the time-domain Wk rms equals
     // sqrt(integral |Wk|^2 G df) of its Welch PSD, within 3 % (statistics of

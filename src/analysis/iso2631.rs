@@ -1,13 +1,15 @@
-//! ISO 2631-1 whole-body vibration (CONVENTIONS §6): the Wk frequency
-//! weighting (vertical, seated; ISO 2631-1 Annex A), weighted rms, VDV and
-//! the comfort scale.
+//! ISO 2631-1 whole-body vibration (CONVENTIONS §6, §9): the frequency
+//! weightings Wk (vertical, seated), Wd (horizontal, x and y) and We
+//! (rotational, rx, ry, rz; on angular acceleration) of ISO 2631-1 Annex A,
+//! weighted rms, VDV, the point vibration total value a_v and the comfort
+//! scale.
 //!
-//! Wk(s) = H_h H_l H_t H_s (Annex A, eqs. A.1-A.4), w_i = 2 pi f_i:
+//! W(s) = H_h H_l H_t H_s (Annex A, eqs. A.1-A.4), w_i = 2 pi f_i:
 //! - band limit, high-pass, f1 = 0.4 Hz: H_h = s^2 / (s^2 + w1 s / Q1 + w1^2), Q1 = 1/sqrt2;
 //! - band limit, low-pass, f2 = 100 Hz: H_l = w2^2 / (s^2 + w2 s / Q1 + w2^2);
-//! - a-v transition, f3 = f4 = 12.5 Hz, Q4 = 0.63:
-//!   H_t = (1 + s / w3) / (1 + s / (Q4 w4) + s^2 / w4^2);
-//! - upward step, f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91:
+//! - a-v transition: H_t = (1 + s / w3) / (1 + s / (Q4 w4) + s^2 / w4^2),
+//!   Wk f3 = f4 = 12.5 Hz, Wd f3 = f4 = 2 Hz, We f3 = f4 = 1 Hz, Q4 = 0.63;
+//! - upward step (Wk only), f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91:
 //!   H_s = (1 + s / (Q5 w5) + s^2 / w5^2) / (1 + s / (Q6 w6) + s^2 / w6^2) (w5 / w6)^2.
 
 use super::{invalid, AnalysisError, Complex};
@@ -16,13 +18,57 @@ use std::f64::consts::{PI, SQRT_2};
 const F1_HZ: f64 = 0.4;
 const F2_HZ: f64 = 100.0;
 const Q1: f64 = 1.0 / SQRT_2;
-const F3_HZ: f64 = 12.5;
-const F4_HZ: f64 = 12.5;
 const Q4: f64 = 0.63;
 const F5_HZ: f64 = 2.37;
 const Q5: f64 = 0.91;
 const F6_HZ: f64 = 3.35;
 const Q6: f64 = 0.91;
+
+/// An ISO 2631-1 Annex A frequency weighting.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Weighting {
+    /// Vertical (z), seated: f3 = f4 = 12.5 Hz with the upward step H_s.
+    Wk,
+    /// Horizontal (x, y), seated: f3 = f4 = 2 Hz, no H_s.
+    Wd,
+    /// Rotational (rx, ry, rz) on angular acceleration: f3 = f4 = 1 Hz, no H_s.
+    We,
+}
+
+impl Weighting {
+    /// f3 = f4 of the a-v transition (Hz).
+    fn transition_hz(self) -> f64 {
+        match self {
+            Weighting::Wk => 12.5,
+            Weighting::Wd => 2.0,
+            Weighting::We => 1.0,
+        }
+    }
+}
+
+/// ISO 2631-1 Table 3 / §8.2.2: the multiplying factors of the seat
+/// surface's axes in the point vibration total value a_v (CONVENTIONS §9):
+/// k_x = k_y = k_z = 1, k_rx = 0.63, k_ry = 0.40 (m/rad).
+pub const K_RX_M_PER_RAD: f64 = 0.63;
+pub const K_RY_M_PER_RAD: f64 = 0.40;
+
+/// The point vibration total value a_v = sqrt(a_wx^2 + a_wy^2 + a_wz^2 +
+/// (0.63 a_wrx)^2 + (0.40 a_wry)^2) (m/s^2) of the weighted rms values at
+/// the seat surface (CONVENTIONS §9; no yaw).
+pub fn point_vibration_total_m_s2(
+    wd_x_m_s2: f64,
+    wd_y_m_s2: f64,
+    wk_z_m_s2: f64,
+    we_rx_rad_s2: f64,
+    we_ry_rad_s2: f64,
+) -> f64 {
+    (wd_x_m_s2.powi(2)
+        + wd_y_m_s2.powi(2)
+        + wk_z_m_s2.powi(2)
+        + (K_RX_M_PER_RAD * we_rx_rad_s2).powi(2)
+        + (K_RY_M_PER_RAD * we_ry_rad_s2).powi(2))
+    .sqrt()
+}
 
 /// Analog second-order section (c0 + c1 s + c2 s^2) / (d0 + d1 s + d2 s^2),
 /// with the frequency (rad/s) at which its bilinear transform is pre-warped.
@@ -37,11 +83,13 @@ fn w(f_hz: f64) -> f64 {
     2.0 * PI * f_hz
 }
 
-/// The four sections of Wk.
-fn wk_sections() -> [AnalogSection; 4] {
-    let (w1, w2, w3, w4, w5, w6) = (w(F1_HZ), w(F2_HZ), w(F3_HZ), w(F4_HZ), w(F5_HZ), w(F6_HZ));
-    let step = (w5 / w6).powi(2);
-    [
+/// The sections of `weighting`: H_h, H_l, H_t and (Wk only) H_s; Wd and
+/// We have 3.
+fn sections(weighting: Weighting) -> Vec<AnalogSection> {
+    let (w1, w2) = (w(F1_HZ), w(F2_HZ));
+    let w4 = w(weighting.transition_hz());
+    let w3 = w4;
+    let mut out = vec![
         AnalogSection {
             num: [0.0, 0.0, 1.0],
             den: [w1 * w1, w1 / Q1, 1.0],
@@ -57,12 +105,17 @@ fn wk_sections() -> [AnalogSection; 4] {
             den: [1.0, 1.0 / (Q4 * w4), 1.0 / (w4 * w4)],
             prewarp_rad_s: w4,
         },
-        AnalogSection {
+    ];
+    if weighting == Weighting::Wk {
+        let (w5, w6) = (w(F5_HZ), w(F6_HZ));
+        let step = (w5 / w6).powi(2);
+        out.push(AnalogSection {
             num: [step, step / (Q5 * w5), step / (w5 * w5)],
             den: [1.0, 1.0 / (Q6 * w6), 1.0 / (w6 * w6)],
             prewarp_rad_s: (w5 * w6).sqrt(),
-        },
-    ]
+        });
+    }
+    out
 }
 
 impl AnalogSection {
@@ -73,10 +126,23 @@ impl AnalogSection {
     }
 }
 
+/// Complex W(j 2 pi f) of `weighting` (ISO 2631-1 Annex A).
+pub fn weighting_response(weighting: Weighting, f_hz: f64) -> Complex<f64> {
+    let s = Complex::new(0.0, w(f_hz));
+    sections(weighting)
+        .iter()
+        .map(|sec| sec.response(s))
+        .product()
+}
+
+/// |W(j 2 pi f)| of `weighting` (CHECK-VALUES: Wd 1.0110, We 0.8798 at 1 Hz).
+pub fn weighting_magnitude(weighting: Weighting, f_hz: f64) -> f64 {
+    weighting_response(weighting, f_hz).norm()
+}
+
 /// Complex Wk(j 2 pi f) of ISO 2631-1 Annex A.
 pub fn wk_response(f_hz: f64) -> Complex<f64> {
-    let s = Complex::new(0.0, w(f_hz));
-    wk_sections().iter().map(|sec| sec.response(s)).product()
+    weighting_response(Weighting::Wk, f_hz)
 }
 
 /// |Wk(j 2 pi f)| (CHECK-VALUES: 0.4825 at 1 Hz, 1.054 at 6.3 Hz).
@@ -123,18 +189,30 @@ impl Biquad {
     }
 }
 
-/// Streaming time-domain Wk filter: the four Annex A sections, each mapped
-/// by the bilinear transform pre-warped at its own corner frequency (H_s at
-/// sqrt(f5 f6)), as a biquad cascade. Starts at rest.
+/// Streaming time-domain ISO 2631-1 weighting filter: the Annex A
+/// sections, each mapped by the bilinear transform pre-warped at its own
+/// corner frequency (H_s at sqrt(f5 f6)), as a biquad cascade. Starts at
+/// rest. [`WkFilter::new`] is Wk; [`WkFilter::with_weighting`] any.
 #[derive(Debug, Clone)]
 pub struct WkFilter {
-    sections: [Biquad; 4],
+    sections: Vec<Biquad>,
 }
 
+/// The filter of any weighting (the type's name is Wk's, its first use).
+pub type WeightingFilter = WkFilter;
+
 impl WkFilter {
-    /// Filter for `sample_rate_hz`, which must exceed 200 Hz (twice the
-    /// 100 Hz band limit, so every section is representable).
+    /// The Wk filter for `sample_rate_hz`, which must exceed 200 Hz (twice
+    /// the 100 Hz band limit, so every section is representable).
     pub fn new(sample_rate_hz: f64) -> Result<Self, AnalysisError> {
+        Self::with_weighting(Weighting::Wk, sample_rate_hz)
+    }
+
+    /// The filter of `weighting` for `sample_rate_hz` (> 200 Hz).
+    pub fn with_weighting(
+        weighting: Weighting,
+        sample_rate_hz: f64,
+    ) -> Result<Self, AnalysisError> {
         if !(sample_rate_hz.is_finite() && sample_rate_hz > 2.0 * F2_HZ) {
             return Err(invalid(
                 "sample_rate_hz",
@@ -142,9 +220,11 @@ impl WkFilter {
                 "a finite rate > 200 Hz (twice ISO 2631-1's 100 Hz band limit)",
             ));
         }
-        let secs = wk_sections();
         Ok(Self {
-            sections: secs.map(|s| Biquad::bilinear(&s, sample_rate_hz)),
+            sections: sections(weighting)
+                .iter()
+                .map(|s| Biquad::bilinear(s, sample_rate_hz))
+                .collect(),
         })
     }
 

@@ -8,9 +8,10 @@ mod welch;
 
 pub use histogram::Histogram;
 pub use iso2631::{
-    comfort_label, vdv, weighted_rms, weighted_rms_from_psd, wk_magnitude, wk_response,
-    ShockSummary, Vdv, WeightedMeasures, WkFilter, COMFORT_BANDS, CREST_FACTOR_LIMIT,
-    MTVV_INTEGRATION_S, MTVV_RATIO_LIMIT, VDV_RATIO_LIMIT,
+    comfort_label, point_vibration_total_m_s2, vdv, weighted_rms, weighted_rms_from_psd,
+    weighting_magnitude, weighting_response, wk_magnitude, wk_response, ShockSummary, Vdv,
+    WeightedMeasures, Weighting, WeightingFilter, WkFilter, COMFORT_BANDS, CREST_FACTOR_LIMIT,
+    K_RX_M_PER_RAD, K_RY_M_PER_RAD, MTVV_INTEGRATION_S, MTVV_RATIO_LIMIT, VDV_RATIO_LIMIT,
 };
 pub use rustfft::num_complex::Complex;
 pub use welch::{welch_psd, FrfEstimate, PsdEstimate, WelchFrf};

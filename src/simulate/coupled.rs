@@ -96,6 +96,13 @@ pub fn nonlinear_model(
         }
     };
     let (body, axles) = match vehicle {
+        Vehicle::Full(_) => {
+            return Err(FieldError::new(
+                "dynamics",
+                "\"nonlinear\"",
+                "\"linear\" for model = \"full-car\" (its nonlinear model is not built yet)",
+            ))
+        }
         Vehicle::Quarter(q) => (
             Body::Quarter {
                 sprung_mass_kg: q.sprung_mass_kg,
@@ -146,6 +153,13 @@ pub fn stiffest_vehicle(vehicle: &Vehicle, model: &NonlinearModel) -> Vehicle {
             front.damping_n_s_per_m = rates[0].1;
             rear.spring_rate_n_per_m = rates[1].0;
             rear.damping_n_s_per_m = rates[1].1;
+        }
+        // Per corner (FL, FR, RL, RR): each axle at its stiffer wheel's.
+        Vehicle::Full(f) => {
+            for (axle, (l, r)) in [(&mut f.front, (0, 1)), (&mut f.rear, (2, 3))] {
+                axle.wheel.spring_rate_n_per_m = rates[l].0.max(rates[r].0);
+                axle.wheel.damping_n_s_per_m = rates[l].1.max(rates[r].1);
+            }
         }
     }
     v

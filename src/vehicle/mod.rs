@@ -15,6 +15,7 @@ pub mod channel;
 pub mod coupling;
 pub mod curve;
 pub mod frf;
+pub mod full_car;
 pub mod modes;
 pub mod nonlinear;
 pub mod state_space;
@@ -24,8 +25,9 @@ use nalgebra::DMatrix;
 use crate::field::FieldError;
 use crate::kinematics::Axle;
 
-pub use channel::{Channel, Wheel};
+pub use channel::{Channel, Corner, Side, Wheel, WheelQuantity};
 pub use frf::{frequency_response, FrequencyResponse};
+pub use full_car::{FullAxle, FullCar, Seat, TrackInput};
 pub use modes::{natural_modes, NaturalMode};
 pub use state_space::StateSpace;
 
@@ -158,6 +160,8 @@ impl QuarterCar {
                 axle: Axle::Front,
                 behind_front_axle_m: 0.0,
                 static_tyre_load_n: self.static_tyre_load_n(),
+                side: None,
+                lateral_m: 0.0,
             }],
             channels: vec![
                 Channel::BodyAccel,
@@ -323,11 +327,15 @@ impl HalfCar {
                     axle: Axle::Front,
                     behind_front_axle_m: 0.0,
                     static_tyre_load_n: load_front_n,
+                    side: None,
+                    lateral_m: 0.0,
                 },
                 Wheel {
                     axle: Axle::Rear,
                     behind_front_axle_m: self.wheelbase_m(),
                     static_tyre_load_n: load_rear_n,
+                    side: None,
+                    lateral_m: 0.0,
                 },
             ],
             channels: vec![
@@ -347,11 +355,13 @@ impl HalfCar {
     }
 }
 
-/// Either ride model.
+/// The ride models.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Vehicle {
     Quarter(QuarterCar),
     Half(HalfCar),
+    /// The 7-DOF full car (CONVENTIONS §9).
+    Full(FullCar),
 }
 
 /// Work done with a model's sizes as compile-time constants (states, road
@@ -371,6 +381,9 @@ impl Vehicle {
             Vehicle::Half(_) => {
                 work.run::<{ HalfCar::STATES }, { HalfCar::INPUTS }, { HalfCar::OUTPUTS }>()
             }
+            Vehicle::Full(_) => {
+                work.run::<{ FullCar::STATES }, { FullCar::INPUTS }, { FullCar::OUTPUTS }>()
+            }
         }
     }
 
@@ -378,6 +391,7 @@ impl Vehicle {
         match self {
             Vehicle::Quarter(q) => q.validate(),
             Vehicle::Half(h) => h.validate(),
+            Vehicle::Full(f) => f.validate(),
         }
     }
 
@@ -385,6 +399,7 @@ impl Vehicle {
         match self {
             Vehicle::Quarter(q) => q.linear_model(),
             Vehicle::Half(h) => h.linear_model(),
+            Vehicle::Full(f) => f.linear_model(),
         }
     }
 
@@ -393,11 +408,13 @@ impl Vehicle {
         match self {
             Vehicle::Quarter(_) => None,
             Vehicle::Half(h) => Some(h.delay_s(speed_m_s)),
+            Vehicle::Full(f) => Some(f.delay_s(speed_m_s)),
         }
     }
 
     /// The static sprung load W each suspension carries (N), front first:
-    /// the quarter car's m_s g, the half car's M g b/(a+b) and M g a/(a+b).
+    /// the quarter car's m_s g, the half car's M g b/(a+b) and M g a/(a+b),
+    /// the full car's per corner (FL, FR, RL, RR).
     pub fn static_sprung_loads_n(&self) -> Vec<f64> {
         match self {
             Vehicle::Quarter(q) => vec![q.sprung_mass_kg * GRAVITY_M_S2],
@@ -405,6 +422,7 @@ impl Vehicle {
                 let (front, rear) = h.static_sprung_loads_n();
                 vec![front, rear]
             }
+            Vehicle::Full(f) => f.static_sprung_loads_n().to_vec(),
         }
     }
 
@@ -413,6 +431,7 @@ impl Vehicle {
         match self {
             Vehicle::Quarter(_) => None,
             Vehicle::Half(h) => Some(h.wheelbase_m()),
+            Vehicle::Full(f) => Some(f.wheelbase_m()),
         }
     }
 }

@@ -121,6 +121,10 @@ pub fn axles(scenario: &RideSetup) -> Vec<(&AxleParams, &Option<AxleDesign>)> {
             (&h.rear, &scenario.rear_design),
         ],
         Vehicle::Quarter(q) => vec![(&q.axle, &scenario.front_design)],
+        Vehicle::Full(f) => vec![
+            (&f.front.wheel, &scenario.front_design),
+            (&f.rear.wheel, &scenario.rear_design),
+        ],
     }
 }
 

@@ -250,7 +250,7 @@ fn design_lines(s: &RideSetup) -> String {
     }
     };
     let names: &[&str] = match s.vehicle {
-        Vehicle::Half(_) => &["front", "rear"],
+        Vehicle::Half(_) | Vehicle::Full(_) => &["front", "rear"],
         Vehicle::Quarter(_) => &["axle"],
     };
     names
