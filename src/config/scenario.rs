@@ -382,6 +382,7 @@ impl Source<'_> {
             output_step_s,
             seed,
             road: road_spec,
+            road_tracks: crate::road::RoadTracks::default(),
             road_spacing_m: road.spacing_m,
             frf,
             front_design,

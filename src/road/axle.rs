@@ -1,10 +1,13 @@
 //! Front/rear axle road inputs through a ring buffer (CONVENTIONS §4,
 //! paper eqs. 6-7: q_r(t) = q_f(t - tau), tau = (a + b) / v).
 
+use super::two_track::{ParallelProfiles, TrackGenerator};
 use super::{require_finite, ProfileGenerator, RoadError};
 
-/// Delay line of one road profile read at the front axle x and at the rear
-/// axle x - (a + b), both with linear interpolation on the generator's grid.
+/// Delay line of one road profile (or of several parallel tracks, each a
+/// wheel path: [`AxleInputs::with_tracks`]) read at the front axle x and at
+/// the rear axle x - (a + b), both with linear interpolation on the
+/// generator's grid.
 ///
 /// The generator is started at grid index -(ceil(L / dx) + 1), one sample
 /// behind x = -L, so the rear input exists (and, for a stationary road, is
@@ -12,7 +15,11 @@ use super::{require_finite, ProfileGenerator, RoadError};
 /// next_power_of_two(ceil(L / dx) + 4) samples, allocated once; memory does
 /// not grow with the length of the run.
 pub struct AxleInputs {
-    generator: Box<dyn ProfileGenerator>,
+    generator: Box<dyn TrackGenerator>,
+    /// Tracks per grid point (the buffer holds them side by side).
+    tracks: usize,
+    /// One grid point's samples, as the generator gives them.
+    row: Vec<f64>,
     wheelbase_m: f64,
     spacing_m: f64,
     inv_spacing: f64,
@@ -36,8 +43,18 @@ impl std::fmt::Debug for AxleInputs {
 impl AxleInputs {
     /// Delay line for axles `wheelbase_m` = a + b apart (0 for a quarter car:
     /// the rear reads the front). Positions refer to the front axle.
-    pub fn new(
-        mut generator: Box<dyn ProfileGenerator>,
+    pub fn new(generator: Box<dyn ProfileGenerator>, wheelbase_m: f64) -> Result<Self, RoadError> {
+        Self::with_tracks(
+            Box::new(ParallelProfiles::new(vec![generator])?),
+            wheelbase_m,
+        )
+    }
+
+    /// Delay line of the parallel tracks of `generator` (a road for the
+    /// full car's wheel paths): [`AxleInputs::try_at_tracks`] reads each
+    /// wheel on its own track.
+    pub fn with_tracks(
+        mut generator: Box<dyn TrackGenerator>,
         wheelbase_m: f64,
     ) -> Result<Self, RoadError> {
         require_finite("wheelbase_m", wheelbase_m)?;
@@ -62,15 +79,18 @@ impl AxleInputs {
         let capacity = (delay_samples + 4).next_power_of_two();
         let first_index = -(delay_samples as i64) - 1;
         generator.start_at_index(first_index);
+        let tracks = generator.tracks().max(1);
         Ok(Self {
             generator,
+            tracks,
+            row: vec![0.0; tracks],
             wheelbase_m,
             spacing_m,
             inv_spacing: 1.0 / spacing_m,
             first_index,
             loaded_to: first_index - 1,
             mask: capacity - 1,
-            buffer: vec![0.0; capacity],
+            buffer: vec![0.0; capacity * tracks],
         })
     }
 
@@ -89,9 +109,14 @@ impl AxleInputs {
         self.spacing_m
     }
 
-    /// Ring buffer length (samples).
+    /// Ring buffer length (samples per track).
     pub fn capacity(&self) -> usize {
-        self.buffer.len()
+        self.buffer.len() / self.tracks
+    }
+
+    /// Tracks read side by side (1 for a single profile).
+    pub fn tracks(&self) -> usize {
+        self.tracks
     }
 
     /// Lowest front position (m) still readable: the rear sample it needs is buffered.
@@ -116,12 +141,13 @@ impl AxleInputs {
         }
     }
 
-    /// Linear interpolation at grid coordinate u = x / dx with i = floor(u).
+    /// Linear interpolation of `track` at grid coordinate u = x / dx with
+    /// i = floor(u).
     #[inline]
-    fn interpolate(&self, u: f64, i: i64) -> f64 {
+    fn interpolate(&self, u: f64, i: i64, track: usize) -> f64 {
         let frac = u - i as f64;
-        let q0 = self.buffer[self.slot(i)];
-        let q1 = self.buffer[self.slot(i + 1)];
+        let q0 = self.buffer[self.slot(i) * self.tracks + track];
+        let q1 = self.buffer[self.slot(i + 1) * self.tracks + track];
         q0 + frac * (q1 - q0)
     }
 
@@ -145,6 +171,36 @@ impl AxleInputs {
         behind_front_axle_m: &[f64],
         out: &mut [f64],
     ) -> Result<(), RoadError> {
+        self.read(x_front_m, behind_front_axle_m, |_| 0, out)
+    }
+
+    /// As [`AxleInputs::try_at_wheels`], wheel i on track `track_of_wheel[i]`
+    /// (its own wheel path).
+    pub fn try_at_tracks(
+        &mut self,
+        x_front_m: f64,
+        behind_front_axle_m: &[f64],
+        track_of_wheel: &[usize],
+        out: &mut [f64],
+    ) -> Result<(), RoadError> {
+        if let Some(&t) = track_of_wheel.iter().find(|&&t| t >= self.tracks) {
+            return Err(super::invalid(
+                "track",
+                t as f64,
+                format!("a track from 0 to {}", self.tracks - 1),
+            ));
+        }
+        self.read(x_front_m, behind_front_axle_m, |i| track_of_wheel[i], out)
+    }
+
+    #[inline]
+    fn read(
+        &mut self,
+        x_front_m: f64,
+        behind_front_axle_m: &[f64],
+        track: impl Fn(usize) -> usize,
+        out: &mut [f64],
+    ) -> Result<(), RoadError> {
         require_finite("x_front_m", x_front_m)?;
         let u_front = x_front_m * self.inv_spacing;
         if u_front.abs() >= 4e18 {
@@ -153,11 +209,12 @@ impl AxleInputs {
         let i_front = Self::floor_index(u_front);
         while self.loaded_to <= i_front {
             self.loaded_to += 1;
-            let slot = self.slot(self.loaded_to);
-            self.buffer[slot] = self.generator.next_sample();
+            let slot = self.slot(self.loaded_to) * self.tracks;
+            self.generator.next_samples(&mut self.row);
+            self.buffer[slot..slot + self.tracks].copy_from_slice(&self.row);
         }
         let oldest = (self.loaded_to - self.mask as i64).max(self.first_index);
-        for (q, &behind_m) in out.iter_mut().zip(behind_front_axle_m) {
+        for (w, (q, &behind_m)) in out.iter_mut().zip(behind_front_axle_m).enumerate() {
             if !(0.0..=self.wheelbase_m).contains(&behind_m) {
                 return Err(super::invalid(
                     "behind_front_axle_m",
@@ -176,7 +233,7 @@ impl AxleInputs {
                     oldest_m: self.oldest_front_m(),
                 });
             }
-            *q = self.interpolate(u, i);
+            *q = self.interpolate(u, i, track(w));
         }
         Ok(())
     }

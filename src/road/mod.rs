@@ -12,9 +12,11 @@ mod band_limited;
 pub mod cobblestone;
 mod deterministic;
 mod iso8608;
+mod paths;
 pub mod profile;
 mod spec;
 pub mod surface;
+pub mod two_track;
 
 pub use axle::AxleInputs;
 pub use band_limited::BandLimitedWhiteNoiseRoad;
@@ -23,7 +25,12 @@ pub use iso8608::{
     iso8608_class_gd_n0_m3, iso8608_psd_m3, iso8608_stationary_rms_m, Iso8608Road, ISO8608_CLASSES,
     ISO8608_N00_CYCLE_PER_M, ISO8608_N0_CYCLE_PER_M,
 };
-pub use spec::{MeasuredRoad, RoadSpec, RoadTable, DEFAULT_SPACING_M};
+pub use paths::WheelRoad;
+pub use spec::{MeasuredRoad, MeasuredTrack, RoadSpec, RoadTable, TrackPlace, DEFAULT_SPACING_M};
+pub use two_track::{
+    bessel_k1, isotropic_coherency, CorrelatedTracks, InputSide, ParallelProfiles, RoadTracks,
+    Scaled, TrackCoherence, TrackGenerator,
+};
 
 use crate::field::FieldError;
 

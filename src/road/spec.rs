@@ -122,6 +122,28 @@ pub struct MeasuredRoad {
     pub profile: Arc<Profile>,
     /// u0: the rear axle's position at t = 0 (m).
     pub start_u_m: f64,
+    /// A full car's wheel paths (CONVENTIONS §9), each placed on its side
+    /// or at its lateral position; empty: every wheel reads `profile`.
+    pub tracks: Vec<MeasuredTrack>,
+}
+
+/// Where a measured road's track lies, for the wheels that read it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TrackPlace {
+    /// Under the left wheels (a profile CSV's `elevation_left_m`).
+    Left,
+    /// Under the right wheels.
+    Right,
+    /// At a lateral position y (m, + left, the car's): an OpenCRG track at
+    /// v = lateral_offset_m + y.
+    Lateral(f64),
+}
+
+/// One wheel path of a measured road.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeasuredTrack {
+    pub place: TrackPlace,
+    pub profile: Arc<Profile>,
 }
 
 impl MeasuredRoad {
@@ -211,7 +233,7 @@ impl RoadSpec {
     }
 
     /// G_d(n0) (m^3) of an ISO 8608 road, validated.
-    fn iso_gd_n0_m3(class: &Option<String>, gd: &Option<f64>) -> Result<f64, RoadError> {
+    pub(crate) fn iso_gd_n0_m3(class: &Option<String>, gd: &Option<f64>) -> Result<f64, RoadError> {
         match (class, gd) {
             (Some(c), None) => iso8608_class_gd_n0_m3(c).ok_or_else(|| {
                 RoadError::Field(FieldError::new(

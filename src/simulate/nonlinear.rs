@@ -96,12 +96,12 @@ fn run_sized<const S: usize>(
     let v = speed_m_s(speed_kmh);
     let h = scenario.step_s;
     let steps = scenario.steps();
-    let (behind, mut axles) = road_inputs(scenario, &linear, v)?;
-    let n_in = behind.len();
+    let mut road = road_inputs(scenario, &linear, v)?;
+    let n_in = linear.n_inputs();
     let mut u = vec![0.0; n_in];
     let mut u_mid = vec![0.0; n_in];
     let mut u_next = vec![0.0; n_in];
-    axles.try_at_wheels(0.0, &behind, &mut u)?;
+    road.read(0.0, &mut u)?;
     let x0 = model.static_state(&u);
     let mut stepper = Rk4Stepper::<S>::new(model, &x0, h);
     let channels = model.channels().to_vec();
@@ -119,8 +119,8 @@ fn run_sized<const S: usize>(
     let chunk = 8192;
     for k in 0..=steps {
         if k > 0 {
-            axles.try_at_wheels(v * h * (k as f64 - 0.5), &behind, &mut u_mid)?;
-            axles.try_at_wheels(v * h * k as f64, &behind, &mut u_next)?;
+            road.read(v * h * (k as f64 - 0.5), &mut u_mid)?;
+            road.read(v * h * k as f64, &mut u_next)?;
             stepper
                 .step(&u, &u_mid, &u_next)
                 .map_err(|e| out_of_table(k - 1, e))?;

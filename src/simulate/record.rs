@@ -10,7 +10,7 @@ use crate::vehicle::frf::frequency_response;
 use crate::vehicle::nonlinear::NonlinearModel;
 use crate::vehicle::{Channel, LinearModel};
 
-use crate::road::AxleInputs;
+use crate::road::WheelRoad;
 
 use super::result::{
     AlignmentFrf, CornerInRide, FrfRow, HistorySink, RunError, SpeedResult, PLOT_WINDOW_S,
@@ -362,25 +362,23 @@ impl Recorder {
     }
 }
 
-/// The wheels' distances behind the front axle and the road read under
-/// them at `speed_m_s`.
+/// The road under `model`'s wheels at `speed_m_s` (one track for the
+/// quarter and half car, the wheel paths of the full car).
 pub(super) fn road_inputs(
     scenario: &RideSetup,
     model: &LinearModel,
     speed_m_s: f64,
-) -> Result<(Vec<f64>, AxleInputs), RunError> {
+) -> Result<WheelRoad, RunError> {
     let behind_front_axle_m: Vec<f64> =
         model.wheels.iter().map(|w| w.behind_front_axle_m).collect();
+    let lateral_m: Vec<f64> = model.wheels.iter().map(|w| w.lateral_m).collect();
     // Grid index 0 is the front axle at t = 0 (a measured road's u0 + a + b).
-    let wheelbase_m = behind_front_axle_m.iter().copied().fold(0.0, f64::max);
-    let generator = scenario.road.axle_generator(
+    Ok(scenario.road.wheel_road(
+        &scenario.road_tracks,
         speed_m_s,
         scenario.road_spacing_m,
         scenario.seed,
-        wheelbase_m,
-    )?;
-    Ok((
-        behind_front_axle_m,
-        AxleInputs::new(generator, wheelbase_m)?,
-    ))
+        &behind_front_axle_m,
+        &lateral_m,
+    )?)
 }

@@ -90,10 +90,10 @@ pub fn run_speed_with<S: Stepper>(
     let speed_m_s = speed_m_s(speed_kmh);
     let h = scenario.step_s;
     let steps = scenario.steps();
-    let (behind_front_axle_m, mut axles) = road_inputs(scenario, model, speed_m_s)?;
+    let mut road = road_inputs(scenario, model, speed_m_s)?;
 
     let mut u = vec![0.0f64; n_in];
-    axles.try_at_wheels(0.0, &behind_front_axle_m, &mut u)?;
+    road.read(0.0, &mut u)?;
     // Start at the equilibrium under the initial road heights, at rest.
     let x0 = ss
         .steady_state(&u)
@@ -107,7 +107,7 @@ pub fn run_speed_with<S: Stepper>(
 
     for k in 0..=steps {
         if k > 0 {
-            axles.try_at_wheels(speed_m_s * h * k as f64, &behind_front_axle_m, &mut u)?;
+            road.read(speed_m_s * h * k as f64, &mut u)?;
             stepper.step(&u)?;
             if k % chunk == 0 {
                 progress.advance(chunk as u64);

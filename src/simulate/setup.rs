@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use crate::field::FieldError;
 use crate::kinematics::Axle;
-use crate::road::RoadSpec;
+use crate::road::{RoadSpec, RoadTracks};
 use crate::vehicle::nonlinear::NonlinearModel;
 use crate::vehicle::{Channel, Vehicle};
 
@@ -156,6 +156,9 @@ pub struct RideSetup {
     pub output_step_s: f64,
     pub seed: u64,
     pub road: RoadSpec,
+    /// How the road is laid under a full car's wheel paths (`[road]
+    /// track_coherence`, `side`); a quarter or half car reads one track.
+    pub road_tracks: RoadTracks,
     /// Road profile grid spacing (m), `[road] spacing_m`, default 0.01.
     pub road_spacing_m: f64,
     pub frf: FrfSettings,

@@ -179,6 +179,7 @@ impl Source<'_> {
             lateral_offset_m: (kind == "opencrg").then(|| lateral_offset_m.unwrap_or(0.0)),
             start_u_m: start_u_m.unwrap_or(profile.start_m()),
             profile: Arc::new(profile),
+            tracks: Vec::new(),
         }))
     }
 }
