@@ -2,13 +2,16 @@
 //! inputs) <= 40 ns; the whole `scenarios/paper.toml` run <= 3 s wall.
 //! Issue 9: one nonlinear half-car RK4 step with two tabulated corners
 //! <= 150 ns; `scenarios/paper-coil-nonlinear.toml` <= 3x paper.toml.
+//! Issue 18: one exact full-car step (14 states, 4 inputs) <= 80 ns; a
+//! 120 s full-car run <= 3x the half car's of the same settings; 20 km of
+//! two-track road <= 0.2 s.
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::SVector;
 use ridesim::simulate::ExactStepper;
-use ridesim::vehicle::{HalfCar, QuarterCar, StateSpace};
+use ridesim::vehicle::{FullCar, HalfCar, QuarterCar, StateSpace};
 
 fn bench_steps(c: &mut Criterion) {
     let ss = StateSpace::from_model(&HalfCar::paper().linear_model()).unwrap();
@@ -27,6 +30,15 @@ fn bench_steps(c: &mut Criterion) {
             let q = (k & 1023) as f64 * 1e-5;
             half.step_fixed(black_box(&SVector::<f64, 2>::new(q, -q)));
             black_box(half.outputs_fixed())
+        })
+    });
+    let ss = StateSpace::from_model(&FullCar::check_values_car().linear_model()).unwrap();
+    let mut full = ExactStepper::<14, 4, 15>::new(&ss, 0.001).unwrap();
+    c.bench_function("full_car_exact_step", |b| {
+        b.iter(|| {
+            k = k.wrapping_add(1);
+            let q = (k & 1023) as f64 * 1e-5;
+            full.step_fixed(black_box(&SVector::<f64, 4>::new(q, -q, 0.5 * q, q)));
         })
     });
     let ss = StateSpace::from_model(&QuarterCar::paper().linear_model()).unwrap();
@@ -57,6 +69,35 @@ fn bench_run(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("half_car_80kmh_10s_10000_steps", |b| {
         b.iter(|| run_speed(&scenario, 80.0, &mut NoHistory, &NoProgress).unwrap())
+    });
+    // The full car of the same settings (120 s at 1 ms, 80 km/h), against
+    // the half car's 120 s.
+    let full_path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/full-car.toml");
+    let full = parse_scenario(&std::fs::read_to_string(&full_path).unwrap(), &full_path).unwrap();
+    let half = parse_scenario(&std::fs::read_to_string(&path).unwrap(), &path).unwrap();
+    group.bench_function("half_car_80kmh_120s", |b| {
+        b.iter(|| run_speed(&half, 80.0, &mut NoHistory, &NoProgress).unwrap())
+    });
+    group.bench_function("full_car_80kmh_120s", |b| {
+        b.iter(|| run_speed(&full, 80.0, &mut NoHistory, &NoProgress).unwrap())
+    });
+    // 20 km of isotropic two-track class C road on the 1 cm grid.
+    group.bench_function("two_track_road_20km_1cm", |b| {
+        use ridesim::road::{CorrelatedTracks, TrackCoherence, TrackGenerator};
+        b.iter(|| {
+            let mut g =
+                CorrelatedTracks::new(256e-6, 0.01, 1, &[0.75, -0.75], TrackCoherence::Isotropic)
+                    .unwrap();
+            g.start_at_index(0);
+            let mut row = [0.0; 2];
+            let mut sum = 0.0;
+            for _ in 0..2_000_000 {
+                g.next_samples(&mut row);
+                sum += row[0];
+            }
+            black_box(sum)
+        })
     });
     group.finish();
 }

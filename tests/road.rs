@@ -420,6 +420,8 @@ fn road_spec_reads_scenario_tables() {
     let class_c = RoadTable {
         spec: RoadSpec::iso_class("C"),
         spacing_m: 0.01,
+        track_coherence: None,
+        side: None,
     };
     let paper_noise = RoadTable {
         spec: RoadSpec::BandLimitedWhiteNoise {
@@ -427,6 +429,8 @@ fn road_spec_reads_scenario_tables() {
             sample_time_s: 0.01,
         },
         spacing_m: 0.01,
+        track_coherence: None,
+        side: None,
     };
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     for (file, expected) in [
@@ -461,7 +465,9 @@ fn road_spec_reads_scenario_tables() {
                 length_m: 0.5,
                 start_m: 2.0
             },
-            spacing_m: 0.005
+            spacing_m: 0.005,
+            track_coherence: None,
+            side: None,
         }
     );
     assert!(toml::from_str::<RoadTable>("kind = \"gravel\"\n").is_err());

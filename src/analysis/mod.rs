@@ -5,6 +5,7 @@ pub mod histogram;
 pub mod iso2631;
 pub mod roughness;
 mod welch;
+pub mod welch_mimo;
 
 pub use histogram::Histogram;
 pub use iso2631::{
@@ -15,6 +16,7 @@ pub use iso2631::{
 };
 pub use rustfft::num_complex::Complex;
 pub use welch::{welch_psd, FrfEstimate, PsdEstimate, WelchFrf};
+pub use welch_mimo::{MimoEstimate, WelchMimo};
 
 /// Errors of the analysis routines, with the offending value and what is expected.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -43,6 +43,7 @@
 //! max_frequency_hz = 30.0
 //! ```
 
+mod full_car;
 mod raw;
 mod road;
 #[cfg(test)]
@@ -347,13 +348,36 @@ impl Source<'_> {
             .vehicle
             .as_ref()
             .ok_or_else(|| self.missing("vehicle", "a [vehicle] table"))?;
-        let (vehicle, front_design, rear_design) = self.vehicle(&vehicle.value, model, dynamics)?;
+        let (mut vehicle, front_design, rear_design) =
+            self.vehicle(&vehicle.value, model, dynamics)?;
+        if let Some(seat) = &raw.seat {
+            match &mut vehicle {
+                crate::vehicle::Vehicle::Full(car) => car.seat = Some(self.seat(&seat.value)?),
+                _ => {
+                    return Err(self.invalid(
+                        "seat",
+                        seat.value.to_string(),
+                        &format!(
+                            "no [seat] table for model = \"{}\": the seat (off the centre line, feeling roll) belongs to model = \"full-car\"",
+                            model.as_str()
+                        ),
+                    ))
+                }
+            }
+        }
         let road = raw
             .road
             .as_ref()
             .ok_or_else(|| self.missing("road", "a [road] table with kind = ..."))?;
         let road = self.road(&road.value)?;
-        let road_spec = self.resolve_road(road.spec)?;
+        let road_tracks = self.road_tracks(&road, model)?;
+        let lateral_m: Vec<f64> = vehicle
+            .linear_model()
+            .wheels
+            .iter()
+            .map(|w| w.lateral_m)
+            .collect();
+        let road_spec = self.resolve_road(road.spec, &lateral_m)?;
         let frf = raw.frf.as_ref().ok_or_else(|| {
             self.missing("frf", "a [frf] table with segment_s and max_frequency_hz")
         })?;
@@ -382,7 +406,7 @@ impl Source<'_> {
             output_step_s,
             seed,
             road: road_spec,
-            road_tracks: crate::road::RoadTracks::default(),
+            road_tracks,
             road_spacing_m: road.spacing_m,
             frf,
             front_design,

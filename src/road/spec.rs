@@ -31,11 +31,29 @@ pub struct RoadTable {
     /// Profile grid spacing dx (m), default [`DEFAULT_SPACING_M`].
     #[serde(default = "default_spacing_m")]
     pub spacing_m: f64,
+    /// A full car's random road: `"isotropic"`, `"identical"` or
+    /// `"independent"` tracks (CONVENTIONS §9; ISO 8608 only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub track_coherence: Option<String>,
+    /// A full car's deterministic input: on `"both"` tracks, `"left"`,
+    /// `"right"` or `"opposite"` (bump, step and sine only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub side: Option<String>,
 }
 
 impl RoadTable {
     /// The keys the table takes beside `kind` and the kind's own.
     pub const GRID_KEYS: [&'static str; 1] = ["spacing_m"];
+
+    /// The full car's keys a road `kind` takes besides: `track_coherence`
+    /// (ISO 8608), `side` (bump, step, sine).
+    pub fn track_keys(kind: &str) -> &'static [&'static str] {
+        match kind {
+            "iso8608" => &["track_coherence"],
+            "bump" | "step" | "sine" => &["side"],
+            _ => &[],
+        }
+    }
 
     /// [`RoadSpec::validate_on_grid`] of the table's road and spacing.
     pub fn validate(&self) -> Result<(), RoadError> {

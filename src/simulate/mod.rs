@@ -13,6 +13,7 @@
 
 pub mod coupled;
 pub mod exact;
+mod full_car;
 pub mod nonlinear;
 pub mod ode;
 mod record;

@@ -8,10 +8,11 @@ use crate::analysis::{Histogram, RunningStats, WeightedMeasures, WelchFrf, WkFil
 use crate::kinematics::{Axle, CornerColumn, CornerTable};
 use crate::vehicle::frf::frequency_response;
 use crate::vehicle::nonlinear::NonlinearModel;
-use crate::vehicle::{Channel, LinearModel};
+use crate::vehicle::{Channel, LinearModel, WheelQuantity};
 
 use crate::road::WheelRoad;
 
+use super::full_car::FullCarTrack;
 use super::result::{
     AlignmentFrf, CornerInRide, FrfRow, HistorySink, RunError, SpeedResult, PLOT_WINDOW_S,
 };
@@ -87,6 +88,8 @@ pub(super) struct Recorder {
     window: Vec<(f64, f64)>,
     channels: Vec<Channel>,
     steps: u64,
+    /// The full car's seat, two-input FRF and windows.
+    full: Option<FullCarTrack>,
 }
 
 impl Recorder {
@@ -109,8 +112,8 @@ impl Recorder {
             .iter()
             .map(|w| {
                 Ok(WheelTrack {
-                    tyre_force: idx(Channel::TyreForce(w.axle))?,
-                    tyre_load: idx(Channel::TyreLoad(w.axle)).ok(),
+                    tyre_force: idx(w.channel(WheelQuantity::TyreForce))?,
+                    tyre_load: idx(w.channel(WheelQuantity::TyreLoad)).ok(),
                     static_load_n: w.static_tyre_load_n,
                     lift_off_steps: 0,
                 })
@@ -157,7 +160,7 @@ impl Recorder {
             wheels,
             corners,
             body: idx(Channel::BodyAccel)?,
-            travel: idx(Channel::Travel(Axle::Front))?,
+            travel: idx(model.wheels[0].channel(WheelQuantity::Travel))?,
             welch: WelchFrf::new(fs, scenario.segment_len(), n_welch)?,
             welch_out: vec![0.0; n_welch],
             front_alignment,
@@ -170,6 +173,7 @@ impl Recorder {
             window: Vec::new(),
             channels: channels.to_vec(),
             steps: 0,
+            full: FullCarTrack::new(scenario, model, channels)?,
         })
     }
 
@@ -228,6 +232,9 @@ impl Recorder {
         if let Some(wk) = self.wk.as_mut() {
             self.weighted.push(wk.process(y[self.body]));
         }
+        if let Some(full) = self.full.as_mut() {
+            full.push(u, y, &self.static_outputs, in_window.then_some(t));
+        }
         if row {
             history.row(t, u, y).map_err(RunError::History)?;
             if in_window {
@@ -280,7 +287,7 @@ impl Recorder {
             .channel_index(Channel::BodyAccel)
             .ok_or_else(|| RunError::Model("no body acceleration".into()))?;
         let travel = model
-            .channel_index(Channel::Travel(Axle::Front))
+            .channel_index(model.wheels[0].channel(WheelQuantity::Travel))
             .ok_or_else(|| RunError::Model("no front travel".into()))?;
         let (eb, et) = (&estimates[0], &estimates[1]);
         let front = self.front_alignment.map(|i| &self.corners[i]);
@@ -308,6 +315,21 @@ impl Recorder {
                     camber_front_gain_analytic: c.camber_slope_deg_per_m.abs() * travel_gain,
                 }),
             });
+        }
+        let (seat, track_frf, seat_accel_window, travel_windows) = match self.full.take() {
+            Some(full) => full.finish(model, &input_delays_s, scenario.frf.max_frequency_hz)?,
+            None => (None, Vec::new(), Vec::new(), Vec::new()),
+        };
+        // The full car's body and travel FRFs: the two-input estimate's
+        // in-phase gains (against q_avg), beside the in-phase analytic ones.
+        if !track_frf.is_empty() {
+            for (row, t) in frf.iter_mut().zip(&track_frf) {
+                let (b, tr) = (&t.outputs[0], &t.outputs[4]);
+                row.body_accel_gain = b.in_phase_gain;
+                row.coherence = b.coherence;
+                row.travel_front_gain = tr.in_phase_gain;
+                row.travel_front_coherence = tr.coherence;
+            }
         }
         let corners = self
             .corners
@@ -340,6 +362,7 @@ impl Recorder {
             delay_s: scenario.vehicle.delay_s(speed_m_s),
             channels: self.channels.clone(),
             wheel_axles: model.wheels.iter().map(|w| w.axle).collect(),
+            wheel_sides: model.wheels.iter().map(|w| w.side).collect(),
             input_rms: self.in_stats.iter().map(|s| s.rms()).collect(),
             output_rms,
             output_max_abs,
@@ -358,6 +381,10 @@ impl Recorder {
             frf_segments: eb.segments,
             frf,
             body_accel_window: self.window,
+            seat,
+            track_frf,
+            seat_accel_window,
+            travel_windows,
         })
     }
 }

@@ -6,7 +6,7 @@ use crate::analysis::{AnalysisError, Histogram};
 use crate::kinematics::Axle;
 use crate::road::RoadError;
 use crate::vehicle::nonlinear::OutOfTable;
-use crate::vehicle::Channel;
+use crate::vehicle::{Channel, Side, WheelQuantity};
 
 use super::SimError;
 
@@ -94,6 +94,60 @@ pub struct AlignmentFrf {
     pub camber_front_gain_analytic: f64,
 }
 
+/// The full car's ISO 2631-1 values at the seat surface (CONVENTIONS §9):
+/// the weighted rms of each axis and the point vibration total value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeatComfort {
+    /// Wk on the seat's vertical acceleration (m/s^2).
+    pub wk_rms_seat_z_m_s2: f64,
+    /// Wd on the fore-aft and the lateral acceleration (m/s^2).
+    pub wd_rms_seat_x_m_s2: f64,
+    pub wd_rms_seat_y_m_s2: f64,
+    /// We on the roll (rx) and the pitch (ry) acceleration (rad/s^2).
+    pub we_rms_roll_rad_s2: f64,
+    pub we_rms_pitch_rad_s2: f64,
+    /// a_v = sqrt(a_wx^2 + a_wy^2 + a_wz^2 + (0.63 a_wrx)^2 + (0.40 a_wry)^2).
+    pub comfort_total_m_s2: f64,
+}
+
+impl SeatComfort {
+    /// The ISO 2631-1 comfort wording of a_v (CONVENTIONS §6's scale).
+    pub fn comfort(&self) -> &'static str {
+        crate::analysis::comfort_label(self.comfort_total_m_s2)
+    }
+}
+
+/// One output's gains against the full car's two track inputs at one
+/// frequency (CONVENTIONS §9): the two-input Welch H1 and the analytic
+/// gain per input, and the multiple coherence.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackGain {
+    pub channel: Channel,
+    pub in_phase_gain: f64,
+    pub in_phase_gain_analytic: f64,
+    pub anti_phase_gain: f64,
+    pub anti_phase_gain_analytic: f64,
+    pub coherence: f64,
+}
+
+/// A row of the full car's frf.csv: each output's [`TrackGain`] and the
+/// share of the front axle's road power in the anti-phase input, G_hd /
+/// (G_avg + G_hd) (near 0 where the tracks are nearly coherent: the
+/// anti-phase estimate is poor there).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrackFrfRow {
+    pub frequency_hz: f64,
+    pub anti_phase_power_fraction: f64,
+    pub outputs: Vec<TrackGain>,
+}
+
+impl TrackFrfRow {
+    /// The gains of `channel`, if estimated.
+    pub fn of(&self, channel: Channel) -> Option<&TrackGain> {
+        self.outputs.iter().find(|g| g.channel == channel)
+    }
+}
+
 /// A design-coupled corner in a nonlinear run: its alignment change and
 /// stop contact (CONVENTIONS §7).
 #[derive(Debug, Clone, PartialEq)]
@@ -135,6 +189,9 @@ pub struct SpeedResult {
     /// The axle of each wheel, in the order of the per-wheel vectors
     /// (`input_rms`, `tyre_load_ratio`, `tyre_lift_off_fraction`).
     pub wheel_axles: Vec<Axle>,
+    /// The side of each wheel (`None` on the centre line: the quarter and
+    /// half car), in the same order.
+    pub wheel_sides: Vec<Option<Side>>,
     /// rms of each input (m), in the order of the model's wheels.
     pub input_rms: Vec<f64>,
     /// rms of each output, about its static value (the units of its column).
@@ -174,6 +231,17 @@ pub struct SpeedResult {
     /// Body acceleration (t_s, m/s^2) over the plotted window at the
     /// time-history rate.
     pub body_accel_window: Vec<(f64, f64)>,
+    /// The full car: the ISO 2631-1 values at the seat; `None` for the
+    /// quarter and half car (or without the filters, 1/step_s <= 200 Hz).
+    pub seat: Option<SeatComfort>,
+    /// The full car's FRF against its two track inputs (empty otherwise).
+    pub track_frf: Vec<TrackFrfRow>,
+    /// The full car: the seat's vertical acceleration over the plotted
+    /// window (t_s, m/s^2).
+    pub seat_accel_window: Vec<(f64, f64)>,
+    /// The full car: each wheel's travel about static (t_s, m) over the
+    /// plotted window, in the order of the wheels.
+    pub travel_windows: Vec<Vec<(f64, f64)>>,
 }
 
 impl SpeedResult {
@@ -211,6 +279,33 @@ impl SpeedResult {
 
     fn wheel_index(&self, axle: Axle) -> Option<usize> {
         self.wheel_axles.iter().position(|a| *a == axle)
+    }
+
+    /// The channel of quantity `q` at wheel `i` (its axle's, or its
+    /// corner's on the full car).
+    pub fn wheel_channel(&self, i: usize, q: WheelQuantity) -> Channel {
+        match self.wheel_sides.get(i).copied().flatten() {
+            Some(side) => Channel::AtCorner(
+                crate::vehicle::Corner {
+                    axle: self.wheel_axles[i],
+                    side,
+                },
+                q,
+            ),
+            None => q.at_axle(self.wheel_axles[i]),
+        }
+    }
+
+    /// How wheel `i` is named in text: `front`, `front left`.
+    pub fn wheel_label(&self, i: usize) -> &'static str {
+        match self.wheel_sides.get(i).copied().flatten() {
+            Some(side) => crate::vehicle::Corner {
+                axle: self.wheel_axles[i],
+                side,
+            }
+            .label(),
+            None => self.wheel_axles[i].name(),
+        }
     }
 }
 

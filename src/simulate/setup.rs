@@ -40,16 +40,19 @@ pub const ROAD_SAMPLES_PER_FASTEST_PERIOD: f64 = 10.0;
 pub enum ModelKind {
     HalfCar,
     QuarterCar,
+    /// The 7-DOF full car (CONVENTIONS §9).
+    FullCar,
 }
 
 impl ModelKind {
     /// The model names, as `model` gives them.
-    pub const EXPECTED: &'static str = "\"half-car\" or \"quarter-car\"";
+    pub const EXPECTED: &'static str = "\"half-car\", \"quarter-car\" or \"full-car\"";
 
     pub fn as_str(&self) -> &'static str {
         match self {
             ModelKind::HalfCar => "half-car",
             ModelKind::QuarterCar => "quarter-car",
+            ModelKind::FullCar => "full-car",
         }
     }
 
@@ -57,6 +60,7 @@ impl ModelKind {
         match name {
             "half-car" => Some(ModelKind::HalfCar),
             "quarter-car" => Some(ModelKind::QuarterCar),
+            "full-car" => Some(ModelKind::FullCar),
             _ => None,
         }
     }

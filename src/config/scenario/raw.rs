@@ -56,6 +56,8 @@ pub struct RawScenario {
     /// `[road]`: a [`crate::road::RoadTable`].
     pub road: Option<Written<toml::Table>>,
     pub frf: Option<Written<RawFrf>>,
+    /// `[seat]` (full car): the seat surface's point from the CG.
+    pub seat: Option<Written<toml::Table>>,
 }
 
 /// The half car's body in `[vehicle]`, and its axle tables.

@@ -6,7 +6,11 @@ use std::sync::Arc;
 
 use crate::config::crg::read_crg;
 use crate::config::profile::read_profile_csv;
-use crate::road::{MeasuredRoad, RoadSpec, RoadTable};
+use crate::road::{
+    InputSide, MeasuredRoad, MeasuredTrack, RoadSpec, RoadTable, RoadTracks, TrackCoherence,
+    TrackPlace,
+};
+use crate::simulate::ModelKind;
 
 use super::raw::{kind_keys_of, kinds_of, read_entries, GrammarError, Scalar};
 use super::{ScenarioError, Source};
@@ -29,12 +33,14 @@ fn road_expected(kind: &str, key: &str) -> &'static str {
         (_, "file") => "a profile CSV (distance_m, elevation_m or elevation_mm), relative to the scenario's folder",
         (_, "lateral_offset_m") => "the wheel track's lateral position v in m (+ left of the reference line), default 0",
         (_, "start_u_m") => "the rear axle's start position u0 in m along the reference line, default the file's first u",
+        (_, "track_coherence") => "a full car's tracks: \"isotropic\" (the default), \"identical\" or \"independent\"",
+        (_, "side") => "a full car's input side: \"both\" (the default), \"left\", \"right\" or \"opposite\"",
         _ => "the road grid spacing > 0 in m, e.g. 0.01",
     }
 }
 
 /// The `[road]` keys whose value is a string; every other is a number.
-const ROAD_TEXT_KEYS: [&str; 2] = ["class", "file"];
+const ROAD_TEXT_KEYS: [&str; 4] = ["class", "file", "track_coherence", "side"];
 
 impl Source<'_> {
     /// The `[road]` table: its kind, the kind's keys as the grammar
@@ -65,6 +71,7 @@ impl Source<'_> {
         let keys: Vec<&str> = kind_keys_of::<RoadSpec>("kind", kind)
             .iter()
             .chain(&RoadTable::GRID_KEYS)
+            .chain(RoadTable::track_keys(kind))
             .copied()
             .collect();
         let allowed: Vec<&str> = std::iter::once("kind")
@@ -139,7 +146,46 @@ impl Source<'_> {
     /// `lateral_offset_m`, u0 defaulting to the road's first u. Every other
     /// kind is returned as it is. Errors name the scenario, the key, the
     /// value and the road file's own error.
-    pub(super) fn resolve_road(&self, spec: RoadSpec) -> Result<RoadSpec, ScenarioError> {
+    /// A full car's road layout, `[road] track_coherence` and `side`; both
+    /// are refused for a quarter or half car (one track).
+    pub(super) fn road_tracks(
+        &self,
+        road: &RoadTable,
+        model: ModelKind,
+    ) -> Result<RoadTracks, ScenarioError> {
+        let mut tracks = RoadTracks::default();
+        for (key, value) in [
+            ("track_coherence", &road.track_coherence),
+            ("side", &road.side),
+        ] {
+            let Some(v) = value else { continue };
+            if model != ModelKind::FullCar {
+                return Err(self.invalid(
+                    &format!("road.{key}"),
+                    format!("{v:?}"),
+                    &format!(
+                        "no {key} for model = \"{}\", which reads one track: it lays a full car's two wheel paths (model = \"full-car\")",
+                        model.as_str()
+                    ),
+                ));
+            }
+            let bad =
+                |expected: &str| self.invalid(&format!("road.{key}"), format!("{v:?}"), expected);
+            if key == "side" {
+                tracks.side = InputSide::from_name(v).ok_or_else(|| bad(InputSide::EXPECTED))?;
+            } else {
+                tracks.coherence =
+                    TrackCoherence::from_name(v).ok_or_else(|| bad(TrackCoherence::EXPECTED))?;
+            }
+        }
+        Ok(tracks)
+    }
+
+    pub(super) fn resolve_road(
+        &self,
+        spec: RoadSpec,
+        lateral_m: &[f64],
+    ) -> Result<RoadSpec, ScenarioError> {
         let (kind, file, lateral_offset_m, start_u_m) = match &spec {
             RoadSpec::OpenCrg {
                 file,
@@ -164,9 +210,30 @@ impl Source<'_> {
             value: format!("{file:?}"),
             error,
         };
+        let mut tracks = Vec::new();
         let profile = if kind == "opencrg" {
             let surface = read_crg(&path).map_err(|e| file_error(e.to_string()))?;
             let v = lateral_offset_m.unwrap_or(0.0);
+            // A full car's wheels run at v + y (y + left, the car's).
+            let mut places: Vec<f64> = Vec::new();
+            for &y in lateral_m.iter().filter(|y| **y != 0.0) {
+                if !places.iter().any(|p| (p - y).abs() < 1e-9) {
+                    places.push(y);
+                }
+            }
+            for y in places {
+                let track = surface.track(v + y).map_err(|e| {
+                    file_error(format!(
+                        "{}: a full car's wheel path at v = lateral_offset_m + {y} m: {}",
+                        path.display(),
+                        e.within("road")
+                    ))
+                })?;
+                tracks.push(MeasuredTrack {
+                    place: TrackPlace::Lateral(y),
+                    profile: Arc::new(track),
+                });
+            }
             surface
                 .track(v)
                 .map_err(|e| file_error(format!("{}: {}", path.display(), e.within("road"))))?
@@ -179,7 +246,7 @@ impl Source<'_> {
             lateral_offset_m: (kind == "opencrg").then(|| lateral_offset_m.unwrap_or(0.0)),
             start_u_m: start_u_m.unwrap_or(profile.start_m()),
             profile: Arc::new(profile),
-            tracks: Vec::new(),
+            tracks,
         }))
     }
 }

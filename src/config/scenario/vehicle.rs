@@ -75,17 +75,17 @@ fn corner_key_expected(k: &str, why: &str) -> String {
 
 /// How an axle's spring and damper are given.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum RateKind {
+pub(super) enum RateKind {
     Wheel,
     Design,
 }
 
 /// An axle's keys as one table gives them: `[vehicle]` (inherited by both
 /// axles) or `[vehicle.front]` / `[vehicle.rear]`.
-struct AxleTable<'a> {
-    raw: &'a RawAxle,
+pub(super) struct AxleTable<'a> {
+    pub(super) raw: &'a RawAxle,
     /// The table's key path: `vehicle`, `vehicle.front`.
-    at: String,
+    pub(super) at: String,
 }
 
 impl<'a> AxleTable<'a> {
@@ -141,7 +141,7 @@ impl<'a> AxleTable<'a> {
 }
 
 /// The vehicle and its design-coupled axles (front, rear).
-type VehicleRead = (Vehicle, Option<AxleDesign>, Option<AxleDesign>);
+pub(super) type VehicleRead = (Vehicle, Option<AxleDesign>, Option<AxleDesign>);
 
 impl Source<'_> {
     /// The `[vehicle]` table of a `model` and the design-coupled axles.
@@ -152,6 +152,7 @@ impl Source<'_> {
         dynamics: DynamicsKind,
     ) -> Result<VehicleRead, ScenarioError> {
         match model {
+            ModelKind::FullCar => self.full_vehicle(value, dynamics),
             ModelKind::QuarterCar => {
                 let (body, shared): (RawQuarterBody, RawAxle) =
                     self.read_split(value, "vehicle")?;
@@ -259,7 +260,7 @@ impl Source<'_> {
 
     /// The kind of rate keys `t` gives, if any; both kinds in one table is
     /// an error.
-    fn rate_kind(&self, t: &AxleTable) -> Result<Option<RateKind>, ScenarioError> {
+    pub(super) fn rate_kind(&self, t: &AxleTable) -> Result<Option<RateKind>, ScenarioError> {
         let wheel = WHEEL_RATE_KEYS.iter().find(|k| t.written(k).is_some());
         let design = DESIGN_KEYS
             .iter()
@@ -295,7 +296,7 @@ impl Source<'_> {
     /// design of a design-coupled axle. `static_load_n` is the sprung load
     /// W the axle carries (for the geometric stiffness and the default free
     /// length); a nonlinear run tabulates the corner.
-    fn axle(
+    pub(super) fn axle(
         &self,
         shared: &AxleTable,
         own: Option<&AxleTable>,

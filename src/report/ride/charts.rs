@@ -8,7 +8,7 @@ use crate::road::RoadSpec;
 use crate::simulate::run::PLOT_WINDOW_S;
 use crate::simulate::{ModelKind, RideSetup, SpeedResult};
 
-use super::measures::{axles_of, body_accel_rms, travel_rms, tyre_load_ratio};
+use super::measures::{body_accel_rms, wheel_travel_rms};
 
 /// Gives every chart the y range spanning all of them (panels of one
 /// figure compare at a glance), padded by 5 % (in decades on a log axis).
@@ -64,7 +64,7 @@ pub fn scenario_title(s: &RideSetup) -> String {
 /// "CG body acceleration" (half car) or "Body acceleration".
 fn body_accel_name(model: ModelKind) -> &'static str {
     match model {
-        ModelKind::HalfCar => "CG body acceleration",
+        ModelKind::HalfCar | ModelKind::FullCar => "CG body acceleration",
         ModelKind::QuarterCar => "Body acceleration",
     }
 }
@@ -162,18 +162,19 @@ pub fn speed_report_charts(scenario: &RideSetup, results: &[&SpeedResult]) -> Ve
         "rms dynamic tyre load / static load (-)",
     );
     tyre.legend = LegendPosition::UpperLeft;
-    for (i, &axle) in axles_of(scenario.model).iter().enumerate() {
+    let wheels = results.first().map_or(0, |r| r.wheel_axles.len());
+    for i in 0..wheels {
         let label = match scenario.model {
-            ModelKind::HalfCar => axle.name(),
             ModelKind::QuarterCar => "corner",
+            _ => results[0].wheel_label(i),
         };
         travel.series.push(
-            Series::new(label, points(&|r| travel_rms(r, axle), 1e3))
+            Series::new(label, points(&|r| wheel_travel_rms(r, i), 1e3))
                 .style(LineStyle::LineMarkers)
                 .color(i + 2),
         );
         tyre.series.push(
-            Series::new(label, points(&|r| tyre_load_ratio(r, axle), 1.0))
+            Series::new(label, points(&|r| r.tyre_load_ratio.get(i).copied(), 1.0))
                 .style(LineStyle::LineMarkers)
                 .color(i + 2),
         );

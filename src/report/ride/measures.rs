@@ -3,13 +3,13 @@
 
 use crate::kinematics::Axle;
 use crate::simulate::{ModelKind, SpeedResult};
-use crate::vehicle::Channel;
+use crate::vehicle::{Channel, WheelQuantity};
 
 /// The model's axles, front first (the quarter car's one corner is the
 /// front).
 pub fn axles_of(model: ModelKind) -> &'static [Axle] {
     match model {
-        ModelKind::HalfCar => &[Axle::Front, Axle::Rear],
+        ModelKind::HalfCar | ModelKind::FullCar => &[Axle::Front, Axle::Rear],
         ModelKind::QuarterCar => &[Axle::Front],
     }
 }
@@ -32,4 +32,9 @@ pub fn travel_rms(r: &SpeedResult, axle: Axle) -> Option<f64> {
 /// rms dynamic tyre load over the static load of an axle (-).
 pub fn tyre_load_ratio(r: &SpeedResult, axle: Axle) -> Option<f64> {
     r.tyre_load_ratio_of(axle)
+}
+
+/// rms suspension travel of wheel `i` (m).
+pub fn wheel_travel_rms(r: &SpeedResult, i: usize) -> Option<f64> {
+    r.output_rms_of(r.wheel_channel(i, WheelQuantity::Travel))
 }

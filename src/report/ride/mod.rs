@@ -22,6 +22,8 @@
 
 pub mod alignment;
 pub mod charts;
+pub mod full_car;
+pub mod full_car_charts;
 pub mod history;
 pub mod measures;
 pub mod tables;
@@ -308,9 +310,54 @@ pub fn outputs(scenario: &RideSetup, results: &[&SpeedResult]) -> Vec<Output> {
             }),
         ));
     }
+    if results.iter().any(|r| !r.track_frf.is_empty()) {
+        full_car_outputs(scenario, results, &mut out);
+    }
     out.push(Output::table(
         "summary.csv",
         summary_table(scenario, results),
     ));
     out
+}
+
+/// The full car's charts (see [`full_car_charts`]): per speed and stacked,
+/// seat_accel.png, frf_seat.png and travel_corners.png.
+fn full_car_outputs(scenario: &RideSetup, results: &[&SpeedResult], out: &mut Vec<Output>) {
+    use full_car_charts::{corner_travel_charts, seat_frf_cells, seat_time_charts};
+    let seat = seat_time_charts(scenario, results);
+    let frf = seat_frf_cells(scenario, results);
+    let travel = corner_travel_charts(scenario, results);
+    let frf_heights = vec![5, 5, 5, 3];
+    let frf_cell = (FRF_CELL_PX.0, 1800);
+    for (i, r) in results.iter().enumerate() {
+        let dir = PathBuf::from(speed_folder_name(r.speed_kmh));
+        out.push(Output::figure(
+            dir.join("seat_accel.png"),
+            Figure::Chart(seat[i].clone()),
+        ));
+        out.push(Output::figure(
+            dir.join("frf_seat.png"),
+            speed_stack(
+                frf[4 * i..4 * i + 4].to_vec(),
+                frf_heights.clone(),
+                frf_cell,
+            ),
+        ));
+        out.push(Output::figure(
+            dir.join("travel_corners.png"),
+            Figure::Chart(travel[i].clone()),
+        ));
+    }
+    out.push(Output::figure(
+        "seat_accel.png",
+        speed_stack(seat, vec![1], TIME_PANEL_PX),
+    ));
+    out.push(Output::figure(
+        "frf_seat.png",
+        speed_stack(frf, frf_heights, frf_cell),
+    ));
+    out.push(Output::figure(
+        "travel_corners.png",
+        speed_stack(travel, vec![1], TIME_PANEL_PX),
+    ));
 }

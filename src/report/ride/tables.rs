@@ -24,6 +24,7 @@ use super::measures::{body_accel_rms, pitch_accel_rms, travel_rms, tyre_load_rat
 /// Column names of summary.csv for a model.
 pub fn summary_header(model: ModelKind) -> Vec<&'static str> {
     match model {
+        ModelKind::FullCar => super::full_car::summary_header(),
         ModelKind::HalfCar => vec![
             "speed_kmh",
             "tau_s",
@@ -63,8 +64,12 @@ fn num(v: Option<f64>) -> String {
 
 /// summary.csv fields of one speed, in [`summary_header`] order.
 pub fn summary_row(model: ModelKind, r: &SpeedResult) -> Vec<String> {
+    if model == ModelKind::FullCar {
+        return super::full_car::summary_row(r);
+    }
     let mut row = vec![csv_field(r.speed_kmh)];
     match model {
+        ModelKind::FullCar => {}
         ModelKind::HalfCar => {
             row.push(num(r.delay_s));
             row.push(num(body_accel_rms(r)));
@@ -309,6 +314,9 @@ pub const FRF_ALIGNMENT_COLUMNS: [&str; 4] = [
 /// frf.csv of one speed: the Welch H1 and analytic gains and the
 /// coherence, and the [`FRF_ALIGNMENT_COLUMNS`] when every row has them.
 pub fn frf_table(r: &SpeedResult) -> Table {
+    if !r.track_frf.is_empty() {
+        return super::full_car::frf_table(r);
+    }
     let alignment = !r.frf.is_empty() && r.frf.iter().all(|f| f.alignment.is_some());
     let mut header = FRF_HEADER.to_vec();
     if alignment {

@@ -24,6 +24,14 @@ pub fn run_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
         o.out_dir.display()
     );
     t.push_str(&design_lines(s));
+    if s.model == ModelKind::FullCar {
+        t.push_str(&super::full_car::header_lines(s));
+        t.push_str(&super::full_car::speed_table(&o.speeds));
+        if s.dynamics == DynamicsKind::Nonlinear {
+            t.push_str(&corner_table(s, o));
+        }
+        return t;
+    }
     let half = s.model == ModelKind::HalfCar;
     let line = |c: [&str; 10]| {
         format!(
@@ -200,14 +208,11 @@ pub fn run_warning(s: &RideSetup, o: &ScenarioOutcome) -> Option<String> {
 pub fn nonlinear_lift_off(s: &RideSetup, o: &ScenarioOutcome) -> Option<String> {
     let mut cases = Vec::new();
     for r in &o.speeds {
-        for &axle in axles_of(s.model) {
-            let Some(f) = r.tyre_lift_off_fraction_of(axle) else {
-                continue;
-            };
+        for (i, &f) in r.tyre_lift_off_fraction.iter().enumerate() {
             if f > 0.0 {
                 let tyre = match s.model {
-                    ModelKind::HalfCar => format!("the {} tyre", axle.name()),
                     ModelKind::QuarterCar => "the tyre".to_string(),
+                    _ => format!("the {} tyre", r.wheel_label(i)),
                 };
                 cases.push(format!(
                     "{tyre} left the road {} % of the time at {} km/h",

@@ -1,0 +1,209 @@
+//! Streaming Welch estimates with several inputs (CONVENTIONS §9): the
+//! full car's two independent track inputs q_avg and q_hd. Periodic Hann
+//! window, 50 % overlap, segment mean removed, as [`super::WelchFrf`].
+//!
+//! Per bin, with the inputs' spectral matrix G_xx (p x p), the cross
+//! spectra G_xy (p per output) and the output's G_yy, the H1 estimate is
+//! H = G_yx G_xx^-1 (one gain per input) and the multiple coherence
+//! gamma^2 = G_yx G_xx^-1 G_xy / G_yy, the share of the output's power the
+//! inputs explain linearly (Bendat and Piersol, *Random Data*, ch. 7).
+
+use nalgebra::DMatrix;
+use rustfft::{Fft, FftPlanner};
+use std::sync::Arc;
+
+use super::{invalid, AnalysisError, Complex};
+
+/// One output's estimate against every input.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MimoEstimate {
+    /// Bin frequencies k f_s / N, k = 1..=N/2.
+    pub frequency_hz: Vec<f64>,
+    /// Per bin, one H1 gain per input (output units per input unit).
+    pub h1: Vec<Vec<Complex<f64>>>,
+    /// Per bin, the multiple coherence in [0, 1].
+    pub coherence: Vec<f64>,
+    /// Per bin, each input's one-sided PSD (input units^2 / Hz).
+    pub input_psd: Vec<Vec<f64>>,
+    pub segments: usize,
+}
+
+/// The estimator: `inputs` inputs, `outputs` outputs, segments of
+/// `segment_len` samples.
+pub struct WelchMimo {
+    sample_rate_hz: f64,
+    segment_len: usize,
+    hop: usize,
+    window: Vec<f64>,
+    window_power: f64,
+    fft: Arc<dyn Fft<f64>>,
+    scratch: Vec<Complex<f64>>,
+    /// The inputs' then the outputs' samples of the current segment.
+    signals: Vec<Vec<f64>>,
+    spectra: Vec<Vec<Complex<f64>>>,
+    inputs: usize,
+    fill: usize,
+    total: usize,
+    segments: usize,
+    /// Per bin: G_xx (row-major p x p), G_xy (p x outputs), G_yy.
+    gxx: Vec<Vec<Complex<f64>>>,
+    gxy: Vec<Vec<Complex<f64>>>,
+    gyy: Vec<Vec<f64>>,
+}
+
+impl WelchMimo {
+    pub fn new(
+        sample_rate_hz: f64,
+        segment_len: usize,
+        inputs: usize,
+        outputs: usize,
+    ) -> Result<Self, AnalysisError> {
+        if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
+            return Err(invalid(
+                "sample_rate_hz",
+                sample_rate_hz,
+                "a finite number > 0",
+            ));
+        }
+        if segment_len < 4 {
+            return Err(invalid("segment_len", segment_len, "at least 4 samples"));
+        }
+        if inputs == 0 {
+            return Err(invalid("inputs", inputs, "at least one input"));
+        }
+        let n = segment_len;
+        let window: Vec<f64> = (0..n)
+            .map(|i| 0.5 * (1.0 - (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()))
+            .collect();
+        let window_power = window.iter().map(|w| w * w).sum();
+        let fft = FftPlanner::new().plan_fft_forward(n);
+        let scratch = vec![Complex::new(0.0, 0.0); fft.get_inplace_scratch_len()];
+        let bins = n / 2 + 1;
+        let signals = inputs + outputs;
+        Ok(WelchMimo {
+            sample_rate_hz,
+            segment_len: n,
+            hop: n / 2,
+            window,
+            window_power,
+            fft,
+            scratch,
+            signals: vec![vec![0.0; n]; signals],
+            spectra: vec![vec![Complex::new(0.0, 0.0); n]; signals],
+            inputs,
+            fill: 0,
+            total: 0,
+            segments: 0,
+            gxx: vec![vec![Complex::new(0.0, 0.0); inputs * inputs]; bins],
+            gxy: vec![vec![Complex::new(0.0, 0.0); inputs * outputs]; bins],
+            gyy: vec![vec![0.0; outputs]; bins],
+        })
+    }
+
+    /// One sample of every input and output (as many as `new` was given).
+    #[inline]
+    pub fn push(&mut self, inputs: &[f64], outputs: &[f64]) {
+        let at = self.fill;
+        for (buf, &v) in self.signals.iter_mut().zip(inputs.iter().chain(outputs)) {
+            buf[at] = v;
+        }
+        self.fill += 1;
+        self.total += 1;
+        if self.fill == self.segment_len {
+            self.process_segment();
+            for buf in &mut self.signals {
+                buf.copy_within(self.hop.., 0);
+            }
+            self.fill = self.segment_len - self.hop;
+        }
+    }
+
+    fn process_segment(&mut self) {
+        for (signal, out) in self.signals.iter().zip(&mut self.spectra) {
+            let mean = signal.iter().sum::<f64>() / signal.len() as f64;
+            for ((o, &s), &w) in out.iter_mut().zip(signal).zip(&self.window) {
+                *o = Complex::new((s - mean) * w, 0.0);
+            }
+            self.fft.process_with_scratch(out, &mut self.scratch);
+        }
+        let p = self.inputs;
+        let q = self.signals.len() - p;
+        for k in 0..self.gxx.len() {
+            for i in 0..p {
+                let xi = self.spectra[i][k].conj();
+                for j in 0..p {
+                    self.gxx[k][i * p + j] += xi * self.spectra[j][k];
+                }
+                for o in 0..q {
+                    self.gxy[k][i * q + o] += xi * self.spectra[p + o][k];
+                }
+            }
+            for o in 0..q {
+                self.gyy[k][o] += self.spectra[p + o][k].norm_sqr();
+            }
+        }
+        self.segments += 1;
+    }
+
+    /// The estimates of every output (bins 1..=N/2), or an error when not
+    /// one segment was pushed.
+    pub fn finish(&self) -> Result<Vec<MimoEstimate>, AnalysisError> {
+        if self.segments == 0 {
+            return Err(AnalysisError::TooShort {
+                samples: self.total,
+                segment_len: self.segment_len,
+                segment_s: self.segment_len as f64 / self.sample_rate_hz,
+                sample_rate_hz: self.sample_rate_hz,
+            });
+        }
+        let p = self.inputs;
+        let q = self.signals.len() - p;
+        let n = self.segment_len;
+        let scale = |k: usize| {
+            let base = 1.0 / (self.sample_rate_hz * self.window_power * self.segments as f64);
+            if k == 0 || (n.is_multiple_of(2) && k == n / 2) {
+                base
+            } else {
+                2.0 * base
+            }
+        };
+        let bins = 1..self.gxx.len();
+        let mut out: Vec<MimoEstimate> = (0..q)
+            .map(|_| MimoEstimate {
+                frequency_hz: bins
+                    .clone()
+                    .map(|k| k as f64 * self.sample_rate_hz / n as f64)
+                    .collect(),
+                h1: Vec::new(),
+                coherence: Vec::new(),
+                input_psd: Vec::new(),
+                segments: self.segments,
+            })
+            .collect();
+        for k in bins {
+            let gxx = DMatrix::from_fn(p, p, |i, j| self.gxx[k][i * p + j]);
+            let inverse = gxx.clone().try_inverse();
+            let psd: Vec<f64> = (0..p)
+                .map(|i| self.gxx[k][i * p + i].re * scale(k))
+                .collect();
+            for (o, est) in out.iter_mut().enumerate() {
+                let gxy = nalgebra::DVector::from_fn(p, |i, _| self.gxy[k][i * q + o]);
+                let (h, coherence) = match &inverse {
+                    Some(inv) => {
+                        // H^T = G_xx^-1 G_xy (G_xx Hermitian).
+                        let h = inv * &gxy;
+                        let explained: Complex<f64> =
+                            h.iter().zip(gxy.iter()).map(|(h, g)| h * g.conj()).sum();
+                        let c = explained.re / self.gyy[k][o];
+                        (h.iter().copied().collect(), c.clamp(0.0, 1.0))
+                    }
+                    None => (vec![Complex::new(f64::NAN, f64::NAN); p], f64::NAN),
+                };
+                est.h1.push(h);
+                est.coherence.push(coherence);
+                est.input_psd.push(psd.clone());
+            }
+        }
+        Ok(out)
+    }
+}
