@@ -265,3 +265,57 @@ fn a_left_only_bump_rolls_the_body_left_side_up_first() {
         travel(1)
     );
 }
+
+#[test]
+fn bad_full_car_keys_get_one_line_errors_naming_the_key() {
+    // Each message names the file, the key, the value and what is expected.
+    let text = std::fs::read_to_string("scenarios/full-car.toml").unwrap();
+    let err = |t: String| {
+        parse_scenario(&t, Path::new("scenarios/full-car.toml"))
+            .unwrap_err()
+            .to_string()
+    };
+    let e = err(text.replace(
+        "track_m = 1.5\nanti_roll_bar_n_per_m = 12000.0",
+        "anti_roll_bar_n_per_m = 12000.0",
+    ));
+    assert!(
+        e.contains("vehicle.front.track_m") && e.contains("required"),
+        "{e}"
+    );
+    let e = err(text.replace(
+        "anti_roll_bar_n_per_m = 4000.0",
+        "anti_roll_bar_n_per_m = -1.0",
+    ));
+    assert!(e.contains("vehicle.rear.anti_roll_bar_n_per_m = -1"), "{e}");
+    let e = err(text.replace("roll_inertia_kg_m2 = 500.0\n", ""));
+    assert!(e.contains("vehicle.roll_inertia_kg_m2"), "{e}");
+    let e = err(text.replace(
+        "track_coherence = \"isotropic\"",
+        "track_coherence = \"random\"",
+    ));
+    assert!(
+        e.contains("road.track_coherence = \"random\"") && e.contains("identical"),
+        "{e}"
+    );
+    let e = err(text.replace("left_of_centre_m = 0.35", "left_of_centre_m = \"x\""));
+    assert!(e.contains("seat.left_of_centre_m"), "{e}");
+    // A half car takes neither a seat nor a track layout.
+    let paper = std::fs::read_to_string("scenarios/paper.toml").unwrap();
+    let e = err(format!("{paper}\n[seat]\nforward_of_cg_m = 0.3\n"));
+    assert!(e.contains("seat") && e.contains("full-car"), "{e}");
+    let e = err(paper.replace(
+        "class = \"C\"",
+        "class = \"C\"\ntrack_coherence = \"independent\"",
+    ));
+    assert!(
+        e.contains("road.track_coherence") && e.contains("one track"),
+        "{e}"
+    );
+    // The nonlinear full car is refused, not run.
+    let e = err(text.replace(
+        "model = \"full-car\"",
+        "model = \"full-car\"\ndynamics = \"nonlinear\"",
+    ));
+    assert!(e.contains("nonlinear") || e.contains("design"), "{e}");
+}
