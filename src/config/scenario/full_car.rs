@@ -59,31 +59,15 @@ impl Source<'_> {
             at: "vehicle".into(),
         };
         self.rate_kind(&shared)?;
+        let (m, a, b, pitch) = self.pitch_body(
+            &body.sprung_mass_kg,
+            &body.cg_to_front_axle_m,
+            &body.cg_to_rear_axle_m,
+            &body.pitch_inertia_kg_m2,
+            1400.0,
+        )?;
         let number = |field: &Option<Written<f64>>, key: &str, expected: &str| {
             self.positive(field.as_ref(), &format!("vehicle.{key}"), expected)
-        };
-        let m = number(
-            &body.sprung_mass_kg,
-            "sprung_mass_kg",
-            "the body mass in kg (e.g. 1400)",
-        )?;
-        let a = number(
-            &body.cg_to_front_axle_m,
-            "cg_to_front_axle_m",
-            "the CG to front axle distance a in m",
-        )?;
-        let b = number(
-            &body.cg_to_rear_axle_m,
-            "cg_to_rear_axle_m",
-            "the CG to rear axle distance b in m",
-        )?;
-        let pitch = match &body.pitch_inertia_kg_m2 {
-            Some(_) => number(
-                &body.pitch_inertia_kg_m2,
-                "pitch_inertia_kg_m2",
-                "the pitch inertia > 0 in kg m^2",
-            )?,
-            None => m * a * b,
         };
         let roll = number(
             &body.roll_inertia_kg_m2,
