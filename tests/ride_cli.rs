@@ -190,7 +190,7 @@ fn broken_scenarios_fail_clearly_and_write_nothing() {
         ("unknown_key.toml", "unknown key `vehicle.dampng_n_s_per_m`"),
         (
             "unknown_model.toml",
-            "model = \"full-car\": expected \"half-car\" or \"quarter-car\"",
+            "model = \"bicycle-car\": expected \"half-car\", \"quarter-car\" or \"full-car\"",
         ),
         ("not_toml.toml", "not valid TOML at line 11"),
     ];
