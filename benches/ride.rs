@@ -120,25 +120,18 @@ fn bench_paper_scenario(c: &mut Criterion) {
     group.finish();
 }
 
-/// The paper half car (Table 4) with both axles through tabulated corners:
-/// front scenarios/designs/paper-original.toml, rear
-/// tests/data/designs/rear.toml (the same corner with a toe link), the
-/// coil of paper-coil.toml, default free lengths, paper-coil-nonlinear's
+/// A tabulated corner of `file` carrying `w` (N): the coil of
+/// paper-coil.toml, its default free length, paper-coil-nonlinear's
 /// digressive damper and stops.
-fn two_corner_model() -> ridesim::vehicle::nonlinear::NonlinearModel {
+fn tabulated_corner(file: &str, w: f64) -> ridesim::vehicle::nonlinear::Suspension {
     use ridesim::config::design::load_design;
-    use ridesim::kinematics::{Axle, CornerTable, Linkage};
+    use ridesim::kinematics::{CornerTable, Linkage};
     use ridesim::vehicle::curve::Curve;
-    use ridesim::vehicle::nonlinear::{
-        Body, CoilOverCorner, NonlinearAxle, NonlinearModel, Stop, Suspension,
-    };
-    use ridesim::vehicle::GRAVITY_M_S2;
+    use ridesim::vehicle::nonlinear::{CoilOverCorner, Stop, Suspension};
     use std::sync::Arc;
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let table = |file: &str| {
-        let linkage = Linkage::new(&load_design(root.join(file)).unwrap()).unwrap();
-        Arc::new(CornerTable::tabulate(&linkage, None).unwrap())
-    };
+    let linkage = Linkage::new(&load_design(root.join(file)).unwrap()).unwrap();
+    let t = Arc::new(CornerTable::tabulate(&linkage, None).unwrap());
     let coil = 28557.666277356893;
     let damper = Curve::damper(
         "damper_curve",
@@ -170,54 +163,110 @@ fn two_corner_model() -> ridesim::vehicle::nonlinear::NonlinearModel {
         &[(0.0, 0.0), (5.0, 2000.0), (10.0, 8000.0)],
     )
     .unwrap();
+    Suspension::CoilOver(CoilOverCorner {
+        spring_free_length_mm: CoilOverCorner::default_free_length_mm(&t, coil, w).unwrap(),
+        table: t,
+        coil_spring_rate_n_per_m: coil,
+        damper,
+        bump_stop: Some(Stop {
+            length_mm: 335.0,
+            curve: bump,
+        }),
+        rebound_stop: Some(Stop {
+            length_mm: 412.0,
+            curve: rebound,
+        }),
+    })
+}
+
+/// A wheel of the nonlinear model through [`tabulated_corner`] (Table 4's
+/// unsprung mass and tyre): at `(x, y)` from the CG, `behind` the front
+/// axle, carrying `w`.
+fn tabulated_wheel(
+    axle: ridesim::kinematics::Axle,
+    side: Option<ridesim::vehicle::Side>,
+    file: &str,
+    (arm_m, lateral_m): (f64, f64),
+    behind: f64,
+    w: f64,
+) -> ridesim::vehicle::nonlinear::NonlinearAxle {
+    ridesim::vehicle::nonlinear::NonlinearAxle {
+        axle,
+        unsprung_mass_kg: 36.0,
+        tyre_rate_n_per_m: 160000.0,
+        static_sprung_load_n: w,
+        arm_m,
+        behind_front_axle_m: behind,
+        lateral_m,
+        side,
+        suspension: tabulated_corner(file, w),
+    }
+}
+
+const FRONT_DESIGN: &str = "scenarios/designs/paper-original.toml";
+const REAR_DESIGN: &str = "tests/data/designs/rear.toml";
+
+/// The paper half car (Table 4) with both axles through tabulated corners:
+/// front scenarios/designs/paper-original.toml, rear
+/// tests/data/designs/rear.toml (the same corner with a toe link).
+fn two_corner_model() -> ridesim::vehicle::nonlinear::NonlinearModel {
+    use ridesim::kinematics::Axle;
+    use ridesim::vehicle::nonlinear::{Body, NonlinearModel};
+    use ridesim::vehicle::GRAVITY_M_S2;
     let (m, a, b) = (480.0, 1.2, 1.3);
-    let axle = |axle, file: &str, arm_m: f64, behind: f64, w: f64| {
-        let t = table(file);
-        NonlinearAxle {
-            axle,
-            unsprung_mass_kg: 36.0,
-            tyre_rate_n_per_m: 160000.0,
-            static_sprung_load_n: w,
-            arm_m,
-            behind_front_axle_m: behind,
-            suspension: Suspension::CoilOver(CoilOverCorner {
-                spring_free_length_mm: CoilOverCorner::default_free_length_mm(&t, coil, w).unwrap(),
-                table: t,
-                coil_spring_rate_n_per_m: coil,
-                damper: damper.clone(),
-                bump_stop: Some(Stop {
-                    length_mm: 335.0,
-                    curve: bump.clone(),
-                }),
-                rebound_stop: Some(Stop {
-                    length_mm: 412.0,
-                    curve: rebound.clone(),
-                }),
-            }),
-        }
-    };
+    let w = m * GRAVITY_M_S2 / (a + b);
     NonlinearModel::new(
         Body::Half {
             sprung_mass_kg: m,
             pitch_inertia_kg_m2: m * a * b,
         },
         vec![
-            axle(
-                Axle::Front,
-                "scenarios/designs/paper-original.toml",
-                a,
-                0.0,
-                m * GRAVITY_M_S2 * b / (a + b),
-            ),
-            axle(
-                Axle::Rear,
-                "tests/data/designs/rear.toml",
-                -b,
-                a + b,
-                m * GRAVITY_M_S2 * a / (a + b),
-            ),
+            tabulated_wheel(Axle::Front, None, FRONT_DESIGN, (a, 0.0), 0.0, w * b),
+            tabulated_wheel(Axle::Rear, None, REAR_DESIGN, (-b, 0.0), a + b, w * a),
         ],
     )
+    .unwrap()
+}
+
+/// The full car of two such half cars side by side (CONVENTIONS §9): all
+/// four corners tabulated (the left ones the mirror images, on the same
+/// tables), tracks 1.5 m, I_x 2 m (0.75 m)^2 = 540 kg m^2, bars 12000 /
+/// 4000 N/m.
+fn four_corner_model() -> ridesim::vehicle::nonlinear::NonlinearModel {
+    use ridesim::vehicle::nonlinear::{AntiRollBar, Body, NonlinearModel};
+    use ridesim::vehicle::{Corner, Seat, GRAVITY_M_S2};
+    let (m, a, b, t) = (960.0, 1.2, 1.3, 1.5);
+    let w = 0.5 * m * GRAVITY_M_S2 / (a + b);
+    let wheels = Corner::ALL
+        .iter()
+        .map(|c| {
+            let y = c.side.sign() * 0.5 * t;
+            match c.axle {
+                ridesim::kinematics::Axle::Front => {
+                    tabulated_wheel(c.axle, Some(c.side), FRONT_DESIGN, (a, y), 0.0, w * b)
+                }
+                ridesim::kinematics::Axle::Rear => {
+                    tabulated_wheel(c.axle, Some(c.side), REAR_DESIGN, (-b, y), a + b, w * a)
+                }
+            }
+        })
+        .collect();
+    let bar = |left, rate_n_per_m| AntiRollBar {
+        left,
+        right: left + 1,
+        rate_n_per_m,
+    };
+    NonlinearModel::new(
+        Body::Full {
+            sprung_mass_kg: m,
+            pitch_inertia_kg_m2: m * a * b,
+            roll_inertia_kg_m2: m * 0.25 * t * t,
+            seat: Seat::default(),
+        },
+        wheels,
+    )
+    .unwrap()
+    .with_anti_roll_bars(vec![bar(0, 12000.0), bar(2, 4000.0)])
     .unwrap()
 }
 
@@ -248,6 +297,39 @@ fn bench_nonlinear_step(c: &mut Criterion) {
             black_box(stepper.state()[0])
         })
     });
+    // The full car: four tabulated corners, bars; target <= 300 ns. The
+    // left and the right track +-10 mm triangle waves out of phase.
+    let full = four_corner_model();
+    let x0 = full.static_state(&[0.0; 4]);
+    let mut full_stepper = Rk4Stepper::<14>::new(&full, &x0, 0.001);
+    c.bench_function("nonlinear_full_car_rk4_step", |b| {
+        b.iter(|| {
+            k = k.wrapping_add(1);
+            let q = |k: u32| road(k);
+            let u0 = [
+                q(k),
+                q(k.wrapping_add(137)),
+                q(k.wrapping_add(225)),
+                q(k.wrapping_add(362)),
+            ];
+            let u1 = [
+                q(k + 1),
+                q(k.wrapping_add(138)),
+                q(k.wrapping_add(226)),
+                q(k.wrapping_add(363)),
+            ];
+            let um = [
+                0.5 * (u0[0] + u1[0]),
+                0.5 * (u0[1] + u1[1]),
+                0.5 * (u0[2] + u1[2]),
+                0.5 * (u0[3] + u1[3]),
+            ];
+            full_stepper
+                .step(black_box(&u0), black_box(&um), black_box(&u1))
+                .unwrap();
+            black_box(full_stepper.state()[0])
+        })
+    });
     let mut dx = [0.0; 8];
     let x = *stepper.state();
     c.bench_function("nonlinear_half_car_derivative", |b| {
@@ -272,7 +354,7 @@ fn bench_nonlinear_scenario(c: &mut Criterion) {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut group = c.benchmark_group("nonlinear_scenario");
     group.sample_size(10);
-    for name in ["paper", "paper-coil-nonlinear"] {
+    for name in ["paper", "paper-coil-nonlinear", "full-car-nonlinear"] {
         let scenario = load_scenario(&root.join(format!("scenarios/{name}.toml"))).unwrap();
         let out = tempfile::tempdir().unwrap();
         group.bench_function(format!("run_scenarios_{name}_toml"), |b| {

@@ -312,10 +312,74 @@ fn bad_full_car_keys_get_one_line_errors_naming_the_key() {
         e.contains("road.track_coherence") && e.contains("one track"),
         "{e}"
     );
-    // The nonlinear full car is refused, not run.
-    let e = err(text.replace(
-        "model = \"full-car\"",
-        "model = \"full-car\"\ndynamics = \"nonlinear\"",
-    ));
-    assert!(e.contains("nonlinear") || e.contains("design"), "{e}");
+}
+
+#[test]
+fn a_two_track_profile_drives_each_side_and_a_one_track_profile_warns() {
+    // A profile CSV with elevation_left_m and elevation_right_m: a 20 mm
+    // triangle under the left track at 10-10.5 m, the right track flat. The
+    // left wheels read the left track (peak 0.02 m), the right ones
+    // nothing, and the body rolls left side up first (CONVENTIONS §9).
+    let dir = tempfile::tempdir().unwrap();
+    let two = dir.path().join("two.csv");
+    std::fs::write(
+        &two,
+        "distance_m,elevation_left_m,elevation_right_m\n0,0,0\n10,0,0\n10.25,0.02,0\n10.5,0,0\n200,0,0\n",
+    )
+    .unwrap();
+    let s = car(
+        &format!("kind = \"profile\"\nfile = {:?}", two.display().to_string()),
+        3.0,
+        36.0,
+    );
+    assert!(s.warnings().iter().all(|w| !w.contains("one track")));
+    let mut h = MemoryHistory::default();
+    let r = run_speed(&s, 36.0, &mut h, &NoProgress).unwrap();
+    let peak = |i: usize| {
+        h.rows
+            .iter()
+            .map(|(_, u, _)| u[i].abs())
+            .fold(0.0, f64::max)
+    };
+    assert!((peak(0) - 0.02).abs() < 1e-9 && (peak(2) - 0.02).abs() < 1e-9);
+    assert_eq!((peak(1), peak(3)), (0.0, 0.0));
+    let roll = r
+        .channels
+        .iter()
+        .position(|c| *c == Channel::RollAngle)
+        .unwrap();
+    let first = h
+        .rows
+        .iter()
+        .map(|(_, _, y)| y[roll])
+        .find(|v| v.abs() > 1e-4)
+        .unwrap();
+    assert!(first > 0.0, "first roll {first} deg");
+    // A one-track profile drives both sides, with a warning.
+    let one = dir.path().join("one.csv");
+    std::fs::write(&one, "distance_m,elevation_m\n0,0\n200,0.01\n").unwrap();
+    let s = car(
+        &format!("kind = \"profile\"\nfile = {:?}", one.display().to_string()),
+        3.0,
+        36.0,
+    );
+    assert!(
+        s.warnings().iter().any(|w| w.contains("one track")),
+        "{:?}",
+        s.warnings()
+    );
+    // A half car refuses a two-track profile, naming the file.
+    let half = std::fs::read_to_string("scenarios/paper.toml").unwrap();
+    let start = half.find("[road]").unwrap();
+    let end = half.find("[frf]").unwrap();
+    let text = format!(
+        "{}[road]\nkind = \"profile\"\nfile = {:?}\n\n{}",
+        &half[..start],
+        two.display().to_string(),
+        &half[end..]
+    );
+    let e = parse_scenario(&text, Path::new("scenarios/paper.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("two-track") && e.contains("two.csv"), "{e}");
 }

@@ -316,6 +316,8 @@ fn two_corner_model(damper: Curve, stops: bool) -> NonlinearModel {
         static_sprung_load_n: w,
         arm_m,
         behind_front_axle_m: behind,
+        lateral_m: 0.0,
+        side: None,
         suspension: Suspension::CoilOver(corner(t, w)),
     };
     NonlinearModel::new(

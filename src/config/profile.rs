@@ -1,7 +1,9 @@
 //! Measured road profiles as CSV (CONVENTIONS §8): a header naming the
 //! columns `distance_m` and `elevation_m` (or `elevation_mm`), one point
 //! per line, distances strictly increasing, read into a
-//! [`crate::road::profile::Profile`] (linear between points).
+//! [`crate::road::profile::Profile`] (linear between points); for a full
+//! car (CONVENTIONS §9) also two tracks, `elevation_left_m` and
+//! `elevation_right_m` (or `_mm`).
 
 use crate::road::profile::Profile;
 use std::path::Path;
@@ -32,8 +34,29 @@ impl std::fmt::Display for ProfileFileError {
     }
 }
 
+/// A profile CSV's tracks: one (`elevation_m`), or a left and a right one
+/// (`elevation_left_m`, `elevation_right_m`: a full car's two wheel paths,
+/// CONVENTIONS §9).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ProfileTracks {
+    One(Profile),
+    LeftRight { left: Profile, right: Profile },
+}
+
 /// Reads the profile CSV at `path` (see [`parse_profile_csv`]).
 pub fn read_profile_csv(path: &Path) -> Result<Profile, ProfileFileError> {
+    let (bytes, name) = read_bytes(path)?;
+    parse_profile_csv(&bytes, &name)
+}
+
+/// Reads the one- or two-track profile CSV at `path` (see
+/// [`parse_profile_tracks_csv`]).
+pub fn read_profile_tracks_csv(path: &Path) -> Result<ProfileTracks, ProfileFileError> {
+    let (bytes, name) = read_bytes(path)?;
+    parse_profile_tracks_csv(&bytes, &name)
+}
+
+fn read_bytes(path: &Path) -> Result<(Vec<u8>, String), ProfileFileError> {
     let name = path.display().to_string();
     let bytes = std::fs::read(path).map_err(|e| ProfileFileError {
         path: name.clone(),
@@ -42,7 +65,7 @@ pub fn read_profile_csv(path: &Path) -> Result<Profile, ProfileFileError> {
         value: format!("cannot read the file ({e})"),
         expected: "a readable profile CSV".into(),
     })?;
-    parse_profile_csv(&bytes, &name)
+    Ok((bytes, name))
 }
 
 /// The profile in CSV `bytes` (`path` names the file in errors): exactly the
@@ -50,6 +73,45 @@ pub fn read_profile_csv(path: &Path) -> Result<Profile, ProfileFileError> {
 /// order, at least two points, every value a finite number, distances
 /// strictly increasing.
 pub fn parse_profile_csv(bytes: &[u8], path: &str) -> Result<Profile, ProfileFileError> {
+    match parse_columns(bytes, path, false)? {
+        ProfileTracks::One(p) => Ok(p),
+        ProfileTracks::LeftRight { .. } => unreachable!("two tracks only when asked for"),
+    }
+}
+
+/// [`parse_profile_csv`], or a two-track profile: `distance_m`,
+/// `elevation_left_m` and `elevation_right_m` (each or both `_mm`).
+pub fn parse_profile_tracks_csv(
+    bytes: &[u8],
+    path: &str,
+) -> Result<ProfileTracks, ProfileFileError> {
+    parse_columns(bytes, path, true)
+}
+
+/// The header's elevation columns: (slot, unit factor to m): slot 0 the
+/// one track, 1 the left, 2 the right.
+fn elevation_slot(name: &str) -> Option<(usize, f64)> {
+    match name {
+        "elevation_m" => Some((0, 1.0)),
+        "elevation_mm" => Some((0, 1e-3)),
+        "elevation_left_m" => Some((1, 1.0)),
+        "elevation_left_mm" => Some((1, 1e-3)),
+        "elevation_right_m" => Some((2, 1.0)),
+        "elevation_right_mm" => Some((2, 1e-3)),
+        _ => None,
+    }
+}
+
+fn parse_columns(
+    bytes: &[u8],
+    path: &str,
+    two_tracks: bool,
+) -> Result<ProfileTracks, ProfileFileError> {
+    let columns = if two_tracks {
+        "the columns distance_m and elevation_m (or elevation_mm), or distance_m, elevation_left_m and elevation_right_m (or _mm)"
+    } else {
+        "the columns distance_m and elevation_m (or elevation_mm)"
+    };
     let error =
         |line: Option<u64>, column: Option<&str>, value: String, expected: &str| ProfileFileError {
             path: path.to_string(),
@@ -72,55 +134,62 @@ pub fn parse_profile_csv(bytes: &[u8], path: &str) -> Result<Profile, ProfileFil
         .from_reader(bytes);
     let headers = reader.headers().map_err(csv_error)?.clone();
     let header_line = Some(1);
-    let (mut distance, mut elevation) = (None, None);
+    let mut distance = None;
+    // (column index, name, factor to m) of the one, left and right track.
+    let mut elevation: [Option<(usize, String, f64)>; 3] = [None, None, None];
     for (index, name) in headers.iter().enumerate() {
-        let slot = match name {
-            "distance_m" => &mut distance,
-            "elevation_m" => &mut elevation,
-            "elevation_mm" => &mut elevation,
-            other => {
+        let (is_distance, slot) = match (name, elevation_slot(name)) {
+            ("distance_m", _) => (true, None),
+            (_, Some((slot, _))) if slot == 0 || two_tracks => (false, Some(slot)),
+            (other, _) => {
                 return Err(error(
                     header_line,
                     Some(other),
                     format!("unknown column `{other}`"),
-                    "the columns distance_m and elevation_m (or elevation_mm)",
+                    columns,
                 ))
             }
         };
-        if slot.is_some() {
+        let taken = if is_distance {
+            distance.is_some()
+        } else {
+            slot.is_some_and(|s| elevation[s].is_some())
+        };
+        if taken {
             return Err(error(
                 header_line,
                 Some(name),
                 format!(
                     "a second {} column",
-                    if name == "distance_m" {
-                        "distance"
-                    } else {
-                        "elevation"
-                    }
+                    if is_distance { "distance" } else { "elevation" }
                 ),
-                "one distance_m column and one elevation_m or elevation_mm column",
+                "one distance_m column and one elevation column per track",
             ));
         }
-        *slot = Some((index, name.to_string()));
+        match slot {
+            None => distance = Some(index),
+            Some(s) => {
+                let factor = elevation_slot(name).map_or(1.0, |e| e.1);
+                elevation[s] = Some((index, name.to_string(), factor));
+            }
+        }
     }
-    let (Some((distance_index, _)), Some((elevation_index, elevation_name))) =
-        (distance, elevation)
-    else {
-        let names: Vec<&str> = headers.iter().collect();
-        return Err(error(
-            header_line,
-            None,
-            format!("header `{}`", names.join(",")),
-            "the columns distance_m and elevation_m (or elevation_mm)",
-        ));
+    let tracks: Vec<(usize, String, f64)> = match (distance, &elevation) {
+        (Some(_), [Some(one), None, None]) => vec![one.clone()],
+        (Some(_), [None, Some(l), Some(r)]) => vec![l.clone(), r.clone()],
+        _ => {
+            let names: Vec<&str> = headers.iter().collect();
+            return Err(error(
+                header_line,
+                None,
+                format!("header `{}`", names.join(",")),
+                columns,
+            ));
+        }
     };
-    let to_m = if elevation_name == "elevation_mm" {
-        1e-3
-    } else {
-        1.0
-    };
-    let (mut distances, mut elevations) = (Vec::new(), Vec::new());
+    let distance_index = distance.unwrap_or_default();
+    let mut distances = Vec::new();
+    let mut elevations: Vec<Vec<f64>> = vec![Vec::new(); tracks.len()];
     let mut previous: Option<(f64, u64)> = None;
     for record in reader.records() {
         let record = record.map_err(csv_error)?;
@@ -138,7 +207,6 @@ pub fn parse_profile_csv(bytes: &[u8], path: &str) -> Result<Profile, ProfileFil
             }
         };
         let x = number(distance_index, "distance_m")?;
-        let z = number(elevation_index, &elevation_name)?;
         if let Some((x_previous, line_previous)) = previous {
             if x <= x_previous {
                 return Err(error(
@@ -149,9 +217,11 @@ pub fn parse_profile_csv(bytes: &[u8], path: &str) -> Result<Profile, ProfileFil
                 ));
             }
         }
+        for ((index, name, to_m), z) in tracks.iter().zip(elevations.iter_mut()) {
+            z.push(number(*index, name)? * to_m);
+        }
         previous = Some((x, line));
         distances.push(x);
-        elevations.push(z * to_m);
     }
     if distances.len() < 2 {
         return Err(error(
@@ -161,8 +231,18 @@ pub fn parse_profile_csv(bytes: &[u8], path: &str) -> Result<Profile, ProfileFil
             "at least 2 points under the header",
         ));
     }
-    Profile::new(distances, elevations)
-        .map_err(|e| error(None, None, e.to_string(), "a valid profile"))
+    let mut profiles = elevations.into_iter().map(|z| {
+        Profile::new(distances.clone(), z)
+            .map_err(|e| error(None, None, e.to_string(), "a valid profile"))
+    });
+    let first = profiles.next().expect("one track at least")?;
+    Ok(match profiles.next() {
+        Some(right) => ProfileTracks::LeftRight {
+            left: first,
+            right: right?,
+        },
+        None => ProfileTracks::One(first),
+    })
 }
 
 #[cfg(test)]
@@ -171,6 +251,33 @@ mod tests {
 
     fn parse(text: &str) -> Result<Profile, ProfileFileError> {
         parse_profile_csv(text.as_bytes(), "p.csv")
+    }
+
+    #[test]
+    fn two_track_profiles_read_left_and_right() {
+        let t = parse_profile_tracks_csv(
+            b"distance_m,elevation_right_mm,elevation_left_m\n0,1,0.002\n1,-3,0\n",
+            "p.csv",
+        )
+        .unwrap();
+        let ProfileTracks::LeftRight { left, right } = t else {
+            panic!("{t:?}")
+        };
+        assert_eq!(left.elevation_m(), &[0.002, 0.0]);
+        assert!((right.elevation_m()[1] + 0.003).abs() < 1e-15);
+        let one = parse_profile_tracks_csv(b"distance_m,elevation_m\n0,0\n1,0\n", "p.csv");
+        assert!(matches!(one, Ok(ProfileTracks::One(_))));
+        // A left track without its right one, or beside a one-track column.
+        for bad in [
+            "distance_m,elevation_left_m\n0,0\n1,0\n",
+            "distance_m,elevation_m,elevation_left_m,elevation_right_m\n0,0,0,0\n1,0,0,0\n",
+        ] {
+            let e = parse_profile_tracks_csv(bad.as_bytes(), "p.csv").unwrap_err();
+            assert!(e.expected.contains("elevation_left_m"), "{e}");
+        }
+        // The one-track reader names only its own columns.
+        let e = parse_profile_csv(b"distance_m,elevation_left_m\n0,0\n", "p.csv").unwrap_err();
+        assert!(e.value.contains("unknown column"), "{e}");
     }
 
     #[test]

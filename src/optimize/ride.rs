@@ -29,6 +29,9 @@ use crate::road::{iso8608_psd_m3, ISO8608_N00_CYCLE_PER_M, ISO8608_N0_CYCLE_PER_
 use crate::vehicle::coupling::{coil_over_wheel_rates, CoilOver, CouplingError};
 use crate::vehicle::HalfCar;
 
+pub mod full_car;
+pub use full_car::FullCarRide;
+
 /// Gauss-Hermite nodes used: the quadrature is exact for polynomial
 /// alignment curves up to degree 9 in the squared change; 10 nodes
 /// converge the paper designs' values to 1e-6 (tests).
@@ -45,8 +48,13 @@ pub const FREQUENCY_POINTS: usize = 400;
 #[derive(Debug, Clone, PartialEq)]
 pub struct RideContext {
     /// The half car; its front wheel rates are replaced by each
-    /// candidate's (the rear, masses, tyres and geometry are kept).
+    /// candidate's (the rear, masses, tyres and geometry are kept). For a
+    /// full-car scenario, its in-phase equivalent (half the body's mass
+    /// and pitch inertia), unused by the objectives.
     pub vehicle: HalfCar,
+    /// A full-car scenario: the objectives come from the full car on its
+    /// two-track road ([`full_car`]); `None`: from the half car.
+    pub full_car: Option<FullCarRide>,
     /// The front coil-over (kept when the design changes).
     pub coil: CoilOver,
     /// G_d(n0) of the ISO 8608 road (m^3).
@@ -58,10 +66,12 @@ pub struct RideContext {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RideAtSpeed {
     pub speed_kmh: f64,
-    /// sigma_s (m).
+    /// sigma_s (m): the front travel's (the full car's front-left wheel's).
     pub travel_rms_front_m: f64,
     pub toe_ride_rms_deg: f64,
     pub camber_ride_rms_deg: f64,
+    /// The Wk-weighted body acceleration (m/s^2): the half car's at the CG,
+    /// the full car's at the seat (vertical).
     pub wk_rms_body_accel_m_s2: f64,
 }
 
@@ -310,8 +320,29 @@ impl RideContext {
 
     /// The ride values of `design` (see the module doc).
     pub fn evaluate(&self, design: &Design, q: &RideQuadrature) -> Result<RideValues, RideError> {
-        let car = self.car_with(design)?;
-        let spectra = self.spectra(&car, q)?;
+        // The full car: its front-left travel and the seat's Wk-weighted
+        // vertical acceleration on the two-track road.
+        let (spectra, wheel_rates) = match &self.full_car {
+            Some(fc) => {
+                let w = fc.car.static_sprung_loads_n()[0];
+                let rates = coil_over_wheel_rates(design, self.coil, w)?;
+                let mut full = fc.car;
+                full.front.wheel.spring_rate_n_per_m = rates.wheel_rate_n_per_m;
+                full.front.wheel.damping_n_s_per_m = rates.wheel_damping_n_s_per_m;
+                let s = full_car::spectra(&full, fc.track_coherence, q)?;
+                (
+                    s.into_iter().map(|(t, wk)| (t, f64::NAN, wk)).collect(),
+                    (rates.wheel_rate_n_per_m, rates.wheel_damping_n_s_per_m),
+                )
+            }
+            None => {
+                let car = self.car_with(design)?;
+                (
+                    self.spectra(&car, q)?,
+                    (car.front.spring_rate_n_per_m, car.front.damping_n_s_per_m),
+                )
+            }
+        };
         let nodes = &q.nodes;
         let linkage = Linkage::new(design)?;
         let design_point = linkage.bump_point(&linkage.design_state());
@@ -328,8 +359,8 @@ impl RideContext {
         }
         Ok(RideValues {
             speeds,
-            wheel_rate_n_per_m: car.front.spring_rate_n_per_m,
-            wheel_damping_n_s_per_m: car.front.damping_n_s_per_m,
+            wheel_rate_n_per_m: wheel_rates.0,
+            wheel_damping_n_s_per_m: wheel_rates.1,
         })
     }
 }
@@ -388,6 +419,7 @@ mod tests {
 
     fn paper_coil() -> RideContext {
         RideContext {
+            full_car: None,
             vehicle: HalfCar::paper(),
             coil: CoilOver {
                 coil_spring_rate_n_per_m: 28557.666277356893,

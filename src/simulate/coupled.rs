@@ -11,9 +11,9 @@ use crate::kinematics::{Axle, CornerTable};
 use crate::vehicle::coupling::{CoilOver, CoilOverWheelRates};
 use crate::vehicle::curve::Curve;
 use crate::vehicle::nonlinear::{
-    Body, CoilOverCorner, NonlinearAxle, NonlinearModel, Stop, Suspension,
+    AntiRollBar, Body, CoilOverCorner, NonlinearAxle, NonlinearModel, Stop, Suspension,
 };
-use crate::vehicle::{HalfCar, Vehicle};
+use crate::vehicle::{Corner, HalfCar, Side, Vehicle};
 
 /// An axle whose wheel rates come from a design's kinematics: the
 /// coupling of the ride model to the kinematic module.
@@ -75,9 +75,10 @@ pub fn nonlinear_model(
     let axle = |axle: Axle,
                 design: Option<&AxleDesign>,
                 p: &crate::vehicle::AxleParams,
-                arm_m: f64,
+                (arm_m, lateral_m): (f64, f64),
                 behind_m: f64,
-                w: f64| {
+                w: f64,
+                side: Option<Side>| {
         let suspension = match design.and_then(|d| d.corner(w)) {
             Some(c) => Suspension::CoilOver(c),
             None => Suspension::WheelRates {
@@ -92,22 +93,71 @@ pub fn nonlinear_model(
             static_sprung_load_n: w,
             arm_m,
             behind_front_axle_m: behind_m,
+            lateral_m,
+            side,
             suspension,
         }
     };
+    let mut bars = Vec::new();
     let (body, axles) = match vehicle {
-        Vehicle::Full(_) => {
-            return Err(FieldError::new(
-                "dynamics",
-                "\"nonlinear\"",
-                "\"linear\" for model = \"full-car\" (its nonlinear model is not built yet)",
-            ))
+        // Each corner in Corner::ALL order; a design on an axle couples
+        // both its corners, the left one its mirror image reading the same
+        // tables over its own travel (CONVENTIONS §9).
+        Vehicle::Full(f) => {
+            let axles = Corner::ALL
+                .iter()
+                .map(|&c| {
+                    let design = match c.axle {
+                        Axle::Front => front,
+                        Axle::Rear => rear,
+                    };
+                    let behind = match c.axle {
+                        Axle::Front => 0.0,
+                        Axle::Rear => f.wheelbase_m(),
+                    };
+                    axle(
+                        c.axle,
+                        design,
+                        &f.axle(c.axle).wheel,
+                        f.corner_position_m(c),
+                        behind,
+                        loads[c.index()],
+                        Some(c.side),
+                    )
+                })
+                .collect();
+            for (a, left) in [(&f.front, 0), (&f.rear, 2)] {
+                if a.anti_roll_bar_n_per_m > 0.0 {
+                    bars.push(AntiRollBar {
+                        left,
+                        right: left + 1,
+                        rate_n_per_m: a.anti_roll_bar_n_per_m,
+                    });
+                }
+            }
+            (
+                Body::Full {
+                    sprung_mass_kg: f.sprung_mass_kg,
+                    pitch_inertia_kg_m2: f.pitch_inertia_kg_m2,
+                    roll_inertia_kg_m2: f.roll_inertia_kg_m2,
+                    seat: f.seat_or_cg(),
+                },
+                axles,
+            )
         }
         Vehicle::Quarter(q) => (
             Body::Quarter {
                 sprung_mass_kg: q.sprung_mass_kg,
             },
-            vec![axle(Axle::Front, front, &q.axle, 0.0, 0.0, loads[0])],
+            vec![axle(
+                Axle::Front,
+                front,
+                &q.axle,
+                (0.0, 0.0),
+                0.0,
+                loads[0],
+                None,
+            )],
         ),
         Vehicle::Half(h) => (
             Body::Half {
@@ -119,22 +169,26 @@ pub fn nonlinear_model(
                     Axle::Front,
                     front,
                     &h.front,
-                    h.cg_to_front_axle_m,
+                    (h.cg_to_front_axle_m, 0.0),
                     0.0,
                     loads[0],
+                    None,
                 ),
                 axle(
                     Axle::Rear,
                     rear,
                     &h.rear,
-                    -h.cg_to_rear_axle_m,
+                    (-h.cg_to_rear_axle_m, 0.0),
                     h.wheelbase_m(),
                     loads[1],
+                    None,
                 ),
             ],
         ),
     };
-    NonlinearModel::new(body, axles).map_err(|e| e.within("vehicle"))
+    NonlinearModel::new(body, axles)
+        .and_then(|m| m.with_anti_roll_bars(bars))
+        .map_err(|e| e.within("vehicle"))
 }
 
 /// `vehicle` with each axle at `model`'s stiffest rates (steepest stop and

@@ -11,7 +11,8 @@ use super::record::{road_inputs, Recorder};
 use super::result::{HistorySink, RunError, SpeedResult};
 use super::{speed_m_s, RideSetup};
 
-/// RK4 on `model` with a state of `S` values (4: quarter car, 8: half car).
+/// RK4 on `model` with a state of `S` values (4: quarter car, 8: half car,
+/// 14: full car).
 #[derive(Debug, Clone)]
 pub struct Rk4Stepper<'m, const S: usize> {
     model: &'m NonlinearModel,
@@ -79,8 +80,9 @@ pub fn run_nonlinear_speed(
     match model.n_states() {
         4 => run_sized::<4>(scenario, &model, speed_kmh, history, progress),
         8 => run_sized::<8>(scenario, &model, speed_kmh, history, progress),
+        14 => run_sized::<14>(scenario, &model, speed_kmh, history, progress),
         n => Err(RunError::Model(format!(
-            "a nonlinear model of {n} states (expected 4 or 8)"
+            "a nonlinear model of {n} states (expected 4, 8 or 14)"
         ))),
     }
 }

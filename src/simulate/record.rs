@@ -8,7 +8,7 @@ use crate::analysis::{Histogram, RunningStats, WeightedMeasures, WelchFrf, WkFil
 use crate::kinematics::{Axle, CornerColumn, CornerTable};
 use crate::vehicle::frf::frequency_response;
 use crate::vehicle::nonlinear::NonlinearModel;
-use crate::vehicle::{Channel, LinearModel, WheelQuantity};
+use crate::vehicle::{Channel, LinearModel, Side, WheelQuantity};
 
 use crate::road::WheelRoad;
 
@@ -34,6 +34,7 @@ struct WheelTrack {
 /// A design-coupled corner as a nonlinear run follows it.
 struct CornerTrack {
     axle: Axle,
+    side: Option<Side>,
     camber: usize,
     toe: usize,
     bump: usize,
@@ -130,10 +131,11 @@ impl Recorder {
             let (tlo, thi) = change_range(t, CornerColumn::Toe);
             corners.push(CornerTrack {
                 axle: a.axle,
-                camber: idx(Channel::Camber(a.axle))?,
-                toe: idx(Channel::Toe(a.axle))?,
-                bump: idx(Channel::BumpStopForce(a.axle))?,
-                rebound: idx(Channel::ReboundStopForce(a.axle))?,
+                side: a.side,
+                camber: idx(a.channel(WheelQuantity::Camber))?,
+                toe: idx(a.channel(WheelQuantity::Toe))?,
+                bump: idx(a.channel(WheelQuantity::BumpStopForce))?,
+                rebound: idx(a.channel(WheelQuantity::ReboundStopForce))?,
                 camber_design_deg: camber0,
                 toe_design_deg: toe0,
                 camber_slope_deg_per_m: 1e3 * dcamber,
@@ -146,7 +148,11 @@ impl Recorder {
                 toe_hist: Histogram::new(tlo, thi, ALIGNMENT_HISTOGRAM_BINS),
             });
         }
-        let front_alignment = corners.iter().position(|c| c.axle == Axle::Front);
+        // The alignment FRF against the one road input (the quarter and
+        // half car); the full car's two tracks are not one input.
+        let front_alignment = corners
+            .iter()
+            .position(|c| c.axle == Axle::Front && c.side.is_none());
         let n_welch = if front_alignment.is_some() { 4 } else { 2 };
         let fs = 1.0 / scenario.step_s;
         Ok(Recorder {
@@ -338,6 +344,7 @@ impl Recorder {
                 let (cs, ts) = (&self.out_stats[c.camber], &self.out_stats[c.toe]);
                 CornerInRide {
                     axle: c.axle,
+                    side: c.side,
                     camber_design_deg: c.camber_design_deg,
                     toe_design_deg: c.toe_design_deg,
                     camber_static_deg: self.static_outputs[c.camber],

@@ -153,6 +153,8 @@ impl TrackFrfRow {
 #[derive(Debug, Clone, PartialEq)]
 pub struct CornerInRide {
     pub axle: Axle,
+    /// The full car's corner side (`None` on the centre line).
+    pub side: Option<Side>,
     /// Camber and toe at the design position (s = 0) and at rest (deg).
     pub camber_design_deg: f64,
     pub toe_design_deg: f64,
@@ -176,6 +178,20 @@ pub struct CornerInRide {
     /// Distributions of the alignment change over the whole run (deg).
     pub camber_change_histogram: Histogram,
     pub toe_change_histogram: Histogram,
+}
+
+impl CornerInRide {
+    /// Its wheel as text names it: `front`, `front left`.
+    pub fn label(&self) -> &'static str {
+        match self.side {
+            Some(side) => crate::vehicle::Corner {
+                axle: self.axle,
+                side,
+            }
+            .label(),
+            None => self.axle.name(),
+        }
+    }
 }
 
 /// What one speed's run produced (all bounded in size).

@@ -476,6 +476,14 @@ impl RideSetup {
                 }
             }
         }
+        if let RoadSpec::Measured(m) = &self.road {
+            if self.model == ModelKind::FullCar && m.kind == "profile" && m.tracks.is_empty() {
+                out.push(format!(
+                    "road.file = {:?} has one track (elevation_m): it drives both sides of the full car, which then does not roll from the road (give elevation_left_m and elevation_right_m for two wheel paths)",
+                    m.file
+                ));
+            }
+        }
         if let RoadSpec::Bump { length_m, .. } = self.road {
             if length_m < 4.0 * dx {
                 out.push(format!(

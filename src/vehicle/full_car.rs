@@ -68,6 +68,19 @@ pub struct FullCar {
     pub seat: Option<Seat>,
 }
 
+/// The full car's body outputs, linear and nonlinear: the CG's heave,
+/// pitch and roll accelerations, roll (deg), the seat's vertical, fore-aft
+/// and lateral accelerations.
+pub(super) const BODY_CHANNELS: [Channel; 7] = [
+    Channel::BodyAccel,
+    Channel::PitchAccel,
+    Channel::RollAccel,
+    Channel::RollAngle,
+    Channel::SeatAccelZ,
+    Channel::SeatAccelX,
+    Channel::SeatAccelY,
+];
+
 /// Coordinate names of the full car, in its order.
 const COORDINATES: [&str; 7] = [
     "z_m",
@@ -292,15 +305,7 @@ impl FullCar {
                 lateral_m: self.corner_position_m(c).1,
             })
             .collect();
-        let mut channels = vec![
-            Channel::BodyAccel,
-            Channel::PitchAccel,
-            Channel::RollAccel,
-            Channel::RollAngle,
-            Channel::SeatAccelZ,
-            Channel::SeatAccelX,
-            Channel::SeatAccelY,
-        ];
+        let mut channels = BODY_CHANNELS.to_vec();
         channels.extend(wheels.iter().map(|w| w.channel(WheelQuantity::Travel)));
         channels.extend(wheels.iter().map(|w| w.channel(WheelQuantity::TyreForce)));
         LinearModel {

@@ -12,12 +12,14 @@
 //! used for exact stepping ([`state_space`]).
 
 pub mod channel;
+pub mod coil_over_corner;
 pub mod coupling;
 pub mod curve;
 pub mod frf;
 pub mod full_car;
 pub mod modes;
 pub mod nonlinear;
+pub mod nonlinear_full;
 pub mod state_space;
 
 use nalgebra::DMatrix;

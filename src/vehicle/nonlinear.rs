@@ -1,146 +1,38 @@
 //! The nonlinear ride model (CONVENTIONS §7): absolute, with gravity,
 //! stated about the design position (travel s = 0 on every axle, road
 //! q = 0). A design-coupled axle carries its kinematics as a
-//! [`CornerTable`]: coil spring with a free length, damper curve, bump and
+//! [`CornerTable`](crate::kinematics::CornerTable): coil spring with a free length, damper curve, bump and
 //! rebound stops, all along the coil-over axis and projected to the wheel
 //! by MR(s); an axle given by wheel rates keeps its linear spring and
 //! damper. Every tyre is a unilateral point follower.
 //!
-//! Coordinates: the body's heave z (and pitch theta for the half car), the
-//! wheels' z_u (the contact point's height); the state is the positions,
-//! then the velocities. With the axle's arm x (+a front, -b rear, 0 for
-//! the quarter car), s = z_u - (z + x theta) and
+//! Coordinates: the body's heave z (and pitch theta for the half car,
+//! pitch theta and roll phi for the full car), the wheels' z_u (the
+//! contact point's height); the state is the positions, then the
+//! velocities. With the wheel's arm x (+a front, -b rear, 0 for the
+//! quarter car) and lateral position y (+ left, 0 on the centre line),
+//! s = z_u - (z + x theta + y phi) and
 //! - m_u z_u'' = F_t - F_w - m_u g,
-//! - M z'' = sum F_w - M g, I_y theta'' = sum x F_w,
+//! - M z'' = sum F_w - M g, I_y theta'' = sum x F_w, I_x phi'' = sum y F_w,
 //!
 //! F_w = MR(s) F_axis the suspension's vertical force (on the body, up; on
-//! the wheel, down), F_t = max(0, F_t0 + k_t (q - z_u)), F_t0 = W + m_u g.
-
-use std::sync::Arc;
+//! the wheel, down) plus the anti-roll bar's k_arb (s_L - s_R) on the
+//! axle's left wheel and minus it on the right (CONVENTIONS §9, the full
+//! car: [`AntiRollBar`]), F_t = max(0, F_t0 + k_t (q - z_u)), F_t0 = W +
+//! m_u g. A full car's left corner reads the same tables as the right
+//! one: the left corner is the mirror image, and its travel, camber and
+//! toe keep the wheel's own signs (§9).
 
 use crate::field::FieldError;
-use crate::kinematics::{Axle, CornerTable};
+use crate::kinematics::Axle;
 
-use super::curve::Curve;
-use super::{Channel, GRAVITY_M_S2};
+use super::full_car::Seat;
+use super::{Channel, Side, Wheel, WheelQuantity, GRAVITY_M_S2};
 
-/// A stop along the coil-over axis: it acts beyond `length_mm` (a bump
-/// stop below it, a rebound stop above it) with its force curve against
-/// the compression or extension (mm).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Stop {
-    pub length_mm: f64,
-    pub curve: Curve,
-}
-
-/// A design-coupled corner's coil-over (CONVENTIONS §7).
-#[derive(Debug, Clone, PartialEq)]
-pub struct CoilOverCorner {
-    pub table: Arc<CornerTable>,
-    pub coil_spring_rate_n_per_m: f64,
-    /// L_free (mm): the spring force is k_coil (L_free - L).
-    pub spring_free_length_mm: f64,
-    /// Damper force (N, + compression) against V = -dL/dt (m/s).
-    pub damper: Curve,
-    pub bump_stop: Option<Stop>,
-    pub rebound_stop: Option<Stop>,
-}
-
-/// The forces along a coil-over's axis at one state (N, + pushing it longer).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct AxisForces {
-    pub coilover_length_mm: f64,
-    pub motion_ratio: f64,
-    pub spring_n: f64,
-    pub damper_n: f64,
-    pub bump_stop_n: f64,
-    pub rebound_stop_n: f64,
-}
-
-impl AxisForces {
-    /// F_axis = F_s + F_d + F_b + F_r (summed pairwise: a shorter chain).
-    #[inline]
-    pub fn axis_n(&self) -> f64 {
-        (self.spring_n + self.damper_n) + (self.bump_stop_n + self.rebound_stop_n)
-    }
-    /// The vertical wheel force F_w = MR F_axis (on the body, up).
-    #[inline]
-    pub fn wheel_n(&self) -> f64 {
-        self.motion_ratio * self.axis_n()
-    }
-}
-
-impl CoilOverCorner {
-    /// The default free length: the spring alone holds `static_load_n` at
-    /// s = 0, L_free = L(0) + W / (MR(0) k_coil) (mm).
-    pub fn default_free_length_mm(
-        table: &CornerTable,
-        coil_spring_rate_n_per_m: f64,
-        static_load_n: f64,
-    ) -> Option<f64> {
-        let (l0, mr0) = table.length_and_motion_ratio(0.0)?;
-        Some(l0 + 1e3 * static_load_n / (mr0 * coil_spring_rate_n_per_m))
-    }
-
-    /// The axis forces at travel `s_m` (m) and travel rate `s_rate_m_s`;
-    /// `None` outside the table.
-    #[inline]
-    pub fn forces(&self, s_m: f64, s_rate_m_s: f64) -> Option<AxisForces> {
-        let (l, mr) = self.table.length_and_motion_ratio_m(s_m)?;
-        let spring_n = self.coil_spring_rate_n_per_m * 1e-3 * (self.spring_free_length_mm - l);
-        let damper_n = self.damper.at(mr * s_rate_m_s);
-        let bump_stop_n = match &self.bump_stop {
-            Some(b) if l < b.length_mm => b.curve.at(b.length_mm - l),
-            _ => 0.0,
-        };
-        let rebound_stop_n = match &self.rebound_stop {
-            Some(r) if l > r.length_mm => -r.curve.at(l - r.length_mm),
-            _ => 0.0,
-        };
-        Some(AxisForces {
-            coilover_length_mm: l,
-            motion_ratio: mr,
-            spring_n,
-            damper_n,
-            bump_stop_n,
-            rebound_stop_n,
-        })
-    }
-
-    /// The stored energy of the spring and the stops at travel `s_m` (J).
-    fn potential_j(&self, s_m: f64) -> Option<f64> {
-        let (l, _) = self.table.length_and_motion_ratio_m(s_m)?;
-        let dl = 1e-3 * (self.spring_free_length_mm - l);
-        let mut u = 0.5 * self.coil_spring_rate_n_per_m * dl * dl;
-        if let Some(b) = &self.bump_stop {
-            if l < b.length_mm {
-                u += 1e-3 * integral(&b.curve, b.length_mm - l);
-            }
-        }
-        if let Some(r) = &self.rebound_stop {
-            if l > r.length_mm {
-                u += 1e-3 * integral(&r.curve, l - r.length_mm);
-            }
-        }
-        Some(u)
-    }
-}
-
-/// The integral of a curve from 0 to `x` >= 0 (N mm), piecewise exact.
-fn integral(c: &Curve, x: f64) -> f64 {
-    let pts = c.points();
-    let mut sum = 0.0;
-    let mut prev = (0.0, c.at(0.0));
-    for &(px, _) in pts.iter().filter(|p| p.0 > 0.0) {
-        if px >= x {
-            break;
-        }
-        let y = c.at(px);
-        sum += 0.5 * (prev.1 + y) * (px - prev.0);
-        prev = (px, y);
-    }
-    sum + 0.5 * (prev.1 + c.at(x)) * (x - prev.0)
-}
+pub use super::coil_over_corner::{
+    motion_ratio_slope_per_m, table_geometric_stiffness_n_per_m, AxisForces, CoilOverCorner, Stop,
+};
+pub use super::nonlinear_full::{AntiRollBar, MAX_WHEELS};
 
 /// How an axle's suspension is modelled.
 #[derive(Debug, Clone, PartialEq)]
@@ -166,19 +58,52 @@ pub struct NonlinearAxle {
     pub arm_m: f64,
     /// How far behind the front axle its wheel meets the road (m).
     pub behind_front_axle_m: f64,
+    /// The wheel's lateral position y (m, + left; 0 on the centre line:
+    /// the quarter and half car).
+    pub lateral_m: f64,
+    /// The full car's wheels: the side (`None` on the centre line).
+    pub side: Option<Side>,
     pub suspension: Suspension,
 }
 
 /// A travel outside a corner's table during a run.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
-#[error("the {} travel reached {travel_mm:.3} mm, outside the tabulated range {:.3}..{:.3} mm (widen travel_range_mm, add a stop, or soften the road)", axle.name(), range_mm.0, range_mm.1)]
+#[error("the {} travel reached {travel_mm:.3} mm, outside the tabulated range {:.3}..{:.3} mm (widen travel_range_mm, add a stop, or soften the road)", wheel_label(*axle, *side), range_mm.0, range_mm.1)]
 pub struct OutOfTable {
     pub axle: Axle,
     pub travel_mm: f64,
     pub range_mm: (f64, f64),
+    /// The full car's corner side (`None` on the centre line).
+    pub side: Option<Side>,
+}
+
+/// `front`, `front left`: how a wheel is named in text.
+fn wheel_label(axle: Axle, side: Option<Side>) -> &'static str {
+    NonlinearAxle::wheel_of(axle, side, 0.0).label()
 }
 
 impl NonlinearAxle {
+    fn wheel_of(axle: Axle, side: Option<Side>, lateral_m: f64) -> Wheel {
+        Wheel {
+            axle,
+            behind_front_axle_m: 0.0,
+            static_tyre_load_n: 0.0,
+            side,
+            lateral_m,
+        }
+    }
+
+    /// The channel of quantity `q` at this wheel: its axle's (quarter and
+    /// half car) or its corner's (full car).
+    pub fn channel(&self, q: WheelQuantity) -> Channel {
+        Self::wheel_of(self.axle, self.side, self.lateral_m).channel(q)
+    }
+
+    /// How it is named in text: `front`, `front left`.
+    pub fn label(&self) -> &'static str {
+        wheel_label(self.axle, self.side)
+    }
+
     /// F_t0 = W + m_u g.
     pub fn static_tyre_load_n(&self) -> f64 {
         self.static_sprung_load_n + self.unsprung_mass_kg * GRAVITY_M_S2
@@ -210,6 +135,7 @@ impl NonlinearAxle {
             axle: self.axle,
             travel_mm: 1e3 * s_m,
             range_mm,
+            side: self.side,
         }
     }
 
@@ -314,19 +240,45 @@ pub enum Body {
         sprung_mass_kg: f64,
         pitch_inertia_kg_m2: f64,
     },
+    /// The full car's body (CONVENTIONS §9): heave, pitch (+ nose up) and
+    /// roll (+ right side down), and the seat its outputs are read at.
+    Full {
+        sprung_mass_kg: f64,
+        pitch_inertia_kg_m2: f64,
+        roll_inertia_kg_m2: f64,
+        seat: Seat,
+    },
 }
 
 impl Body {
-    /// Body coordinates: 1 (heave) or 2 (heave, pitch).
+    /// Body coordinates: 1 (heave), 2 (heave, pitch) or 3 (heave, pitch,
+    /// roll).
     pub fn dofs(&self) -> usize {
         match self {
             Body::Quarter { .. } => 1,
             Body::Half { .. } => 2,
+            Body::Full { .. } => 3,
         }
     }
     pub fn mass_kg(&self) -> f64 {
         match *self {
-            Body::Quarter { sprung_mass_kg } | Body::Half { sprung_mass_kg, .. } => sprung_mass_kg,
+            Body::Quarter { sprung_mass_kg }
+            | Body::Half { sprung_mass_kg, .. }
+            | Body::Full { sprung_mass_kg, .. } => sprung_mass_kg,
+        }
+    }
+    /// I_y (0 for the quarter car).
+    fn pitch_inertia_kg_m2(&self) -> f64 {
+        match *self {
+            Body::Quarter { .. } => 0.0,
+            Body::Half {
+                pitch_inertia_kg_m2,
+                ..
+            }
+            | Body::Full {
+                pitch_inertia_kg_m2,
+                ..
+            } => pitch_inertia_kg_m2,
         }
     }
 }
@@ -350,6 +302,8 @@ pub struct NonlinearModel {
     pub axles: Vec<NonlinearAxle>,
     static_travel_m: Vec<f64>,
     channels: Vec<Channel>,
+    /// The full car's anti-roll bars ([`NonlinearModel::with_anti_roll_bars`]).
+    bars: Vec<AntiRollBar>,
 }
 
 impl NonlinearModel {
@@ -357,30 +311,60 @@ impl NonlinearModel {
     /// `spring_free_length_mm` key (`front.spring_free_length_mm`) when no
     /// equilibrium exists within the table or the spring would pull.
     pub fn new(body: Body, axles: Vec<NonlinearAxle>) -> Result<NonlinearModel, FieldError> {
+        if axles.is_empty() || axles.len() > MAX_WHEELS {
+            return Err(FieldError::new(
+                "axles",
+                axles.len().to_string(),
+                format!("1 to {MAX_WHEELS} wheels"),
+            ));
+        }
         let mut static_travel_m = Vec::new();
         for a in &axles {
             let key = match body {
                 Body::Quarter { .. } => "spring_free_length_mm".to_string(),
-                Body::Half { .. } => format!("{}.spring_free_length_mm", a.axle.name()),
+                Body::Half { .. } | Body::Full { .. } => {
+                    format!("{}.spring_free_length_mm", a.axle.name())
+                }
             };
             static_travel_m.push(a.static_travel_m(&key)?);
         }
-        let mut channels = vec![Channel::BodyAccel];
-        if matches!(body, Body::Half { .. }) {
-            channels.push(Channel::PitchAccel);
-        }
-        channels.extend(axles.iter().map(|a| Channel::Travel(a.axle)));
-        channels.extend(axles.iter().map(|a| Channel::TyreForce(a.axle)));
+        let mut channels = match body {
+            Body::Quarter { .. } => vec![Channel::BodyAccel],
+            Body::Half { .. } => vec![Channel::BodyAccel, Channel::PitchAccel],
+            Body::Full { .. } => super::full_car::BODY_CHANNELS.to_vec(),
+        };
+        channels.extend(axles.iter().map(|a| a.channel(WheelQuantity::Travel)));
+        channels.extend(axles.iter().map(|a| a.channel(WheelQuantity::TyreForce)));
         for a in axles.iter().filter(|a| a.coil_over().is_some()) {
-            channels.extend(Channel::corner_channels(a.axle));
+            channels.extend(WheelQuantity::CORNER.map(|q| a.channel(q)));
         }
-        channels.extend(axles.iter().map(|a| Channel::TyreLoad(a.axle)));
+        channels.extend(axles.iter().map(|a| a.channel(WheelQuantity::TyreLoad)));
         Ok(NonlinearModel {
             body,
             axles,
             static_travel_m,
             channels,
+            bars: Vec::new(),
         })
+    }
+
+    /// The model with anti-roll bars (the full car's, CONVENTIONS §9); each
+    /// bar's wheels must be two of the model's, on one axle.
+    pub fn with_anti_roll_bars(
+        mut self,
+        bars: Vec<AntiRollBar>,
+    ) -> Result<NonlinearModel, FieldError> {
+        let wheels: Vec<_> = self.axles.iter().map(|a| (a.axle, a.side)).collect();
+        for b in &bars {
+            b.check(&wheels)?;
+        }
+        self.bars = bars;
+        Ok(self)
+    }
+
+    /// The anti-roll bars.
+    pub fn anti_roll_bars(&self) -> &[AntiRollBar] {
+        &self.bars
     }
 
     /// State length: 2 (body dofs + wheels).
@@ -438,17 +422,47 @@ impl NonlinearModel {
                 x[0] = body_points[0] - af * theta;
                 x[1] = theta;
             }
+            // Four body points need not lie in a plane: the pose that fits
+            // them best, then the equilibrium solved from it.
+            Body::Full { .. } => {
+                let positions: Vec<_> = self.axles.iter().map(|a| (a.arm_m, a.lateral_m)).collect();
+                return super::nonlinear_full::static_state(
+                    &positions,
+                    &self.static_travel_m,
+                    road_m,
+                    |x, acc| {
+                        let mut dx = vec![0.0; x.len()];
+                        let ok = self.derivative(x, road_m, &mut dx).is_ok();
+                        acc.copy_from_slice(&dx[x.len() / 2..]);
+                        ok
+                    },
+                );
+            }
         }
         x
     }
 
+    /// The body point above wheel `a` (its height, or with `velocity` its
+    /// rate): z + x theta (+ y phi for the full car).
     #[inline]
-    fn body_point(&self, x: &[f64], arm_m: f64, velocity: bool) -> f64 {
+    fn body_point(&self, x: &[f64], a: &NonlinearAxle, velocity: bool) -> f64 {
         let off = if velocity { x.len() / 2 } else { 0 };
         match self.body {
             Body::Quarter { .. } => x[off],
-            Body::Half { .. } => x[off] + arm_m * x[off + 1],
+            Body::Half { .. } => x[off] + a.arm_m * x[off + 1],
+            Body::Full { .. } => (x[off] + a.arm_m * x[off + 1]) + a.lateral_m * x[off + 2],
         }
+    }
+
+    /// Each wheel's travel s (m) at state `x`, with the full car's bars:
+    /// the input of [`AntiRollBar::forces_n`].
+    pub(super) fn travels_m(&self, x: &[f64]) -> [f64; MAX_WHEELS] {
+        let nb = self.body.dofs();
+        let mut s = [0.0; MAX_WHEELS];
+        for (i, a) in self.axles.iter().enumerate() {
+            s[i] = x[nb + i] - self.body_point(x, a, false);
+        }
+        s
     }
 
     /// x' = f(x, q): `road_m` one height per axle; an error when a travel
@@ -461,6 +475,7 @@ impl NonlinearModel {
         match self.body {
             Body::Quarter { .. } => self.derivative_of::<1>(x, road_m, dx),
             Body::Half { .. } => self.derivative_of::<2>(x, road_m, dx),
+            Body::Full { .. } => self.derivative_of::<3>(x, road_m, dx),
         }
     }
 
@@ -480,35 +495,63 @@ impl NonlinearModel {
         let inv_body_mass = 1.0 / self.body.mass_kg();
         let mut force = -self.body.mass_kg() * GRAVITY_M_S2;
         let mut moment = 0.0;
-        // Body heave and pitch (0 for the quarter car) and their rates.
+        let mut roll_moment = 0.0;
+        // Body heave and pitch (0 for the quarter car), roll (the full
+        // car's) and their rates.
         let (z, theta, z_rate, theta_rate) = if NB == 1 {
             (x[0], 0.0, x[n], 0.0)
         } else {
             (x[0], x[1], x[n], x[n + 1])
         };
+        let (phi, phi_rate) = if NB == 3 {
+            (x[2], x[n + 2])
+        } else {
+            (0.0, 0.0)
+        };
+        let mut travel = [0.0; MAX_WHEELS];
+        let mut f_w = [0.0; MAX_WHEELS];
+        for (i, a) in self.axles.iter().enumerate() {
+            let z_u = x[nb + i];
+            let v_u = x[n + nb + i];
+            // s = z_u - (z + x theta + y phi), grouped for a shorter chain.
+            let mut s = (z_u - z) - a.arm_m * theta;
+            let mut s_rate = (v_u - z_rate) - a.arm_m * theta_rate;
+            if NB == 3 {
+                s -= a.lateral_m * phi;
+                s_rate -= a.lateral_m * phi_rate;
+            }
+            travel[i] = s;
+            f_w[i] = a.wheel_force_n(s, s_rate)?;
+        }
+        for b in &self.bars {
+            let f = b.force_n(&travel);
+            f_w[b.left] += f;
+            f_w[b.right] -= f;
+        }
         for (i, a) in self.axles.iter().enumerate() {
             let inv_unsprung_mass = 1.0 / a.unsprung_mass_kg;
             let z_u = x[nb + i];
-            let v_u = x[n + nb + i];
-            // s = z_u - (z + x theta), grouped for a shorter chain.
-            let s = (z_u - z) - a.arm_m * theta;
-            let s_rate = (v_u - z_rate) - a.arm_m * theta_rate;
-            let f_w = a.wheel_force_n(s, s_rate)?;
             let f_t = a.tyre_load_n(road_m[i], z_u);
-            dx[nb + i] = v_u;
-            dx[n + nb + i] = (f_t - f_w) * inv_unsprung_mass - GRAVITY_M_S2;
-            force += f_w;
-            moment += a.arm_m * f_w;
+            dx[nb + i] = x[n + nb + i];
+            dx[n + nb + i] = (f_t - f_w[i]) * inv_unsprung_mass - GRAVITY_M_S2;
+            force += f_w[i];
+            moment += a.arm_m * f_w[i];
+            if NB == 3 {
+                roll_moment += a.lateral_m * f_w[i];
+            }
         }
         dx[0] = x[n];
         dx[n] = force * inv_body_mass;
-        if let Body::Half {
-            pitch_inertia_kg_m2,
-            ..
+        if NB >= 2 {
+            dx[1] = x[n + 1];
+            dx[n + 1] = moment * (1.0 / self.body.pitch_inertia_kg_m2());
+        }
+        if let Body::Full {
+            roll_inertia_kg_m2, ..
         } = self.body
         {
-            dx[1] = x[n + 1];
-            dx[n + 1] = moment * (1.0 / pitch_inertia_kg_m2);
+            dx[2] = x[n + 2];
+            dx[n + 2] = roll_moment * (1.0 / roll_inertia_kg_m2);
         }
         Ok(())
     }
@@ -530,16 +573,19 @@ impl NonlinearModel {
             y[k] = dx[n + 1];
             k += 1;
         }
+        if let Body::Full { seat, .. } = self.body {
+            k += super::nonlinear_full::body_outputs(&seat, x, &dx[..x.len()], &mut y[k..]);
+        }
         for (i, a) in self.axles.iter().enumerate() {
-            let s = x[nb + i] - self.body_point(x, a.arm_m, false);
+            let s = x[nb + i] - self.body_point(x, a, false);
             y[k + i] = s - self.static_travel_m[i];
             y[k + na + i] = a.tyre_load_n(road_m[i], x[nb + i]) - a.static_tyre_load_n();
         }
         k += 2 * na;
         for (i, a) in self.axles.iter().enumerate() {
             let Some(c) = a.coil_over() else { continue };
-            let s = x[nb + i] - self.body_point(x, a.arm_m, false);
-            let s_rate = x[n + nb + i] - self.body_point(x, a.arm_m, true);
+            let s = x[nb + i] - self.body_point(x, a, false);
+            let s_rate = x[n + nb + i] - self.body_point(x, a, true);
             let f = c.forces(s, s_rate).ok_or_else(|| a.out_of_table(s))?;
             let p = c.table.sample(1e3 * s).ok_or_else(|| a.out_of_table(s))?;
             for v in [
@@ -572,18 +618,22 @@ impl NonlinearModel {
         let n = x.len() / 2;
         let mut e =
             0.5 * self.body.mass_kg() * x[n] * x[n] + self.body.mass_kg() * GRAVITY_M_S2 * x[0];
-        if let Body::Half {
-            pitch_inertia_kg_m2,
-            ..
+        if nb >= 2 {
+            e += 0.5 * self.body.pitch_inertia_kg_m2() * x[n + 1] * x[n + 1];
+        }
+        if let Body::Full {
+            roll_inertia_kg_m2, ..
         } = self.body
         {
-            e += 0.5 * pitch_inertia_kg_m2 * x[n + 1] * x[n + 1];
+            e += 0.5 * roll_inertia_kg_m2 * x[n + 2] * x[n + 2];
         }
+        let travel = self.travels_m(x);
+        e += self.bars.iter().map(|b| b.energy_j(&travel)).sum::<f64>();
         for (i, a) in self.axles.iter().enumerate() {
             let z_u = x[nb + i];
             let v_u = x[n + nb + i];
             e += 0.5 * a.unsprung_mass_kg * v_u * v_u + a.unsprung_mass_kg * GRAVITY_M_S2 * z_u;
-            let s = z_u - self.body_point(x, a.arm_m, false);
+            let s = z_u - self.body_point(x, a, false);
             e += match &a.suspension {
                 // dU/ds = F_w = W + k s.
                 Suspension::WheelRates {
@@ -631,24 +681,4 @@ impl NonlinearModel {
             })
             .collect()
     }
-}
-
-/// dMR/ds at the design position (per m), a central difference of the
-/// table's MR over +-1 mm.
-pub fn motion_ratio_slope_per_m(table: &CornerTable) -> Option<f64> {
-    let h = 1.0;
-    let up = table.length_and_motion_ratio(h)?.1;
-    let down = table.length_and_motion_ratio(-h)?.1;
-    Some((up - down) / (2.0 * h) * 1e3)
-}
-
-/// The geometric stiffness ([`super::coupling::geometric_stiffness_n_per_m`])
-/// of a tabulated corner carrying `static_load_n`.
-pub fn table_geometric_stiffness_n_per_m(table: &CornerTable, static_load_n: f64) -> Option<f64> {
-    let mr0 = table.length_and_motion_ratio(0.0)?.1;
-    Some(super::coupling::geometric_stiffness_n_per_m(
-        static_load_n,
-        mr0,
-        motion_ratio_slope_per_m(table)?,
-    ))
 }

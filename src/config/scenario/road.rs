@@ -5,7 +5,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use crate::config::crg::read_crg;
-use crate::config::profile::read_profile_csv;
+use crate::config::profile::{read_profile_tracks_csv, ProfileTracks};
 use crate::road::{
     InputSide, MeasuredRoad, MeasuredTrack, RoadSpec, RoadTable, RoadTracks, TrackCoherence,
     TrackPlace,
@@ -238,7 +238,28 @@ impl Source<'_> {
                 .track(v)
                 .map_err(|e| file_error(format!("{}: {}", path.display(), e.within("road"))))?
         } else {
-            read_profile_csv(&path).map_err(|e| file_error(e.to_string()))?
+            match read_profile_tracks_csv(&path).map_err(|e| file_error(e.to_string()))? {
+                ProfileTracks::One(p) => p,
+                // A full car's left wheels read the left track, its right
+                // wheels the right one (CONVENTIONS §9).
+                ProfileTracks::LeftRight { left, right } => {
+                    if lateral_m.iter().all(|y| *y == 0.0) {
+                        return Err(file_error(format!(
+                            "{}: a two-track profile (elevation_left_m, elevation_right_m) drives a full car's two wheel paths; this model reads one track (give elevation_m, or model = \"full-car\")",
+                            path.display()
+                        )));
+                    }
+                    tracks.push(MeasuredTrack {
+                        place: TrackPlace::Left,
+                        profile: Arc::new(left.clone()),
+                    });
+                    tracks.push(MeasuredTrack {
+                        place: TrackPlace::Right,
+                        profile: Arc::new(right),
+                    });
+                    left
+                }
+            }
         };
         Ok(RoadSpec::Measured(MeasuredRoad {
             kind,

@@ -83,9 +83,9 @@ pub fn has_alignment_frf(results: &[&SpeedResult]) -> bool {
             .all(|r| !r.frf.is_empty() && r.frf.iter().all(|f| f.alignment.is_some()))
 }
 
-/// A corner's axle in legends.
+/// A corner's wheel in legends: `front`, `front left`.
 fn corner_name(c: &CornerInRide) -> &'static str {
-    c.axle.name()
+    c.label()
 }
 
 /// The front toe and camber FRF of one speed (a panel of

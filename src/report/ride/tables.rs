@@ -17,7 +17,7 @@ use crate::kinematics::Axle;
 use crate::report::table::{csv_field, Table};
 use crate::simulate::result::CornerInRide;
 use crate::simulate::{AxleDesign, DynamicsKind, ModelKind, RideSetup, SpeedResult};
-use crate::vehicle::{AxleParams, Vehicle};
+use crate::vehicle::{AxleParams, Corner, Side, Vehicle};
 
 use super::measures::{body_accel_rms, pitch_accel_rms, travel_rms, tyre_load_ratio};
 
@@ -108,7 +108,9 @@ pub fn design_columns(scenario: &RideSetup) -> Vec<&'static str> {
         "front_wheel_rate_n_per_m",
         "front_wheel_damping_n_s_per_m",
     ];
-    if scenario.model == ModelKind::HalfCar {
+    // Both axles of the half and the full car (a full car's wheel rates
+    // are per wheel).
+    if scenario.model != ModelKind::QuarterCar {
         cols.extend([
             "rear_design",
             "rear_wheel_rate_n_per_m",
@@ -160,9 +162,9 @@ pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
     let mut header = summary_header(scenario.model);
     header.extend(ROAD_COLUMNS);
     header.extend(design_columns(scenario));
-    let alignment = alignment_axles(scenario);
-    for axle in &alignment {
-        header.extend(alignment_columns_of(*axle));
+    let alignment = alignment_wheels(scenario);
+    for &(axle, side) in &alignment {
+        header.extend(alignment_columns_of_wheel(axle, side));
     }
     let mut t = Table::new(&header);
     let design = design_fields(scenario);
@@ -172,8 +174,9 @@ pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
             let mut row = summary_row(scenario.model, r);
             row.extend(road_fields(scenario, r.speed_kmh));
             row.extend(design.iter().cloned());
-            for axle in &alignment {
-                row.extend(alignment_fields(r.corner(*axle)));
+            for &(axle, side) in &alignment {
+                let corner = r.corners.iter().find(|c| c.axle == axle && c.side == side);
+                row.extend(alignment_fields(corner));
             }
             row
         })
@@ -209,6 +212,53 @@ pub fn alignment_columns_of(axle: Axle) -> [&'static str; 6] {
     }
 }
 
+/// The full car's [`alignment_columns_of_wheel`], per corner (FL, FR,
+/// RL, RR).
+const ALIGNMENT_COLUMNS_CORNERS: [[&str; 6]; 4] = {
+    macro_rules! corner {
+        ($c:literal) => {
+            [
+                concat!("rms_camber_change_", $c, "_deg"),
+                concat!("rms_toe_change_", $c, "_deg"),
+                concat!("max_abs_camber_change_", $c, "_deg"),
+                concat!("max_abs_toe_change_", $c, "_deg"),
+                concat!("bump_stop_contact_fraction_", $c),
+                concat!("rebound_stop_contact_fraction_", $c),
+            ]
+        };
+    }
+    [
+        corner!("front_left"),
+        corner!("front_right"),
+        corner!("rear_left"),
+        corner!("rear_right"),
+    ]
+};
+
+/// The six alignment and stop columns of one wheel: its axle's (quarter
+/// and half car) or its corner's (full car: `rms_camber_change_front_left_deg`).
+pub fn alignment_columns_of_wheel(axle: Axle, side: Option<Side>) -> [&'static str; 6] {
+    match side {
+        Some(side) => ALIGNMENT_COLUMNS_CORNERS[Corner { axle, side }.index()],
+        None => alignment_columns_of(axle),
+    }
+}
+
+/// The design-coupled wheels of a nonlinear run, in the model's order:
+/// the axles (quarter and half car) or both corners of each coupled axle
+/// (full car); none for a linear run.
+pub fn alignment_wheels(scenario: &RideSetup) -> Vec<(Axle, Option<Side>)> {
+    let axles = alignment_axles(scenario);
+    match scenario.model {
+        ModelKind::FullCar => Corner::ALL
+            .iter()
+            .filter(|c| axles.contains(&c.axle))
+            .map(|c| (c.axle, Some(c.side)))
+            .collect(),
+        _ => axles.into_iter().map(|a| (a, None)).collect(),
+    }
+}
+
 /// The design-coupled axles of a nonlinear run, front first (the quarter
 /// car's one corner is the front); none for a linear run.
 pub fn alignment_axles(scenario: &RideSetup) -> Vec<Axle> {
@@ -228,9 +278,9 @@ pub fn alignment_axles(scenario: &RideSetup) -> Vec<Axle> {
 /// steps in contact with the bump and the rebound stop. None for a linear
 /// run.
 pub fn alignment_columns(scenario: &RideSetup) -> Vec<&'static str> {
-    alignment_axles(scenario)
+    alignment_wheels(scenario)
         .into_iter()
-        .flat_map(alignment_columns_of)
+        .flat_map(|(axle, side)| alignment_columns_of_wheel(axle, side))
         .collect()
 }
 

@@ -5,7 +5,7 @@ use crate::report::text::{fixed, fmt_scaled};
 use crate::simulate::{AxleDesign, DynamicsKind, ModelKind, RideSetup};
 use crate::vehicle::Vehicle;
 
-use super::measures::{axles_of, body_accel_rms, travel_rms, tyre_load_ratio};
+use super::measures::{body_accel_rms, travel_rms, tyre_load_ratio};
 use super::tables::axles;
 use super::ScenarioOutcome;
 
@@ -96,10 +96,17 @@ pub fn percent(fraction: f64) -> String {
 /// camber and toe change about the static value (deg; `-` for an axle
 /// without a design), the time in contact with the bump and rebound stop
 /// and the time the tyre was off the road (% of the run).
-pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
+pub fn corner_table(_s: &RideSetup, o: &ScenarioOutcome) -> String {
+    // The wheel column as wide as its longest name (`front left`).
+    let width = o
+        .speeds
+        .iter()
+        .flat_map(|r| wheel_labels(r))
+        .map(str::len)
+        .fold(6, usize::max);
     let line = |c: [&str; 9]| {
         format!(
-            "{:>7} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n",
+            "{:>7} {:>width$} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n",
             c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]
         )
     };
@@ -112,8 +119,9 @@ pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
         "km/h", "", "deg rms", "deg max", "deg rms", "deg max", "% time", "% time", "% time",
     ]));
     for r in &o.speeds {
-        for &axle in axles_of(s.model) {
-            let c = r.corner(axle);
+        for (i, label) in wheel_labels(r).into_iter().enumerate() {
+            let (axle, side) = (r.wheel_axles[i], r.wheel_sides[i]);
+            let c = r.corners.iter().find(|c| c.axle == axle && c.side == side);
             let deg = |f: fn(&crate::simulate::result::CornerInRide) -> f64| {
                 c.map(|c| fixed(f(c), 3)).unwrap_or_else(|| "-".into())
             };
@@ -122,14 +130,16 @@ pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
             };
             let cols = [
                 r.speed_kmh.to_string(),
-                axle.name().to_string(),
+                label.to_string(),
                 deg(|c| c.rms_camber_change_deg),
                 deg(|c| c.max_abs_camber_change_deg),
                 deg(|c| c.rms_toe_change_deg),
                 deg(|c| c.max_abs_toe_change_deg),
                 pct(|c| c.bump_stop_contact_fraction),
                 pct(|c| c.rebound_stop_contact_fraction),
-                r.tyre_lift_off_fraction_of(axle)
+                r.tyre_lift_off_fraction
+                    .get(i)
+                    .copied()
                     .map(percent)
                     .unwrap_or_else(|| "-".into()),
             ];
@@ -137,6 +147,18 @@ pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
         }
     }
     t
+}
+
+/// Each wheel's name, in a result's wheel order: `front`, `front left`.
+fn wheel_labels(r: &crate::simulate::SpeedResult) -> Vec<&'static str> {
+    r.wheel_axles
+        .iter()
+        .zip(&r.wheel_sides)
+        .map(|(&axle, &side)| match side {
+            Some(side) => crate::vehicle::Corner { axle, side }.label(),
+            None => axle.name(),
+        })
+        .collect()
 }
 
 /// The static equilibrium of a nonlinear run's model, per axle: the
@@ -158,7 +180,7 @@ pub fn static_equilibrium_text(setup: &RideSetup) -> Option<String> {
         };
         t.push_str(&format!(
             "    {}: travel {} mm, spring force {} N ({along}), tyre load {} N\n",
-            st.axle.name(),
+            a.label(),
             fixed(st.travel_mm, 3),
             fixed(st.spring_force_n, 1),
             fixed(st.tyre_load_n, 2)
