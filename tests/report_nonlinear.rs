@@ -108,7 +108,13 @@ fn labels(chart: &LineChart) -> Vec<&str> {
 }
 
 fn run(setup: &RideSetup, dir: &Path) -> ScenarioOutcome {
-    run_scenario(setup, dir, &NoProgress).unwrap()
+    run_scenario(
+        setup,
+        dir,
+        &NoProgress,
+        &ridesim::io::Provenance::new("test", Vec::new(), Vec::new()),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -251,6 +257,7 @@ fn nonlinear_run_writes_alignment_columns_and_charts() {
             "frf_alignment.png",
             "frf_body_accel.png",
             "frf_travel.png",
+            "provenance.toml",
             "summary.csv",
         ]
     );

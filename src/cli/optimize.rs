@@ -6,13 +6,14 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use anyhow::{bail, Context};
+use anyhow::Context;
 use clap::Args;
 
 use ridesim::config::design::{design_to_toml, load_design};
 use ridesim::config::optimize::load_study_config;
+use ridesim::io::{record_inputs, Provenance};
 use ridesim::kinematics::{BumpSweep, Design, Linkage, SweepRange};
-use ridesim::optimize::config::StudyConfig;
+use ridesim::optimize::config::{StudyConfig, StudyOverrides};
 use ridesim::optimize::settings::Method;
 use ridesim::optimize::suspension::{coordinate, optimize_design, StudyError};
 use ridesim::report::optimize::{
@@ -62,25 +63,15 @@ fn bump_of(design: &Design, bump: &SweepRange) -> anyhow::Result<BumpSweep> {
     Ok(sweep)
 }
 
-/// A study error as the user reads it: an error about a configuration key
-/// is prefixed by the configuration file; without a file, a sweep error
-/// names the default sweep.
-pub(crate) fn study_error(config: Option<&Path>, e: StudyError) -> anyhow::Error {
-    match (config, e) {
-        (Some(p), e) if e.is_config_error() => anyhow::anyhow!("{}: {e}", p.display()),
-        (
-            None,
-            StudyError::Sweep {
-                key,
-                range,
-                design,
-                error,
-            },
-        ) => anyhow::anyhow!(
-            "the default sweep {range} ([sweep] {key}): design `{design}` cannot be analysed over it: {error}"
-        ),
-        (_, e) => e.into(),
-    }
+/// A study error as the user reads it ([`StudyError::message`]), the design
+/// named by its file (`design_file`), not by its `name` key.
+pub(crate) fn study_error(
+    config: Option<&Path>,
+    design_file: &Path,
+    design: &Design,
+    e: StudyError,
+) -> anyhow::Error {
+    anyhow::anyhow!("{}", e.message_naming(config, design_file, &design.name))
 }
 
 /// Notes, on stderr, each variable whose bounds leave out the design's
@@ -99,86 +90,137 @@ fn note_bounds_without_the_design(design: &Design, config: &StudyConfig, file: &
     }
 }
 
-pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
-    super::input_file(&args.design)?;
-    let design = load_design(&args.design)?;
-    let mut config = match &args.config {
-        Some(p) => {
-            super::input_file(p)?;
-            load_study_config(p)?
-        }
-        None => StudyConfig::paper(),
-    };
-    if let Some(s) = args.seed {
-        config.settings.seed = s;
-    }
-    if let Some(p) = args.population {
-        config.settings.population = p;
-    }
-    if let Some(g) = args.generations {
-        config.settings.generations = g;
-    }
-    if let Some(m) = &args.method {
-        config.settings.method = match Method::from_name(m) {
-            Some(m) => m,
-            None => bail!("--method {m}: expected ga or nsga2"),
+/// The variables (name, "lower"/"upper", the bound in mm) at which the
+/// optimized design sits on a bound of the search space: within half a
+/// step of the eq. (5) grid, (max - min) / (2^bits - 1) / 2.
+pub(crate) fn variables_on_bounds(
+    original: &Design,
+    optimized: &Design,
+    config: &StudyConfig,
+) -> Vec<(String, &'static str, f64)> {
+    let mut out = Vec::new();
+    for v in &config.variables {
+        let (Some(start), Some(value)) = (coordinate(original, v), coordinate(optimized, v)) else {
+            continue;
         };
-    }
-    if let Some(p) = args.pick {
-        if config.settings.method != Method::Nsga2 {
-            bail!(
-                "--pick {p}: only with --method nsga2 (the GA writes its single best design; there is no Pareto front to pick from)"
-            );
+        let (lo, hi) = v.bounds(start);
+        let half_step = (hi - lo) / ((2f64.powi(v.bits as i32) - 1.0).max(1.0)) / 2.0;
+        if (value - lo).abs() <= half_step {
+            out.push((v.name(), "lower", lo));
+        } else if (hi - value).abs() <= half_step {
+            out.push((v.name(), "upper", hi));
         }
-        config.pick = Some(p);
     }
+    out
+}
+
+pub fn run(args: OptimizeArgs) -> anyhow::Result<()> {
+    let (loaded, inputs) = record_inputs(|| -> anyhow::Result<_> {
+        let design = load_design(&args.design)?;
+        let config = match &args.config {
+            Some(p) => load_study_config(p)?,
+            None => StudyConfig::paper(),
+        };
+        Ok((design, config))
+    });
+    let (design, mut config) = loaded?;
     config
-        .settings
-        .validate(config.objectives.len())
-        .map_err(|e| anyhow::anyhow!("command line: {e}"))?;
+        .apply(
+            &StudyOverrides {
+                seed: args.seed,
+                population: args.population,
+                generations: args.generations,
+                method: args.method.clone(),
+                pick: args.pick,
+            },
+            args.config.as_deref(),
+        )
+        .map_err(anyhow::Error::msg)?;
     let out = OutDir::direct(
         args.out
             .clone()
             .unwrap_or_else(|| PathBuf::from("results/optimize").join(&design.name)),
     );
-    run_loaded(&design, &config, &[], &args, &out)
+    let provenance = super::provenance("optimize", inputs);
+    super::prepare_output(&out.path, &provenance)?;
+    run_loaded(&design, &config, &[], &args, &out, &provenance)
 }
 
-/// The configuration's reference designs: those present are loaded (and
-/// must be valid), the others noted on stderr. A reference at the path of
-/// one of `loaded` is taken from there instead of read again.
+/// The name of the design the built-in configuration's reference
+/// (paper-optimized, the paper's Table 3) is the optimization of.
+const PAPER_ORIGINAL: &str = "paper-original";
+
+/// The configuration's reference designs that apply to `design`: those
+/// present are loaded (and must be valid), the others noted on stderr. A
+/// reference at the path of one of `loaded` is taken from there instead
+/// of read again. A reference for the other axle, the design itself, or
+/// (with the built-in configuration, `default_config`) the paper's
+/// optimized design for any design but the paper's original is noted and
+/// not drawn.
 fn load_references(
     config: &StudyConfig,
     loaded: &[(&Path, &Design)],
+    design: &Design,
+    default_config: bool,
 ) -> anyhow::Result<Vec<Design>> {
     let mut references = Vec::new();
     for p in &config.reference_designs {
-        if let Some((_, d)) = loaded.iter().find(|(path, _)| *path == p.as_path()) {
-            references.push((*d).clone());
+        if default_config && design.name != PAPER_ORIGINAL {
+            eprintln!(
+                "note: reference design {} not drawn: the built-in configuration's reference is the paper's optimization of {PAPER_ORIGINAL}, not of {}",
+                p.display(),
+                design.name
+            );
+            continue;
+        }
+        let reference = if let Some((_, d)) = loaded.iter().find(|(path, _)| *path == p.as_path()) {
+            (*d).clone()
         } else if p.exists() {
-            super::input_file(p)?;
-            references.push(load_design(p)?);
+            load_design(p)?
         } else {
             eprintln!(
                 "note: reference design {} not found; not drawn",
                 p.display()
             );
+            continue;
+        };
+        if reference.axle != design.axle {
+            eprintln!(
+                "note: reference design {} not drawn: it is a {} design and {} a {} one",
+                p.display(),
+                reference.axle.name(),
+                design.name,
+                design.axle.name()
+            );
+        } else if reference.name == design.name {
+            eprintln!(
+                "note: reference design {} not drawn: it is the design being optimized",
+                p.display()
+            );
+        } else {
+            references.push(reference);
         }
     }
     Ok(references)
 }
 
 /// [`run`] on a design and a configuration (with `args`' overrides
-/// applied) already loaded, written to `out`; reference designs found in
-/// `loaded` are not read again.
+/// applied) already loaded, written to `out` with the record `provenance`
+/// (plus the files this reads: reference designs, the ride check's
+/// scenario); reference designs found in `loaded` are not read again.
 pub fn run_loaded(
     design: &Design,
     config: &StudyConfig,
     loaded: &[(&Path, &Design)],
     args: &OptimizeArgs,
     out: &OutDir,
+    provenance: &Provenance,
 ) -> anyhow::Result<()> {
-    let references = load_references(config, loaded)?;
+    let mut provenance = provenance.clone();
+    let (references, inputs) =
+        record_inputs(|| load_references(config, loaded, design, args.config.is_none()));
+    let references = references?;
+    provenance.add_inputs(inputs);
 
     let progress = TerminalProgress::new(args.quiet);
     let started = Instant::now();
@@ -191,14 +233,17 @@ pub fn run_loaded(
             .map_or("default config".to_string(), |p| p.display().to_string()),
     );
     let o = optimize_design(design, config, &progress)
-        .map_err(|e| study_error(args.config.as_deref(), e))?;
+        .map_err(|e| study_error(args.config.as_deref(), &args.design, design, e))?;
     let elapsed_s = started.elapsed().as_secs_f64();
     let method = config.settings.method;
     // With [ride]: the prediction checked against nonlinear runs of the
     // original and the optimized design (ride_check.csv).
     let checked = match &config.ride {
         Some(ride) => {
-            let base = ridesim::config::scenario::load_scenario(&ride.scenario_file)?;
+            let (base, inputs) =
+                record_inputs(|| ridesim::config::scenario::load_scenario(&ride.scenario_file));
+            let base = base?;
+            provenance.add_inputs(inputs);
             let ctx = &ride.context;
             let nodes = ctx.quadrature();
             let original_ride = ctx.evaluate(design, &nodes)?;
@@ -260,7 +305,7 @@ pub fn run_loaded(
     if let Some(rows) = &checked {
         files.push(Output::table("ride_check.csv", ride_check_table(rows)));
     }
-    write_folder(&out.path, &files)?;
+    write_folder(&out.path, &files, &provenance)?;
 
     let (text, summary_objective) = summary(&report);
     print!("{text}");
@@ -270,6 +315,20 @@ pub fn run_loaded(
     if summary_objective >= 1.0 {
         super::warn(&format!(
             "the written design's summary objective {summary_objective:.4} is not better than the original's (1): try more generations or a larger population"
+        ));
+    }
+    let on_bounds = variables_on_bounds(design, &o.design, config);
+    if !on_bounds.is_empty() {
+        let list: Vec<String> = on_bounds
+            .iter()
+            .map(|(name, side, mm)| format!("{name} at its {side} bound {mm} mm"))
+            .collect();
+        super::warn(&format!(
+            "{}: the optimized design lies on the bounds of {} of {} variables ({}): the best design may lie outside the search space; widen those bounds (min_mm, max_mm or half_width_mm)",
+            out.shown.join("optimized.toml").display(),
+            on_bounds.len(),
+            config.variables.len(),
+            list.join(", ")
         ));
     }
     for f in listed_files(method) {

@@ -58,12 +58,16 @@ pub fn read_profile_tracks_csv(path: &Path) -> Result<ProfileTracks, ProfileFile
 
 fn read_bytes(path: &Path) -> Result<(Vec<u8>, String), ProfileFileError> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| ProfileFileError {
+    let bytes = crate::io::read_input(path).map_err(|e| ProfileFileError {
         path: name.clone(),
         line: None,
         column: None,
-        value: format!("cannot read the file ({e})"),
-        expected: "a readable profile CSV".into(),
+        value: match e {
+            crate::io::IoError::Io { error, .. } => format!("cannot read the file ({error})"),
+            crate::io::IoError::NotAFile { what, .. } => what.to_string(),
+            other => other.to_string(),
+        },
+        expected: "a regular file: a profile CSV".into(),
     })?;
     Ok((bytes, name))
 }

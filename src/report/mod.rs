@@ -10,6 +10,7 @@
 
 pub mod chart;
 pub mod html;
+pub mod inputs_check;
 pub mod kinematics;
 pub mod optimize;
 pub mod output;
@@ -17,6 +18,7 @@ pub mod ride;
 pub mod ride_alignment;
 pub mod ride_check;
 pub mod road;
+pub mod road_tracks;
 pub mod sensitivity;
 pub mod study;
 pub mod table;

@@ -4,8 +4,7 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use crate::config::crg::read_crg;
-use crate::config::profile::{read_profile_tracks_csv, ProfileTracks};
+use crate::config::profile::ProfileTracks;
 use crate::road::{
     InputSide, MeasuredRoad, MeasuredTrack, RoadSpec, RoadTable, RoadTracks, TrackCoherence,
     TrackPlace,
@@ -107,7 +106,7 @@ impl Source<'_> {
                 None => {}
             }
         }
-        let road = match (read_entries::<RoadTable>(entries), wrong_type) {
+        let mut road = match (read_entries::<RoadTable>(entries), wrong_type) {
             (Err(GrammarError::Missing(missing)), wrong)
                 if wrong
                     .as_ref()
@@ -136,6 +135,11 @@ impl Source<'_> {
                 }
                 _ => {}
             }
+        }
+        // The class letter as ISO 8608 writes it (`class = "c"` is class C,
+        // and every output says "C").
+        if let RoadSpec::Iso8608 { class: Some(c), .. } = &mut road.spec {
+            *c = c.trim().to_ascii_uppercase();
         }
         Ok(road)
     }
@@ -212,7 +216,10 @@ impl Source<'_> {
         };
         let mut tracks = Vec::new();
         let profile = if kind == "opencrg" {
-            let surface = read_crg(&path).map_err(|e| file_error(e.to_string()))?;
+            let surface = self
+                .files
+                .crg(&path)
+                .map_err(|e| file_error(e.to_string()))?;
             let v = lateral_offset_m.unwrap_or(0.0);
             // A full car's wheels run at v + y (y + left, the car's).
             let mut places: Vec<f64> = Vec::new();
@@ -238,7 +245,11 @@ impl Source<'_> {
                 .track(v)
                 .map_err(|e| file_error(format!("{}: {}", path.display(), e.within("road"))))?
         } else {
-            match read_profile_tracks_csv(&path).map_err(|e| file_error(e.to_string()))? {
+            match self
+                .files
+                .profile_tracks(&path)
+                .map_err(|e| file_error(e.to_string()))?
+            {
                 ProfileTracks::One(p) => p,
                 // A full car's left wheels read the left track, its right
                 // wheels the right one (CONVENTIONS §9).

@@ -26,6 +26,7 @@ pub mod full_car;
 pub mod full_car_charts;
 pub mod history;
 pub mod measures;
+pub mod memory;
 pub mod tables;
 pub mod text;
 
@@ -34,7 +35,7 @@ use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 
-use crate::io::{ensure_dir, ensure_free_space, temp_file_in, IoError, StagedDir};
+use crate::io::{ensure_dir, ensure_free_space, temp_file_in, IoError, Provenance, StagedDir};
 use crate::progress::Progress;
 use crate::report::chart::{Figure, LineChart, Panels, Stacked};
 use crate::report::output::{Output, ReportError};
@@ -83,13 +84,14 @@ pub const SPEED_REPORT_SIZE: (u32, u32) = (2100, 650);
 /// speeds and nothing of an earlier run, and a failure leaves the previous
 /// folder untouched and nothing new. A run whose time histories would not
 /// fit in the free space of `out_dir`'s file system is refused before it
-/// starts.
+/// starts. The folder's `provenance.toml` records `provenance`.
 pub fn run_scenario(
     scenario: &RideSetup,
     out_dir: &Path,
     progress: &dyn Progress,
+    provenance: &Provenance,
 ) -> Result<ScenarioOutcome, ReportError> {
-    let staged = StagedDir::beside(out_dir)?;
+    let staged = StagedDir::beside(out_dir, provenance)?;
     ensure_free_space(staged.path(), out_dir, estimated_bytes(scenario))?;
     let mut outcome = run_scenario_into(scenario, staged.path(), progress)
         .map_err(|e| e.at_dest(staged.path(), out_dir, None))?;
@@ -144,10 +146,7 @@ fn run_scenario_into(
 ) -> Result<ScenarioOutcome, ReportError> {
     let total = (scenario.steps() * scenario.speeds_kmh.len()) as u64;
     progress.start(total, &format!("{}: simulating", scenario.name));
-    let model = scenario.vehicle.linear_model();
-    let mut header = vec!["t_s"];
-    header.extend(model.input_names());
-    header.extend(scenario.output_channels().iter().map(|c| c.name()));
+    let header = memory::history_header(scenario);
 
     // Temporary time-history files, one per speed folder.
     let mut slots = Vec::new();
