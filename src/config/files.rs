@@ -11,7 +11,10 @@ use std::sync::Arc;
 
 use crate::config::crg::{parse_crg, read_crg, CrgError};
 use crate::config::design::{load_design, parse_design};
-use crate::config::profile::{parse_profile_csv, read_profile_csv, ProfileFileError};
+use crate::config::profile::{
+    parse_profile_csv, parse_profile_tracks_csv, read_profile_csv, read_profile_tracks_csv,
+    ProfileFileError, ProfileTracks,
+};
 use crate::config::InputError;
 use crate::kinematics::Design;
 use crate::road::profile::Profile;
@@ -80,6 +83,15 @@ impl InputFiles {
         match self.get(path) {
             Some(bytes) => parse_profile_csv(bytes, &path.display().to_string()),
             None => read_profile_csv(path),
+        }
+    }
+
+    /// The one- or two-track profile CSV at `path` (a full car's, CONVENTIONS
+    /// §9): held, else [`read_profile_tracks_csv`].
+    pub fn profile_tracks(&self, path: &Path) -> Result<ProfileTracks, ProfileFileError> {
+        match self.get(path) {
+            Some(bytes) => parse_profile_tracks_csv(bytes, &path.display().to_string()),
+            None => read_profile_tracks_csv(path),
         }
     }
 }

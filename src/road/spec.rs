@@ -31,11 +31,29 @@ pub struct RoadTable {
     /// Profile grid spacing dx (m), default [`DEFAULT_SPACING_M`].
     #[serde(default = "default_spacing_m")]
     pub spacing_m: f64,
+    /// A full car's random road: `"isotropic"`, `"identical"` or
+    /// `"independent"` tracks (CONVENTIONS §9; ISO 8608 only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub track_coherence: Option<String>,
+    /// A full car's deterministic input: on `"both"` tracks, `"left"`,
+    /// `"right"` or `"opposite"` (bump, step and sine only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub side: Option<String>,
 }
 
 impl RoadTable {
     /// The keys the table takes beside `kind` and the kind's own.
     pub const GRID_KEYS: [&'static str; 1] = ["spacing_m"];
+
+    /// The full car's keys a road `kind` takes besides: `track_coherence`
+    /// (ISO 8608), `side` (bump, step, sine).
+    pub fn track_keys(kind: &str) -> &'static [&'static str] {
+        match kind {
+            "iso8608" => &["track_coherence"],
+            "bump" | "step" | "sine" => &["side"],
+            _ => &[],
+        }
+    }
 
     /// [`RoadSpec::validate_on_grid`] of the table's road and spacing.
     pub fn validate(&self) -> Result<(), RoadError> {
@@ -122,6 +140,28 @@ pub struct MeasuredRoad {
     pub profile: Arc<Profile>,
     /// u0: the rear axle's position at t = 0 (m).
     pub start_u_m: f64,
+    /// A full car's wheel paths (CONVENTIONS §9), each placed on its side
+    /// or at its lateral position; empty: every wheel reads `profile`.
+    pub tracks: Vec<MeasuredTrack>,
+}
+
+/// Where a measured road's track lies, for the wheels that read it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TrackPlace {
+    /// Under the left wheels (a profile CSV's `elevation_left_m`).
+    Left,
+    /// Under the right wheels.
+    Right,
+    /// At a lateral position y (m, + left, the car's): an OpenCRG track at
+    /// v = lateral_offset_m + y.
+    Lateral(f64),
+}
+
+/// One wheel path of a measured road.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeasuredTrack {
+    pub place: TrackPlace,
+    pub profile: Arc<Profile>,
 }
 
 impl MeasuredRoad {
@@ -211,7 +251,7 @@ impl RoadSpec {
     }
 
     /// G_d(n0) (m^3) of an ISO 8608 road, validated.
-    fn iso_gd_n0_m3(class: &Option<String>, gd: &Option<f64>) -> Result<f64, RoadError> {
+    pub(crate) fn iso_gd_n0_m3(class: &Option<String>, gd: &Option<f64>) -> Result<f64, RoadError> {
         match (class, gd) {
             (Some(c), None) => iso8608_class_gd_n0_m3(c).ok_or_else(|| {
                 RoadError::Field(FieldError::new(

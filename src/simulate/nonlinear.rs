@@ -11,7 +11,8 @@ use super::record::{road_inputs, Recorder};
 use super::result::{HistorySink, RunError, SpeedResult};
 use super::{speed_m_s, RideSetup};
 
-/// RK4 on `model` with a state of `S` values (4: quarter car, 8: half car).
+/// RK4 on `model` with a state of `S` values (4: quarter car, 8: half car,
+/// 14: full car).
 #[derive(Debug, Clone)]
 pub struct Rk4Stepper<'m, const S: usize> {
     model: &'m NonlinearModel,
@@ -79,8 +80,9 @@ pub fn run_nonlinear_speed(
     match model.n_states() {
         4 => run_sized::<4>(scenario, &model, speed_kmh, history, progress),
         8 => run_sized::<8>(scenario, &model, speed_kmh, history, progress),
+        14 => run_sized::<14>(scenario, &model, speed_kmh, history, progress),
         n => Err(RunError::Model(format!(
-            "a nonlinear model of {n} states (expected 4 or 8)"
+            "a nonlinear model of {n} states (expected 4, 8 or 14)"
         ))),
     }
 }
@@ -96,12 +98,12 @@ fn run_sized<const S: usize>(
     let v = speed_m_s(speed_kmh);
     let h = scenario.step_s;
     let steps = scenario.steps();
-    let (behind, mut axles) = road_inputs(scenario, &linear, v)?;
-    let n_in = behind.len();
+    let mut road = road_inputs(scenario, &linear, v)?;
+    let n_in = linear.n_inputs();
     let mut u = vec![0.0; n_in];
     let mut u_mid = vec![0.0; n_in];
     let mut u_next = vec![0.0; n_in];
-    axles.try_at_wheels(0.0, &behind, &mut u)?;
+    road.read(0.0, &mut u)?;
     let x0 = model.static_state(&u);
     let mut stepper = Rk4Stepper::<S>::new(model, &x0, h);
     let channels = model.channels().to_vec();
@@ -119,8 +121,8 @@ fn run_sized<const S: usize>(
     let chunk = 8192;
     for k in 0..=steps {
         if k > 0 {
-            axles.try_at_wheels(v * h * (k as f64 - 0.5), &behind, &mut u_mid)?;
-            axles.try_at_wheels(v * h * k as f64, &behind, &mut u_next)?;
+            road.read(v * h * (k as f64 - 0.5), &mut u_mid)?;
+            road.read(v * h * k as f64, &mut u_next)?;
             stepper
                 .step(&u, &u_mid, &u_next)
                 .map_err(|e| out_of_table(k - 1, e))?;

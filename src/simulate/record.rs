@@ -8,10 +8,11 @@ use crate::analysis::{Histogram, RunningStats, WeightedMeasures, WelchFrf, WkFil
 use crate::kinematics::{Axle, CornerColumn, CornerTable};
 use crate::vehicle::frf::frequency_response;
 use crate::vehicle::nonlinear::NonlinearModel;
-use crate::vehicle::{Channel, LinearModel};
+use crate::vehicle::{Channel, LinearModel, Side, WheelQuantity};
 
-use crate::road::AxleInputs;
+use crate::road::WheelRoad;
 
+use super::full_car::FullCarTrack;
 use super::result::{
     AlignmentFrf, CornerInRide, FrfRow, HistorySink, RunError, SpeedResult, PLOT_WINDOW_S,
 };
@@ -33,6 +34,7 @@ struct WheelTrack {
 /// A design-coupled corner as a nonlinear run follows it.
 struct CornerTrack {
     axle: Axle,
+    side: Option<Side>,
     camber: usize,
     toe: usize,
     bump: usize,
@@ -87,6 +89,8 @@ pub(super) struct Recorder {
     window: Vec<(f64, f64)>,
     channels: Vec<Channel>,
     steps: u64,
+    /// The full car's seat, two-input FRF and windows.
+    full: Option<FullCarTrack>,
 }
 
 impl Recorder {
@@ -109,8 +113,8 @@ impl Recorder {
             .iter()
             .map(|w| {
                 Ok(WheelTrack {
-                    tyre_force: idx(Channel::TyreForce(w.axle))?,
-                    tyre_load: idx(Channel::TyreLoad(w.axle)).ok(),
+                    tyre_force: idx(w.channel(WheelQuantity::TyreForce))?,
+                    tyre_load: idx(w.channel(WheelQuantity::TyreLoad)).ok(),
                     static_load_n: w.static_tyre_load_n,
                     lift_off_steps: 0,
                 })
@@ -127,10 +131,11 @@ impl Recorder {
             let (tlo, thi) = change_range(t, CornerColumn::Toe);
             corners.push(CornerTrack {
                 axle: a.axle,
-                camber: idx(Channel::Camber(a.axle))?,
-                toe: idx(Channel::Toe(a.axle))?,
-                bump: idx(Channel::BumpStopForce(a.axle))?,
-                rebound: idx(Channel::ReboundStopForce(a.axle))?,
+                side: a.side,
+                camber: idx(a.channel(WheelQuantity::Camber))?,
+                toe: idx(a.channel(WheelQuantity::Toe))?,
+                bump: idx(a.channel(WheelQuantity::BumpStopForce))?,
+                rebound: idx(a.channel(WheelQuantity::ReboundStopForce))?,
                 camber_design_deg: camber0,
                 toe_design_deg: toe0,
                 camber_slope_deg_per_m: 1e3 * dcamber,
@@ -143,7 +148,11 @@ impl Recorder {
                 toe_hist: Histogram::new(tlo, thi, ALIGNMENT_HISTOGRAM_BINS),
             });
         }
-        let front_alignment = corners.iter().position(|c| c.axle == Axle::Front);
+        // The alignment FRF against the one road input (the quarter and
+        // half car); the full car's two tracks are not one input.
+        let front_alignment = corners
+            .iter()
+            .position(|c| c.axle == Axle::Front && c.side.is_none());
         let n_welch = if front_alignment.is_some() { 4 } else { 2 };
         let fs = 1.0 / scenario.step_s;
         Ok(Recorder {
@@ -157,7 +166,7 @@ impl Recorder {
             wheels,
             corners,
             body: idx(Channel::BodyAccel)?,
-            travel: idx(Channel::Travel(Axle::Front))?,
+            travel: idx(model.wheels[0].channel(WheelQuantity::Travel))?,
             welch: WelchFrf::new(fs, scenario.segment_len(), n_welch)?,
             welch_out: vec![0.0; n_welch],
             front_alignment,
@@ -170,6 +179,7 @@ impl Recorder {
             window: Vec::new(),
             channels: channels.to_vec(),
             steps: 0,
+            full: FullCarTrack::new(scenario, model, channels)?,
         })
     }
 
@@ -228,6 +238,9 @@ impl Recorder {
         if let Some(wk) = self.wk.as_mut() {
             self.weighted.push(wk.process(y[self.body]));
         }
+        if let Some(full) = self.full.as_mut() {
+            full.push(u, y, &self.static_outputs, in_window.then_some(t));
+        }
         if row {
             history.row(t, u, y).map_err(RunError::History)?;
             if in_window {
@@ -280,7 +293,7 @@ impl Recorder {
             .channel_index(Channel::BodyAccel)
             .ok_or_else(|| RunError::Model("no body acceleration".into()))?;
         let travel = model
-            .channel_index(Channel::Travel(Axle::Front))
+            .channel_index(model.wheels[0].channel(WheelQuantity::Travel))
             .ok_or_else(|| RunError::Model("no front travel".into()))?;
         let (eb, et) = (&estimates[0], &estimates[1]);
         let front = self.front_alignment.map(|i| &self.corners[i]);
@@ -309,6 +322,21 @@ impl Recorder {
                 }),
             });
         }
+        let (seat, track_frf, seat_accel_window, travel_windows) = match self.full.take() {
+            Some(full) => full.finish(model, &input_delays_s, scenario.frf.max_frequency_hz)?,
+            None => (None, Vec::new(), Vec::new(), Vec::new()),
+        };
+        // The full car's body and travel FRFs: the two-input estimate's
+        // in-phase gains (against q_avg), beside the in-phase analytic ones.
+        if !track_frf.is_empty() {
+            for (row, t) in frf.iter_mut().zip(&track_frf) {
+                let (b, tr) = (&t.outputs[0], &t.outputs[4]);
+                row.body_accel_gain = b.in_phase_gain;
+                row.coherence = b.coherence;
+                row.travel_front_gain = tr.in_phase_gain;
+                row.travel_front_coherence = tr.coherence;
+            }
+        }
         let corners = self
             .corners
             .drain(..)
@@ -316,6 +344,7 @@ impl Recorder {
                 let (cs, ts) = (&self.out_stats[c.camber], &self.out_stats[c.toe]);
                 CornerInRide {
                     axle: c.axle,
+                    side: c.side,
                     camber_design_deg: c.camber_design_deg,
                     toe_design_deg: c.toe_design_deg,
                     camber_static_deg: self.static_outputs[c.camber],
@@ -342,6 +371,7 @@ impl Recorder {
             delay_s: scenario.vehicle.delay_s(speed_m_s),
             channels: self.channels.clone(),
             wheel_axles: model.wheels.iter().map(|w| w.axle).collect(),
+            wheel_sides: model.wheels.iter().map(|w| w.side).collect(),
             input_rms: self.in_stats.iter().map(|s| s.rms()).collect(),
             output_mean: self.out_stats.iter().map(|s| s.mean()).collect(),
             output_rms,
@@ -361,29 +391,31 @@ impl Recorder {
             frf_segments: eb.segments,
             frf,
             body_accel_window: self.window,
+            seat,
+            track_frf,
+            seat_accel_window,
+            travel_windows,
         })
     }
 }
 
-/// The wheels' distances behind the front axle and the road read under
-/// them at `speed_m_s`.
+/// The road under `model`'s wheels at `speed_m_s` (one track for the
+/// quarter and half car, the wheel paths of the full car).
 pub(super) fn road_inputs(
     scenario: &RideSetup,
     model: &LinearModel,
     speed_m_s: f64,
-) -> Result<(Vec<f64>, AxleInputs), RunError> {
+) -> Result<WheelRoad, RunError> {
     let behind_front_axle_m: Vec<f64> =
         model.wheels.iter().map(|w| w.behind_front_axle_m).collect();
+    let lateral_m: Vec<f64> = model.wheels.iter().map(|w| w.lateral_m).collect();
     // Grid index 0 is the front axle at t = 0 (a measured road's u0 + a + b).
-    let wheelbase_m = behind_front_axle_m.iter().copied().fold(0.0, f64::max);
-    let generator = scenario.road.axle_generator(
+    Ok(scenario.road.wheel_road(
+        &scenario.road_tracks,
         speed_m_s,
         scenario.road_spacing_m,
         scenario.seed,
-        wheelbase_m,
-    )?;
-    Ok((
-        behind_front_axle_m,
-        AxleInputs::new(generator, wheelbase_m)?,
-    ))
+        &behind_front_axle_m,
+        &lateral_m,
+    )?)
 }

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use crate::field::FieldError;
 use crate::kinematics::Axle;
-use crate::road::RoadSpec;
+use crate::road::{RoadSpec, RoadTracks};
 use crate::vehicle::nonlinear::NonlinearModel;
 use crate::vehicle::{Channel, Vehicle, VehicleKeys};
 
@@ -40,16 +40,19 @@ pub const ROAD_SAMPLES_PER_FASTEST_PERIOD: f64 = 10.0;
 pub enum ModelKind {
     HalfCar,
     QuarterCar,
+    /// The 7-DOF full car (CONVENTIONS §9).
+    FullCar,
 }
 
 impl ModelKind {
     /// The model names, as `model` gives them.
-    pub const EXPECTED: &'static str = "\"half-car\" or \"quarter-car\"";
+    pub const EXPECTED: &'static str = "\"half-car\", \"quarter-car\" or \"full-car\"";
 
     pub fn as_str(&self) -> &'static str {
         match self {
             ModelKind::HalfCar => "half-car",
             ModelKind::QuarterCar => "quarter-car",
+            ModelKind::FullCar => "full-car",
         }
     }
 
@@ -57,6 +60,7 @@ impl ModelKind {
         match name {
             "half-car" => Some(ModelKind::HalfCar),
             "quarter-car" => Some(ModelKind::QuarterCar),
+            "full-car" => Some(ModelKind::FullCar),
             _ => None,
         }
     }
@@ -159,6 +163,9 @@ pub struct RideSetup {
     pub output_step_s: f64,
     pub seed: u64,
     pub road: RoadSpec,
+    /// How the road is laid under a full car's wheel paths (`[road]
+    /// track_coherence`, `side`); a quarter or half car reads one track.
+    pub road_tracks: RoadTracks,
     /// Road profile grid spacing (m), `[road] spacing_m`, default 0.01.
     pub road_spacing_m: f64,
     pub frf: FrfSettings,
@@ -487,6 +494,14 @@ impl RideSetup {
                         ));
                     }
                 }
+            }
+        }
+        if let RoadSpec::Measured(m) = &self.road {
+            if self.model == ModelKind::FullCar && m.kind == "profile" && m.tracks.is_empty() {
+                out.push(format!(
+                    "road.file = {:?} has one track (elevation_m): it drives both sides of the full car, which then does not roll from the road (give elevation_left_m and elevation_right_m for two wheel paths)",
+                    m.file
+                ));
             }
         }
         if let RoadSpec::Bump { length_m, .. } = self.road {

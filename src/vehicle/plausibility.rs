@@ -168,7 +168,7 @@ impl VehicleKeys {
     pub fn of(vehicle: &Vehicle) -> Self {
         let axles = match vehicle {
             Vehicle::Quarter(_) => vec![AxleKeys::wheel_rates("vehicle")],
-            Vehicle::Half(_) => vec![
+            Vehicle::Half(_) | Vehicle::Full(_) => vec![
                 AxleKeys::wheel_rates("vehicle.front"),
                 AxleKeys::wheel_rates("vehicle.rear"),
             ],
@@ -574,6 +574,20 @@ impl Vehicle {
         match self {
             Vehicle::Quarter(q) => check_quarter(q, keys),
             Vehicle::Half(h) => check_half(h, keys),
+            // Its pitch-plane half (M/2, I_y/2, one wheel per axle) carries
+            // the same corner loads, frequencies and mass ratios; the
+            // roll-plane values (track, bars, I_x) are checked where read.
+            Vehicle::Full(c) => check_half(
+                &HalfCar {
+                    sprung_mass_kg: 0.5 * c.sprung_mass_kg,
+                    pitch_inertia_kg_m2: 0.5 * c.pitch_inertia_kg_m2,
+                    cg_to_front_axle_m: c.cg_to_front_axle_m,
+                    cg_to_rear_axle_m: c.cg_to_rear_axle_m,
+                    front: c.front.wheel,
+                    rear: c.rear.wheel,
+                },
+                keys,
+            ),
         }
     }
 }

@@ -76,17 +76,17 @@ fn corner_key_expected(k: &str, why: &str) -> String {
 
 /// How an axle's spring and damper are given.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum RateKind {
+pub(super) enum RateKind {
     Wheel,
     Design,
 }
 
 /// An axle's keys as one table gives them: `[vehicle]` (inherited by both
 /// axles) or `[vehicle.front]` / `[vehicle.rear]`.
-struct AxleTable<'a> {
-    raw: &'a RawAxle,
+pub(super) struct AxleTable<'a> {
+    pub(super) raw: &'a RawAxle,
     /// The table's key path: `vehicle`, `vehicle.front`.
-    at: String,
+    pub(super) at: String,
 }
 
 impl<'a> AxleTable<'a> {
@@ -143,7 +143,7 @@ impl<'a> AxleTable<'a> {
 
 /// The vehicle, its design-coupled axles (front, rear) and the keys its
 /// values were read from.
-type VehicleRead = (Vehicle, Option<AxleDesign>, Option<AxleDesign>, VehicleKeys);
+pub(super) type VehicleRead = (Vehicle, Option<AxleDesign>, Option<AxleDesign>, VehicleKeys);
 
 /// An axle as read: its wheel rates, its design if coupled, its keys.
 type AxleRead = (AxleParams, Option<AxleDesign>, AxleKeys);
@@ -157,6 +157,7 @@ impl Source<'_> {
         dynamics: DynamicsKind,
     ) -> Result<VehicleRead, ScenarioError> {
         match model {
+            ModelKind::FullCar => self.full_vehicle(value, dynamics),
             ModelKind::QuarterCar => {
                 let (body, shared): (RawQuarterBody, RawAxle) =
                     self.read_split(value, "vehicle")?;
@@ -194,32 +195,13 @@ impl Source<'_> {
                     at: "vehicle".into(),
                 };
                 self.rate_kind(&shared)?;
-                let number = |field: &Option<Written<f64>>, key: &str, expected: &str| {
-                    self.positive(field.as_ref(), &format!("vehicle.{key}"), expected)
-                };
-                let m = number(
+                let (m, a, b, inertia) = self.pitch_body(
                     &body.sprung_mass_kg,
-                    "sprung_mass_kg",
-                    "the body mass in kg (e.g. 480)",
-                )?;
-                let a = number(
                     &body.cg_to_front_axle_m,
-                    "cg_to_front_axle_m",
-                    "the CG to front axle distance a in m",
-                )?;
-                let b = number(
                     &body.cg_to_rear_axle_m,
-                    "cg_to_rear_axle_m",
-                    "the CG to rear axle distance b in m",
+                    &body.pitch_inertia_kg_m2,
+                    480.0,
                 )?;
-                let inertia = match &body.pitch_inertia_kg_m2 {
-                    Some(_) => number(
-                        &body.pitch_inertia_kg_m2,
-                        "pitch_inertia_kg_m2",
-                        "the pitch inertia > 0 in kg m^2",
-                    )?,
-                    None => m * a * b,
-                };
                 let own =
                     |field: &Option<Written<RawAxle>>, at: &str| -> Result<_, ScenarioError> {
                         field
@@ -260,9 +242,49 @@ impl Source<'_> {
         }
     }
 
+    /// The pitch-plane body of `[vehicle]` (half and full car): its mass,
+    /// a, b and pitch inertia (default M a b); `example_kg` shows a mass in
+    /// the message.
+    pub(super) fn pitch_body(
+        &self,
+        sprung_mass_kg: &Option<Written<f64>>,
+        cg_to_front_axle_m: &Option<Written<f64>>,
+        cg_to_rear_axle_m: &Option<Written<f64>>,
+        pitch_inertia_kg_m2: &Option<Written<f64>>,
+        example_kg: f64,
+    ) -> Result<(f64, f64, f64, f64), ScenarioError> {
+        let number = |field: &Option<Written<f64>>, key: &str, expected: &str| {
+            self.positive(field.as_ref(), &format!("vehicle.{key}"), expected)
+        };
+        let m = number(
+            sprung_mass_kg,
+            "sprung_mass_kg",
+            &format!("the body mass in kg (e.g. {example_kg})"),
+        )?;
+        let a = number(
+            cg_to_front_axle_m,
+            "cg_to_front_axle_m",
+            "the CG to front axle distance a in m",
+        )?;
+        let b = number(
+            cg_to_rear_axle_m,
+            "cg_to_rear_axle_m",
+            "the CG to rear axle distance b in m",
+        )?;
+        let inertia = match pitch_inertia_kg_m2 {
+            Some(_) => number(
+                pitch_inertia_kg_m2,
+                "pitch_inertia_kg_m2",
+                "the pitch inertia > 0 in kg m^2",
+            )?,
+            None => m * a * b,
+        };
+        Ok((m, a, b, inertia))
+    }
+
     /// The kind of rate keys `t` gives, if any; both kinds in one table is
     /// an error.
-    fn rate_kind(&self, t: &AxleTable) -> Result<Option<RateKind>, ScenarioError> {
+    pub(super) fn rate_kind(&self, t: &AxleTable) -> Result<Option<RateKind>, ScenarioError> {
         let wheel = WHEEL_RATE_KEYS.iter().find(|k| t.written(k).is_some());
         let design = DESIGN_KEYS
             .iter()
@@ -298,7 +320,7 @@ impl Source<'_> {
     /// design of a design-coupled axle. `static_load_n` is the sprung load
     /// W the axle carries (for the geometric stiffness and the default free
     /// length); a nonlinear run tabulates the corner.
-    fn axle(
+    pub(super) fn axle(
         &self,
         shared: &AxleTable,
         own: Option<&AxleTable>,

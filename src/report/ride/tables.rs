@@ -17,13 +17,14 @@ use crate::kinematics::Axle;
 use crate::report::table::{csv_field, Table};
 use crate::simulate::result::CornerInRide;
 use crate::simulate::{AxleDesign, DynamicsKind, ModelKind, RideSetup, SpeedResult};
-use crate::vehicle::{AxleParams, Vehicle};
+use crate::vehicle::{AxleParams, Corner, Side, Vehicle};
 
 use super::measures::{body_accel_rms, pitch_accel_rms, travel_rms, tyre_load_ratio};
 
 /// Column names of summary.csv for a model.
 pub fn summary_header(model: ModelKind) -> Vec<&'static str> {
     match model {
+        ModelKind::FullCar => super::full_car::summary_header(),
         ModelKind::HalfCar => vec![
             "speed_kmh",
             "tau_s",
@@ -63,8 +64,12 @@ fn num(v: Option<f64>) -> String {
 
 /// summary.csv fields of one speed, in [`summary_header`] order.
 pub fn summary_row(model: ModelKind, r: &SpeedResult) -> Vec<String> {
+    if model == ModelKind::FullCar {
+        return super::full_car::summary_row(r);
+    }
     let mut row = vec![csv_field(r.speed_kmh)];
     match model {
+        ModelKind::FullCar => {}
         ModelKind::HalfCar => {
             row.push(num(r.delay_s));
             row.push(num(body_accel_rms(r)));
@@ -103,7 +108,9 @@ pub fn design_columns(scenario: &RideSetup) -> Vec<&'static str> {
         "front_wheel_rate_n_per_m",
         "front_wheel_damping_n_s_per_m",
     ];
-    if scenario.model == ModelKind::HalfCar {
+    // Both axles of the half and the full car (a full car's wheel rates
+    // are per wheel).
+    if scenario.model != ModelKind::QuarterCar {
         cols.extend([
             "rear_design",
             "rear_wheel_rate_n_per_m",
@@ -121,6 +128,10 @@ pub fn axles(scenario: &RideSetup) -> Vec<(&AxleParams, &Option<AxleDesign>)> {
             (&h.rear, &scenario.rear_design),
         ],
         Vehicle::Quarter(q) => vec![(&q.axle, &scenario.front_design)],
+        Vehicle::Full(f) => vec![
+            (&f.front.wheel, &scenario.front_design),
+            (&f.rear.wheel, &scenario.rear_design),
+        ],
     }
 }
 
@@ -151,9 +162,9 @@ pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
     let mut header = summary_header(scenario.model);
     header.extend(ROAD_COLUMNS);
     header.extend(design_columns(scenario));
-    let alignment = alignment_axles(scenario);
-    for axle in &alignment {
-        header.extend(alignment_columns_of(*axle));
+    let alignment = alignment_wheels(scenario);
+    for &(axle, side) in &alignment {
+        header.extend(alignment_columns_of_wheel(axle, side));
     }
     let mut t = Table::new(&header);
     let design = design_fields(scenario);
@@ -163,8 +174,8 @@ pub fn summary_table(scenario: &RideSetup, results: &[&SpeedResult]) -> Table {
             let mut row = summary_row(scenario.model, r);
             row.extend(road_fields(scenario, r.speed_kmh));
             row.extend(design.iter().cloned());
-            for axle in &alignment {
-                row.extend(alignment_fields(r, *axle));
+            for &(axle, side) in &alignment {
+                row.extend(alignment_fields(r, axle, side));
             }
             row
         })
@@ -209,6 +220,57 @@ pub fn alignment_columns_of(axle: Axle) -> [&'static str; 9] {
     }
 }
 
+/// The full car's [`alignment_columns_of_wheel`], per corner (FL, FR,
+/// RL, RR).
+const ALIGNMENT_COLUMNS_CORNERS: [[&str; 9]; 4] = {
+    macro_rules! corner {
+        ($c:literal) => {
+            [
+                concat!("rms_camber_change_", $c, "_deg"),
+                concat!("rms_toe_change_", $c, "_deg"),
+                concat!("max_abs_camber_change_", $c, "_deg"),
+                concat!("max_abs_toe_change_", $c, "_deg"),
+                concat!("bump_stop_contact_fraction_", $c),
+                concat!("rebound_stop_contact_fraction_", $c),
+                concat!("mean_travel_", $c, "_m"),
+                concat!("mean_camber_change_", $c, "_deg"),
+                concat!("mean_toe_change_", $c, "_deg"),
+            ]
+        };
+    }
+    [
+        corner!("front_left"),
+        corner!("front_right"),
+        corner!("rear_left"),
+        corner!("rear_right"),
+    ]
+};
+
+/// The nine alignment, stop and mean columns of one wheel: its axle's
+/// (quarter and half car) or its corner's (full car:
+/// `rms_camber_change_front_left_deg`).
+pub fn alignment_columns_of_wheel(axle: Axle, side: Option<Side>) -> [&'static str; 9] {
+    match side {
+        Some(side) => ALIGNMENT_COLUMNS_CORNERS[Corner { axle, side }.index()],
+        None => alignment_columns_of(axle),
+    }
+}
+
+/// The design-coupled wheels of a nonlinear run, in the model's order:
+/// the axles (quarter and half car) or both corners of each coupled axle
+/// (full car); none for a linear run.
+pub fn alignment_wheels(scenario: &RideSetup) -> Vec<(Axle, Option<Side>)> {
+    let axles = alignment_axles(scenario);
+    match scenario.model {
+        ModelKind::FullCar => Corner::ALL
+            .iter()
+            .filter(|c| axles.contains(&c.axle))
+            .map(|c| (c.axle, Some(c.side)))
+            .collect(),
+        _ => axles.into_iter().map(|a| (a, None)).collect(),
+    }
+}
+
 /// The design-coupled axles of a nonlinear run, front first (the quarter
 /// car's one corner is the front); none for a linear run.
 pub fn alignment_axles(scenario: &RideSetup) -> Vec<Axle> {
@@ -228,16 +290,18 @@ pub fn alignment_axles(scenario: &RideSetup) -> Vec<Axle> {
 /// in contact with the bump and the rebound stop, and the means from
 /// static of the travel (m), camber and toe (deg). None for a linear run.
 pub fn alignment_columns(scenario: &RideSetup) -> Vec<&'static str> {
-    alignment_axles(scenario)
+    alignment_wheels(scenario)
         .into_iter()
-        .flat_map(alignment_columns_of)
+        .flat_map(|(axle, side)| alignment_columns_of_wheel(axle, side))
         .collect()
 }
 
-/// The [`alignment_columns_of`] fields of `axle`'s corner (empty without
-/// it).
-pub fn alignment_fields(r: &SpeedResult, axle: Axle) -> Vec<String> {
-    let values = r.corner(axle).map(|c: &CornerInRide| {
+/// The [`alignment_columns_of_wheel`] fields of the wheel on `axle` and
+/// `side` (`None`: the axle's one wheel of the quarter and half car;
+/// empty without its corner).
+pub fn alignment_fields(r: &SpeedResult, axle: Axle, side: Option<Side>) -> Vec<String> {
+    let corner = r.corners.iter().find(|c| c.axle == axle && c.side == side);
+    let values = corner.map(|c: &CornerInRide| {
         [
             c.rms_camber_change_deg,
             c.rms_toe_change_deg,
@@ -245,7 +309,7 @@ pub fn alignment_fields(r: &SpeedResult, axle: Axle) -> Vec<String> {
             c.max_abs_toe_change_deg,
             c.bump_stop_contact_fraction,
             c.rebound_stop_contact_fraction,
-            super::measures::travel_mean(r, axle).unwrap_or(f64::NAN),
+            super::measures::travel_mean_of_wheel(r, axle, side).unwrap_or(f64::NAN),
             c.mean_camber_change_deg,
             c.mean_toe_change_deg,
         ]
@@ -318,6 +382,9 @@ pub const FRF_ALIGNMENT_COLUMNS: [&str; 4] = [
 /// frf.csv of one speed: the Welch H1 and analytic gains and the
 /// coherence, and the [`FRF_ALIGNMENT_COLUMNS`] when every row has them.
 pub fn frf_table(r: &SpeedResult) -> Table {
+    if !r.track_frf.is_empty() {
+        return super::full_car::frf_table(r);
+    }
     let alignment = !r.frf.is_empty() && r.frf.iter().all(|f| f.alignment.is_some());
     let mut header = FRF_HEADER.to_vec();
     if alignment {

@@ -5,7 +5,7 @@ use crate::report::text::{fixed, fmt_scaled};
 use crate::simulate::{AxleDesign, DynamicsKind, ModelKind, RideSetup};
 use crate::vehicle::Vehicle;
 
-use super::measures::{axles_of, body_accel_rms, travel_rms, tyre_load_ratio};
+use super::measures::{body_accel_rms, travel_rms, tyre_load_ratio};
 use super::tables::axles;
 use super::ScenarioOutcome;
 
@@ -34,6 +34,14 @@ pub fn run_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
         o.out_dir.display()
     );
     t.push_str(&design_lines(s));
+    if s.model == ModelKind::FullCar {
+        t.push_str(&super::full_car::header_lines(s));
+        t.push_str(&super::full_car::speed_table(&o.speeds));
+        if s.dynamics == DynamicsKind::Nonlinear {
+            t.push_str(&corner_table(s, o));
+        }
+        return t;
+    }
     let half = s.model == ModelKind::HalfCar;
     let line = |c: [&str; 10]| {
         format!(
@@ -94,15 +102,23 @@ pub fn percent(fraction: f64) -> String {
     fixed(pct, decimals)
 }
 
-/// A nonlinear run's corners, per speed and axle: the mean travel from
+/// A nonlinear run's corners, per speed and wheel: the mean travel from
 /// static (mm), the rms and max |.| camber and toe change about the static
-/// value and the toe's mean (deg; `-` for an axle without a design; the
+/// value and the toe's mean (deg; `-` for a wheel without a design; the
 /// rms about static holds the mean), the time in contact with the bump and
 /// rebound stop and the time the tyre was off the road (% of the run).
-pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
+pub fn corner_table(_s: &RideSetup, o: &ScenarioOutcome) -> String {
+    // The wheel column as wide as its longest name (`front left`).
+    let width = o
+        .speeds
+        .iter()
+        .flat_map(|r| wheel_labels(r))
+        .map(str::len)
+        .fold(6, usize::max);
     let line = |c: [&str; 11]| {
         format!(
-            "{:>7} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n",
+            "{:>7} {:>width$} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}
+",
             c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10]
         )
     };
@@ -118,8 +134,9 @@ pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
         "% time", "% time",
     ]));
     for r in &o.speeds {
-        for &axle in axles_of(s.model) {
-            let c = r.corner(axle);
+        for (i, label) in wheel_labels(r).into_iter().enumerate() {
+            let (axle, side) = (r.wheel_axles[i], r.wheel_sides[i]);
+            let c = r.corners.iter().find(|c| c.axle == axle && c.side == side);
             let deg = |f: fn(&crate::simulate::result::CornerInRide) -> f64| {
                 c.map(|c| fixed(f(c), 3)).unwrap_or_else(|| "-".into())
             };
@@ -128,8 +145,8 @@ pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
             };
             let cols = [
                 r.speed_kmh.to_string(),
-                axle.name().to_string(),
-                c.and_then(|_| super::measures::travel_mean(r, axle))
+                label.to_string(),
+                c.and_then(|_| super::measures::travel_mean_of_wheel(r, axle, side))
                     .map(|m| fixed(1e3 * m, 2))
                     .unwrap_or_else(|| "-".into()),
                 deg(|c| c.rms_camber_change_deg),
@@ -139,7 +156,9 @@ pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
                 deg(|c| c.max_abs_toe_change_deg),
                 pct(|c| c.bump_stop_contact_fraction),
                 pct(|c| c.rebound_stop_contact_fraction),
-                r.tyre_lift_off_fraction_of(axle)
+                r.tyre_lift_off_fraction
+                    .get(i)
+                    .copied()
                     .map(percent)
                     .unwrap_or_else(|| "-".into()),
             ];
@@ -147,6 +166,18 @@ pub fn corner_table(s: &RideSetup, o: &ScenarioOutcome) -> String {
         }
     }
     t
+}
+
+/// Each wheel's name, in a result's wheel order: `front`, `front left`.
+fn wheel_labels(r: &crate::simulate::SpeedResult) -> Vec<&'static str> {
+    r.wheel_axles
+        .iter()
+        .zip(&r.wheel_sides)
+        .map(|(&axle, &side)| match side {
+            Some(side) => crate::vehicle::Corner { axle, side }.label(),
+            None => axle.name(),
+        })
+        .collect()
 }
 
 /// The static equilibrium of a nonlinear run's model, per axle: the
@@ -168,7 +199,7 @@ pub fn static_equilibrium_text(setup: &RideSetup) -> Option<String> {
         };
         t.push_str(&format!(
             "    {}: travel {} mm, spring force {} N ({along}), tyre load {} N\n",
-            st.axle.name(),
+            a.label(),
             fixed(st.travel_mm, 3),
             fixed(st.spring_force_n, 1),
             fixed(st.tyre_load_n, 2)
@@ -218,14 +249,11 @@ pub fn run_warning(s: &RideSetup, o: &ScenarioOutcome) -> Option<String> {
 pub fn nonlinear_lift_off(s: &RideSetup, o: &ScenarioOutcome) -> Option<String> {
     let mut cases = Vec::new();
     for r in &o.speeds {
-        for &axle in axles_of(s.model) {
-            let Some(f) = r.tyre_lift_off_fraction_of(axle) else {
-                continue;
-            };
+        for (i, &f) in r.tyre_lift_off_fraction.iter().enumerate() {
             if f > 0.0 {
                 let tyre = match s.model {
-                    ModelKind::HalfCar => format!("the {} tyre", axle.name()),
                     ModelKind::QuarterCar => "the tyre".to_string(),
+                    _ => format!("the {} tyre", r.wheel_label(i)),
                 };
                 cases.push(format!(
                     "{tyre} left the road {} % of the time at {} km/h",
@@ -268,7 +296,7 @@ fn design_lines(s: &RideSetup) -> String {
     }
     };
     let names: &[&str] = match s.vehicle {
-        Vehicle::Half(_) => &["front", "rear"],
+        Vehicle::Half(_) | Vehicle::Full(_) => &["front", "rear"],
         Vehicle::Quarter(_) => &["axle"],
     };
     names
