@@ -384,29 +384,36 @@ mod tests {
         assert!(c.log_x && c.log_y);
         assert_eq!(c.x_label, "spatial frequency n (cycle/m)");
         assert_eq!(c.y_label, "displacement PSD G_d (1e-6 m^3)");
-        assert_eq!(c.series.len(), 10);
+        // One legend entry for the eight class lines (each drawn unlabelled
+        // and named by its letter on the chart, H first), then the bands
+        // and the fit.
+        assert_eq!(c.series.len(), 11);
         let labels: Vec<&str> = c.series.iter().map(|s| s.label.as_str()).collect();
-        assert_eq!(labels[0], "class H: G_d(n0) = 262144e-6 m^3");
-        assert_eq!(labels[5], "class C: G_d(n0) = 256e-6 m^3");
-        assert_eq!(labels[7], "class A: G_d(n0) = 16e-6 m^3");
-        assert_eq!(labels[8], "centre v=0m: third-octave band PSD");
-        assert!(labels[9].starts_with("fit over "), "{}", labels[9]);
+        assert_eq!(
+            labels[0],
+            "ISO 8608 classes A (k = 0) to H (k = 7): G_d(n0) = 16e-6 m^3 x 4^k"
+        );
+        assert!(labels[1..9].iter().all(|l| l.is_empty()));
+        let letters: Vec<&str> = c.notes.iter().map(|n| n.text.as_str()).collect();
+        assert_eq!(letters, ["H", "G", "F", "E", "D", "C", "B", "A"]);
+        assert_eq!(labels[9], "centre v=0m: third-octave band PSD");
+        assert!(labels[10].starts_with("fit over "), "{}", labels[10]);
         // The fitted line runs over the frequencies the fit used only: a
         // 200 m road's segments of 40.96 m give bins from 2 / 40.96 =
         // 0.0488 cycle/m, not the band's 0.011.
-        let fit_line = &c.series[9].points;
+        let fit_line = &c.series[10].points;
         let (f_lo, f_hi) = t.roughness.iso8608.fit_band_cycle_per_m;
         assert!((f_lo - 2.0 / 40.96).abs() < 1e-12, "{f_lo}");
         assert_eq!((fit_line[0].0, fit_line[1].0), (f_lo, f_hi));
         assert!(
-            labels[9].contains("0.0488-2.81 cycle/m") && labels[9].contains("R^2 = "),
+            labels[10].contains("0.0488-2.81 cycle/m") && labels[10].contains("R^2 = "),
             "{}",
-            labels[9]
+            labels[10]
         );
         // Each class line: G_d(n0) (in 1e-6 m^3) at n0 = 0.1 on the
         // (n/n0)^-2 line, over
         // the fit band 2^-6.5 .. 2^1.5 cycle/m.
-        let c_line = &c.series[5].points;
+        let c_line = &c.series[6].points;
         let (lo, hi) = (2f64.powf(-6.5), 2f64.powf(1.5));
         assert!((c_line[0].0 - lo).abs() < 1e-15 && (c_line[1].0 - hi).abs() < 1e-15);
         assert!((c_line[0].1 - 256.0 * (lo / 0.1).powi(-2)).abs() < 1e-9);
@@ -417,7 +424,8 @@ mod tests {
                 assert!(y >= lo && y <= hi, "{y} outside {lo}..{hi}");
             }
         }
-        assert_eq!(c.x_range, Some((0.01, 3.0)));
+        // To 4 cycle/m: room right of the lines' ends for the letters.
+        assert_eq!(c.x_range, Some((0.01, 4.0)));
     }
 
     #[test]

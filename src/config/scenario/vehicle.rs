@@ -242,46 +242,6 @@ impl Source<'_> {
         }
     }
 
-    /// The pitch-plane body of `[vehicle]` (half and full car): its mass,
-    /// a, b and pitch inertia (default M a b); `example_kg` shows a mass in
-    /// the message.
-    pub(super) fn pitch_body(
-        &self,
-        sprung_mass_kg: &Option<Written<f64>>,
-        cg_to_front_axle_m: &Option<Written<f64>>,
-        cg_to_rear_axle_m: &Option<Written<f64>>,
-        pitch_inertia_kg_m2: &Option<Written<f64>>,
-        example_kg: f64,
-    ) -> Result<(f64, f64, f64, f64), ScenarioError> {
-        let number = |field: &Option<Written<f64>>, key: &str, expected: &str| {
-            self.positive(field.as_ref(), &format!("vehicle.{key}"), expected)
-        };
-        let m = number(
-            sprung_mass_kg,
-            "sprung_mass_kg",
-            &format!("the body mass in kg (e.g. {example_kg})"),
-        )?;
-        let a = number(
-            cg_to_front_axle_m,
-            "cg_to_front_axle_m",
-            "the CG to front axle distance a in m",
-        )?;
-        let b = number(
-            cg_to_rear_axle_m,
-            "cg_to_rear_axle_m",
-            "the CG to rear axle distance b in m",
-        )?;
-        let inertia = match pitch_inertia_kg_m2 {
-            Some(_) => number(
-                pitch_inertia_kg_m2,
-                "pitch_inertia_kg_m2",
-                "the pitch inertia > 0 in kg m^2",
-            )?,
-            None => m * a * b,
-        };
-        Ok((m, a, b, inertia))
-    }
-
     /// The kind of rate keys `t` gives, if any; both kinds in one table is
     /// an error.
     pub(super) fn rate_kind(&self, t: &AxleTable) -> Result<Option<RateKind>, ScenarioError> {
