@@ -409,21 +409,28 @@ fn time_histories_are_decimated() {
     assert!(len < 3_000_000, "{len} bytes");
 }
 
+/// `from` copied to `to`, recursively.
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        if e.file_type().unwrap().is_dir() {
+            copy_dir(&e.path(), &to.join(e.file_name()));
+        } else {
+            std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
+        }
+    }
+}
+
+/// A part of the study's results (its paper/ folder, made by the study)
+/// is still the study's page, with a note for each part that is not
+/// there. (The same folder made by `ridesim run` is a run's folder, and
+/// gets a run's page: tests/report_folders.rs.)
 #[test]
 fn a_partial_results_folder_says_what_is_missing() {
     let dir = tempfile::tempdir().unwrap();
     let results = dir.path().join("results");
-    let st = Command::new(bin())
-        .current_dir(project())
-        .args(["run", "scenarios/paper.toml", "--quiet", "--out"])
-        .arg(results.join("paper"))
-        .output()
-        .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
-    );
+    copy_dir(&study().1.join("paper"), &results.join("paper"));
     let out = dir.path().join("page.html");
     let st = Command::new(bin())
         .current_dir(project())

@@ -6,6 +6,7 @@
 pub mod kinematics;
 pub mod optimize;
 pub mod report;
+pub mod report_folders;
 pub mod road;
 pub mod run;
 pub mod sensitivity;

@@ -1,5 +1,7 @@
-//! `ridesim report [RESULTS_DIR] [--out FILE]`: the study's results folder
-//! as one self-contained HTML page (report.html). The CSV files are read
+//! `ridesim report [DIR] [--out FILE]`: what a folder holds as one
+//! self-contained HTML page (report.html): the study's results folder (a
+//! tree holding a folder `ridesim study` made), or any other output
+//! folder or tree of them (`super::report_folders`). The CSV files are read
 //! through `config::results`, the designs through `config::design`; the
 //! page is built by `report::html` and written atomically.
 
@@ -12,21 +14,25 @@ use ridesim::config::optimize::load_study_config;
 use ridesim::config::results::{folders_with, read_csv, CsvFile};
 use ridesim::io::{record_inputs, InputFile};
 use ridesim::kinematics::Design;
-use ridesim::report::html::{is_ridesim_page, render, ReportInput, SpeedFiles, Table};
+use ridesim::report::html::{
+    is_ridesim_page, render, render_folders, ReportInput, SpeedFiles, Table,
+};
 use ridesim::report::inputs_check::disagreement;
 
 /// Arguments of `ridesim report`.
 #[derive(Debug, Clone, Args)]
 pub struct ReportArgs {
-    /// The results folder a study wrote.
+    /// The folder: the study's results, any command's output folder, or a
+    /// tree of them (each output folder holds its provenance.toml).
     #[arg(default_value = "results")]
     pub results: PathBuf,
-    /// The page to write; default RESULTS_DIR/report.html. An existing
+    /// The page to write; default DIR/report.html. An existing
     /// file is replaced only if it is a page ridesim wrote.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// The folder holding designs/paper-original.toml, paper-optimized.toml
-    /// and optimize-paper.toml (the seed) [default: scenarios, if present].
+    /// and optimize-paper.toml (the seed) of the study's page [default: scenarios, if
+    /// present]; not read for another folder's page.
     #[arg(long)]
     pub scenarios: Option<PathBuf>,
     /// No progress bar (report draws none; taken as every command takes it).
@@ -236,12 +242,27 @@ pub fn write_report(
 ) -> anyhow::Result<()> {
     let command =
         ridesim::io::Provenance::new("report", super::command_line(), Vec::new()).command_line();
-    let (input, inputs) = record_inputs(|| gather(results, scenarios, seed, command));
-    let input = input?;
-    for d in &input.input_disagreements {
-        super::warn(d);
-    }
-    let page = render(&input)?;
+    anyhow::ensure!(
+        results.is_dir(),
+        "{}: {} (expected a folder ridesim wrote: the study's results, or any command's output folder)",
+        results.display(),
+        if results.exists() { "not a folder" } else { "no such folder" }
+    );
+    let (page, inputs) = record_inputs(|| -> anyhow::Result<String> {
+        if !super::report_folders::is_study_tree(results) {
+            let page = super::report_folders::gather_folders(results, command)?;
+            for u in &page.unrecorded {
+                super::warn(&ridesim::report::html::unrecorded_text(u));
+            }
+            return Ok(render_folders(&page)?);
+        }
+        let input = gather(results, scenarios, seed, command)?;
+        for d in &input.input_disagreements {
+            super::warn(d);
+        }
+        Ok(render(&input)?)
+    });
+    let page = page?;
     ridesim::io::write_output_file(out, page.as_bytes(), is_ridesim_page, &inputs)?;
     Ok(())
 }

@@ -7,7 +7,14 @@
 //! (read by the command line through `config::results`) and the designs.
 //! A section whose files are absent says which, and the rest is rendered.
 
+mod folders;
 mod ride;
+mod sensitivity;
+
+pub use folders::{
+    render_folders, unrecorded_text, FolderPage, FolderReport, InputState, UNFOLDED_SPEEDS,
+};
+pub use sensitivity::sensitivity_block;
 
 use std::fmt::Write as _;
 
@@ -319,7 +326,7 @@ pub fn render(input: &ReportInput) -> Result<String, PlotError> {
     s.push_str(&disagreements_box(input));
     s.push_str(&designs_section(input));
     s.push_str(&kinematics_section(input)?);
-    s.push_str(&sensitivity_section(input));
+    s.push_str(&sensitivity::sensitivity_section(input));
     s.push_str(&optimization_section(input)?);
     s.push_str(&ride::ride_section(input)?);
     s.push_str(&ride::speed_section(input)?);
@@ -337,23 +344,37 @@ fn designs_section(input: &ReportInput) -> String {
         s.push_str("</section>\n");
         return s;
     }
-    s.push_str("<p>Hardpoints of the front-right corner in mm (x rearward, y outboard, z up; origin on the vehicle centre line). &Delta; is each design's change from the first.</p>\n");
+    s.push_str(&hardpoints_table(&input.designs));
+    s.push_str("</section>\n");
+    s
+}
+
+/// The hardpoints of `designs` (mm, to 0.01 mm), each one's change from
+/// the first beside them.
+pub fn hardpoints_table(designs: &[Design]) -> String {
+    let mut s = String::from("<p>Hardpoints of the front-right corner in mm (x rearward, y outboard, z up; origin on the vehicle centre line).");
+    if designs.len() > 1 {
+        s.push_str(" &Delta; is each design's change from the first.");
+    }
+    s.push_str("</p>\n");
+    let Some(base) = designs.first() else {
+        return String::new();
+    };
     s.push_str("<div class=\"scroll\"><table id=\"hardpoints\"><caption>Hardpoints (mm)</caption><thead><tr><th>point</th><th>axis</th>");
-    for d in &input.designs {
+    for d in designs {
         let _ = write!(s, "<th>{} (mm)</th>", escape(&d.name));
     }
-    for d in input.designs.iter().skip(1) {
+    for d in designs.iter().skip(1) {
         let _ = write!(s, "<th>&Delta; {} (mm)</th>", escape(&d.name));
     }
     s.push_str("</tr></thead><tbody>");
-    let base = &input.designs[0];
     for p in Hardpoint::ALL {
         let Some(b) = base.hardpoints.get(p) else {
             continue;
         };
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
             let _ = write!(s, "<tr><td>{}</td><td>{axis}</td>", p.name());
-            for d in &input.designs {
+            for d in designs {
                 let v = d.hardpoints.get(p).map(|v| v[k]);
                 let _ = write!(
                     s,
@@ -361,7 +382,7 @@ fn designs_section(input: &ReportInput) -> String {
                     v.map(fmt_mm).unwrap_or_else(|| "-".into())
                 );
             }
-            for d in input.designs.iter().skip(1) {
+            for d in designs.iter().skip(1) {
                 let dv = d.hardpoints.get(p).map(|v| v[k] - b[k]);
                 let text = match dv {
                     Some(x) if x.abs() < 1e-9 => String::new(),
@@ -373,7 +394,7 @@ fn designs_section(input: &ReportInput) -> String {
             s.push_str("</tr>");
         }
     }
-    s.push_str("</tbody></table></div>\n</section>\n");
+    s.push_str("</tbody></table></div>\n");
     s
 }
 
@@ -412,11 +433,18 @@ fn kinematics_section(input: &ReportInput) -> Result<String, PlotError> {
         s.push_str("</section>\n");
         return Ok(s);
     }
-    s.push_str("<div class=\"grid\">");
+    s.push_str(&bump_block(&input.bump)?);
+    s.push_str("</section>\n");
+    Ok(s)
+}
+
+/// The bump sweeps' charts (designs overlaid) and their ranges table.
+pub fn bump_block(bump: &[(String, Table)]) -> Result<String, PlotError> {
+    let mut s = String::from("<div class=\"grid\">");
     for (col, title, label) in KINEMATIC {
         let mut chart = LineChart::new(title, "travel (mm)", label);
         chart.legend = LegendPosition::UpperLeft;
-        for (i, (name, t)) in input.bump.iter().enumerate() {
+        for (i, (name, t)) in bump.iter().enumerate() {
             chart
                 .series
                 .push(Series::new(name.clone(), t.xy("travel_mm", col, 1.0)).color(i));
@@ -424,7 +452,7 @@ fn kinematics_section(input: &ReportInput) -> Result<String, PlotError> {
         s.push_str(&figure(&chart)?);
     }
     s.push_str("</div>\n<div class=\"scroll\"><table id=\"ranges\"><caption>Ranges over the sweep (max - min of bump.csv)</caption><thead><tr><th>design</th><th>quantity</th><th>min</th><th>max</th><th>range</th></tr></thead><tbody>");
-    for (name, t) in &input.bump {
+    for (name, t) in bump {
         for (col, _, _) in KINEMATIC {
             if let Some((lo, hi)) = min_max(&t.numbers(col)) {
                 let _ = write!(
@@ -439,133 +467,8 @@ fn kinematics_section(input: &ReportInput) -> Result<String, PlotError> {
             }
         }
     }
-    s.push_str("</tbody></table></div>\n</section>\n");
+    s.push_str("</tbody></table></div>\n");
     Ok(s)
-}
-
-/// A heat-map colour for `v` against the largest magnitude `max`: blue
-/// for negative, red for positive, white at zero.
-fn heat(v: f64, max: f64) -> String {
-    let f = if max > 0.0 {
-        (v.abs() / max).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let k = (255.0 - 150.0 * f).round() as u8;
-    if v >= 0.0 {
-        format!("rgb(255,{k},{k})")
-    } else {
-        format!("rgb({k},{k},255)")
-    }
-}
-
-fn sensitivity_section(input: &ReportInput) -> String {
-    let mut s = String::from(
-        "<section id=\"sensitivity\"><h2>3. Hardpoint sensitivity (the paper's Table 2)</h2>\n",
-    );
-    let Some(t) = &input.sensitivity else {
-        s.push_str(&missing("sensitivity/<design>/sensitivity.csv"));
-        s.push_str("</section>\n");
-        return s;
-    };
-    let (Some(vi), Some(ri), Some(ei)) =
-        (t.col("variable"), t.col("response"), t.col("effect_pct"))
-    else {
-        s.push_str(&missing(
-            "the variable, response and effect_pct columns of sensitivity.csv",
-        ));
-        s.push_str("</section>\n");
-        return s;
-    };
-    let mut vars: Vec<&str> = Vec::new();
-    let mut all: Vec<&str> = Vec::new();
-    for r in &t.rows {
-        let (v, q) = (r[vi].as_str(), r[ri].as_str());
-        if !vars.contains(&v) {
-            vars.push(v);
-        }
-        if !all.contains(&q) {
-            all.push(q);
-        }
-    }
-    // A response whose differences are exactly 0 for every variable is
-    // zero by construction: left out, and named.
-    let zero = |q: &str| {
-        let cols: Vec<usize> = [
-            "derivative_per_mm",
-            "derivative_minus_per_mm",
-            "derivative_plus_per_mm",
-        ]
-        .iter()
-        .filter_map(|c| t.col(c))
-        .collect();
-        !cols.is_empty()
-            && t.rows
-                .iter()
-                .filter(|r| r[ri] == q)
-                .all(|r| cols.iter().all(|&c| r[c].parse::<f64>() == Ok(0.0)))
-    };
-    let (left_out, resps): (Vec<&str>, Vec<&str>) = all.iter().partition(|q| zero(q));
-    let di = t.col("differentiable");
-    let max = t
-        .rows
-        .iter()
-        .filter(|r| resps.contains(&r[ri].as_str()))
-        .filter_map(|r| r[ei].parse::<f64>().ok())
-        .filter(|x| x.is_finite())
-        .fold(0.0f64, |m, x| m.max(x.abs()));
-    let _ = writeln!(
-        s,
-        "<p>Each design variable's effect on each response, the {} (effect_pct of sensitivity.csv, from the central difference); the colour grows with the magnitude (red +, blue -); n/a where the nominal value is below 0.001 (a percentage of about zero is undefined); * where the response is not differentiable (its backward and forward differences disagree: read effect_minus_pct and effect_plus_pct of sensitivity.csv).{}</p>",
-        crate::report::sensitivity::EFFECT_DEFINITION,
-        if left_out.is_empty() {
-            String::new()
-        } else {
-            format!(
-                " Left out: {}, zero by construction (no variable moves them: every difference in sensitivity.csv is 0); sensitivity.csv keeps them.",
-                escape(&left_out.join(", "))
-            )
-        }
-    );
-    s.push_str("<div class=\"scroll\"><table id=\"sensitivity-table\"><caption>Effect (%)</caption><thead><tr><th>variable</th>");
-    for q in &resps {
-        let _ = write!(s, "<th>{} (%)</th>", escape(q));
-    }
-    s.push_str("</tr></thead><tbody>");
-    for v in &vars {
-        let _ = write!(s, "<tr><td>{}</td>", escape(v));
-        for q in &resps {
-            let row = t.rows.iter().find(|r| r[vi] == *v && r[ri] == *q);
-            match row.map(|r| (r[ei].as_str(), r)) {
-                Some((c, r)) => {
-                    let x: f64 = c.parse().unwrap_or(f64::NAN);
-                    let bg = if x.is_finite() {
-                        heat(x, max)
-                    } else {
-                        "#f4f4f4".into()
-                    };
-                    let mark = if di.is_some_and(|d| r[d] == "false") {
-                        "*"
-                    } else {
-                        ""
-                    };
-                    let text = if c.is_empty() {
-                        "n/a".into()
-                    } else {
-                        fmt_cell(c)
-                    };
-                    let _ = write!(
-                        s,
-                        "<td data-col=\"effect_pct\" style=\"background:{bg}\">{text}{mark}</td>"
-                    );
-                }
-                None => s.push_str("<td>-</td>"),
-            }
-        }
-        s.push_str("</tr>");
-    }
-    s.push_str("</tbody></table></div>\n</section>\n");
-    s
 }
 
 /// The member of least summary objective (`objective`) of an archive or a
@@ -619,43 +522,7 @@ fn optimization_section(input: &ReportInput) -> Result<String, PlotError> {
     let mut s = String::from("<section id=\"optimization\"><h2>4. Optimization</h2>\n");
     match &input.convergence {
         None => s.push_str(&missing("optimize/<design>/convergence.csv")),
-        Some(t) => {
-            let mut chart = LineChart::new(
-                "GA convergence",
-                "generation",
-                "objective (weighted, dimensionless)",
-            );
-            for (i, (col, label)) in [
-                ("best_objective", "best of generation"),
-                ("mean_objective", "mean of generation"),
-                ("best_so_far_objective", "best so far"),
-            ]
-            .iter()
-            .enumerate()
-            {
-                chart
-                    .series
-                    .push(Series::new(*label, t.xy("generation", col, 1.0)).color(i));
-            }
-            s.push_str(&figure(&chart)?);
-            let last = Table {
-                headers: t.headers.clone(),
-                rows: t.rows.last().cloned().into_iter().collect(),
-            };
-            s.push_str(&csv_table(
-                "convergence-last",
-                "Last generation (convergence.csv)",
-                &last,
-                &[
-                    "generation",
-                    "unique_evaluations",
-                    "feasible",
-                    "best_objective",
-                    "mean_objective",
-                    "best_so_far_objective",
-                ],
-            ));
-        }
+        Some(t) => s.push_str(&convergence_block(t, "GA convergence")?),
     }
     if let (Some(ga), Some(nsga2)) = (&input.convergence, &input.nsga2_convergence) {
         let mut chart = LineChart::new(
@@ -680,21 +547,68 @@ fn optimization_section(input: &ReportInput) -> Result<String, PlotError> {
         s.push_str(&figure(&chart)?);
     }
     match &input.pareto {
-        Some(t) => {
-            s.push_str(&pareto_chart(t, input.ga_archive.as_ref())?);
-            let cols: Vec<&str> = t.headers.iter().map(String::as_str).collect();
-            // The chart above shows the front; its table is there to look
-            // up a design, folded away (no script: details/summary).
-            let _ = writeln!(
-                s,
-                "<details id=\"pareto-details\"><summary>NSGA-II's Pareto front as a table: {} designs (pareto.csv)</summary>",
-                t.rows.len()
-            );
-            s.push_str(&csv_table("pareto", "NSGA-II's Pareto front (pareto.csv)", t, &cols));
-            s.push_str("</details>\n");
-        }
+        Some(t) => s.push_str(&pareto_block(t, input.ga_archive.as_ref())?),
         None => s.push_str("<p class=\"missing\">No <code>pareto.csv</code> (optimize/ or optimize-nsga2/): no NSGA-II front in this results folder (run <code>ridesim optimize --method nsga2</code>).</p>\n"),
     }
     s.push_str("</section>\n");
+    Ok(s)
+}
+
+/// An optimizer's convergence.csv: its chart (`title`) and last generation.
+pub fn convergence_block(t: &Table, title: &str) -> Result<String, PlotError> {
+    let mut s = String::new();
+    let mut chart = LineChart::new(title, "generation", "objective (weighted, dimensionless)");
+    for (i, (col, label)) in [
+        ("best_objective", "best of generation"),
+        ("mean_objective", "mean of generation"),
+        ("best_so_far_objective", "best so far"),
+    ]
+    .iter()
+    .enumerate()
+    {
+        chart
+            .series
+            .push(Series::new(*label, t.xy("generation", col, 1.0)).color(i));
+    }
+    s.push_str(&figure(&chart)?);
+    let last = Table {
+        headers: t.headers.clone(),
+        rows: t.rows.last().cloned().into_iter().collect(),
+    };
+    s.push_str(&csv_table(
+        "convergence-last",
+        "Last generation (convergence.csv)",
+        &last,
+        &[
+            "generation",
+            "unique_evaluations",
+            "feasible",
+            "best_objective",
+            "mean_objective",
+            "best_so_far_objective",
+        ],
+    ));
+    Ok(s)
+}
+
+/// NSGA-II's front (pareto.csv): its chart (with the GA's design of
+/// `ga_archive` marked, when given) and its table, folded away.
+pub fn pareto_block(t: &Table, ga_archive: Option<&Table>) -> Result<String, PlotError> {
+    let mut s = pareto_chart(t, ga_archive)?;
+    let cols: Vec<&str> = t.headers.iter().map(String::as_str).collect();
+    // The chart above shows the front; its table is there to look
+    // up a design, folded away (no script: details/summary).
+    let _ = writeln!(
+        s,
+        "<details id=\"pareto-details\"><summary>NSGA-II's Pareto front as a table: {} designs (pareto.csv)</summary>",
+        t.rows.len()
+    );
+    s.push_str(&csv_table(
+        "pareto",
+        "NSGA-II's Pareto front (pareto.csv)",
+        t,
+        &cols,
+    ));
+    s.push_str("</details>\n");
     Ok(s)
 }

@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 
 use super::super::chart::{LegendPosition, LineChart, LineStyle, PlotError, Series};
-use super::{csv_table, escape, figure, fmt_num, min_max, missing, ReportInput, Table};
+use super::{csv_table, escape, figure, fmt_num, min_max, missing, ReportInput, SpeedFiles, Table};
 use crate::simulate::run::PLOT_WINDOW_S;
 
 /// At most this many points per series in an SVG time history.
@@ -88,7 +88,17 @@ pub(super) fn ride_section(input: &ReportInput) -> Result<String, PlotError> {
     if input.paper_speeds.is_empty() {
         s.push_str(&missing("paper/<speed>/time_history.csv and frf.csv"));
     }
-    for sp in &input.paper_speeds {
+    s.push_str(&speeds_block(&input.paper_speeds, "paper")?);
+    s.push_str("</section>\n");
+    Ok(s)
+}
+
+/// Each speed of a run (its folder `folder`): the body acceleration over
+/// the run's plot window and the body-acceleration FRF, estimate against
+/// analytic (a full car's in-phase input where the run has no other).
+pub fn speeds_block(speeds: &[SpeedFiles], folder: &str) -> Result<String, PlotError> {
+    let mut s = String::new();
+    for sp in speeds {
         let speed = speed_heading(&sp.name);
         let _ = write!(s, "<h3>{}</h3>\n<div class=\"grid\">", escape(&speed));
         match &sp.time_history {
@@ -107,12 +117,22 @@ pub(super) fn ride_section(input: &ReportInput) -> Result<String, PlotError> {
                 c.series.push(Series::new("body (CG)", pts).width(1));
                 s.push_str(&figure(&c)?);
             }
-            None => s.push_str(&missing(&format!("paper/{}/time_history.csv", sp.name))),
+            None => s.push_str(&missing(&format!("{folder}/{}/time_history.csv", sp.name))),
         }
         match &sp.frf {
             Some(t) => {
+                // A full car's FRF is per input (in phase, anti-phase).
+                let (gain, analytic, input) = if t.col("body_accel_gain_1_s2").is_some() {
+                    ("body_accel_gain_1_s2", "body_accel_gain_analytic_1_s2", "")
+                } else {
+                    (
+                        "body_accel_in_phase_gain_1_s2",
+                        "body_accel_in_phase_gain_analytic_1_s2",
+                        ", in-phase input",
+                    )
+                };
                 let mut c = LineChart::new(
-                    format!("Body-acceleration FRF, {speed}"),
+                    format!("Body-acceleration FRF, {speed}{input}"),
                     "frequency (Hz)",
                     "|H| body accel / front road (1/s²)",
                 );
@@ -120,27 +140,19 @@ pub(super) fn ride_section(input: &ReportInput) -> Result<String, PlotError> {
                 c.log_y = true;
                 c.legend = LegendPosition::LowerRight;
                 c.series.push(
-                    Series::new(
-                        "Welch H1 estimate",
-                        t.xy("frequency_hz", "body_accel_gain_1_s2", 1.0),
-                    )
-                    .color(0),
+                    Series::new("Welch H1 estimate", t.xy("frequency_hz", gain, 1.0)).color(0),
                 );
                 c.series.push(
-                    Series::new(
-                        "analytic",
-                        t.xy("frequency_hz", "body_accel_gain_analytic_1_s2", 1.0),
-                    )
-                    .color(3)
-                    .style(LineStyle::Dashed),
+                    Series::new("analytic", t.xy("frequency_hz", analytic, 1.0))
+                        .color(3)
+                        .style(LineStyle::Dashed),
                 );
                 s.push_str(&figure(&c)?);
             }
-            None => s.push_str(&missing(&format!("paper/{}/frf.csv", sp.name))),
+            None => s.push_str(&missing(&format!("{folder}/{}/frf.csv", sp.name))),
         }
         s.push_str("</div>\n");
     }
-    s.push_str("</section>\n");
     Ok(s)
 }
 
@@ -150,11 +162,18 @@ pub const ISO_BANDS: [f64; 5] = [0.315, 0.63, 1.0, 1.6, 2.5];
 pub(super) fn speed_section(input: &ReportInput) -> Result<String, PlotError> {
     let mut s =
         String::from("<section id=\"speed\"><h2>6. Comfort against speed (ISO 2631-1)</h2>\n");
-    let Some(t) = &input.speed_sweep else {
-        s.push_str(&missing("speed-sweep/summary.csv"));
-        s.push_str("</section>\n");
-        return Ok(s);
-    };
+    match &input.speed_sweep {
+        Some(t) => s.push_str(&sweep_block(t, Some("speed-sweep/summary.csv"))?),
+        None => s.push_str(&missing("speed-sweep/summary.csv")),
+    }
+    s.push_str("</section>\n");
+    Ok(s)
+}
+
+/// A speed sweep's summary: comfort, travel and tyre load against speed,
+/// the comfort wording and (given its `caption`, the file) the table.
+pub fn sweep_block(t: &Table, caption: Option<&str>) -> Result<String, PlotError> {
+    let mut s = String::new();
     let speeds = t.numbers("speed_kmh");
     let (lo, hi) = min_max(&speeds).unwrap_or((0.0, 1.0));
     let mut c = LineChart::new(
@@ -248,13 +267,9 @@ pub(super) fn speed_section(input: &ReportInput) -> Result<String, PlotError> {
     );
     let mut cols = SUMMARY.to_vec();
     cols.insert(11, "tyre_lift_off_fraction_rear");
-    s.push_str(&csv_table(
-        "speed-summary",
-        "speed-sweep/summary.csv",
-        t,
-        &cols,
-    ));
-    s.push_str("</section>\n");
+    if let Some(caption) = caption {
+        s.push_str(&csv_table("speed-summary", caption, t, &cols));
+    }
     Ok(s)
 }
 
@@ -320,62 +335,11 @@ fn alignment_chart(t: &Table, col: &str, what: &str) -> LineChart {
 
 pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotError> {
     let mut s = String::from("<section id=\"designs-ride\"><h2>7. The designs in ride (nonlinear, through each design's kinematics: paper-coil-nonlinear.toml)</h2>\n<p>Each design's front corner is driven through its own tables of coil-over length, motion ratio, camber and toe against travel, with the digressive damper (rebound 3x bump), the bump and rebound stops and tyres that may leave the road (CONVENTIONS §7). Travel and alignment changes are about the static position, and each rms holds the change's mean: the rebound-heavy damper pulls the front corner into bump on average (the mean travel below), so these rms values exceed the linear model's (section 5) and the ride check's (below, a linear damper without stops). The fractions are of the run's time.</p>\n");
-    match &input.ride_compare {
-        Some(t) => {
-            let mut cols = vec![
-                "design",
-                "speed_kmh",
-                "rms_body_accel_m_s2",
-                "wk_rms_body_accel_m_s2",
-                "rms_travel_front_m",
-                "rms_tyre_load_over_static_front",
-                "comfort",
-            ];
-            let corner = CORNER_COMPARE_COLUMNS.iter().all(|c| t.col(c).is_some());
-            // The means from static, in a compare.csv that has them.
-            let means: Vec<&str> = CORNER_MEAN_COLUMNS
-                .into_iter()
-                .filter(|c| t.col(c).is_some())
-                .collect();
-            s.push_str(&csv_table(
-                "ride-compare",
-                "ride-designs/compare.csv",
-                t,
-                &cols,
-            ));
-            if corner {
-                cols.truncate(2);
-                cols.extend(CORNER_COMPARE_COLUMNS);
-                cols.extend(means);
-                s.push_str(&csv_table(
-                    "ride-corner",
-                                        "ride-designs/compare.csv: the front corner in ride (alignment change about the static position, bump-stop contact, tyre lift-off, means from static)",
-                    t,
-                    &cols,
-                ));
-            } else {
-                s.push_str("<p>Not shown: the alignment change in ride and the bump-stop contact; this compare.csv is of linear runs, which do not hold them.</p>\n");
-            }
-        }
-        None => s.push_str(&missing("ride-designs/compare.csv")),
-    }
-    match &input.ride_delta {
-        Some(t) => s.push_str(&csv_table(
-            "ride-delta",
-            "ride-designs/compare_delta.csv: change from the reference design",
-            t,
-            &[
-                "design",
-                "reference_design",
-                "speed_kmh",
-                "rms_body_accel_change_pct",
-                "wk_rms_body_accel_change_pct",
-                "rms_travel_front_change_pct",
-                "rms_tyre_load_over_static_front_change_pct",
-            ],
-        )),
-        None => s.push_str(&missing("ride-designs/compare_delta.csv")),
-    }
+    s.push_str(&comparison_block(
+        input.ride_compare.as_ref(),
+        input.ride_delta.as_ref(),
+        "ride-designs",
+    ));
     s.push_str("<h3>Alignment change in ride against speed (optimize-ride)</h3>\n");
     match &input.alignment_in_ride {
         Some(t) => {
@@ -408,6 +372,70 @@ pub(super) fn designs_ride_section(input: &ReportInput) -> Result<String, PlotEr
     }
     s.push_str("</section>\n");
     Ok(s)
+}
+
+/// A comparison of designs in ride (the folder `folder`'s compare.csv
+/// and compare_delta.csv): the ride table, the front corner's table of a
+/// nonlinear comparison, and the changes from the reference design.
+pub fn comparison_block(compare: Option<&Table>, delta: Option<&Table>, folder: &str) -> String {
+    let mut s = String::new();
+    match compare {
+        Some(t) => {
+            let mut cols = vec![
+                "design",
+                "speed_kmh",
+                "rms_body_accel_m_s2",
+                "wk_rms_body_accel_m_s2",
+                "rms_travel_front_m",
+                "rms_tyre_load_over_static_front",
+                "comfort",
+            ];
+            let corner = CORNER_COMPARE_COLUMNS.iter().all(|c| t.col(c).is_some());
+            // The means from static, in a compare.csv that has them.
+            let means: Vec<&str> = CORNER_MEAN_COLUMNS
+                .into_iter()
+                .filter(|c| t.col(c).is_some())
+                .collect();
+            s.push_str(&csv_table(
+                "ride-compare",
+                &format!("{folder}/compare.csv"),
+                t,
+                &cols,
+            ));
+            if corner {
+                cols.truncate(2);
+                cols.extend(CORNER_COMPARE_COLUMNS);
+                cols.extend(means);
+                s.push_str(&csv_table(
+                    "ride-corner",
+                                        &format!("{folder}/compare.csv: the front corner in ride (alignment change about the static position, bump-stop contact, tyre lift-off, means from static)"),
+                    t,
+                    &cols,
+                ));
+            } else {
+                s.push_str("<p>Not shown: the alignment change in ride and the bump-stop contact; this compare.csv is of linear runs, which do not hold them.</p>\n");
+            }
+        }
+        None => s.push_str(&missing(&format!("{folder}/compare.csv"))),
+    }
+    match delta {
+        Some(t) => s.push_str(&csv_table(
+            "ride-delta",
+            &format!("{folder}/compare_delta.csv: change from the reference design"),
+            t,
+            &[
+                "design",
+                "reference_design",
+                "speed_kmh",
+                "rms_body_accel_change_pct",
+                "wk_rms_body_accel_change_pct",
+                "rms_travel_front_change_pct",
+                "rms_tyre_load_over_static_front_change_pct",
+            ],
+        )),
+        None => s.push_str(&missing(&format!("{folder}/compare_delta.csv"))),
+    }
+    s
 }
 
 pub(super) fn road_section(input: &ReportInput) -> Result<String, PlotError> {
