@@ -250,7 +250,7 @@ pub fn write_report(
     );
     let (page, inputs) = record_inputs(|| -> anyhow::Result<String> {
         if !super::report_folders::is_study_tree(results) {
-            let page = super::report_folders::gather_folders(results, command)?;
+            let page = super::report_folders::gather_folders(results, command, utc_date())?;
             for u in &page.unrecorded {
                 super::warn(&ridesim::report::html::unrecorded_text(u));
             }

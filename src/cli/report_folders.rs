@@ -234,9 +234,10 @@ fn shown(root: &Path, dir: &Path) -> String {
     }
 }
 
-/// The page of the output folders at or below `root`. A folder with no
-/// record at all is refused (one line: what produced it cannot be told).
-pub fn gather_folders(root: &Path, command: String) -> anyhow::Result<FolderPage> {
+/// The page of the output folders at or below `root`, made by `command`
+/// on `date`. A folder with no record at all is refused (one line: what
+/// produced it cannot be told).
+pub fn gather_folders(root: &Path, command: String, date: String) -> anyhow::Result<FolderPage> {
     // A record that is present but not ridesim's is named, not skipped.
     read_provenance(root)?;
     let found = output_folders(root);
@@ -249,7 +250,7 @@ pub fn gather_folders(root: &Path, command: String) -> anyhow::Result<FolderPage
     let mut page = FolderPage {
         version: env!("CARGO_PKG_VERSION").to_string(),
         command,
-        date: super::report::utc_date(),
+        date,
         root: root.display().to_string(),
         unrecorded: unrecorded(root, &recorded),
         ..FolderPage::default()
