@@ -4,8 +4,9 @@
 //! Python version and the package's build inputs), installs maturin,
 //! numpy, pytest and dask[distributed] into it from the package registry,
 //! builds and installs the package (`pip install ./python[dask]`, a
-//! release build of the library in its own target folder,
-//! target/python-build) and runs pytest with the path of the `ridesim`
+//! release build in the workspace's target folder, which reuses the
+//! dependencies and library `cargo test --release` compiled: Cargo.toml's
+//! dev-dependencies match the package's features) and runs pytest with the path of the `ridesim`
 //! binary, so that the tests compare the API's results with the CLI's
 //! CSVs. Without python3 it prints "SKIPPED: python3 not found" and passes.
 
@@ -97,10 +98,10 @@ fn venv(python: &str) -> PathBuf {
 }
 
 /// Builds and installs the package into the environment of `py`: a
-/// release build in its own target folder (the test run holds the lock of
-/// the main one), build dependencies from the environment (no download).
+/// release build in the workspace's target folder (cargo holds its lock
+/// while it builds, not while the tests run), build dependencies from the
+/// environment (no download).
 fn install_package(py: &Path) {
-    let target = root().join("target/python-build");
     // maturin's build hook runs `maturin` from the PATH: the environment's.
     let bin = py.parent().expect("the interpreter's folder");
     let path = std::env::join_paths(std::iter::once(bin.to_path_buf()).chain(
@@ -111,7 +112,6 @@ fn install_package(py: &Path) {
         Command::new(py)
             .current_dir(root())
             .env("PATH", path)
-            .env("CARGO_TARGET_DIR", &target)
             .args([
                 "-m",
                 "pip",

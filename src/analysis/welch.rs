@@ -62,47 +62,22 @@ pub struct PsdEstimate {
     pub segments: usize,
 }
 
-/// Streaming Welch cross-spectral estimator: one input, `n_outputs` outputs.
-pub struct WelchFrf {
-    sample_rate_hz: f64,
-    segment_len: usize,
-    hop: usize,
+/// The segmenting both Welch estimators share: the periodic Hann window of
+/// N samples, hop N/2, the FFT plan, and the one-sided density scale
+/// 1 / (f_s sum(w^2) K), doubled off the DC and Nyquist bins.
+pub(crate) struct HannSegments {
+    pub(crate) sample_rate_hz: f64,
+    pub(crate) segment_len: usize,
+    pub(crate) hop: usize,
     window: Vec<f64>,
     window_power: f64,
     fft: Arc<dyn Fft<f64>>,
     scratch: Vec<Complex<f64>>,
-    work_x: Vec<Complex<f64>>,
-    work_y: Vec<Complex<f64>>,
-    input: Vec<f64>,
-    outputs: Vec<Vec<f64>>,
-    fill: usize,
-    total: usize,
-    segments: usize,
-    pxx: Vec<f64>,
-    pyy: Vec<Vec<f64>>,
-    pxy: Vec<Vec<Complex<f64>>>,
-    mismatch: Option<(usize, usize)>,
 }
 
-impl std::fmt::Debug for WelchFrf {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("WelchFrf")
-            .field("sample_rate_hz", &self.sample_rate_hz)
-            .field("segment_len", &self.segment_len)
-            .field("outputs", &self.outputs.len())
-            .field("segments", &self.segments)
-            .finish()
-    }
-}
-
-impl WelchFrf {
-    /// Estimator at `sample_rate_hz` with segments of `segment_len` samples
-    /// (>= 4; hop = segment_len / 2) and `n_outputs` outputs (0 for a PSD only).
-    pub fn new(
-        sample_rate_hz: f64,
-        segment_len: usize,
-        n_outputs: usize,
-    ) -> Result<Self, AnalysisError> {
+impl HannSegments {
+    /// Checks `sample_rate_hz` (finite, > 0) and `segment_len` (>= 4).
+    pub(crate) fn new(sample_rate_hz: f64, segment_len: usize) -> Result<Self, AnalysisError> {
         if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
             return Err(invalid(
                 "sample_rate_hz",
@@ -120,7 +95,6 @@ impl WelchFrf {
         let window_power = window.iter().map(|w| w * w).sum();
         let fft = FftPlanner::new().plan_fft_forward(n);
         let scratch = vec![Complex::new(0.0, 0.0); fft.get_inplace_scratch_len()];
-        let bins = n / 2 + 1;
         Ok(Self {
             sample_rate_hz,
             segment_len: n,
@@ -129,6 +103,90 @@ impl WelchFrf {
             window_power,
             fft,
             scratch,
+        })
+    }
+
+    /// Bins 0..=N/2 of a one-sided spectrum.
+    pub(crate) fn bins(&self) -> usize {
+        self.segment_len / 2 + 1
+    }
+
+    /// Windowed, mean-removed DFT of `signal` (N samples) into `out`.
+    pub(crate) fn transform(&mut self, signal: &[f64], out: &mut [Complex<f64>]) {
+        let mean = signal.iter().sum::<f64>() / signal.len() as f64;
+        for ((o, &s), &w) in out.iter_mut().zip(signal).zip(&self.window) {
+            *o = Complex::new((s - mean) * w, 0.0);
+        }
+        self.fft.process_with_scratch(out, &mut self.scratch);
+    }
+
+    /// One-sided density scale of bin k after `segments` segments.
+    pub(crate) fn density_scale(&self, k: usize, segments: usize) -> f64 {
+        let base = 1.0 / (self.sample_rate_hz * self.window_power * segments as f64);
+        let n = self.segment_len;
+        if k == 0 || (n.is_multiple_of(2) && k == n / 2) {
+            base
+        } else {
+            2.0 * base
+        }
+    }
+
+    /// Frequency of bin k, k f_s / N.
+    pub(crate) fn frequency(&self, k: usize) -> f64 {
+        k as f64 * self.sample_rate_hz / self.segment_len as f64
+    }
+
+    /// The error for a record of `samples` samples, shorter than a segment.
+    pub(crate) fn too_short(&self, samples: usize) -> AnalysisError {
+        AnalysisError::TooShort {
+            samples,
+            segment_len: self.segment_len,
+            segment_s: self.segment_len as f64 / self.sample_rate_hz,
+            sample_rate_hz: self.sample_rate_hz,
+        }
+    }
+}
+
+/// Streaming Welch cross-spectral estimator: one input, `n_outputs` outputs.
+pub struct WelchFrf {
+    seg: HannSegments,
+    work_x: Vec<Complex<f64>>,
+    work_y: Vec<Complex<f64>>,
+    input: Vec<f64>,
+    outputs: Vec<Vec<f64>>,
+    fill: usize,
+    total: usize,
+    segments: usize,
+    pxx: Vec<f64>,
+    pyy: Vec<Vec<f64>>,
+    pxy: Vec<Vec<Complex<f64>>>,
+    mismatch: Option<(usize, usize)>,
+}
+
+impl std::fmt::Debug for WelchFrf {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("WelchFrf")
+            .field("sample_rate_hz", &self.seg.sample_rate_hz)
+            .field("segment_len", &self.seg.segment_len)
+            .field("outputs", &self.outputs.len())
+            .field("segments", &self.segments)
+            .finish()
+    }
+}
+
+impl WelchFrf {
+    /// Estimator at `sample_rate_hz` with segments of `segment_len` samples
+    /// (>= 4; hop = segment_len / 2) and `n_outputs` outputs (0 for a PSD only).
+    pub fn new(
+        sample_rate_hz: f64,
+        segment_len: usize,
+        n_outputs: usize,
+    ) -> Result<Self, AnalysisError> {
+        let seg = HannSegments::new(sample_rate_hz, segment_len)?;
+        let n = seg.segment_len;
+        let bins = seg.bins();
+        Ok(Self {
+            seg,
             work_x: vec![Complex::new(0.0, 0.0); n],
             work_y: vec![Complex::new(0.0, 0.0); n],
             input: vec![0.0; n],
@@ -145,7 +203,7 @@ impl WelchFrf {
 
     /// Segment length N (samples).
     pub fn segment_len(&self) -> usize {
-        self.segment_len
+        self.seg.segment_len
     }
 
     /// Completed segments so far.
@@ -173,12 +231,13 @@ impl WelchFrf {
         }
         self.fill += 1;
         self.total += 1;
-        if self.fill == self.segment_len {
+        if self.fill == self.seg.segment_len {
             self.process_segment();
-            let keep = self.segment_len - self.hop;
-            self.input.copy_within(self.hop.., 0);
+            let hop = self.seg.hop;
+            let keep = self.seg.segment_len - hop;
+            self.input.copy_within(hop.., 0);
             for buf in &mut self.outputs {
-                buf.copy_within(self.hop.., 0);
+                buf.copy_within(hop.., 0);
             }
             self.fill = keep;
         }
@@ -201,41 +260,14 @@ impl WelchFrf {
         }
     }
 
-    /// Windowed, mean-removed DFT of `signal` into `out`.
-    fn transform(
-        fft: &Arc<dyn Fft<f64>>,
-        window: &[f64],
-        signal: &[f64],
-        out: &mut [Complex<f64>],
-        scratch: &mut [Complex<f64>],
-    ) {
-        let mean = signal.iter().sum::<f64>() / signal.len() as f64;
-        for ((o, &s), &w) in out.iter_mut().zip(signal).zip(window) {
-            *o = Complex::new((s - mean) * w, 0.0);
-        }
-        fft.process_with_scratch(out, scratch);
-    }
-
     fn process_segment(&mut self) {
         let bins = self.pxx.len();
-        Self::transform(
-            &self.fft,
-            &self.window,
-            &self.input,
-            &mut self.work_x,
-            &mut self.scratch,
-        );
+        self.seg.transform(&self.input, &mut self.work_x);
         for (p, x) in self.pxx.iter_mut().zip(&self.work_x[..bins]) {
             *p += x.norm_sqr();
         }
         for j in 0..self.outputs.len() {
-            Self::transform(
-                &self.fft,
-                &self.window,
-                &self.outputs[j],
-                &mut self.work_y,
-                &mut self.scratch,
-            );
+            self.seg.transform(&self.outputs[j], &mut self.work_y);
             let (pyy, pxy) = (&mut self.pyy[j], &mut self.pxy[j]);
             for k in 0..bins {
                 let x = self.work_x[k];
@@ -252,29 +284,18 @@ impl WelchFrf {
             return Err(AnalysisError::OutputCountMismatch { got, expected });
         }
         if self.segments == 0 {
-            return Err(AnalysisError::TooShort {
-                samples: self.total,
-                segment_len: self.segment_len,
-                segment_s: self.segment_len as f64 / self.sample_rate_hz,
-                sample_rate_hz: self.sample_rate_hz,
-            });
+            return Err(self.seg.too_short(self.total));
         }
         Ok(())
     }
 
     /// One-sided density scale of bin k.
     fn density_scale(&self, k: usize) -> f64 {
-        let base = 1.0 / (self.sample_rate_hz * self.window_power * self.segments as f64);
-        let edge = k == 0 || (self.segment_len.is_multiple_of(2) && k == self.segment_len / 2);
-        if edge {
-            base
-        } else {
-            2.0 * base
-        }
+        self.seg.density_scale(k, self.segments)
     }
 
     fn frequency(&self, k: usize) -> f64 {
-        k as f64 * self.sample_rate_hz / self.segment_len as f64
+        self.seg.frequency(k)
     }
 
     /// One-sided PSD of the input, bins 0..=N/2.

@@ -9,9 +9,8 @@
 //! inputs explain linearly (Bendat and Piersol, *Random Data*, ch. 7).
 
 use nalgebra::DMatrix;
-use rustfft::{Fft, FftPlanner};
-use std::sync::Arc;
 
+use super::welch::HannSegments;
 use super::{invalid, AnalysisError, Complex};
 
 /// One output's estimate against every input.
@@ -31,13 +30,7 @@ pub struct MimoEstimate {
 /// The estimator: `inputs` inputs, `outputs` outputs, segments of
 /// `segment_len` samples.
 pub struct WelchMimo {
-    sample_rate_hz: f64,
-    segment_len: usize,
-    hop: usize,
-    window: Vec<f64>,
-    window_power: f64,
-    fft: Arc<dyn Fft<f64>>,
-    scratch: Vec<Complex<f64>>,
+    seg: HannSegments,
     /// The inputs' then the outputs' samples of the current segment.
     signals: Vec<Vec<f64>>,
     spectra: Vec<Vec<Complex<f64>>>,
@@ -58,36 +51,15 @@ impl WelchMimo {
         inputs: usize,
         outputs: usize,
     ) -> Result<Self, AnalysisError> {
-        if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
-            return Err(invalid(
-                "sample_rate_hz",
-                sample_rate_hz,
-                "a finite number > 0",
-            ));
-        }
-        if segment_len < 4 {
-            return Err(invalid("segment_len", segment_len, "at least 4 samples"));
-        }
+        let seg = HannSegments::new(sample_rate_hz, segment_len)?;
         if inputs == 0 {
             return Err(invalid("inputs", inputs, "at least one input"));
         }
-        let n = segment_len;
-        let window: Vec<f64> = (0..n)
-            .map(|i| 0.5 * (1.0 - (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()))
-            .collect();
-        let window_power = window.iter().map(|w| w * w).sum();
-        let fft = FftPlanner::new().plan_fft_forward(n);
-        let scratch = vec![Complex::new(0.0, 0.0); fft.get_inplace_scratch_len()];
-        let bins = n / 2 + 1;
+        let n = seg.segment_len;
+        let bins = seg.bins();
         let signals = inputs + outputs;
         Ok(WelchMimo {
-            sample_rate_hz,
-            segment_len: n,
-            hop: n / 2,
-            window,
-            window_power,
-            fft,
-            scratch,
+            seg,
             signals: vec![vec![0.0; n]; signals],
             spectra: vec![vec![Complex::new(0.0, 0.0); n]; signals],
             inputs,
@@ -109,22 +81,19 @@ impl WelchMimo {
         }
         self.fill += 1;
         self.total += 1;
-        if self.fill == self.segment_len {
+        if self.fill == self.seg.segment_len {
             self.process_segment();
+            let hop = self.seg.hop;
             for buf in &mut self.signals {
-                buf.copy_within(self.hop.., 0);
+                buf.copy_within(hop.., 0);
             }
-            self.fill = self.segment_len - self.hop;
+            self.fill = self.seg.segment_len - hop;
         }
     }
 
     fn process_segment(&mut self) {
         for (signal, out) in self.signals.iter().zip(&mut self.spectra) {
-            let mean = signal.iter().sum::<f64>() / signal.len() as f64;
-            for ((o, &s), &w) in out.iter_mut().zip(signal).zip(&self.window) {
-                *o = Complex::new((s - mean) * w, 0.0);
-            }
-            self.fft.process_with_scratch(out, &mut self.scratch);
+            self.seg.transform(signal, out);
         }
         let p = self.inputs;
         let q = self.signals.len() - p;
@@ -149,31 +118,15 @@ impl WelchMimo {
     /// one segment was pushed.
     pub fn finish(&self) -> Result<Vec<MimoEstimate>, AnalysisError> {
         if self.segments == 0 {
-            return Err(AnalysisError::TooShort {
-                samples: self.total,
-                segment_len: self.segment_len,
-                segment_s: self.segment_len as f64 / self.sample_rate_hz,
-                sample_rate_hz: self.sample_rate_hz,
-            });
+            return Err(self.seg.too_short(self.total));
         }
         let p = self.inputs;
         let q = self.signals.len() - p;
-        let n = self.segment_len;
-        let scale = |k: usize| {
-            let base = 1.0 / (self.sample_rate_hz * self.window_power * self.segments as f64);
-            if k == 0 || (n.is_multiple_of(2) && k == n / 2) {
-                base
-            } else {
-                2.0 * base
-            }
-        };
+        let scale = |k: usize| self.seg.density_scale(k, self.segments);
         let bins = 1..self.gxx.len();
         let mut out: Vec<MimoEstimate> = (0..q)
             .map(|_| MimoEstimate {
-                frequency_hz: bins
-                    .clone()
-                    .map(|k| k as f64 * self.sample_rate_hz / n as f64)
-                    .collect(),
+                frequency_hz: bins.clone().map(|k| self.seg.frequency(k)).collect(),
                 h1: Vec::new(),
                 coherence: Vec::new(),
                 input_psd: Vec::new(),
