@@ -1,10 +1,12 @@
 //! Speed targets of the kinematics issues: one solved point with all
 //! outputs <= 1 us (a double wishbone's and a MacPherson strut's), a
-//! 61-point bump sweep <= 50 us, one core.
+//! 61-point bump sweep <= 50 us, one core; the whole suspension summary
+//! of one design (CONVENTIONS §11: gradients, fits, roll, anti, steering
+//! with the lock) <= 200 us.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use ridesim::config::design::load_design;
-use ridesim::kinematics::{Linkage, SweepRange};
+use ridesim::kinematics::{ForcePath, Linkage, SweepRange, VehicleInputs};
 use ridesim::report::kinematics::{bump_table, solve_bump, static_values};
 
 fn benches(c: &mut Criterion) {
@@ -41,6 +43,19 @@ fn benches(c: &mut Criterion) {
             black_box(l.steer_sweep(&steer).unwrap())
         })
     });
+    // CHECK-VALUES' summary inputs: every metric computed.
+    let inputs = VehicleInputs {
+        wheelbase_mm: Some(2500.0),
+        cg_height_mm: Some(500.0),
+        brake_front_fraction: Some(0.6),
+        brakes: Some(ForcePath::Outboard),
+        rack_mm_per_rev: Some(50.0),
+        rack_lock_mm: Some(40.0),
+        ..Default::default()
+    };
+    c.bench_function("summary: the whole suspension summary of one design", |b| {
+        b.iter(|| black_box(linkage.summary(black_box(&inputs)).unwrap()))
+    });
     let strut = load_design("scenarios/designs/macpherson-front.toml").expect("strut design");
     let strut = Linkage::new(&strut).expect("strut linkage");
     let from = strut.solve(10.0, 0.0).expect("solve");
@@ -52,6 +67,9 @@ fn benches(c: &mut Criterion) {
     });
     c.bench_function("strut: bump sweep -30..30 step 1 (61 points)", |b| {
         b.iter(|| black_box(strut.bump_sweep(black_box(&bump)).unwrap()))
+    });
+    c.bench_function("strut summary: the whole suspension summary", |b| {
+        b.iter(|| black_box(strut.summary(black_box(&inputs)).unwrap()))
     });
 }
 

@@ -125,11 +125,13 @@ fn comparison_overlays_each_design_and_names_shared_names_by_file() {
             name: &a.name,
             origin: "a.toml",
             bump: &sa,
+            summary: None,
         },
         Compared {
             name: &b.name,
             origin: "b.toml",
             bump: &sb,
+            summary: None,
         },
     ];
     let out = comparison_outputs(&designs);
@@ -165,11 +167,13 @@ fn comparison_overlays_each_design_and_names_shared_names_by_file() {
             name: "x",
             origin: "one.toml",
             bump: &sa,
+            summary: None,
         },
         Compared {
             name: "x",
             origin: "two.toml",
             bump: &sb,
+            summary: None,
         },
     ];
     assert_eq!(compare_labels(&same), ["x (one.toml)", "x (two.toml)"]);
@@ -761,6 +765,7 @@ fn convergence_and_pareto_charts_show_the_run() {
         name: &d.name,
         origin: "original.toml",
         bump: &shown[0].sweep,
+        summary: None,
     }];
     let report = OptimizeReport {
         config: &c,

@@ -12,18 +12,76 @@ use clap::Args;
 
 use ridesim::config::design::load_design;
 use ridesim::io::{record_inputs, Provenance};
-use ridesim::kinematics::{BumpSweep, Design, SweepRange};
+use ridesim::kinematics::roll::default_roll;
+use ridesim::kinematics::{BumpSweep, Design, ForcePath, Summary, SweepRange, VehicleInputs};
 use ridesim::progress::Progress;
 use ridesim::report::kinematics::{
     comparison_outputs, comparison_summary, design_sweeps, outputs, pose_label, pose_travels,
     solve_bump, summary, Compared, DesignKinematics,
 };
 use ridesim::report::output::write_folder;
+use ridesim::report::summary::design_summary;
 
 use super::OutDir;
 
 fn parse_range(text: &str) -> Result<SweepRange, String> {
     text.parse::<SweepRange>().map_err(|e| e.to_string())
+}
+
+fn parse_roll(text: &str) -> Result<SweepRange, String> {
+    text.parse::<SweepRange>()
+        .map_err(|e| e.to_string().replace(" mm", " deg"))
+}
+
+fn parse_path(text: &str) -> Result<ForcePath, String> {
+    ForcePath::from_name(text)
+        .ok_or_else(|| format!("{text:?}: expected \"outboard\" or \"inboard\""))
+}
+
+/// The summary's vehicle inputs as flags (CONVENTIONS §11); each given
+/// one overrides the design file's `[vehicle]` key of the same name.
+#[derive(Args, Debug, Clone, Default)]
+pub struct VehicleFlags {
+    /// Wheelbase L, mm.
+    #[arg(long, alias = "wheelbase_mm", value_name = "MM")]
+    pub wheelbase_mm: Option<f64>,
+    /// CG height above the design ground, mm.
+    #[arg(long, alias = "cg_height_mm", value_name = "MM")]
+    pub cg_height_mm: Option<f64>,
+    /// Front share of the braking force, 0..1.
+    #[arg(long, alias = "brake_front_fraction", value_name = "FRACTION")]
+    pub brake_front_fraction: Option<f64>,
+    /// Front share of the drive force, 0..1.
+    #[arg(long, alias = "drive_front_fraction", value_name = "FRACTION")]
+    pub drive_front_fraction: Option<f64>,
+    /// Where the brakes act: outboard (at the contact point) | inboard.
+    #[arg(long, value_parser = parse_path, value_name = "outboard|inboard")]
+    pub brakes: Option<ForcePath>,
+    /// Where the drive acts: inboard (half-shafts) | outboard (hub motors).
+    #[arg(long, value_parser = parse_path, value_name = "inboard|outboard")]
+    pub drive: Option<ForcePath>,
+    /// Rack travel per pinion revolution, mm.
+    #[arg(long, alias = "rack_mm_per_rev", value_name = "MM")]
+    pub rack_mm_per_rev: Option<f64>,
+    /// Rack travel at full lock, mm.
+    #[arg(long, alias = "rack_lock_mm", value_name = "MM")]
+    pub rack_lock_mm: Option<f64>,
+}
+
+impl VehicleFlags {
+    /// The flags as inputs (`None` where not given).
+    pub fn inputs(&self) -> VehicleInputs {
+        VehicleInputs {
+            wheelbase_mm: self.wheelbase_mm,
+            cg_height_mm: self.cg_height_mm,
+            brake_front_fraction: self.brake_front_fraction,
+            drive_front_fraction: self.drive_front_fraction,
+            brakes: self.brakes,
+            drive: self.drive,
+            rack_mm_per_rev: self.rack_mm_per_rev,
+            rack_lock_mm: self.rack_lock_mm,
+        }
+    }
 }
 
 /// Arguments of `ridesim kinematics`.
@@ -40,6 +98,14 @@ pub struct KinematicsArgs {
     #[arg(long, value_name = "MIN:MAX:STEP",
           value_parser = parse_range, allow_hyphen_values = true)]
     pub steer: Option<SweepRange>,
+    /// Roll sweep MIN:MAX:STEP, deg (+ right side down) about the design
+    /// roll centre [default: -3:3:0.5].
+    #[arg(long, value_name = "MIN:MAX:STEP",
+          value_parser = parse_roll, allow_hyphen_values = true)]
+    pub roll: Option<SweepRange>,
+    /// The summary's vehicle inputs (over the design file's [vehicle]).
+    #[command(flatten)]
+    pub vehicle: VehicleFlags,
     /// Output folder [default: results/kinematics/<design name>]; replaced
     /// as a whole on success.
     #[arg(long)]
@@ -73,14 +139,20 @@ pub(crate) struct Solved {
     origin: String,
     design: Design,
     bump: BumpSweep,
+    /// Its suspension summary with its own `[vehicle]` inputs.
+    summary: Summary,
 }
 
 fn solve_design(design: Design, origin: String, range: &SweepRange) -> anyhow::Result<Solved> {
-    let (_, bump) = solve_bump(&design, &origin, range)?;
+    let (linkage, bump) = solve_bump(&design, &origin, range)?;
+    let summary = linkage
+        .summary(&design.vehicle)
+        .with_context(|| format!("{origin}: suspension summary"))?;
     Ok(Solved {
         origin,
         design,
         bump,
+        summary,
     })
 }
 
@@ -133,6 +205,21 @@ pub fn run_loaded(
     for t in pose_travels(&args.bump.values()) {
         poses.push((pose_label(t), pose_at(t)?));
     }
+    // The flags over the file's [vehicle], checked by their flag names.
+    let inputs = design.vehicle.overridden_by(&args.vehicle.inputs());
+    args.vehicle
+        .inputs()
+        .validate()
+        .map_err(|e| anyhow::anyhow!("--{}", e.to_string().replace('_', "-")))?;
+    let roll_range = args.roll.unwrap_or_else(default_roll);
+    let design_summary = design_summary(
+        linkage,
+        &inputs,
+        &args.bump,
+        steer.as_ref().map(|_| &steer_range),
+        &roll_range,
+    )
+    .with_context(|| format!("{file}: suspension summary"))?;
     let report = DesignKinematics {
         design,
         hardpoints: linkage.hardpoints(),
@@ -141,6 +228,7 @@ pub fn run_loaded(
         steer_range: &steer_range,
         steer: steer.as_ref(),
         poses: &poses,
+        summary: Some(&design_summary),
     };
     // Everything is computed; now write.
     write_folder(&out.path, &outputs(&report), provenance)?;
@@ -208,6 +296,7 @@ pub(crate) fn compared(solved: &[Solved]) -> Vec<Compared<'_>> {
             name: &s.design.name,
             origin: &s.origin,
             bump: &s.bump,
+            summary: Some(&s.summary),
         })
         .collect()
 }

@@ -199,6 +199,8 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
                         design: path.to_path_buf(),
                         bump: SweepRange::paper_bump(),
                         steer: None,
+                        roll: None,
+                        vehicle: Default::default(),
                         out: Some(args.out.join("kinematics").join(&design.name)),
                         quiet: args.quiet,
                     },

@@ -14,7 +14,9 @@ use serde::Deserialize;
 
 use crate::field::FieldError;
 use crate::kinematics::hardpoints::foreign_point;
-use crate::kinematics::{Axle, Design, Hardpoint, Hardpoints, SpringArm, SuspensionKind, Wheel};
+use crate::kinematics::{
+    Axle, Design, ForcePath, Hardpoint, Hardpoints, SpringArm, SuspensionKind, VehicleInputs, Wheel,
+};
 
 use super::{parse_toml, InputError, TomlSyntax};
 
@@ -31,6 +33,60 @@ struct RawDesign {
     hardpoints: RawHardpoints,
     wheel: RawWheel,
     spring: Option<RawSpring>,
+    vehicle: Option<RawVehicle>,
+}
+
+/// `[vehicle]`: the suspension summary's vehicle inputs (CONVENTIONS §11),
+/// each optional.
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RawVehicle {
+    wheelbase_mm: Option<f64>,
+    cg_height_mm: Option<f64>,
+    brake_front_fraction: Option<f64>,
+    drive_front_fraction: Option<f64>,
+    brakes: Option<String>,
+    drive: Option<String>,
+    rack_mm_per_rev: Option<f64>,
+    rack_lock_mm: Option<f64>,
+}
+
+/// A force path (`brakes`, `drive`) from its key value.
+pub fn force_path(key: &str, value: &str) -> Result<ForcePath, FieldError> {
+    ForcePath::from_name(value).ok_or_else(|| {
+        FieldError::new(
+            key,
+            format!("{value:?}"),
+            "\"outboard\" (at the contact point) or \"inboard\" (through half-shafts, at the wheel centre)",
+        )
+    })
+}
+
+impl TryFrom<RawVehicle> for VehicleInputs {
+    type Error = FieldError;
+
+    /// The inputs of `[vehicle]`, checked ([`VehicleInputs::validate`]);
+    /// the error's key is within `vehicle`.
+    fn try_from(raw: RawVehicle) -> Result<VehicleInputs, FieldError> {
+        let path = |key: &str, v: &Option<String>| {
+            v.as_deref()
+                .map(|v| force_path(key, v))
+                .transpose()
+                .map_err(|e| e.within("vehicle"))
+        };
+        let inputs = VehicleInputs {
+            wheelbase_mm: raw.wheelbase_mm,
+            cg_height_mm: raw.cg_height_mm,
+            brake_front_fraction: raw.brake_front_fraction,
+            drive_front_fraction: raw.drive_front_fraction,
+            brakes: path("brakes", &raw.brakes)?,
+            drive: path("drive", &raw.drive)?,
+            rack_mm_per_rev: raw.rack_mm_per_rev,
+            rack_lock_mm: raw.rack_lock_mm,
+        };
+        inputs.validate().map_err(|e| e.within("vehicle"))?;
+        Ok(inputs)
+    }
 }
 
 /// `[hardpoints]`: one `[x, y, z]` per key of [`Hardpoint`]'s name table,
@@ -193,6 +249,10 @@ impl TryFrom<RawDesign> for Design {
                 loaded_radius_mm: raw.wheel.loaded_radius_mm,
             },
             spring_arm,
+            vehicle: match raw.vehicle {
+                Some(v) => VehicleInputs::try_from(v)?,
+                None => VehicleInputs::default(),
+            },
         };
         design.validate().map_err(|e| e.field)?;
         Ok(design)
@@ -250,7 +310,7 @@ fn syntax_message(text: &str, syntax: &TomlSyntax, e: &toml::de::Error) -> Strin
             None => msg += &format!(" (line {line_no})"),
         }
     }
-    msg + "; expected the keys and values of docs/kinematics.md (name, description, axle, optional suspension, [hardpoints] points as [x, y, z] mm, [wheel] loaded_radius_mm, optional [spring] arm)"
+    msg + "; expected the keys and values of docs/kinematics.md (name, description, axle, optional suspension, [hardpoints] points as [x, y, z] mm, [wheel] loaded_radius_mm, optional [spring] arm, optional [vehicle] summary inputs)"
 }
 
 /// Parses and validates a design from TOML text; `source_name` (usually
@@ -330,6 +390,34 @@ pub fn design_to_toml(design: &Design) -> String {
             "\n[spring]\narm = \"{}\"\n",
             design.spring_arm.name()
         ));
+    }
+    out.push_str(&vehicle_to_toml(&design.vehicle));
+    out
+}
+
+/// The `[vehicle]` table of the inputs given (empty when none is).
+fn vehicle_to_toml(v: &VehicleInputs) -> String {
+    if v.is_empty() {
+        return String::new();
+    }
+    let mut out = String::from("\n[vehicle]\n");
+    let numbers = [
+        ("wheelbase_mm", v.wheelbase_mm),
+        ("cg_height_mm", v.cg_height_mm),
+        ("brake_front_fraction", v.brake_front_fraction),
+        ("drive_front_fraction", v.drive_front_fraction),
+        ("rack_mm_per_rev", v.rack_mm_per_rev),
+        ("rack_lock_mm", v.rack_lock_mm),
+    ];
+    for (key, value) in numbers {
+        if let Some(x) = value {
+            out.push_str(&format!("{key} = {}\n", toml_float(x)));
+        }
+    }
+    for (key, value) in [("brakes", v.brakes), ("drive", v.drive)] {
+        if let Some(p) = value {
+            out.push_str(&format!("{key} = \"{}\"\n", p.name()));
+        }
     }
     out
 }

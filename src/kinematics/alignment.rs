@@ -13,6 +13,19 @@ pub fn contact_point(h: &Vector3<f64>, s: &Vector3<f64>, r: f64) -> Vector3<f64>
     h - n * (r / n.norm())
 }
 
+/// The wheel circle's lowest point along a ground normal `normal` (unit):
+/// H - R d, d = unit(n - (n.s) s) (CONVENTIONS §11's roll, where the
+/// ground tilts against the body); [`contact_point`] for n = z.
+pub fn contact_point_along(
+    h: &Vector3<f64>,
+    s: &Vector3<f64>,
+    r: f64,
+    normal: &Vector3<f64>,
+) -> Vector3<f64> {
+    let d = normal - s * normal.dot(s);
+    h - d * (r / d.norm())
+}
+
 /// Camber = atan(-s_z / s_y), + = top of wheel outboard.
 pub fn camber_deg(s: &Vector3<f64>) -> f64 {
     (-s.z / s.y).atan().to_degrees()

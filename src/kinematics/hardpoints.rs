@@ -258,6 +258,9 @@ pub struct Design {
     /// that takes a `[spring] arm` (a double wishbone) with the spring
     /// points given.
     pub spring_arm: SpringArm,
+    /// The suspension summary's vehicle inputs (the file's optional
+    /// `[vehicle]`, CONVENTIONS §11); each absent one leaves its metrics out.
+    pub vehicle: super::VehicleInputs,
 }
 
 /// A design that fails [`Design::validate`]: the design's name and the

@@ -22,23 +22,30 @@ pub mod hardpoints;
 pub mod newton;
 mod pose;
 pub mod quantity;
+pub mod roll;
 pub mod solver;
+pub mod steering;
 mod strut;
+pub mod summary;
 pub mod suspension;
 pub mod sweep;
+pub mod vehicle_inputs;
 
 pub use alignment::BumpPoint;
 pub use corner_table::{CornerColumn, CornerSample, CornerTable, CornerTableError};
 pub use hardpoint::{Axis, Hardpoint};
 pub use hardpoints::{Axle, Design, DesignError, Hardpoints, SpringArm, Wheel, COINCIDENT_MM};
+pub use roll::{RollPoint, RollSweep, RollWheel, ROLL_CSV_COLUMNS};
 pub use solver::{
     AssemblyFailure, Linkage, Pose, SolverState, SpringState, StrutState, UprightTwist,
 };
+pub use summary::{MissingMetric, Summary, SummaryMetric, SUMMARY_METRIC_NAMES};
 pub use suspension::{PointRow, SuspensionKind};
 pub use sweep::{
     bump_sweep, steer_sweep, BumpSweep, Quantity, SteerPoint, SteerSweep, SweepError, SweepRange,
     BUMP_CSV_COLUMNS, MAX_SWEEP_POINTS, STEER_CSV_COLUMNS,
 };
+pub use vehicle_inputs::{ForcePath, VehicleInputs};
 
 fn fmt_last(t: &Option<f64>, r: &Option<f64>) -> String {
     match (t, r) {
@@ -79,6 +86,16 @@ pub enum KinematicsError {
         last_travel_mm: Option<f64>,
         last_rack_mm: Option<f64>,
         reason: AssemblyFailure,
+    },
+    /// The roll solve's Newton iteration did not meet the ground.
+    #[error("the roll solve at {roll_deg} deg did not converge (the wheel cannot keep its contact point on the rolled ground)")]
+    RollNotSolved { roll_deg: f64 },
+    /// The rack lock cannot assemble (past the tie rod's dead centre).
+    #[error("rack_lock_mm = {rack_lock_mm}: the linkage does not assemble at that rack travel (past the tie rod's dead centre?), so the lock metrics are not computed; expected a rack lock the steering reaches")]
+    RackLock {
+        rack_lock_mm: f64,
+        #[source]
+        source: Box<KinematicsError>,
     },
     /// A steer sweep was asked of a rear corner (its tie rod is a toe link).
     #[error("a rear-axle design has no steering rack: no steer sweep")]

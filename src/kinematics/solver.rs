@@ -27,8 +27,8 @@
 use nalgebra::Vector3;
 
 use super::alignment::{
-    camber_deg, caster_deg, contact_point, ground_offsets_mm, kpi_deg, mechanical_trail_mm,
-    roll_center_height_ground_mm, toe_deg, BumpPoint,
+    camber_deg, caster_deg, contact_point, contact_point_along, ground_offsets_mm, kpi_deg,
+    mechanical_trail_mm, roll_center_height_ground_mm, toe_deg, BumpPoint,
 };
 use super::assembly::ArmSolver;
 use super::assembly::{advance, Solved};
@@ -142,6 +142,7 @@ pub struct Linkage {
     solver: Solver,
     k0: V3,
     h0: V3,
+    wheel_radius_mm: f64,
     design: SolverState,
 }
 
@@ -187,6 +188,7 @@ impl Linkage {
             solver,
             k0: contact_point(&hp[WheelCenter], &spin, design.wheel.loaded_radius_mm),
             h0: hp[WheelCenter],
+            wheel_radius_mm: design.wheel.loaded_radius_mm,
             design: SolverState {
                 travel_mm: 0.0,
                 rack_mm: 0.0,
@@ -323,6 +325,14 @@ impl Linkage {
     pub fn contact_velocity_per_travel(&self, state: &SolverState) -> V3 {
         let k_rate = self.corner(state).k_rate;
         k_rate / k_rate.z
+    }
+
+    /// The wheel's lowest point along the unit ground normal `normal`
+    /// (body frame) at a state, mm: the contact point on a ground tilted
+    /// against the body (CONVENTIONS §11's roll); K itself for n = z.
+    pub fn contact_point_along(&self, state: &SolverState, normal: &V3) -> V3 {
+        let c = self.corner(state);
+        contact_point_along(c.h, c.s, self.wheel_radius_mm, normal)
     }
 
     /// The upright's instantaneous twist per mm of travel, rack held.

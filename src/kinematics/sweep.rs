@@ -265,7 +265,7 @@ pub struct SteerSweep {
 /// design position: the values >= 0 upward from 0, the values < 0
 /// downward, so every point is reached along the design's assembly branch.
 /// `read` turns each solved state into the output kept.
-fn walk<T>(
+pub(super) fn walk<T>(
     linkage: &Linkage,
     values: &[f64],
     at: impl Fn(f64) -> (f64, f64),

@@ -5,6 +5,7 @@
 
 use std::path::Path;
 
+use crate::kinematics::Summary;
 use crate::kinematics::{
     Axle, BumpSweep, Design, Hardpoints, KinematicsError, Linkage, Pose, Quantity, SteerPoint,
     SteerSweep, SweepRange, STEER_CSV_COLUMNS,
@@ -12,6 +13,10 @@ use crate::kinematics::{
 use crate::report::chart::linkage::linkage_views;
 use crate::report::chart::{Figure, LegendPosition, LineChart, LineStyle, Panels, Series};
 use crate::report::output::Output;
+use crate::report::summary::{
+    roll_figure, roll_table, summary_comparison_table, summary_comparison_text, summary_table,
+    summary_text, with_anti, with_steer_geometry, DesignSummary,
+};
 use crate::report::table::{csv_number, Table};
 use crate::report::text::{fmt_opt, outln};
 
@@ -33,6 +38,9 @@ pub struct DesignKinematics<'a> {
     pub steer: Option<&'a SteerSweep>,
     /// The poses drawn in linkage.png, (legend label, pose), the first solid.
     pub poses: &'a [(String, Pose)],
+    /// The suspension summary (CONVENTIONS §11) with its roll sweep and
+    /// the columns it adds to bump.csv and steer.csv.
+    pub summary: Option<&'a DesignSummary>,
 }
 
 /// A design's solved linkage and sweeps, as `ridesim kinematics` (and
@@ -181,7 +189,7 @@ pub fn steer_table(steer: &SteerSweep) -> Table {
 /// Puts the legend in a corner the curves leave free (a box of 40 % of
 /// the width and 25 % of the height); where none is free, adds headroom
 /// above the curves for it.
-fn place_legend(chart: &mut LineChart) {
+pub(crate) fn place_legend(chart: &mut LineChart) {
     let pts: Vec<(f64, f64)> = chart
         .series
         .iter()
@@ -356,9 +364,25 @@ pub fn linkage_figure(
 /// steer.csv (front axle), the bump charts, steer.png (front), linkage.png.
 pub fn outputs(k: &DesignKinematics) -> Vec<Output> {
     let name = &k.design.name;
-    let mut out = vec![Output::table("bump.csv", bump_table(k.bump))];
+    let bump = match k.summary {
+        Some(sum) => with_anti(bump_table(k.bump), &sum.anti),
+        None => bump_table(k.bump),
+    };
+    let mut out = vec![Output::table("bump.csv", bump)];
     if let Some(s) = k.steer {
-        out.push(Output::table("steer.csv", steer_table(s)));
+        let steer = match k.summary.and_then(|sum| sum.steer.as_deref()) {
+            Some(geometry) => with_steer_geometry(steer_table(s), geometry),
+            None => steer_table(s),
+        };
+        out.push(Output::table("steer.csv", steer));
+    }
+    if let Some(sum) = k.summary {
+        out.push(Output::table("summary.csv", summary_table(&sum.summary)));
+        out.push(Output::table("roll.csv", roll_table(&sum.roll)));
+        out.push(Output::figure(
+            "roll.png",
+            Figure::Panels(roll_figure(name, &sum.roll)),
+        ));
     }
     for (file_name, chart) in bump_charts(name, k.bump) {
         out.push(Output::figure(file_name, Figure::Chart(chart)));
@@ -434,6 +458,9 @@ pub fn summary(k: &DesignKinematics, out: &Path) -> String {
             "rear axle: the tie rod is a toe link, no steer sweep (no steer.csv)"
         ),
     }
+    if let Some(sum) = k.summary {
+        t.push_str(&summary_text(&sum.summary));
+    }
     outln!(t, "wrote {}", out.display());
     t
 }
@@ -444,6 +471,8 @@ pub struct Compared<'a> {
     pub name: &'a str,
     pub origin: &'a str,
     pub bump: &'a BumpSweep,
+    /// Its suspension summary (CONVENTIONS §11), with its own inputs.
+    pub summary: Option<&'a Summary>,
 }
 
 /// Each design's label in the legends, the table and compare.csv: its
@@ -488,7 +517,15 @@ pub fn comparison_outputs(designs: &[Compared]) -> Vec<Output> {
             ]);
         }
     }
-    vec![
+    let summaries: Vec<&Summary> = designs.iter().filter_map(|d| d.summary).collect();
+    let mut out = Vec::new();
+    if summaries.len() == designs.len() {
+        out.push(Output::table(
+            "summary.csv",
+            summary_comparison_table(&labels, &summaries),
+        ));
+    }
+    out.extend([
         Output::table("compare.csv", table),
         Output::figure(
             "camber.png",
@@ -498,7 +535,8 @@ pub fn comparison_outputs(designs: &[Compared]) -> Vec<Output> {
             "toe.png",
             Figure::Chart(overlay(Quantity::Toe, "cf. paper Fig. 9")),
         ),
-    ]
+    ]);
+    out
 }
 
 /// The printed table of a comparison: each quantity's range per design,
@@ -524,6 +562,10 @@ pub fn comparison_summary(designs: &[Compared], bump: &SweepRange, out: &Path) -
             t.push_str(&format!(" {}", fmt_opt(s.bump.range(q), width)));
         }
         outln!(t);
+    }
+    let summaries: Vec<&Summary> = designs.iter().filter_map(|d| d.summary).collect();
+    if summaries.len() == designs.len() {
+        t.push_str(&summary_comparison_text(&labels, &summaries));
     }
     for (s, label) in designs.iter().zip(&labels) {
         outln!(t, "  {label} = {}", s.origin);

@@ -21,6 +21,7 @@ pub mod road;
 pub mod road_tracks;
 pub mod sensitivity;
 pub mod study;
+pub mod summary;
 pub mod table;
 pub mod text;
 
