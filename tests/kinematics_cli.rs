@@ -45,7 +45,8 @@ fn paper_designs_write_csvs_pngs_and_a_table() {
         let (header, rows) = read_csv(&out.join("steer.csv"));
         assert_eq!(
             header.join(","),
-            "rack_mm,toe_right_deg,toe_left_deg,camber_right_deg,camber_left_deg"
+            "rack_mm,toe_right_deg,toe_left_deg,camber_right_deg,camber_left_deg,\
+             steer_mean_deg,ackermann_pct,ackermann_lotus_pct,steering_ratio,turning_radius_lotus_mm"
         );
         // -30..30 step 2.5: 25 rows; the mirror image gives
         // toe_left(r) = toe_right(-r).
@@ -63,13 +64,16 @@ fn paper_designs_write_csvs_pngs_and_a_table() {
             "half_track.png",
             "steer.png",
             "linkage.png",
+            "roll.png",
         ] {
             let bytes = std::fs::read(out.join(png)).unwrap();
             assert_eq!(&bytes[1..4], b"PNG", "{png}");
         }
-        // Nothing but the outputs and the folder's provenance.toml (no
-        // temp files left).
-        assert_eq!(std::fs::read_dir(&out).unwrap().count(), 11);
+        // Nothing but the outputs (summary.csv, roll.csv and roll.png of
+        // the suspension summary among them) and the folder's
+        // provenance.toml (no temp files left).
+        assert!(out.join("summary.csv").is_file() && out.join("roll.csv").is_file());
+        assert_eq!(std::fs::read_dir(&out).unwrap().count(), 14);
         assert!(out.join("provenance.toml").is_file());
     }
 }
