@@ -243,6 +243,10 @@ pub struct CorrelatedTracks {
     forward: Arc<dyn Fft<f64>>,
     inverse: Arc<dyn Fft<f64>>,
     scratch: Vec<Complex<f64>>,
+    /// One FFT's buffer (fft_len) and each track's noise spectrum, kept
+    /// from block to block (no allocation, no page faults per block).
+    work: Vec<Complex<f64>>,
+    spectra: Vec<Vec<Complex<f64>>>,
     noise: Vec<Noise>,
     /// Per track: the noise of the current block window (fft_len samples).
     window: Vec<Vec<f64>>,
@@ -305,6 +309,8 @@ impl CorrelatedTracks {
             forward,
             inverse,
             scratch: vec![Complex::new(0.0, 0.0); scratch_len],
+            work: vec![Complex::new(0.0, 0.0); fft_len],
+            spectra: vec![vec![Complex::new(0.0, 0.0); fft_len]; k],
             noise: Vec::new(),
             window: vec![Vec::new(); k],
             block: vec![Vec::new(); k],
@@ -334,43 +340,36 @@ impl CorrelatedTracks {
                 }
             }
         }
-        // The tracks' noise spectra, two per complex FFT.
-        let mut spectra: Vec<Vec<Complex<f64>>> = Vec::with_capacity(self.k);
+        // The tracks' noise spectra, two per complex FFT: Z = W_a + i W_b,
+        // W_a = (Z_k + conj Z_(n-k)) / 2, W_b = -i (Z_k - conj Z_(n-k)) / 2.
+        let z = &mut self.work;
         for pair in (0..self.k).step_by(2) {
             let second = pair + 1 < self.k;
-            let mut z: Vec<Complex<f64>> = (0..n)
-                .map(|i| {
-                    let b = if second {
-                        self.window[pair + 1][i]
-                    } else {
-                        0.0
-                    };
-                    Complex::new(self.window[pair][i], b)
-                })
-                .collect();
-            self.forward.process_with_scratch(&mut z, &mut self.scratch);
-            let (mut a, mut b) = (vec![Complex::new(0.0, 0.0); n], Vec::new());
-            if second {
-                b = vec![Complex::new(0.0, 0.0); n];
+            for (i, zi) in z.iter_mut().enumerate() {
+                let b = if second {
+                    self.window[pair + 1][i]
+                } else {
+                    0.0
+                };
+                *zi = Complex::new(self.window[pair][i], b);
             }
+            self.forward.process_with_scratch(z, &mut self.scratch);
+            let (first, rest) = self.spectra[pair..].split_at_mut(1);
+            let a = &mut first[0];
             for i in 0..n {
-                let zc = z[(n - i) % n].conj();
+                let zc = z[if i == 0 { 0 } else { n - i }].conj();
                 a[i] = (z[i] + zc) * 0.5;
                 if second {
-                    b[i] = (z[i] - zc) * Complex::new(0.0, -0.5);
+                    rest[0][i] = (z[i] - zc) * Complex::new(0.0, -0.5);
                 }
-            }
-            spectra.push(a);
-            if second {
-                spectra.push(b);
             }
         }
         // Y_i = sum_j H_ij W_j, two outputs per inverse FFT.
         let scale = 1.0 / n as f64;
+        let spectra = &self.spectra;
         for pair in (0..self.k).step_by(2) {
             let second = pair + 1 < self.k;
-            let mut y = vec![Complex::new(0.0, 0.0); n];
-            for (i, yi) in y.iter_mut().enumerate() {
+            for (i, yi) in z.iter_mut().enumerate() {
                 let mut a = Complex::new(0.0, 0.0);
                 let mut b = Complex::new(0.0, 0.0);
                 for (j, s) in spectra.iter().enumerate() {
@@ -381,12 +380,12 @@ impl CorrelatedTracks {
                 }
                 *yi = a + Complex::new(0.0, 1.0) * b;
             }
-            self.inverse.process_with_scratch(&mut y, &mut self.scratch);
+            self.inverse.process_with_scratch(z, &mut self.scratch);
             self.block[pair].clear();
-            self.block[pair].extend(y[h..n - h].iter().map(|c| c.re * scale));
+            self.block[pair].extend(z[h..n - h].iter().map(|c| c.re * scale));
             if second {
                 self.block[pair + 1].clear();
-                self.block[pair + 1].extend(y[h..n - h].iter().map(|c| c.im * scale));
+                self.block[pair + 1].extend(z[h..n - h].iter().map(|c| c.im * scale));
             }
         }
         self.next = 0;
