@@ -33,6 +33,16 @@ const SEAT_AXES: [(Channel, Weighting); 5] = [
     (Channel::PitchAccel, Weighting::We),
 ];
 
+/// What a full-car run adds to its result ([`FullCarTrack::finish`]).
+pub(super) struct FullCarFinish {
+    pub seat: Option<SeatComfort>,
+    pub track_frf: Vec<TrackFrfRow>,
+    /// The two-input estimate's segments.
+    pub segments: usize,
+    pub seat_window: Vec<(f64, f64)>,
+    pub travel_windows: Vec<Vec<(f64, f64)>>,
+}
+
 pub(super) struct FullCarTrack {
     /// Output indices of the seat axes, their filters and weighted stats.
     seat: Vec<(usize, WkFilter, RunningStats)>,
@@ -120,21 +130,12 @@ impl FullCarTrack {
 
     /// The seat's values, the FRF rows up to `max_frequency_hz` (analytic
     /// from `model` with the delays `input_delays_s`) and the windows.
-    #[allow(clippy::type_complexity)]
     pub(super) fn finish(
         self,
         model: &LinearModel,
         input_delays_s: &[f64],
         max_frequency_hz: f64,
-    ) -> Result<
-        (
-            Option<SeatComfort>,
-            Vec<TrackFrfRow>,
-            Vec<(f64, f64)>,
-            Vec<Vec<(f64, f64)>>,
-        ),
-        RunError,
-    > {
+    ) -> Result<FullCarFinish, RunError> {
         let seat = (self.seat.len() == 5).then(|| {
             let r: Vec<f64> = self.seat.iter().map(|(_, _, s)| s.rms()).collect();
             SeatComfort {
@@ -193,6 +194,12 @@ impl FullCarTrack {
                     .collect(),
             });
         }
-        Ok((seat, rows, self.seat_window, self.travel_windows))
+        Ok(FullCarFinish {
+            seat,
+            track_frf: rows,
+            segments: first.segments,
+            seat_window: self.seat_window,
+            travel_windows: self.travel_windows,
+        })
     }
 }

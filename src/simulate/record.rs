@@ -80,7 +80,9 @@ pub(super) struct Recorder {
     corners: Vec<CornerTrack>,
     body: usize,
     travel: usize,
-    welch: WelchFrf,
+    /// The single-input estimator (the quarter and half car; the full
+    /// car's body and travel FRFs come from its two-input estimate).
+    welch: Option<WelchFrf>,
     welch_out: Vec<f64>,
     /// The front corner's index in `corners`, when its alignment FRF is estimated.
     front_alignment: Option<usize>,
@@ -155,6 +157,11 @@ impl Recorder {
             .position(|c| c.axle == Axle::Front && c.side.is_none());
         let n_welch = if front_alignment.is_some() { 4 } else { 2 };
         let fs = 1.0 / scenario.step_s;
+        let full = FullCarTrack::new(scenario, model, channels)?;
+        let welch = match full {
+            Some(_) => None,
+            None => Some(WelchFrf::new(fs, scenario.segment_len(), n_welch)?),
+        };
         Ok(Recorder {
             every: scenario.output_every(),
             window_rows: (PLOT_WINDOW_S / scenario.output_step_s).round() as usize,
@@ -167,7 +174,7 @@ impl Recorder {
             corners,
             body: idx(Channel::BodyAccel)?,
             travel: idx(model.wheels[0].channel(WheelQuantity::Travel))?,
-            welch: WelchFrf::new(fs, scenario.segment_len(), n_welch)?,
+            welch,
             welch_out: vec![0.0; n_welch],
             front_alignment,
             wk: if fs > 200.0 {
@@ -179,7 +186,7 @@ impl Recorder {
             window: Vec::new(),
             channels: channels.to_vec(),
             steps: 0,
-            full: FullCarTrack::new(scenario, model, channels)?,
+            full,
         })
     }
 
@@ -227,14 +234,16 @@ impl Recorder {
                 c.toe_window.push((t, dt));
             }
         }
-        self.welch_out[0] = y[self.body];
-        self.welch_out[1] = y[self.travel];
-        if let Some(i) = self.front_alignment {
-            let c = &self.corners[i];
-            self.welch_out[2] = y[c.toe] - c.toe_design_deg;
-            self.welch_out[3] = y[c.camber] - c.camber_design_deg;
+        if let Some(welch) = self.welch.as_mut() {
+            self.welch_out[0] = y[self.body];
+            self.welch_out[1] = y[self.travel];
+            if let Some(i) = self.front_alignment {
+                let c = &self.corners[i];
+                self.welch_out[2] = y[c.toe] - c.toe_design_deg;
+                self.welch_out[3] = y[c.camber] - c.camber_design_deg;
+            }
+            welch.push(u[0], &self.welch_out);
         }
-        self.welch.push(u[0], &self.welch_out);
         if let Some(wk) = self.wk.as_mut() {
             self.weighted.push(wk.process(y[self.body]));
         }
@@ -286,7 +295,6 @@ impl Recorder {
             .collect();
         let steps = self.steps.max(1) as f64;
         let shock = self.wk.as_ref().map(|_| self.weighted.summary());
-        let estimates = self.welch.finish()?;
         let speed_m_s = super::speed_m_s(speed_kmh);
         let input_delays_s = model.input_delays_s(speed_m_s);
         let body = model
@@ -295,48 +303,75 @@ impl Recorder {
         let travel = model
             .channel_index(model.wheels[0].channel(WheelQuantity::Travel))
             .ok_or_else(|| RunError::Model("no front travel".into()))?;
-        let (eb, et) = (&estimates[0], &estimates[1]);
-        let front = self.front_alignment.map(|i| &self.corners[i]);
+        let max_frequency_hz = scenario.frf.max_frequency_hz;
+        let analytic = |f: f64| {
+            frequency_response(model, f, &input_delays_s)
+                .ok_or_else(|| RunError::Model(format!("singular dynamic stiffness at {f} Hz")))
+        };
         let mut frf = Vec::new();
-        for i in 0..eb.frequency_hz.len() {
-            let f = eb.frequency_hz[i];
-            if f > scenario.frf.max_frequency_hz + 1e-9 {
-                break;
+        let frf_segments;
+        let full = match self.full.take() {
+            Some(full) => Some(full.finish(model, &input_delays_s, max_frequency_hz)?),
+            None => None,
+        };
+        match &full {
+            // The full car's body and travel FRFs: the two-input estimate's
+            // in-phase gains (against q_avg), beside the in-phase analytic ones.
+            Some(full) => {
+                frf_segments = full.segments;
+                for t in &full.track_frf {
+                    let r = analytic(t.frequency_hz)?;
+                    let (b, tr) = (&t.outputs[0], &t.outputs[4]);
+                    frf.push(FrfRow {
+                        frequency_hz: t.frequency_hz,
+                        body_accel_gain: b.in_phase_gain,
+                        body_accel_gain_analytic: r.gain(body),
+                        travel_front_gain: tr.in_phase_gain,
+                        travel_front_gain_analytic: r.gain(travel),
+                        coherence: b.coherence,
+                        travel_front_coherence: tr.coherence,
+                        alignment: None,
+                    });
+                }
             }
-            let r = frequency_response(model, f, &input_delays_s)
-                .ok_or_else(|| RunError::Model(format!("singular dynamic stiffness at {f} Hz")))?;
-            let travel_gain = r.gain(travel);
-            frf.push(FrfRow {
-                frequency_hz: f,
-                body_accel_gain: eb.gain[i],
-                body_accel_gain_analytic: r.gain(body),
-                travel_front_gain: et.gain[i],
-                travel_front_gain_analytic: travel_gain,
-                coherence: eb.coherence[i],
-                travel_front_coherence: et.coherence[i],
-                alignment: front.map(|c| AlignmentFrf {
-                    toe_front_gain: estimates[2].gain[i],
-                    toe_front_gain_analytic: c.toe_slope_deg_per_m.abs() * travel_gain,
-                    camber_front_gain: estimates[3].gain[i],
-                    camber_front_gain_analytic: c.camber_slope_deg_per_m.abs() * travel_gain,
-                }),
-            });
+            None => {
+                let estimates = match &self.welch {
+                    Some(welch) => welch.finish()?,
+                    None => return Err(RunError::Model("no FRF estimator".into())),
+                };
+                let (eb, et) = (&estimates[0], &estimates[1]);
+                frf_segments = eb.segments;
+                let front = self.front_alignment.map(|i| &self.corners[i]);
+                for i in 0..eb.frequency_hz.len() {
+                    let f = eb.frequency_hz[i];
+                    if f > max_frequency_hz + 1e-9 {
+                        break;
+                    }
+                    let r = analytic(f)?;
+                    let travel_gain = r.gain(travel);
+                    frf.push(FrfRow {
+                        frequency_hz: f,
+                        body_accel_gain: eb.gain[i],
+                        body_accel_gain_analytic: r.gain(body),
+                        travel_front_gain: et.gain[i],
+                        travel_front_gain_analytic: travel_gain,
+                        coherence: eb.coherence[i],
+                        travel_front_coherence: et.coherence[i],
+                        alignment: front.map(|c| AlignmentFrf {
+                            toe_front_gain: estimates[2].gain[i],
+                            toe_front_gain_analytic: c.toe_slope_deg_per_m.abs() * travel_gain,
+                            camber_front_gain: estimates[3].gain[i],
+                            camber_front_gain_analytic: c.camber_slope_deg_per_m.abs()
+                                * travel_gain,
+                        }),
+                    });
+                }
+            }
         }
-        let (seat, track_frf, seat_accel_window, travel_windows) = match self.full.take() {
-            Some(full) => full.finish(model, &input_delays_s, scenario.frf.max_frequency_hz)?,
+        let (seat, track_frf, seat_accel_window, travel_windows) = match full {
+            Some(f) => (f.seat, f.track_frf, f.seat_window, f.travel_windows),
             None => (None, Vec::new(), Vec::new(), Vec::new()),
         };
-        // The full car's body and travel FRFs: the two-input estimate's
-        // in-phase gains (against q_avg), beside the in-phase analytic ones.
-        if !track_frf.is_empty() {
-            for (row, t) in frf.iter_mut().zip(&track_frf) {
-                let (b, tr) = (&t.outputs[0], &t.outputs[4]);
-                row.body_accel_gain = b.in_phase_gain;
-                row.coherence = b.coherence;
-                row.travel_front_gain = tr.in_phase_gain;
-                row.travel_front_coherence = tr.coherence;
-            }
-        }
         let corners = self
             .corners
             .drain(..)
@@ -388,7 +423,7 @@ impl Recorder {
             crest_factor: shock.and_then(|m| m.crest_factor),
             mtvv_m_s2: shock.map(|m| m.mtvv),
             comfort: shock.map_or_else(|| "undefined".to_string(), |m| m.comfort()),
-            frf_segments: eb.segments,
+            frf_segments,
             frf,
             body_accel_window: self.window,
             seat,
