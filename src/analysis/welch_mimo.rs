@@ -119,12 +119,38 @@ impl WelchMimo {
     }
 
     fn process_segment(&mut self) {
-        for (signal, out) in self.signals.iter().zip(&mut self.spectra) {
-            let mean = signal.iter().sum::<f64>() / signal.len() as f64;
-            for ((o, &s), &w) in out.iter_mut().zip(signal).zip(&self.window) {
-                *o = Complex::new((s - mean) * w, 0.0);
+        // Two real signals per complex FFT: Z = X_a + i X_b, so X_a =
+        // (Z_k + conj Z_(n-k)) / 2 and X_b = -i (Z_k - conj Z_(n-k)) / 2
+        // (the spectra are needed on bins 0..=n/2 only).
+        let n = self.segment_len;
+        let bins = self.gxx.len();
+        let mean = |s: &[f64]| s.iter().sum::<f64>() / s.len() as f64;
+        for pair in (0..self.signals.len()).step_by(2) {
+            let (first, rest) = self.spectra[pair..].split_at_mut(1);
+            let z = &mut first[0];
+            let a = &self.signals[pair];
+            let mean_a = mean(a);
+            match self.signals.get(pair + 1) {
+                Some(b) => {
+                    let mean_b = mean(b);
+                    for (((o, &sa), &sb), &w) in z.iter_mut().zip(a).zip(b).zip(&self.window) {
+                        *o = Complex::new((sa - mean_a) * w, (sb - mean_b) * w);
+                    }
+                }
+                None => {
+                    for ((o, &sa), &w) in z.iter_mut().zip(a).zip(&self.window) {
+                        *o = Complex::new((sa - mean_a) * w, 0.0);
+                    }
+                }
             }
-            self.fft.process_with_scratch(out, &mut self.scratch);
+            self.fft.process_with_scratch(z, &mut self.scratch);
+            if let Some(second) = rest.first_mut() {
+                for k in 0..bins {
+                    let zc = z[if k == 0 { 0 } else { n - k }].conj();
+                    second[k] = (z[k] - zc) * Complex::new(0.0, -0.5);
+                    z[k] = (z[k] + zc) * 0.5;
+                }
+            }
         }
         let p = self.inputs;
         let q = self.signals.len() - p;
