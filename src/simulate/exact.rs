@@ -49,6 +49,8 @@ pub struct ExactStepper<const S: usize, const P: usize, const O: usize> {
     x: SVector<f64, S>,
     u: SVector<f64, P>,
     step_s: f64,
+    /// The CPU has AVX (x86-64): the products run on its wider vectors.
+    avx: bool,
 }
 
 fn fixed<const R: usize, const C: usize>(
@@ -72,6 +74,18 @@ fn fixed<const R: usize, const C: usize>(
     Ok(SMatrix::from_fn(|i, j| m[(i, j)]))
 }
 
+/// Whether the CPU has AVX (checked once per stepper).
+fn has_avx() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
 impl<const S: usize, const P: usize, const O: usize> ExactStepper<S, P, O> {
     /// Discretizes `ss` over `step_s` (rejecting a step too large for the
     /// fastest mode, see [`super::check_step`]). The state starts at zero.
@@ -87,12 +101,25 @@ impl<const S: usize, const P: usize, const O: usize> ExactStepper<S, P, O> {
             x: SVector::zeros(),
             u: SVector::zeros(),
             step_s,
+            avx: has_avx(),
         })
     }
 
     /// One step to the input `u_next` (fixed-size, no checks).
     #[inline]
     pub fn step_fixed(&mut self, u_next: &SVector<f64, P>) {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx {
+            // SAFETY: `avx` is set only where the CPU reports AVX.
+            unsafe { self.step_avx(u_next) };
+            return;
+        }
+        self.step_portable(u_next);
+    }
+
+    /// [`Self::step_fixed`]'s arithmetic: Phi x + Gamma0 u + Gamma1 u_next.
+    #[inline(always)]
+    fn step_portable(&mut self, u_next: &SVector<f64, P>) {
         // Column sweeps (axpy) vectorize better than row dot products.
         let mut next = self.gamma1 * u_next;
         for j in 0..P {
@@ -105,10 +132,34 @@ impl<const S: usize, const P: usize, const O: usize> ExactStepper<S, P, O> {
         self.u = *u_next;
     }
 
+    /// The same operations, in the same order (no fused multiply-add: the
+    /// same bits), on 4-wide AVX vectors rather than SSE2's 2-wide ones.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn step_avx(&mut self, u_next: &SVector<f64, P>) {
+        self.step_portable(u_next)
+    }
+
     /// The outputs C x + D u (fixed-size).
     #[inline]
     pub fn outputs_fixed(&self) -> SVector<f64, O> {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx {
+            // SAFETY: as in `step_fixed`.
+            return unsafe { self.outputs_avx() };
+        }
+        self.outputs_portable()
+    }
+
+    #[inline(always)]
+    fn outputs_portable(&self) -> SVector<f64, O> {
         self.c * self.x + self.d * self.u
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn outputs_avx(&self) -> SVector<f64, O> {
+        self.outputs_portable()
     }
 
     pub fn state_fixed(&self) -> &SVector<f64, S> {
