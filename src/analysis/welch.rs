@@ -120,6 +120,31 @@ impl HannSegments {
         self.fft.process_with_scratch(out, &mut self.scratch);
     }
 
+    /// The windowed, mean-removed DFTs of two real signals from one complex
+    /// FFT: Z = X_a + i X_b, so X_a = (Z_k + conj Z_(N-k)) / 2 and
+    /// X_b = -i (Z_k - conj Z_(N-k)) / 2, on bins 0..=N/2 (the rest of
+    /// `out_a` and `out_b` is not used).
+    pub(crate) fn transform_pair(
+        &mut self,
+        a: &[f64],
+        b: &[f64],
+        out_a: &mut [Complex<f64>],
+        out_b: &mut [Complex<f64>],
+    ) {
+        let mean = |s: &[f64]| s.iter().sum::<f64>() / s.len() as f64;
+        let (mean_a, mean_b) = (mean(a), mean(b));
+        for (((o, &sa), &sb), &w) in out_a.iter_mut().zip(a).zip(b).zip(&self.window) {
+            *o = Complex::new((sa - mean_a) * w, (sb - mean_b) * w);
+        }
+        self.fft.process_with_scratch(out_a, &mut self.scratch);
+        let n = self.segment_len;
+        for k in 0..self.bins() {
+            let zc = out_a[if k == 0 { 0 } else { n - k }].conj();
+            out_b[k] = (out_a[k] - zc) * Complex::new(0.0, -0.5);
+            out_a[k] = (out_a[k] + zc) * 0.5;
+        }
+    }
+
     /// One-sided density scale of bin k after `segments` segments.
     pub(crate) fn density_scale(&self, k: usize, segments: usize) -> f64 {
         let base = 1.0 / (self.sample_rate_hz * self.window_power * segments as f64);

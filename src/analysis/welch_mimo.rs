@@ -92,8 +92,13 @@ impl WelchMimo {
     }
 
     fn process_segment(&mut self) {
-        for (signal, out) in self.signals.iter().zip(&mut self.spectra) {
-            self.seg.transform(signal, out);
+        // Two real signals per complex FFT (HannSegments::transform_pair).
+        for (signals, spectra) in self.signals.chunks(2).zip(self.spectra.chunks_mut(2)) {
+            match (signals, spectra) {
+                ([a, b], [za, zb]) => self.seg.transform_pair(a, b, za, zb),
+                ([a], [za]) => self.seg.transform(a, za),
+                _ => unreachable!("signals and spectra have the same length"),
+            }
         }
         let p = self.inputs;
         let q = self.signals.len() - p;
