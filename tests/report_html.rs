@@ -446,6 +446,7 @@ fn a_partial_results_folder_says_what_is_missing() {
         "optimize/&lt;design&gt;/convergence.csv",
         "speed-sweep/summary.csv",
         "ride-designs/compare.csv",
+        "full-car-designs/compare.csv",
     ] {
         assert!(
             html.contains(&format!("Missing: <code>{what}</code>")),
@@ -578,4 +579,88 @@ fn the_page_reads_as_a_review_document() {
     assert!(speed.contains(">rms travel (mm)<"));
     assert!(speed.contains(">rms dynamic tyre load / static (%)<"));
     assert!(!speed.contains("rms travel (mm); rms tyre load"));
+}
+
+/// The full-car section (issue 18): the seat table is full-car-designs/
+/// compare.csv cell by cell; the wheels table's full-car cells are that
+/// file's and its `half_car_` cells ride-designs/compare.csv's of the same
+/// design and speed; the CSV obeys a_v's definition (CONVENTIONS §9) and
+/// the two-track road rolls the body (the half car has no roll column: it
+/// cannot roll); the paragraph quotes the CSV's numbers.
+#[test]
+fn the_full_car_section_is_its_csv_files() {
+    use ridesim::report::html::fmt_num;
+    let html = page();
+    let r = &study().1;
+    let car_file = r.join("full-car-designs/compare.csv");
+    // 4 designs x 2 speeds, every cell shown.
+    assert_eq!(check_table(&html, "full-car-seat", &car_file), 8 * 12);
+    let (ch, crows) = csv(&car_file);
+    let (hh, hrows) = csv(&r.join("ride-designs/compare.csv"));
+    let col = |h: &[String], c: &str| h.iter().position(|x| x == c).unwrap();
+    let find = |h: &[String], rows: &[Vec<String>], design: &str, speed: &str| {
+        let (d, v) = (col(h, "design"), col(h, "speed_kmh"));
+        rows.iter()
+            .find(|r| r[d] == design && r[v].parse::<f64>() == speed.parse::<f64>())
+            .cloned()
+            .unwrap()
+    };
+    let shown = table_cells(&html, "full-car-wheels");
+    assert_eq!(shown.len(), crows.len());
+    for (srow, crow) in shown.iter().zip(&crows) {
+        let (design, speed) = (&crow[col(&ch, "design")], &crow[col(&ch, "speed_kmh")]);
+        assert_eq!(srow.len(), 11);
+        for (c, text) in srow {
+            let (h, row) = match c.strip_prefix("half_car_") {
+                Some(hc) => (hc, find(&hh, &hrows, design, speed)[col(&hh, hc)].clone()),
+                None => (c.as_str(), crow[col(&ch, c)].clone()),
+            };
+            assert!(!text.is_empty(), "{c}: empty");
+            assert_cell(text, &row, &format!("full-car-wheels {h}"));
+        }
+    }
+    let num = |row: &[String], c: &str| row[col(&ch, c)].parse::<f64>().unwrap();
+    assert!(hh.iter().all(|h| !h.contains("roll")), "{hh:?}");
+    for row in &crows {
+        // a_v = sqrt(a_wx² + a_wy² + a_wz² + (0.63 a_wrx)² + (0.40 a_wry)²),
+        // to the CSV's rounding.
+        let av = (num(row, "wd_rms_seat_x_m_s2").powi(2)
+            + num(row, "wd_rms_seat_y_m_s2").powi(2)
+            + num(row, "wk_rms_seat_z_m_s2").powi(2)
+            + (0.63 * num(row, "we_rms_roll_rad_s2")).powi(2)
+            + (0.40 * num(row, "we_rms_pitch_rad_s2")).powi(2))
+        .sqrt();
+        let total = num(row, "comfort_total_m_s2");
+        assert!((av - total).abs() <= 1e-9 * total, "{av} against {total}");
+        // The isotropic two-track road rolls the body and moves the two
+        // front wheels differently.
+        assert!(num(row, "rms_roll_deg") > 1e-3, "{row:?}");
+        assert!(num(row, "rms_roll_accel_rad_s2") > 1e-3, "{row:?}");
+        assert!(num(row, "we_rms_roll_rad_s2") > 0.0);
+        let (l, rt) = (
+            num(row, "rms_toe_change_front_left_deg"),
+            num(row, "rms_toe_change_front_right_deg"),
+        );
+        assert!(l > 0.0 && rt > 0.0 && l != rt, "{l} {rt}");
+    }
+    // The paragraph's roll at 40 km/h: the CSV's range over the designs.
+    let roll40: Vec<f64> = crows
+        .iter()
+        .filter(|r| r[col(&ch, "speed_kmh")].parse::<f64>() == Ok(40.0))
+        .map(|r| num(r, "rms_roll_deg"))
+        .collect();
+    assert_eq!(roll40.len(), 4);
+    let lo = roll40.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = roll40.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let said = if fmt_num(lo) == fmt_num(hi) {
+        fmt_num(lo)
+    } else {
+        format!("{}&ndash;{}", fmt_num(lo), fmt_num(hi))
+    };
+    let section = &html[html.find("<section id=\"full-car\">").unwrap()..];
+    assert!(
+        section.contains(&format!("{said} deg rms")),
+        "{said} not in the paragraph"
+    );
+    assert!(section.contains("What the roll adds."));
 }

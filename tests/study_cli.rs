@@ -50,7 +50,7 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
         .assert()
         .success();
     let stdout = String::from_utf8_lossy(&assert.get_output().stdout).to_string();
-    for step in 1..=8 {
+    for step in 1..=9 {
         assert!(stdout.contains(&format!("=== {step}. ")), "{stdout}");
     }
     for f in [
@@ -77,6 +77,10 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
         "optimize-ride/paper-original/alignment_in_ride.png",
         "kinematics/paper-original-ga-ride/bump.csv",
         "ride-designs/compare.png",
+        "full-car-designs/compare.csv",
+        "full-car-designs/compare_delta.csv",
+        "full-car-designs/compare.png",
+        "full-car-designs/paper-original-ga-ride/summary.csv",
     ] {
         assert!(out.path().join(f).is_file(), "{f} missing");
     }

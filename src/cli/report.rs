@@ -197,6 +197,7 @@ pub fn gather(
     }
     input.ride_compare = csv(&results.join("ride-designs").join("compare.csv"))?;
     input.ride_delta = csv(&results.join("ride-designs").join("compare_delta.csv"))?;
+    input.full_car_compare = csv(&results.join("full-car-designs").join("compare.csv"))?;
 
     // Each section's folder against the input the page shows for it.
     let mut checks: Vec<(PathBuf, &InputFile)> = Vec::new();
@@ -208,6 +209,7 @@ pub fn gather(
             "optimize-nsga2",
             "optimize-ride",
             "ride-designs",
+            "full-car-designs",
         ] {
             checks.push((Path::new(section).join(name), file));
         }

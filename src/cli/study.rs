@@ -70,6 +70,13 @@ impl Default for StudyArgs {
     }
 }
 
+/// The length of the study's full-car runs (s): full-car-nonlinear.toml's
+/// 120 s halved, so that its four designs add about a quarter to the
+/// study's time rather than half (a full-car run costs about twice the
+/// half car's); 60 s is 667 m of road at 40 km/h, the rms values within a
+/// few % of the 120 s run's.
+pub const FULL_CAR_STUDY_DURATION_S: f64 = 60.0;
+
 /// Prints a step's heading.
 fn heading(n: usize, what: &str) {
     println!("\n=== {n}. {what}\n");
@@ -104,6 +111,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     let paper = s.join("paper.toml");
     let speed_sweep = s.join("speed-sweep.toml");
     let paper_coil = s.join("paper-coil-nonlinear.toml");
+    let full_car = s.join("full-car-nonlinear.toml");
     for needed in [
         &original,
         &paper_optimized,
@@ -112,6 +120,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         &paper,
         &speed_sweep,
         &paper_coil,
+        &full_car,
     ] {
         ridesim::io::ensure_regular_file(needed)?;
         anyhow::ensure!(
@@ -144,10 +153,20 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         Ok((coil_setup, coil_paper_optimized, coil_original))
     });
     let (coil_setup, coil_paper_optimized, coil_original) = coil?;
+    let (car, car_in) = record_inputs(|| -> anyhow::Result<_> {
+        let car_setup = load_scenario(&full_car)?;
+        let car_paper_optimized = with_front_design(&car_setup, &full_car, &paper_optimized)?;
+        let car_original = with_front_design(&car_setup, &full_car, &original)?;
+        Ok((car_setup, car_paper_optimized, car_original))
+    });
+    let (mut car_setup, mut car_paper_optimized, mut car_original) = car?;
+    for setup in [&mut car_setup, &mut car_paper_optimized, &mut car_original] {
+        setup.duration_s = FULL_CAR_STUDY_DURATION_S;
+    }
     let study = super::provenance(
         "study",
         [
-            &orig_in, &popt_in, &config_in, &ride_in, &paper_in, &sweep_in, &coil_in,
+            &orig_in, &popt_in, &config_in, &ride_in, &paper_in, &sweep_in, &coil_in, &car_in,
         ]
         .into_iter()
         .flatten()
@@ -172,6 +191,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         PathBuf::from(&paper_setup.name),
         PathBuf::from(&speed_sweep_setup.name),
         PathBuf::from("ride-designs"),
+        PathBuf::from("full-car-designs"),
         Path::new("optimize-ride").join(&original_design.name),
         Path::new("optimize-nsga2").join(&original_design.name),
     ];
@@ -339,40 +359,62 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         );
         let designs_out = tree.join("ride-designs");
         let mut runs = Vec::new();
-        // The ride of `design` in the design-coupled scenario into
-        // ride-designs/<design>, one more of `runs`.
-        let mut ride_design = |design: &Design,
-                               setup: &RideSetup,
-                               inputs: &[&Vec<InputFile>]|
-         -> anyhow::Result<()> {
+        // The ride of `design` in the design-coupled scenario `setup`
+        // (read from `file`) into `folder`/<design>: its label and outcome.
+        let ride_design = |folder: &OutDir,
+                           file: &Path,
+                           design: &Design,
+                           setup: &RideSetup,
+                           inputs: &[&Vec<InputFile>]|
+         -> anyhow::Result<(String, ScenarioOutcome)> {
             let outcome = super::run::run_loaded(
                 setup,
-                &paper_coil,
-                &designs_out.join(&design.name),
+                file,
+                &folder.join(&design.name),
                 args.quiet,
                 &step("run", inputs),
             )?;
-            runs.push((design.name.clone(), outcome));
             println!();
-            Ok(())
+            Ok((design.name.clone(), outcome))
         };
-        // The scenario with an optimized design in front, loaded from the
-        // staging tree and named by its file as shown.
-        let coupled_to = |staged: &Path, shown: &Path| -> anyhow::Result<RideSetup> {
-            let mut setup = with_front_design(&coil_setup, &paper_coil, staged)?;
+        // The scenario `plain` (read from `file`) with an optimized design
+        // in front, loaded from the staging tree and named by its file as
+        // shown.
+        let coupled_to = |plain: &RideSetup,
+                          file: &Path,
+                          staged: &Path,
+                          shown: &Path|
+         -> anyhow::Result<RideSetup> {
+            let mut setup = with_front_design(plain, file, staged)?;
             if let Some(d) = setup.front_design.as_mut() {
                 d.design_file = shown.to_path_buf();
             }
             Ok(setup)
         };
-        ride_design(&original_design, &coil_original, &[&coil_in])?;
-        ride_design(&paper_optimized_design, &coil_paper_optimized, &[&coil_in])?;
+        // The runs of one scenario with several designs side by side in
+        // `folder` (compare.csv, compare_delta.csv, compare.png), printed.
+        let compare = |folder: &OutDir, runs: &[(String, ScenarioOutcome)]| -> anyhow::Result<()> {
+            let labelled: Vec<(String, &ScenarioOutcome)> =
+                runs.iter().map(|(n, o)| (n.clone(), o)).collect();
+            let files = write_design_comparison(&folder.path, &labelled)?;
+            print!("{}", design_comparison_text(&labelled));
+            for f in files {
+                println!("wrote {}", folder.show(&f).display());
+            }
+            Ok(())
+        };
+        let coil = |design: &Design, setup: &RideSetup, inputs: &[&Vec<InputFile>]| {
+            ride_design(&designs_out, &paper_coil, design, setup, inputs)
+        };
+        runs.push(coil(&original_design, &coil_original, &[&coil_in])?);
+        runs.push(coil(
+            &paper_optimized_design,
+            &coil_paper_optimized,
+            &[&coil_in],
+        )?);
         // The GA design's ride setup is loaded at its turn: its file is new.
-        ride_design(
-            &ga_design,
-            &coupled_to(&ga_staged, &ga_file)?,
-            &[&coil_in, &ga_in],
-        )?;
+        let ga_coil = coupled_to(&coil_setup, &paper_coil, &ga_staged, &ga_file)?;
+        runs.push(coil(&ga_design, &ga_coil, &[&coil_in, &ga_in])?);
 
         heading(
             8,
@@ -385,11 +427,12 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         kinematics(&ride_optimized, &ride_file, &[&ride_opt_in])
             .with_context(|| format!("kinematics of {}", ride_file.display()))?;
         println!();
-        ride_design(
+        let ride_coil = coupled_to(&coil_setup, &paper_coil, &ride_staged, &ride_file)?;
+        runs.push(coil(
             &ride_optimized,
-            &coupled_to(&ride_staged, &ride_file)?,
+            &ride_coil,
             &[&coil_in, &ride_opt_in],
-        )?;
+        )?);
         // The alignment change in ride of the four designs against the
         // speed sweep's speeds (the ride objectives' analytic values).
         let mut context = ride_config
@@ -417,13 +460,25 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             println!("wrote {}", ride_out.show(&f).display());
         }
         println!();
-        let labelled: Vec<(String, &ScenarioOutcome)> =
-            runs.iter().map(|(n, o)| (n.clone(), o)).collect();
-        let files = write_design_comparison(&designs_out.path, &labelled)?;
-        print!("{}", design_comparison_text(&labelled));
-        for f in files {
-            println!("wrote {}", designs_out.show(&f).display());
-        }
+        compare(&designs_out, &runs)?;
+
+        heading(
+            9,
+            "Full-car ride of the four designs, 40 and 80 km/h (nonlinear, both front corners through each design's kinematics: full-car-nonlinear.toml, 60 s runs)",
+        );
+        let cars_out = tree.join("full-car-designs");
+        let car = |design: &Design, setup: &RideSetup, inputs: &[&Vec<InputFile>]| {
+            ride_design(&cars_out, &full_car, design, setup, inputs)
+        };
+        let ga_car = coupled_to(&car_setup, &full_car, &ga_staged, &ga_file)?;
+        let ride_car = coupled_to(&car_setup, &full_car, &ride_staged, &ride_file)?;
+        let cars = [
+            car(&original_design, &car_original, &[&car_in])?,
+            car(&paper_optimized_design, &car_paper_optimized, &[&car_in])?,
+            car(&ga_design, &ga_car, &[&car_in, &ga_in])?,
+            car(&ride_optimized, &ride_car, &[&car_in, &ride_opt_in])?,
+        ];
+        compare(&cars_out, &cars)?;
         Ok(())
     })();
     if let Err(e) = steps {

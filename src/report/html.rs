@@ -63,15 +63,12 @@ pub struct SpeedFiles {
 /// Everything the page shows; `None` / empty = not in the results folder.
 #[derive(Debug, Clone, Default)]
 pub struct ReportInput {
-    /// The header's lines.
-    pub version: String,
+    pub version: String, // the header's lines:
     pub command: String,
     pub seed: Option<u64>,
     pub date: String,
-    /// paper-original, paper-optimized, then the GA design(s).
-    pub designs: Vec<Design>,
-    /// Each design's `kinematics/<design>/bump.csv`.
-    pub bump: Vec<(String, Table)>,
+    pub designs: Vec<Design>, // paper-original, paper-optimized, the GA design(s)
+    pub bump: Vec<(String, Table)>, // each design's kinematics/<design>/bump.csv
     pub sensitivity: Option<Table>,
     /// The GA's `optimize/<design>/convergence.csv` and `archive.csv`.
     pub convergence: Option<Table>,
@@ -86,6 +83,8 @@ pub struct ReportInput {
     pub speed_sweep: Option<Table>,
     pub ride_compare: Option<Table>,
     pub ride_delta: Option<Table>,
+    /// `full-car-designs/compare.csv` (the study's step 9).
+    pub full_car_compare: Option<Table>,
     /// `optimize-ride/<design>/alignment_in_ride.csv` and `ride_check.csv`.
     pub alignment_in_ride: Option<Table>,
     pub ride_check: Option<Table>,
@@ -326,6 +325,7 @@ pub fn render(input: &ReportInput) -> Result<String, PlotError> {
     s.push_str(&ride::designs_ride_section(input)?);
     s.push_str(&ride::road_section(input)?);
     s.push_str(&ride::headline_section(input));
+    s.push_str(&super::full_car_section::full_car_section(input));
     s.push_str("</body></html>\n");
     Ok(s)
 }

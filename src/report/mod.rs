@@ -9,6 +9,7 @@
 //! `io`; never `config` or the command line.
 
 pub mod chart;
+pub mod full_car_section;
 pub mod html;
 pub mod inputs_check;
 pub mod kinematics;
@@ -21,6 +22,7 @@ pub mod road;
 pub mod road_tracks;
 pub mod sensitivity;
 pub mod study;
+pub mod study_full_car;
 pub mod table;
 pub mod text;
 

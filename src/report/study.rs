@@ -9,9 +9,12 @@
 //! ([`NONLINEAR_COMPARISON_COLUMNS`]) and compare_delta.csv
 //! ([`NONLINEAR_DELTAS`]), a second row of panels in compare.png and a
 //! second block in the printed table. Any number of designs compare, the
-//! first the reference. Linear comparisons are unchanged.
+//! first the reference. Linear comparisons are unchanged. Full-car runs
+//! compare the seat, the roll and both front wheels instead
+//! ([`super::study_full_car`]).
 
 use crate::kinematics::Axle;
+use crate::report::study_full_car as full_car;
 use std::path::{Path, PathBuf};
 
 use crate::report::chart::{Figure, LegendPosition, LineChart, LineStyle, Panels, Series};
@@ -123,6 +126,9 @@ pub fn design_comparison_header(runs: &[(String, &ScenarioOutcome)]) -> Vec<&'st
 
 /// compare.csv: one row per design and speed.
 pub fn design_comparison_table(runs: &[(String, &ScenarioOutcome)]) -> Table {
+    if full_car::is_full_car(runs) {
+        return full_car::comparison_table(runs);
+    }
     let num = |v: Option<f64>| v.map(csv_field).unwrap_or_default();
     let nonlinear = is_nonlinear(runs);
     let mut t = Table::new(&design_comparison_header(runs));
@@ -307,6 +313,9 @@ pub fn design_delta_header() -> Vec<&'static str> {
 /// same speed, in %; runs through the kinematics append
 /// [`NONLINEAR_DELTAS`].
 pub fn design_delta_table(runs: &[(String, &ScenarioOutcome)]) -> Table {
+    if full_car::is_full_car(runs) {
+        return full_car::delta_table(runs);
+    }
     let nonlinear = is_nonlinear(runs);
     let mut header = design_delta_header();
     if nonlinear {
@@ -424,8 +433,17 @@ pub fn design_comparison_figure(runs: &[(String, &ScenarioOutcome)]) -> Panels {
         c.y_range = Some((lo - 0.08 * span, hi + 0.5 * span));
         c
     };
-    let mut charts: Vec<LineChart> = MEASURES[1..].iter().map(panel).collect();
     let mut size_px = SPEED_REPORT_SIZE;
+    if full_car::is_full_car(runs) {
+        size_px.1 *= 2;
+        let charts = full_car::figure_measures().iter().map(panel).collect();
+        return Panels {
+            charts,
+            columns: 3,
+            size_px,
+        };
+    }
+    let mut charts: Vec<LineChart> = MEASURES[1..].iter().map(panel).collect();
     if is_nonlinear(runs) {
         charts.extend(ALIGNMENT_MEASURES.iter().map(panel));
         charts.push(stop_contact_chart(runs, &speeds, spacing));
@@ -532,6 +550,9 @@ pub fn write_design_comparison(
 /// and camber change, the mean front travel, the bump-stop contact and the
 /// tyre lift-off.
 pub fn design_comparison_text(runs: &[(String, &ScenarioOutcome)]) -> String {
+    if full_car::is_full_car(runs) {
+        return full_car::comparison_text(runs);
+    }
     let mut t = format!(
         "{:<22} {:>6} {:>10} {:>9} {:>9} {:>9}  {}\n",
         "design", "km/h", "body acc", "Wk acc", "travel f", "tyre f", "comfort"
