@@ -8,6 +8,7 @@
 //! A section whose files are absent says which, and the rest is rendered.
 
 mod folders;
+mod full_car;
 mod ride;
 mod sensitivity;
 
@@ -332,7 +333,7 @@ pub fn render(input: &ReportInput) -> Result<String, PlotError> {
     s.push_str(&ride::designs_ride_section(input)?);
     s.push_str(&ride::road_section(input)?);
     s.push_str(&ride::headline_section(input));
-    s.push_str(&super::full_car_section::full_car_section(input));
+    s.push_str(&full_car::full_car_section(input));
     s.push_str("</body></html>\n");
     Ok(s)
 }

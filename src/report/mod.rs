@@ -9,7 +9,6 @@
 //! `io`; never `config` or the command line.
 
 pub mod chart;
-pub mod full_car_section;
 pub mod html;
 pub mod inputs_check;
 pub mod kinematics;

@@ -8,7 +8,7 @@
 
 use std::fmt::Write as _;
 
-use super::html::{csv_table, fmt_num, missing, ReportInput, Table};
+use super::{csv_table, fmt_num, missing, ReportInput, Table};
 
 /// The seat and roll columns of full-car-designs/compare.csv shown.
 pub const SEAT_COLUMNS: [&str; 12] = [
