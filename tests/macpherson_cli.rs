@@ -46,10 +46,21 @@ fn a_strut_writes_every_column_and_the_strut_columns() {
     let (steer_header, steer_rows) = read_csv(&out.join("steer.csv"));
     assert_eq!(
         steer_header.join(","),
-        "rack_mm,toe_right_deg,toe_left_deg,camber_right_deg,camber_left_deg"
+        "rack_mm,toe_right_deg,toe_left_deg,camber_right_deg,camber_left_deg,\
+         steer_mean_deg,ackermann_pct,ackermann_lotus_pct,steering_ratio,turning_radius_lotus_mm"
     );
     assert_eq!(steer_rows.len(), 25);
-    for png in ["camber.png", "toe.png", "linkage.png", "steer.png"] {
+    // The strut's summary and roll sweep are written as the wishbone's are.
+    for csv in ["summary.csv", "roll.csv"] {
+        assert!(out.join(csv).is_file(), "{csv}");
+    }
+    for png in [
+        "camber.png",
+        "toe.png",
+        "linkage.png",
+        "steer.png",
+        "roll.png",
+    ] {
         let bytes = std::fs::read(out.join(png)).unwrap();
         assert_eq!(&bytes[1..4], b"PNG", "{png}");
     }

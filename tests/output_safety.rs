@@ -188,9 +188,11 @@ fn a_ridesim_folder_records_its_inputs_and_is_replaced_only_whole() {
 
 /// Item 2: an edited copy of a design that keeps `name = "paper-original"`
 /// silently replaced results/kinematics/paper-original. Now the run warns,
-/// naming the file the folder was made from; the report then says on the
-/// page (and on stderr) that the section's curves and the hardpoints it
-/// prints come from different files.
+/// naming the file the folder was made from. The report of that folder
+/// (a folder page, item 3) sources its section from the folder's own record:
+/// the edited file, never the shipped design the name suggests. (The
+/// study's page, which prints the study's designs beside each section,
+/// flags such a folder instead: report/inputs_check.rs's test.)
 #[test]
 fn a_folder_made_from_another_design_warns_and_the_report_says_so() {
     let root = temp_dir();
@@ -232,14 +234,14 @@ fn a_folder_made_from_another_design_warns_and_the_report_says_so() {
         .arg(&page)
         .assert()
         .success();
-    let e = stderr_of(&a);
-    assert!(
-        e.contains("edited.toml") && e.contains("not from") && e.contains(ORIGINAL),
-        "{e}"
-    );
+    assert!(stderr_of(&a).is_empty(), "{}", stderr_of(&a));
     let html = std::fs::read_to_string(&page).unwrap();
-    assert!(html.contains("Sections whose inputs disagree"));
     assert!(html.contains("edited.toml"));
+    assert!(
+        !html.contains(ORIGINAL),
+        "the page names a file the folder was not made from"
+    );
+    assert!(html.contains("<table id=\"f0-hardpoints\">"));
 }
 
 /// Item 4: `report --out FILE` overwrote any file (a TOML became HTML).
@@ -248,7 +250,13 @@ fn a_folder_made_from_another_design_warns_and_the_report_says_so() {
 fn report_out_replaces_only_a_page_ridesim_wrote() {
     let root = temp_dir();
     let results = root.path().join("results");
-    std::fs::create_dir(&results).unwrap();
+    // A results folder holding one output folder (a folder ridesim did not
+    // make is refused: item 3).
+    ridesim()
+        .args(["kinematics", ORIGINAL, "--quiet", "--out"])
+        .arg(results.join("kinematics"))
+        .assert()
+        .success();
     let design = root.path().join("design.toml");
     std::fs::copy(project_dir().join(ORIGINAL), &design).unwrap();
     let before = std::fs::read(&design).unwrap();

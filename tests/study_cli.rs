@@ -208,6 +208,7 @@ fn a_bad_file_late_in_the_study_is_found_before_anything_is_written() {
         "paper.toml",
         "paper-coil.toml",
         "paper-coil-nonlinear.toml",
+        "full-car-nonlinear.toml",
         "speed-sweep.toml",
     ] {
         std::fs::copy(root.join(f), scenarios.join(f)).unwrap();

@@ -264,18 +264,23 @@ mod tests {
 
     /// An exact Ackermann pair, cot delta_o - cot delta_i = T / L (both
     /// axle lines through one point of the rear-axle line), is 100 % by
-    /// both formulas; parallel steer is 0 %.
+    /// ackermann_pct; parallel steer is 0 %. Lotus's formula compares with
+    /// the pair at the mean-angle radius R_m = L / tan(delta_m), which is
+    /// not the exact pair's radius, so it reads the exact pair a little
+    /// below 100 % and tends to 100 % as the lock goes to zero: 99.91053,
+    /// 98.88266 and 97.32237 % at 5, 20 and 40 deg inner (CONVENTIONS §11's
+    /// formula evaluated separately, in double precision).
     #[test]
     fn an_exact_ackermann_pair_is_100_pct() {
         let (l, t) = (2500.0, 1244.0);
-        for inner in [5.0f64, 20.0, 40.0] {
+        for (inner, lotus) in [(5.0f64, 99.91053), (20.0, 98.88266), (40.0, 97.32237)] {
             let cot_o = 1.0 / inner.to_radians().tan() + t / l;
             let outer = (1.0 / cot_o).atan().to_degrees();
             assert_abs_diff_eq!(ackermann_pct(l, t, inner, outer), 100.0, epsilon = 1e-9);
             assert_abs_diff_eq!(
                 ackermann_lotus_pct(l, t, inner, outer),
-                100.0,
-                epsilon = 1e-9
+                lotus,
+                epsilon = 1e-5
             );
             // The exact pair's centre-line radius: the turn centre lies on
             // the rear-axle line at L cot(delta_i) + T/2 from the car's
