@@ -174,11 +174,12 @@ pub fn render_folders(page: &FolderPage) -> Result<String, PlotError> {
             "<p>The output folders below this one, each from its own provenance.toml:</p><ul>",
         );
         for (i, f) in page.folders.iter().enumerate() {
+            let shown = if f.path == "." { &page.root } else { &f.path };
             let _ = write!(
                 s,
                 "<li>section {}: <code>{}</code>, {}</li>",
                 i + 1,
-                escape(&f.path),
+                escape(shown),
                 escape(&f.what())
             );
         }
