@@ -84,6 +84,11 @@ class KinematicsResult:
     steer: Optional[Table]
     #: The static value (design position) of every bump.csv quantity.
     static: Dict[str, float]
+    #: summary.csv: the suspension summary (metric, value, unit,
+    #: definition) with the design's own ``[vehicle]`` inputs.
+    summary: Table
+    #: roll.csv: camber and toe against body roll, -3 to 3 deg by 0.5.
+    roll: Table
 
 
 def kinematics(
@@ -95,7 +100,9 @@ def kinematics(
     and, if ``steer`` = (min, max, step) mm of rack travel is given, the
     steer sweep (front designs only)."""
     r = _ridesim.kinematics(design, tuple(map(float, bump)), None if steer is None else tuple(map(float, steer)))
-    return KinematicsResult(bump=r["bump"], steer=r["steer"], static=r["static"])
+    return KinematicsResult(
+        bump=r["bump"], steer=r["steer"], static=r["static"], summary=r["summary"], roll=r["roll"]
+    )
 
 
 def _speed_index(speeds_kmh: Sequence[float], speed_kmh: float) -> int:

@@ -8,6 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ridesim::config::optimize::load_study_config;
 use ridesim::config::scenario::{parse_scenario_from, DesignOverrides};
+use ridesim::kinematics::roll::default_roll;
 use ridesim::kinematics::SweepRange;
 use ridesim::optimize::config::{StudyConfig, StudyOverrides};
 use ridesim::optimize::settings::Method;
@@ -23,6 +24,10 @@ use ridesim::report::road_tracks::{
     profile_tracks, road_file_kind, scenario_tracks, surface_tracks, RoadFileKind,
 };
 use ridesim::report::run_scenario;
+use ridesim::report::summary::{
+    design_summary, roll_table, summary_table as suspension_summary_table, with_anti,
+    with_steer_geometry,
+};
 use ridesim::road::profile::Profile;
 use ridesim::simulate::setup::speed_folder_name;
 use ridesim::simulate::{RideSetup, RunError, SpeedResult};
@@ -40,7 +45,10 @@ fn sweep_range(what: &str, r: (f64, f64, f64)) -> PyResult<SweepRange> {
 }
 
 /// Bump (and, if asked, steer) sweeps of a design: bump.csv and steer.csv
-/// as tables, and the static value of every bump.csv quantity.
+/// as tables (with the anti-percentage and steering columns the binary
+/// writes), the static value of every bump.csv quantity, and the
+/// suspension summary (summary.csv) and roll sweep (roll.csv, the binary's
+/// default -3:3:0.5 deg) with the design's own `[vehicle]` inputs.
 #[pyfunction]
 #[pyo3(signature = (design, bump=(-30.0, 30.0, 1.0), steer=None))]
 pub fn kinematics<'py>(
@@ -52,22 +60,42 @@ pub fn kinematics<'py>(
     let bump = sweep_range("bump", bump)?;
     let steer = steer.map(|s| sweep_range("steer", s)).transpose()?;
     let shown = design.shown();
-    let (bump_t, steer_t, statics) = py
-        .detach(|| {
-            let (bump_sweep, steer_sweep) = match &steer {
-                None => (solve_bump(&design.design, &shown, &bump)?.1, None),
-                Some(s) => {
-                    let d = design_sweeps(&design.design, &shown, &bump, Some(s))?;
-                    (d.bump, d.steer)
-                }
-            };
-            Ok::<_, ridesim::report::kinematics::SweepsError>((
-                bump_table(&bump_sweep),
-                steer_sweep.as_ref().map(steer_table),
-                static_values(&bump_sweep),
-            ))
-        })
-        .map_err(|e| input_error_of(&e))?;
+    let (bump_t, steer_t, statics, summary_t, roll_t) = py.detach(|| -> PyResult<_> {
+        let (linkage, bump_sweep, steer_sweep) = match &steer {
+            None => {
+                let (linkage, b) =
+                    solve_bump(&design.design, &shown, &bump).map_err(|e| input_error_of(&e))?;
+                (linkage, b, None)
+            }
+            Some(s) => {
+                let d = design_sweeps(&design.design, &shown, &bump, Some(s))
+                    .map_err(|e| input_error_of(&e))?;
+                (d.linkage, d.bump, d.steer)
+            }
+        };
+        let steer_range = steer_sweep.as_ref().and(steer.as_ref());
+        let sum = design_summary(
+            &linkage,
+            &design.design.vehicle,
+            &bump,
+            steer_range,
+            &default_roll(),
+        )
+        .map_err(|e| input_error(format!("{shown}: suspension summary: {e}")))?;
+        let mut statics = static_values(&bump_sweep);
+        statics.extend(sum.anti.columns.iter().map(|&c| (c, sum.summary.value(c))));
+        let steer_t = steer_sweep.as_ref().map(|s| match &sum.steer {
+            Some(geometry) => with_steer_geometry(steer_table(s), geometry),
+            None => steer_table(s),
+        });
+        Ok((
+            with_anti(bump_table(&bump_sweep), &sum.anti),
+            steer_t,
+            statics,
+            suspension_summary_table(&sum.summary),
+            roll_table(&sum.roll),
+        ))
+    })?;
     let out = PyDict::new(py);
     out.set_item("bump", table_to_py(py, &bump_t)?)?;
     match steer_t {
@@ -79,6 +107,8 @@ pub fn kinematics<'py>(
         statics_py.set_item(name, v.unwrap_or(f64::NAN))?;
     }
     out.set_item("static", statics_py)?;
+    out.set_item("summary", table_to_py(py, &summary_t)?)?;
+    out.set_item("roll", table_to_py(py, &roll_t)?)?;
     Ok(out)
 }
 

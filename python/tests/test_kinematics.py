@@ -17,6 +17,10 @@ def test_kinematics_equals_the_cli_csvs(name: str, tmp_path) -> None:
     assert_tables_equal(r.bump, read_csv(tmp_path / "k/bump.csv"))
     assert r.steer is not None
     assert_tables_equal(r.steer, read_csv(tmp_path / "k/steer.csv"))
+    # The suspension summary and the roll sweep, as the binary writes them.
+    assert_tables_equal(r.summary, read_csv(tmp_path / "k/summary.csv"))
+    assert_tables_equal(r.roll, read_csv(tmp_path / "k/roll.csv"))
+    assert "camber_gain_deg_per_mm" in list(r.summary["metric"])
     # 61 points from -30 to +30 mm.
     assert len(r.bump["travel_mm"]) == 61
     assert r.bump["travel_mm"][0] == -30.0 and r.bump["travel_mm"][-1] == 30.0
