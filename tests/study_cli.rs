@@ -53,6 +53,15 @@ fn study_writes_every_step_and_the_ga_design_beats_both_paper_designs() {
     for step in 1..=9 {
         assert!(stdout.contains(&format!("=== {step}. ")), "{stdout}");
     }
+    // Step 9: the four designs ride the full car for the same 60 s (the
+    // study's run length, not the scenario file's 120 s).
+    assert_eq!(
+        stdout
+            .matches("full-car-nonlinear (full-car, ISO 8608 class C, 60 s at 0.001 s steps)")
+            .count(),
+        4,
+        "{stdout}"
+    );
     for f in [
         "kinematics/paper-original/bump.csv",
         "kinematics/paper-optimized/steer.csv",

@@ -472,8 +472,12 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         let car = |design: &Design, setup: &RideSetup, inputs: &[&Vec<InputFile>]| {
             ride_design(&cars_out, &full_car, design, setup, inputs)
         };
-        let ga_car = coupled_to(&car_setup, &full_car, &ga_staged, &ga_file)?;
-        let ride_car = coupled_to(&car_setup, &full_car, &ride_staged, &ride_file)?;
+        // coupled_to reloads the scenario: the study's run length again.
+        let mut ga_car = coupled_to(&car_setup, &full_car, &ga_staged, &ga_file)?;
+        let mut ride_car = coupled_to(&car_setup, &full_car, &ride_staged, &ride_file)?;
+        for setup in [&mut ga_car, &mut ride_car] {
+            setup.duration_s = FULL_CAR_STUDY_DURATION_S;
+        }
         let cars = [
             car(&original_design, &car_original, &[&car_in])?,
             car(&paper_optimized_design, &car_paper_optimized, &[&car_in])?,

@@ -147,7 +147,9 @@ pub fn comfort_shares(car: &Table, design: &str, speed: f64) -> Option<(f64, f64
 /// (full-car-designs/compare.csv) and `half` (ride-designs/compare.csv).
 pub fn roll_paragraph(car: &Table, half: Option<&Table>) -> String {
     let rows = keys(car);
+    // Rows come design by design: each speed once, in order.
     let mut speeds: Vec<f64> = rows.iter().map(|r| r.1).collect();
+    speeds.sort_by(f64::total_cmp);
     speeds.dedup();
     let of = |col: &str, speed: f64| -> Vec<f64> {
         rows.iter()
@@ -366,6 +368,25 @@ mod tests {
         assert!((y - 0.16 / 2.1269).abs() < 1e-12);
         assert!((roll - 0.3969 / 2.1269).abs() < 1e-12);
         assert!((z + y + roll + (0.09 + 0.04) / 2.1269 - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_paragraph_names_each_speed_once() {
+        // Design by design at 40 then 80 km/h, as the study writes them.
+        let mut t = car();
+        let speed = t.headers.iter().position(|h| h == "speed_kmh").unwrap();
+        t.rows = t
+            .rows
+            .iter()
+            .flat_map(|r| {
+                let mut fast = r.clone();
+                fast[speed] = "80".into();
+                [r.clone(), fast]
+            })
+            .collect();
+        let p = roll_paragraph(&t, None);
+        assert_eq!(p.matches(" at 40 km/h").count(), 1, "{p}");
+        assert_eq!(p.matches(" at 80 km/h").count(), 1, "{p}");
     }
 
     #[test]
