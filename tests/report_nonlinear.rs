@@ -634,11 +634,12 @@ fn nonlinear_design_comparison_adds_alignment_columns_and_panels() {
     assert_eq!(d.rows[0][11], "0");
 
     // compare.png: the three linear panels, then toe and camber change
-    // and the stop contact / lift-off, two rows of three: 2100 x 1300 px.
+    // and the stop contact / lift-off, two rows of three: 2400 x 1300 px
+    // (three 800 px panels, wide enough for each legend's reference line).
     let fig = design_comparison_figure(&runs);
     assert_eq!(fig.charts.len(), 6);
-    assert_eq!(fig.size_px, (2100, 1300));
-    assert_eq!(png_size(&dir.join("compare.png")), (2100, 1300));
+    assert_eq!(fig.size_px, (2400, 1300));
+    assert_eq!(png_size(&dir.join("compare.png")), (2400, 1300));
     assert!(fig.charts[3]
         .title
         .starts_with("front toe change: change from paper-original"));

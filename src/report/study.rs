@@ -422,7 +422,10 @@ pub fn design_comparison_figure(runs: &[(String, &ScenarioOutcome)]) -> Panels {
         c.y_range = Some((lo - 0.08 * span, hi + 0.5 * span));
         c
     };
-    let mut size_px = SPEED_REPORT_SIZE;
+    // Three columns 800 px wide: each legend's reference line ("<design>
+    // (reference, deg rms): 0.274 at 40 km/h, 0.398 at 80 km/h") fits its
+    // panel (at 700 px the right-hand column's ran off the image).
+    let mut size_px = (COMPARISON_WIDTH_PX, SPEED_REPORT_SIZE.1);
     if full_car::is_full_car(runs) {
         size_px.1 *= 2;
         let charts = full_car::figure_measures().iter().map(panel).collect();
@@ -444,6 +447,9 @@ pub fn design_comparison_figure(runs: &[(String, &ScenarioOutcome)]) -> Panels {
         size_px,
     }
 }
+
+/// The width of compare.png (three panels a row).
+pub const COMPARISON_WIDTH_PX: u32 = 2400;
 
 /// Every design's front bump-stop contact and front tyre lift-off in % of
 /// the time, per speed: bars on a log axis (contact reaches 1.5 % where
