@@ -4,13 +4,19 @@
 //! of one design (CONVENTIONS §11: gradients, fits, roll, anti, steering
 //! with the lock) <= 200 us.
 
+// CHECK-VALUES' inputs, the tests' own (tests/summary.rs): the bench is a
+// crate of its own, so it takes the file by its path, not as a dependency.
+#[path = "../tests/common/check_values.rs"]
+mod check_values;
+
+use check_values::{check_inputs, PAPER, STRUT};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use ridesim::config::design::load_design;
-use ridesim::kinematics::{ForcePath, Linkage, SweepRange, VehicleInputs};
-use ridesim::report::kinematics::{bump_table, solve_bump, static_values};
+use ridesim::kinematics::{Linkage, SweepRange};
+use ridesim::report::kinematics_tables::kinematics_tables;
 
 fn benches(c: &mut Criterion) {
-    let design = load_design("scenarios/designs/paper-original.toml").expect("paper design");
+    let design = load_design(PAPER).expect("paper design");
     let linkage = Linkage::new(&design).expect("linkage");
     let from = linkage.solve(10.0, 0.0).expect("solve");
     c.bench_function("one point, all outputs (travel 10 -> 11 mm)", |b| {
@@ -26,14 +32,10 @@ fn benches(c: &mut Criterion) {
         b.iter(|| black_box(linkage.bump_sweep(black_box(&bump)).unwrap()))
     });
     // The work of the Python API's `kinematics(design)` without Python:
-    // the linkage, the 61-point sweep, bump.csv's table and the static
-    // values (python/bench/bench.py compares the call with this).
+    // the linkage, the 61-point sweep, the summary and roll sweep, and their
+    // tables (python/bench/bench.py compares the call with this).
     c.bench_function("kinematics as the Python API computes it", |b| {
-        b.iter(|| {
-            let (_, sweep) = solve_bump(black_box(&design), "bench", &bump).unwrap();
-            black_box(bump_table(&sweep));
-            black_box(static_values(&sweep))
-        })
+        b.iter(|| black_box(kinematics_tables(black_box(&design), "bench", &bump, None).unwrap()))
     });
     let steer = SweepRange::default_steer();
     c.bench_function("design evaluation: prepare + bump 61 + steer 25", |b| {
@@ -44,19 +46,11 @@ fn benches(c: &mut Criterion) {
         })
     });
     // CHECK-VALUES' summary inputs: every metric computed.
-    let inputs = VehicleInputs {
-        wheelbase_mm: Some(2500.0),
-        cg_height_mm: Some(500.0),
-        brake_front_fraction: Some(0.6),
-        brakes: Some(ForcePath::Outboard),
-        rack_mm_per_rev: Some(50.0),
-        rack_lock_mm: Some(40.0),
-        ..Default::default()
-    };
+    let inputs = check_inputs();
     c.bench_function("summary: the whole suspension summary of one design", |b| {
         b.iter(|| black_box(linkage.summary(black_box(&inputs)).unwrap()))
     });
-    let strut = load_design("scenarios/designs/macpherson-front.toml").expect("strut design");
+    let strut = load_design(STRUT).expect("strut design");
     let strut = Linkage::new(&strut).expect("strut linkage");
     let from = strut.solve(10.0, 0.0).expect("solve");
     c.bench_function("strut: one point, all outputs (travel 10 -> 11 mm)", |b| {

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{project_dir, read_csv, ridesim, temp_dir};
+use common::{fails_writing_nothing, project_dir, read_csv, ridesim, temp_dir};
 
 const BUMP_HEADER: &str = "travel_mm,wheel_center_travel_mm,camber_deg,toe_deg,caster_deg,kpi_deg,scrub_radius_mm,caster_offset_mm,mechanical_trail_mm,half_track_change_mm,wheelbase_change_mm,roll_center_height_ground_mm,roll_center_height_body_mm,spring_travel_mm,motion_ratio";
 
@@ -121,25 +121,6 @@ fn design_without_spring_leaves_spring_columns_empty() {
     assert!(rows.iter().all(|r| r[13].is_empty() && r[14].is_empty()));
 }
 
-/// Runs `args`, expects failure with every `needles` in stderr, and no
-/// output folder.
-fn fails(args: &[&str], needles: &[&str]) {
-    let dir = temp_dir();
-    let out = dir.path().join("out");
-    let res = ridesim()
-        .args(args)
-        .arg("--out")
-        .arg(&out)
-        .assert()
-        .failure();
-    let stderr = String::from_utf8(res.get_output().stderr.clone()).unwrap();
-    for n in needles {
-        assert!(stderr.contains(n), "expected {n:?} in: {stderr}");
-    }
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    assert!(!out.exists(), "partial output left in {}", out.display());
-}
-
 #[test]
 fn broken_designs_fail_with_file_key_and_expectation() {
     let d = |f: &str| format!("tests/data/designs/{f}.toml");
@@ -202,26 +183,26 @@ fn broken_designs_fail_with_file_key_and_expectation() {
         ("does_not_exist", &["does_not_exist.toml", "cannot read"]),
     ];
     for (file, needles) in cases {
-        fails(&["kinematics", &d(file)], needles);
+        fails_writing_nothing(&["kinematics", &d(file)], needles);
     }
 }
 
 #[test]
 fn bad_sweeps_and_lock_up_fail_without_output() {
     let paper = "scenarios/designs/paper-original.toml";
-    fails(
+    fails_writing_nothing(
         &["kinematics", paper, "--bump", "0:30:0"],
         &["--bump", "step 0 mm", "> 0"],
     );
-    fails(&["kinematics", paper, "--bump", "30:-30:1"], &["MIN < MAX"]);
-    fails(&["kinematics", paper, "--steer", "0:nan:1"], &["finite"]);
-    fails(
+    fails_writing_nothing(&["kinematics", paper, "--bump", "30:-30:1"], &["MIN < MAX"]);
+    fails_writing_nothing(&["kinematics", paper, "--steer", "0:nan:1"], &["finite"]);
+    fails_writing_nothing(
         &["kinematics", paper, "--bump", "-30:30"],
         &["MIN:MAX:STEP"],
     );
     // Part-way lock-up and a rack the tie rod cannot follow: the failing
     // value and the last one that assembled are named.
-    fails(
+    fails_writing_nothing(
         &["kinematics", paper, "--bump=-30:800:10"],
         &[
             "paper-original.toml",
@@ -229,11 +210,11 @@ fn bad_sweeps_and_lock_up_fail_without_output() {
             "last assembled at travel",
         ],
     );
-    fails(
+    fails_writing_nothing(
         &["kinematics", paper, "--steer", "-200:200:10"],
         &["steer sweep", "rack 70 mm", "tie rod cannot reach"],
     );
-    fails(
+    fails_writing_nothing(
         &["compare", paper, "tests/data/designs/nan_point.toml"],
         &["nan_point.toml", "upper_ball_joint"],
     );
@@ -357,7 +338,7 @@ fn design_names_outside_the_font_or_folder_rules_are_refused() {
         assert_ne!(text, original, "the name line was replaced");
         let path = dir.path().join("bad_name.toml");
         std::fs::write(&path, text).unwrap();
-        fails(
+        fails_writing_nothing(
             &["kinematics", path.to_str().unwrap()],
             &["bad_name.toml", "name", "a folder-safe name"],
         );

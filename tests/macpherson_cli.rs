@@ -7,7 +7,7 @@ mod common;
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use common::{read_csv, ridesim, temp_dir};
+use common::{fails_writing_nothing, read_csv, ridesim, temp_dir};
 
 const STRUT: &str = "scenarios/designs/macpherson-front.toml";
 
@@ -69,21 +69,9 @@ fn a_strut_writes_every_column_and_the_strut_columns() {
 /// Runs `args` with `--out`, expects failure with every `needles` on one
 /// line of stderr, and no output folder.
 fn fails_in_one_line(args: &[&str], needles: &[&str]) {
-    let dir = temp_dir();
-    let out = dir.path().join("out");
-    let res = ridesim()
-        .args(args)
-        .arg("--out")
-        .arg(&out)
-        .assert()
-        .failure();
-    let stderr = String::from_utf8(res.get_output().stderr.clone()).unwrap();
+    let stderr = fails_writing_nothing(args, needles);
     assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
     assert!(stderr.starts_with("error: "), "{stderr}");
-    for n in needles {
-        assert!(stderr.contains(n), "expected {n:?} in: {stderr}");
-    }
-    assert!(!out.exists(), "partial output left in {}", out.display());
 }
 
 #[test]

@@ -2,7 +2,7 @@
 //!
 //! Creates a virtual environment under target/ (cached, keyed on the
 //! Python version and the package's build inputs), installs maturin,
-//! numpy, pytest and dask[distributed] into it from the package registry,
+//! numpy, pytest, dask[distributed] and matplotlib into it from the package registry,
 //! builds and installs the package (`pip install ./python[dask]`, a
 //! release build in the workspace's target folder, which reuses the
 //! dependencies and library `cargo test --release` compiled: Cargo.toml's
@@ -15,7 +15,14 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// The packages the tests need, installed from the registry.
-const TEST_PACKAGES: [&str; 4] = ["maturin>=1.5,<2", "numpy", "pytest", "dask[distributed]"];
+/// matplotlib is for examples/tolerance_study.py (python/tests/test_example.py).
+const TEST_PACKAGES: [&str; 5] = [
+    "maturin>=1.5,<2",
+    "numpy",
+    "pytest",
+    "dask[distributed]",
+    "matplotlib",
+];
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -91,7 +98,7 @@ fn venv(python: &str) -> PathBuf {
                 "--disable-pip-version-check",
             ])
             .args(TEST_PACKAGES),
-        "pip install maturin numpy pytest dask[distributed]",
+        "pip install maturin numpy pytest dask[distributed] matplotlib",
     );
     std::fs::write(&stamp, TEST_PACKAGES.join("\n")).unwrap();
     py

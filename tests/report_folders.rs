@@ -4,25 +4,17 @@
 //! provenance.toml and shows the folder's own numbers, never the study's
 //! title, seed or Table 1 hardpoints; headless Chromium renders the tree.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 use std::sync::OnceLock;
 
-fn bin() -> &'static str {
-    env!("CARGO_BIN_EXE_ridesim")
-}
-
-fn project() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+use common::html::{assert_inked, check_table, chromium, chromium_renders};
+use common::{project_dir, read_csv as csv, ridesim_process};
 
 fn ridesim(args: &[&str], paths: &[&Path]) -> Output {
-    Command::new(bin())
-        .current_dir(project())
-        .args(args)
-        .args(paths)
-        .output()
-        .unwrap()
+    ridesim_process().args(args).args(paths).output().unwrap()
 }
 
 fn ok(o: &Output) {
@@ -32,7 +24,7 @@ fn ok(o: &Output) {
 /// speed-sweep.toml cut short (20 s, the Welch segment of 10 s twice),
 /// at `speeds`, named `name`, with seed 7 (not the study's 1).
 fn scenario(dir: &Path, name: &str, speeds: &str) -> PathBuf {
-    let text = std::fs::read_to_string(project().join("scenarios/speed-sweep.toml")).unwrap();
+    let text = std::fs::read_to_string(project_dir().join("scenarios/speed-sweep.toml")).unwrap();
     let text: String = text
         .lines()
         .map(|l| {
@@ -56,7 +48,8 @@ fn scenario(dir: &Path, name: &str, speeds: &str) -> PathBuf {
 }
 
 /// A tree of output folders, made once: tree/sweep (30, 90 km/h),
-/// tree/kin (paper-optimized's kinematics), and single (50 km/h).
+/// tree/kin (paper-optimized's kinematics), single (50 km/h) and road
+/// (the shipped cobblestone road's roughness).
 fn folders() -> &'static (tempfile::TempDir, PathBuf) {
     static DIR: OnceLock<(tempfile::TempDir, PathBuf)> = OnceLock::new();
     DIR.get_or_init(|| {
@@ -81,6 +74,15 @@ fn folders() -> &'static (tempfile::TempDir, PathBuf) {
             ],
             &[&root.join("tree/kin")],
         ));
+        ok(&ridesim(
+            &[
+                "road",
+                "scenarios/roads/cobblestone.crg",
+                "--quiet",
+                "--out",
+            ],
+            &[&root.join("road")],
+        ));
         (dir, root)
     })
 }
@@ -92,43 +94,24 @@ fn report(dir: &Path) -> String {
     std::fs::read_to_string(out).unwrap()
 }
 
-/// The CSV file as (headers, rows).
-fn csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut r = csv::Reader::from_path(path).unwrap();
-    let h = r.headers().unwrap().iter().map(str::to_string).collect();
-    let rows = r
-        .records()
-        .map(|x| x.unwrap().iter().map(str::to_string).collect())
-        .collect();
-    (h, rows)
+/// `html` with the SVG backend's text layout undone: plotters writes each
+/// chart text as `<text ...>\nWORDS\n</text>`; a search for a chart's
+/// words reads this form.
+fn plain_text(html: &str) -> String {
+    html.replace(">\n", ">").replace("\n<", "<")
 }
 
-/// Every cell of the page's table `id` (cells carry their CSV column in
-/// data-col) against `file`, to the 4 significant digits shown; returns
-/// the number of cells compared.
-fn check_table(html: &str, id: &str, file: &Path) -> usize {
-    let (h, rows) = csv(file);
-    let start = html
-        .find(&format!("<table id=\"{id}\">"))
-        .unwrap_or_else(|| panic!("no table {id}"));
-    let body = &html[start..start + html[start..].find("</table>").unwrap()];
-    let body = &body[body.find("<tbody>").unwrap()..];
-    let shown: Vec<&str> = body.split("<tr>").skip(1).collect();
-    assert_eq!(shown.len(), rows.len(), "{id}: rows");
-    let mut n = 0;
-    for (row, crow) in shown.iter().zip(&rows) {
-        for td in row.split("<td data-col=\"").skip(1) {
-            let (col, rest) = td.split_once('"').unwrap();
-            let text = &rest[1..rest.find("</td>").unwrap()];
-            let v = &crow[h.iter().position(|x| x == col).unwrap()];
-            match (text.parse::<f64>(), v.parse::<f64>()) {
-                (Ok(a), Ok(b)) => assert!((a - b).abs() <= 5e-4 * b.abs(), "{col}: {a} vs {b}"),
-                _ => assert_eq!(text, v, "{col}"),
-            }
-            n += 1;
-        }
-    }
-    n
+/// The bytes of the PNG the page embeds with `alt` text `alt`.
+fn embedded_png(html: &str, alt: &str) -> Vec<u8> {
+    let at = html
+        .find(&format!("alt=\"{alt}\" src=\"data:image/png;base64,"))
+        .unwrap_or_else(|| panic!("no embedded {alt}"));
+    let start = at + html[at..].find("base64,").unwrap() + 7;
+    let len = html[start..].find('"').unwrap();
+    use base64::Engine as _;
+    base64::engine::general_purpose::STANDARD
+        .decode(&html[start..start + len])
+        .unwrap()
 }
 
 /// Nothing of the study: its title, its optimization config's seed, its
@@ -215,7 +198,7 @@ fn a_design_changed_since_is_not_shown() {
     let dir = tempfile::tempdir().unwrap();
     let design = dir.path().join("mine.toml");
     std::fs::copy(
-        project().join("scenarios/designs/paper-optimized.toml"),
+        project_dir().join("scenarios/designs/paper-optimized.toml"),
         &design,
     )
     .unwrap();
@@ -282,40 +265,143 @@ fn a_folder_ridesim_did_not_make_is_refused_in_one_line() {
 
 #[test]
 fn chromium_renders_a_tree_page() {
-    let chromium = Path::new("/usr/bin/chromium");
-    if !chromium.exists() {
-        println!("skipped: chromium not installed");
+    let Some(chromium) = chromium() else {
         return;
-    }
+    };
     let root = folders().1.join("tree");
     report(&root);
     let page = root.with_extension("html");
     let dir = tempfile::tempdir().unwrap();
     let shot = dir.path().join("shot.png");
-    let profile = tempfile::tempdir().unwrap();
-    let st = Command::new(chromium)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--window-size=1280,3000",
-        ])
-        .arg(format!("--user-data-dir={}", profile.path().display()))
-        .arg(format!("--screenshot={}", shot.display()))
-        .arg(format!("file://{}", page.display()))
-        .output()
-        .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
+    let window = (1280, 3000);
+    chromium_renders(
+        chromium,
+        &page,
+        window,
+        &format!("--screenshot={}", shot.display()),
     );
-    let img = image::open(&shot).unwrap().to_rgb8();
-    assert_eq!(img.dimensions(), (1280, 3000));
-    let ink = img.pixels().filter(|p| p.0 != [255, 255, 255]).count();
-    assert!(ink > 1280 * 3000 / 50, "{ink} non-white pixels");
+    assert_inked(&shot, window);
+}
+
+#[test]
+fn a_road_folder_shows_its_psd_and_profile_charts() {
+    let dir = folders().1.join("road");
+    let html = report(&dir);
+    assert_not_the_study(&html);
+    assert!(html.contains("<h2><code>"));
+    assert!(html.contains("a road's roughness</h2>"));
+    check_table(&html, "f0-roughness", &dir.join("roughness.csv"));
+    // The folder's own psd.png and profile.png, byte for byte, under the
+    // road's table; no longer listed as files the page does not draw.
+    assert!(html.contains("<h3>The road's charts (its PNG files)</h3>"));
+    for png in ["psd.png", "profile.png"] {
+        let bytes = std::fs::read(dir.join(png)).unwrap();
+        assert!(embedded_png(&html, png) == bytes, "{png}: other bytes");
+        assert!(html.contains(&format!("<code>{png}</code>, the folder's own file")));
+    }
+    assert!(
+        !html.contains("not drawn here"),
+        "every file of the folder is drawn"
+    );
+    // Nothing but data URLs: the page refers to nothing outside itself.
+    assert_eq!(
+        html.matches(" src=\"").count(),
+        html.matches(" src=\"data:image/png;base64,").count()
+    );
+    assert!(!html.contains("href="));
+}
+
+#[test]
+fn a_sweep_folder_overlays_every_speeds_frf() {
+    let dir = folders().1.join("tree/sweep");
+    let html = plain_text(&report(&dir));
+    // One chart of the body-acceleration FRF with a line per speed, above
+    // the speeds' own charts.
+    let title = "Body-acceleration FRF of every speed (Welch H1 estimates)";
+    let at = html.find(title).unwrap_or_else(|| panic!("no {title:?}"));
+    assert!(at < html.find("<h3>30 km/h</h3>").unwrap());
+    let chart = &html[at..at + html[at..].find("</svg>").unwrap()];
+    for legend in [">30 km/h<", ">90 km/h<"] {
+        assert!(chart.contains(legend), "legend {legend}");
+    }
+    // A half car has no seat: no seat overlay.
+    assert!(!html.contains("Seat vertical-acceleration FRF of every speed"));
+    // The chart's data: each speed's frf.csv, every row of positive
+    // frequency, its Welch H1 gain as written.
+    let speeds: Vec<ridesim::report::html::SpeedFiles> = ["30kmh", "90kmh"]
+        .iter()
+        .map(|name| {
+            let (headers, rows) = csv(&dir.join(name).join("frf.csv"));
+            ridesim::report::html::SpeedFiles {
+                name: name.to_string(),
+                time_history: None,
+                frf: Some(ridesim::report::html::Table { headers, rows }),
+            }
+        })
+        .collect();
+    let charts = ridesim::report::html::frf_overlays(&speeds);
+    assert_eq!(charts.len(), 1);
+    assert_eq!(charts[0].title, title);
+    assert!(charts[0].log_x && charts[0].log_y);
+    for (k, name) in ["30kmh", "90kmh"].iter().enumerate() {
+        let (h, rows) = csv(&dir.join(name).join("frf.csv"));
+        let (f, g) = (
+            h.iter().position(|c| c == "frequency_hz").unwrap(),
+            h.iter().position(|c| c == "body_accel_gain_1_s2").unwrap(),
+        );
+        let expected: Vec<(f64, f64)> = rows
+            .iter()
+            .map(|r| (r[f].parse::<f64>().unwrap(), r[g].parse::<f64>().unwrap()))
+            .filter(|&(f, g)| f > 0.0 && g > 0.0)
+            .collect();
+        assert!(expected.len() > 10, "{name}: {} rows", expected.len());
+        assert_eq!(charts[0].series[k].points, expected, "{name}");
+    }
+}
+
+#[test]
+fn a_folder_of_an_unknown_command_shows_its_csvs_and_pngs() {
+    // A folder a command this ridesim does not know made (a newer one's):
+    // its record, its CSVs as tables of their first 20 rows, its PNGs.
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("tolerance");
+    std::fs::create_dir_all(dir.join("per-design")).unwrap();
+    let rows: String = (0..45)
+        .map(|i| format!("{i},{}\n", 0.25 * i as f64))
+        .collect();
+    std::fs::write(
+        dir.join("samples.csv"),
+        format!("sample,toe_range_deg\n{rows}"),
+    )
+    .unwrap();
+    std::fs::write(dir.join("per-design/a.csv"), "design,x_mm\nA,1.5\n").unwrap();
+    let png = folders().1.join("road/psd.png");
+    std::fs::copy(&png, dir.join("histogram.png")).unwrap();
+    std::fs::write(dir.join("fake.png"), "not an image").unwrap();
+    std::fs::write(
+        dir.join("provenance.toml"),
+        "marker = \"ridesim output folder\"\nproduced_by = \"tolerance\"\nversion = \"9.9.0\"\n\
+         command = [\"ridesim\", \"tolerance\", \"--n\", \"45\"]\n\
+         files = [\"fake.png\", \"histogram.png\", \"per-design/a.csv\", \"samples.csv\"]\n",
+    )
+    .unwrap();
+    let html = report(&dir);
+    assert_not_the_study(&html);
+    assert!(html.contains("made by `tolerance`"));
+    assert!(html.contains("Made by <code>ridesim tolerance --n 45</code> (ridesim 9.9.0"));
+    // samples.csv: the first 20 of its 45 rows, each cell as written.
+    assert!(html.contains("<caption>samples.csv: the first 20 of its 45 rows</caption>"));
+    let table = &html[html.find("<table id=\"f0-file-samples-csv\">").unwrap()..];
+    let table = &table[..table.find("</table>").unwrap()];
+    assert_eq!(table.matches("<tr>").count(), 1 + 20);
+    assert!(
+        table.contains("<td data-col=\"toe_range_deg\">4.750</td>"),
+        "row 19: 0.25 x 19"
+    );
+    assert!(!table.contains("<td data-col=\"sample\">20</td>"));
+    assert!(html.contains("<caption>per-design/a.csv: its 1 row</caption>"));
+    // The PNG as its bytes; a .png that is none is said so, not embedded.
+    assert!(embedded_png(&html, "histogram.png") == std::fs::read(&png).unwrap());
+    assert!(html.contains("fake.png: not a PNG file (no PNG signature): not shown."));
+    assert!(!html.contains("not drawn here"));
 }

@@ -4,17 +4,15 @@
 //! nothing outside itself, a partial results folder renders with a note
 //! of what is missing, and headless Chromium renders and prints it.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::sync::OnceLock;
 
-fn bin() -> &'static str {
-    env!("CARGO_BIN_EXE_ridesim")
-}
-
-fn project() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+use common::html::{
+    assert_cell, assert_inked, check_table, chromium, chromium_renders, table_cells,
+};
+use common::{project_dir, read_csv as csv, ridesim_process};
 
 /// One study run, shared by the tests: (its temp dir, results folder).
 fn study() -> &'static (tempfile::TempDir, PathBuf) {
@@ -22,8 +20,7 @@ fn study() -> &'static (tempfile::TempDir, PathBuf) {
     STUDY.get_or_init(|| {
         let dir = tempfile::tempdir().unwrap();
         let out = dir.path().join("results");
-        let st = Command::new(bin())
-            .current_dir(project())
+        let st = ridesim_process()
             .args(["study", "--quiet", "--out"])
             .arg(&out)
             .output()
@@ -49,77 +46,6 @@ fn plain_text(html: &str) -> String {
 
 fn page() -> String {
     std::fs::read_to_string(study().1.join("report.html")).unwrap()
-}
-
-/// The CSV file as (headers, rows).
-fn csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut r = csv::Reader::from_path(path).unwrap();
-    let h = r.headers().unwrap().iter().map(str::to_string).collect();
-    let rows = r
-        .records()
-        .map(|x| x.unwrap().iter().map(str::to_string).collect())
-        .collect();
-    (h, rows)
-}
-
-/// The rows of the page's table `id`, each as (data-col, cell text).
-fn table_cells(html: &str, id: &str) -> Vec<Vec<(String, String)>> {
-    let start = html
-        .find(&format!("<table id=\"{id}\">"))
-        .unwrap_or_else(|| panic!("no table {id}"));
-    let end = start + html[start..].find("</table>").unwrap();
-    let body = &html[start..end];
-    let body = &body[body.find("<tbody>").unwrap()..];
-    body.split("<tr>")
-        .skip(1)
-        .map(|row| {
-            row.split("<td")
-                .skip(1)
-                .filter_map(|td| {
-                    let col = td.strip_prefix(" data-col=\"")?;
-                    let (col, rest) = col.split_once('"')?;
-                    let text = &rest[rest.find('>')? + 1..rest.find("</td>")?];
-                    Some((col.to_string(), text.to_string()))
-                })
-                .collect()
-        })
-        .collect()
-}
-
-fn unescape(s: &str) -> String {
-    s.replace("&lt;", "<")
-        .replace("&gt;", ">")
-        .replace("&quot;", "\"")
-        .replace("&amp;", "&")
-}
-
-/// A shown cell against its CSV value: equal as numbers to the 4
-/// significant digits shown (half a unit of the 4th digit), or equal text.
-fn assert_cell(shown: &str, csv: &str, what: &str) {
-    match (shown.parse::<f64>(), csv.parse::<f64>()) {
-        (Ok(a), Ok(b)) => assert!(
-            (a - b).abs() <= 5e-4 * b.abs() + 1e-300,
-            "{what}: shown {shown}, csv {csv}"
-        ),
-        _ => assert_eq!(unescape(shown), csv, "{what}"),
-    }
-}
-
-/// Every cell of table `id` equals its CSV value, row by row, and every row is shown.
-fn check_table(html: &str, id: &str, file: &Path) -> usize {
-    let (h, rows) = csv(file);
-    let shown = table_cells(html, id);
-    assert_eq!(shown.len(), rows.len(), "{id}: rows of {}", file.display());
-    let mut n = 0;
-    for (srow, crow) in shown.iter().zip(&rows) {
-        assert!(!srow.is_empty(), "{id}: an empty row");
-        for (col, text) in srow {
-            let i = h.iter().position(|x| x == col).unwrap();
-            assert_cell(text, &crow[i], &format!("{id} {col}"));
-            n += 1;
-        }
-    }
-    n
 }
 
 #[test]
@@ -252,7 +178,7 @@ fn the_study_is_what_its_files_and_page_say() {
     // it for (ride-designs/compare.csv, two speeds each), and quotes the
     // original design's front travel at 40 and 80 km/h from its run, and
     // the linear paper-coil.toml's (= paper.toml's, which it reproduces).
-    let toml = std::fs::read_to_string(project().join("scenarios/paper-coil-nonlinear.toml"))
+    let toml = std::fs::read_to_string(project_dir().join("scenarios/paper-coil-nonlinear.toml"))
         .unwrap()
         .lines()
         .take_while(|l| l.starts_with('#'))
@@ -432,8 +358,7 @@ fn a_partial_results_folder_says_what_is_missing() {
     let results = dir.path().join("results");
     copy_dir(&study().1.join("paper"), &results.join("paper"));
     let out = dir.path().join("page.html");
-    let st = Command::new(bin())
-        .current_dir(project())
+    let st = ridesim_process()
         .arg("report")
         .arg(&results)
         .arg("--out")
@@ -447,6 +372,12 @@ fn a_partial_results_folder_says_what_is_missing() {
     );
     let html = std::fs::read_to_string(&out).unwrap();
     check_table(&html, "ride-summary", &results.join("paper/summary.csv"));
+    // No optimization folder, so no record of the study's seed: none is
+    // given (not the one of the scenarios folder's optimize-paper.toml).
+    assert!(
+        !html.contains("&middot; seed"),
+        "a seed the folder cannot source"
+    );
     for what in [
         "kinematics/&lt;design&gt;/bump.csv",
         "sensitivity/&lt;design&gt;/sensitivity.csv",
@@ -461,8 +392,7 @@ fn a_partial_results_folder_says_what_is_missing() {
         );
     }
     // Nothing written for a folder that does not exist.
-    let st = Command::new(bin())
-        .current_dir(project())
+    let st = ridesim_process()
         .args(["report", "/nonexistent-results", "--out"])
         .arg(dir.path().join("x.html"))
         .output()
@@ -472,51 +402,89 @@ fn a_partial_results_folder_says_what_is_missing() {
     assert!(!dir.path().join("x.html").exists());
 }
 
+/// `ridesim report RESULTS --scenarios SCENARIOS`: the page.
+fn report_with(results: &Path, scenarios: &Path) -> String {
+    let out = results.with_extension("html");
+    let st = ridesim_process()
+        .arg("report")
+        .arg(results)
+        .arg("--scenarios")
+        .arg(scenarios)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    std::fs::read_to_string(&out).unwrap()
+}
+
+/// The header's seed is the study's own: the optimize-paper.toml that its
+/// optimization folder's provenance.toml records, read again only while
+/// it has the recorded bytes; not the file of the scenarios folder the
+/// report is given, and none once the recorded file changed.
+#[test]
+fn the_seed_is_the_one_the_study_recorded() {
+    let recorded =
+        "seed 1 (scenarios/optimize-paper.toml, as optimize/paper-original/provenance.toml records it)";
+    assert!(page().contains(recorded), "{recorded}");
+    // The study's two optimization folders, and a scenarios folder whose
+    // optimize-paper.toml has seed 5.
+    let dir = tempfile::tempdir().unwrap();
+    let results = dir.path().join("results");
+    for part in ["optimize", "optimize-nsga2"] {
+        copy_dir(&study().1.join(part), &results.join(part));
+    }
+    let other = dir.path().join("other");
+    copy_dir(
+        &project_dir().join("scenarios/designs"),
+        &other.join("designs"),
+    );
+    let config =
+        std::fs::read_to_string(project_dir().join("scenarios/optimize-paper.toml")).unwrap();
+    let seed5 = config.replacen("\nseed = 1 ", "\nseed = 5 ", 1);
+    assert_ne!(seed5, config);
+    std::fs::write(other.join("optimize-paper.toml"), seed5).unwrap();
+    let html = report_with(&results, &other);
+    assert!(html.contains(recorded), "{recorded}");
+    assert!(!html.contains("seed 5"));
+    // The recorded file no longer has the recorded bytes (its SHA-256 in
+    // both records is another's): no seed at all.
+    let sha = ridesim::io::sha256_hex(config.as_bytes());
+    for part in ["optimize", "optimize-nsga2"] {
+        let p = results.join(part).join("paper-original/provenance.toml");
+        let text = std::fs::read_to_string(&p).unwrap();
+        assert!(text.contains(&sha), "{}: no {sha}", p.display());
+        std::fs::write(&p, text.replace(&sha, &"0".repeat(64))).unwrap();
+    }
+    let html = report_with(&results, &other);
+    assert!(
+        !html.contains("&middot; seed"),
+        "a seed the folder cannot source"
+    );
+}
+
 #[test]
 fn chromium_renders_and_prints_the_page() {
-    let chromium = Path::new("/usr/bin/chromium");
-    if !chromium.exists() {
-        println!("skipped: chromium not installed");
+    let Some(chromium) = chromium() else {
         return;
-    }
+    };
     let page = study().1.join("report.html");
     let dir = tempfile::tempdir().unwrap();
     let shot = dir.path().join("shot.png");
     let pdf = dir.path().join("page.pdf");
-    let url = format!("file://{}", page.display());
+    let window = (1280, 4000);
     for target in [
         format!("--screenshot={}", shot.display()),
         format!("--print-to-pdf={}", pdf.display()),
     ] {
-        let profile = tempfile::tempdir().unwrap();
-        let st = Command::new(chromium)
-            .args([
-                "--headless",
-                "--no-sandbox",
-                "--disable-gpu",
-                "--disable-quic",
-                "--no-first-run",
-                "--disable-background-networking",
-                "--disable-component-update",
-                "--disable-sync",
-                "--window-size=1280,4000",
-            ])
-            .arg(format!("--user-data-dir={}", profile.path().display()))
-            .arg(&target)
-            .arg(&url)
-            .output()
-            .unwrap();
-        assert!(
-            st.status.success(),
-            "{}",
-            String::from_utf8_lossy(&st.stderr)
-        );
+        chromium_renders(chromium, &page, window, &target);
     }
-    let img = image::open(&shot).unwrap().to_rgb8();
-    assert_eq!(img.dimensions(), (1280, 4000));
     // Not blank: a good share of the pixels are not white.
-    let ink = img.pixels().filter(|p| p.0 != [255, 255, 255]).count();
-    assert!(ink > 1280 * 4000 / 50, "{ink} non-white pixels");
+    assert_inked(&shot, window);
     let bytes = std::fs::read(&pdf).unwrap();
     assert!(bytes.starts_with(b"%PDF"));
     // One page per section at least (print breaks before each).
@@ -670,4 +638,43 @@ fn the_full_car_section_is_its_csv_files() {
         "{said} not in the paragraph"
     );
     assert!(section.contains("What the roll adds."));
+}
+
+/// One of the study's folders is reported as what it holds (issue 16,
+/// item 3), not as the study with its "Missing" boxes: a design's
+/// kinematics folder (`study: kinematics`), the designs' ride comparison
+/// (recorded as the study's `run` step), one kind of folder of several
+/// designs (`kinematics/`). The study's root is the study's page.
+#[test]
+fn a_folder_of_the_study_is_reported_as_what_it_holds() {
+    let r = &study().1;
+    let record = std::fs::read_to_string(r.join("ride-designs/provenance.toml")).unwrap();
+    assert!(record.contains("produced_by = \"study: run\""), "{record}");
+    let cases = [
+        ("kinematics/paper-original", "kinematics of paper-original"),
+        ("ride-designs", "a ride comparison of 4 designs"),
+        ("kinematics", "4 output folders"),
+        ("optimize-nsga2/paper-original", "an optimization (NSGA-II)"),
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    for (i, (part, what)) in cases.iter().enumerate() {
+        let out = dir.path().join(format!("{i}.html"));
+        let st = ridesim_process()
+            .arg("report")
+            .arg(r.join(part))
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            st.status.success(),
+            "{}",
+            String::from_utf8_lossy(&st.stderr)
+        );
+        let html = std::fs::read_to_string(&out).unwrap();
+        assert!(html.contains(what), "{part}: {what}");
+        assert!(!html.contains("ridesim study report"), "{part}");
+        assert!(!html.contains("Missing:"), "{part}");
+    }
+    assert!(page().contains("<title>ridesim study report</title>"));
 }

@@ -3,25 +3,11 @@
 //! independently), the §11 identities at phi = 0, the mirror symmetry of
 //! the roll table and the strut through the same interface.
 
+mod common;
+
+use common::check_values::{check_inputs, PAPER, STRUT};
 use ridesim::config::design::{load_design, parse_design};
 use ridesim::kinematics::*;
-
-const PAPER: &str = "scenarios/designs/paper-original.toml";
-const STRUT: &str = "scenarios/designs/macpherson-front.toml";
-
-/// CHECK-VALUES' inputs: L 2500, h 500, p_bf 0.6, outboard brakes,
-/// c 50 mm/rev, lock 40 mm.
-fn check_inputs() -> VehicleInputs {
-    VehicleInputs {
-        wheelbase_mm: Some(2500.0),
-        cg_height_mm: Some(500.0),
-        brake_front_fraction: Some(0.6),
-        brakes: Some(ForcePath::Outboard),
-        rack_mm_per_rev: Some(50.0),
-        rack_lock_mm: Some(40.0),
-        ..Default::default()
-    }
-}
 
 /// `got` rounds to the printed `want` (given to `decimals`): CHECK-VALUES
 /// prints rounded numbers, so the tightest honest test is agreement to

@@ -1,17 +1,19 @@
 #!/usr/bin/env python3
 """The Python package's speed (a benchmark script, not a timed test).
 
-1. A call's overhead: ``kinematics`` of 61 points (bump -30..30 mm, the
-   table converted to numpy) against the Rust criterion benches of the same
-   work: ``cargo bench --bench kinematics -- "bump sweep"`` (the sweep
-   alone) and ``-- "kinematics as the Python API computes it"`` (the sweep
-   and its bump.csv table). Their estimates are read from target/criterion
+1. A call's overhead: ``kinematics`` of 61 points (bump -30..30 mm, its
+   tables converted to numpy) against the Rust criterion benches:
+   ``cargo bench --bench kinematics -- "bump sweep"`` (the sweep alone) and
+   ``-- "kinematics as the Python API computes it"`` (the same work as the
+   call, ``report::kinematics_tables``: the sweep, the summary and roll
+   sweep, and their tables). Their estimates are read from target/criterion
    when present.
 2. ``run(paper.toml, out=DIR)`` against the CLI's wall time
    (``ridesim run scenarios/paper.toml --out DIR --quiet``), the median of
    several runs each.
 3. The sweep's scaling: the throughput of a LocalCluster of 2 worker
-   processes against 1, on tasks of >= 0.2 s (paper.toml at one speed).
+   processes against 1, on tasks of >= 0.2 s (paper.toml at one speed, its
+   road lengthened until a task takes that long).
 
 Run from the repository's root in the package's environment, after
 ``cargo build --release`` (and the benches, for item 1):
@@ -25,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import shutil
 import statistics
@@ -100,11 +103,18 @@ def sweep_scaling(tasks_n: int) -> None:
     except ImportError:
         print("sweep: dask.distributed not installed (pip install './python[dask]')")
         return
+    # The run long enough for a task of >= 0.2 s here (120 s of road, or
+    # a multiple): a faster machine gets a longer road, not shorter tasks.
     s = ridesim.load_scenario(ROOT / "scenarios/paper.toml").replace(speeds_kmh=[60.0])
     t0 = time.perf_counter()
     ridesim.run(s, time_history=False, threads=1)
     task_s = time.perf_counter() - t0
-    print(f"sweep: one task (paper.toml at 60 km/h, 120 s, one thread) takes {task_s:.3f} s")
+    if task_s < 0.25:
+        s = s.replace(duration_s=s.duration_s * math.ceil(0.25 / task_s))
+        t0 = time.perf_counter()
+        ridesim.run(s, time_history=False, threads=1)
+        task_s = time.perf_counter() - t0
+    print(f"sweep: one task (paper.toml at 60 km/h, {s.duration_s:.0f} s, one thread) takes {task_s:.3f} s")
     throughput = {}
     for workers in (1, 2):
         with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=None,

@@ -8,14 +8,11 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ridesim::config::optimize::load_study_config;
 use ridesim::config::scenario::{parse_scenario_from, DesignOverrides};
-use ridesim::kinematics::roll::default_roll;
 use ridesim::kinematics::SweepRange;
 use ridesim::optimize::config::{StudyConfig, StudyOverrides};
 use ridesim::optimize::settings::Method;
 use ridesim::optimize::suspension::optimize_design;
-use ridesim::report::kinematics::{
-    bump_table, design_sweeps, solve_bump, static_values, steer_table,
-};
+use ridesim::report::kinematics_tables::kinematics_tables;
 use ridesim::report::optimize::{convergence_table, design_table};
 use ridesim::report::ride::memory::run_scenario_in_memory;
 use ridesim::report::ride::tables::{frf_table, summary_table};
@@ -24,10 +21,6 @@ use ridesim::report::road_tracks::{
     profile_tracks, road_file_kind, scenario_tracks, surface_tracks, RoadFileKind,
 };
 use ridesim::report::run_scenario;
-use ridesim::report::summary::{
-    design_summary, roll_table, summary_table as suspension_summary_table, with_anti,
-    with_steer_geometry,
-};
 use ridesim::road::profile::Profile;
 use ridesim::simulate::setup::speed_folder_name;
 use ridesim::simulate::{RideSetup, RunError, SpeedResult};
@@ -60,55 +53,22 @@ pub fn kinematics<'py>(
     let bump = sweep_range("bump", bump)?;
     let steer = steer.map(|s| sweep_range("steer", s)).transpose()?;
     let shown = design.shown();
-    let (bump_t, steer_t, statics, summary_t, roll_t) = py.detach(|| -> PyResult<_> {
-        let (linkage, bump_sweep, steer_sweep) = match &steer {
-            None => {
-                let (linkage, b) =
-                    solve_bump(&design.design, &shown, &bump).map_err(|e| input_error_of(&e))?;
-                (linkage, b, None)
-            }
-            Some(s) => {
-                let d = design_sweeps(&design.design, &shown, &bump, Some(s))
-                    .map_err(|e| input_error_of(&e))?;
-                (d.linkage, d.bump, d.steer)
-            }
-        };
-        let steer_range = steer_sweep.as_ref().and(steer.as_ref());
-        let sum = design_summary(
-            &linkage,
-            &design.design.vehicle,
-            &bump,
-            steer_range,
-            &default_roll(),
-        )
-        .map_err(|e| input_error(format!("{shown}: suspension summary: {e}")))?;
-        let mut statics = static_values(&bump_sweep);
-        statics.extend(sum.anti.columns.iter().map(|&c| (c, sum.summary.value(c))));
-        let steer_t = steer_sweep.as_ref().map(|s| match &sum.steer {
-            Some(geometry) => with_steer_geometry(steer_table(s), geometry),
-            None => steer_table(s),
-        });
-        Ok((
-            with_anti(bump_table(&bump_sweep), &sum.anti),
-            steer_t,
-            statics,
-            suspension_summary_table(&sum.summary),
-            roll_table(&sum.roll),
-        ))
-    })?;
+    let tables = py
+        .detach(|| kinematics_tables(&design.design, &shown, &bump, steer.as_ref()))
+        .map_err(|e| input_error_of(&e))?;
     let out = PyDict::new(py);
-    out.set_item("bump", table_to_py(py, &bump_t)?)?;
-    match steer_t {
+    out.set_item("bump", table_to_py(py, &tables.bump)?)?;
+    match tables.steer {
         Some(t) => out.set_item("steer", table_to_py(py, &t)?)?,
         None => out.set_item("steer", py.None())?,
     }
     let statics_py = PyDict::new(py);
-    for (name, v) in statics {
+    for (name, v) in tables.statics {
         statics_py.set_item(name, v.unwrap_or(f64::NAN))?;
     }
     out.set_item("static", statics_py)?;
-    out.set_item("summary", table_to_py(py, &summary_t)?)?;
-    out.set_item("roll", table_to_py(py, &roll_t)?)?;
+    out.set_item("summary", table_to_py(py, &tables.summary)?)?;
+    out.set_item("roll", table_to_py(py, &tables.roll)?)?;
     Ok(out)
 }
 

@@ -28,11 +28,18 @@ def test_keyboard_interrupt_stops_a_long_run_within_a_second() -> None:
         sent.append(time.monotonic())
         os.kill(os.getpid(), signal.SIGINT)
 
+    # Python's own Ctrl-C handler, whatever this process inherited: a
+    # process started in the background of a shell ignores SIGINT, and
+    # Python then installs none.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.5, interrupt)
     started = time.monotonic()
     timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        ridesim.run(s, time_history=False)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            ridesim.run(s, time_history=False)
+    finally:
+        signal.signal(signal.SIGINT, previous)
     stopped = time.monotonic()
     timer.join()
     assert sent, "the run ended before the interrupt was sent"
@@ -41,8 +48,9 @@ def test_keyboard_interrupt_stops_a_long_run_within_a_second() -> None:
 
 
 def test_the_gil_is_released_during_a_run() -> None:
-    """A Python thread keeps counting while the run computes."""
-    s = ridesim.load_scenario(SCENARIOS / "paper.toml").replace(duration_s=300.0)
+    """A Python thread keeps counting while the run computes (2 x 3000 s
+    at 1 ms: about 1 s here, 0.1 s for 300 s was too short to count on)."""
+    s = ridesim.load_scenario(SCENARIOS / "paper.toml").replace(duration_s=3000.0)
     ticks = []
     stop = threading.Event()
 

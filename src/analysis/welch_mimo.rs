@@ -72,6 +72,19 @@ impl WelchMimo {
         })
     }
 
+    /// Only the bins up to `max_frequency_hz` accumulated and estimated
+    /// (bins 1..=k with k f_s / N <= the limit): a model's FRF is wanted
+    /// below its wheel hop, not to the Nyquist frequency.
+    pub fn up_to_hz(mut self, max_frequency_hz: f64) -> Self {
+        let df = self.seg.frequency(1);
+        let last = (max_frequency_hz / df + 1e-9).floor().max(1.0) as usize;
+        let bins = (last + 1).min(self.seg.bins());
+        self.gxx.truncate(bins);
+        self.gxy.truncate(bins);
+        self.gyy.truncate(bins);
+        self
+    }
+
     /// One sample of every input and output (as many as `new` was given).
     #[inline]
     pub fn push(&mut self, inputs: &[f64], outputs: &[f64]) {
@@ -119,8 +132,8 @@ impl WelchMimo {
         self.segments += 1;
     }
 
-    /// The estimates of every output (bins 1..=N/2), or an error when not
-    /// one segment was pushed.
+    /// The estimates of every output (bins 1..=N/2, or to the limit of
+    /// [`WelchMimo::up_to_hz`]), or an error when not one segment was pushed.
     pub fn finish(&self) -> Result<Vec<MimoEstimate>, AnalysisError> {
         if self.segments == 0 {
             return Err(self.seg.too_short(self.total));
@@ -145,15 +158,17 @@ impl WelchMimo {
                 .map(|i| self.gxx[k][i * p + i].re * scale(k))
                 .collect();
             for (o, est) in out.iter_mut().enumerate() {
-                let gxy = nalgebra::DVector::from_fn(p, |i, _| self.gxy[k][i * q + o]);
+                let gxy = |i: usize| self.gxy[k][i * q + o];
                 let (h, coherence) = match &inverse {
                     Some(inv) => {
                         // H^T = G_xx^-1 G_xy (G_xx Hermitian).
-                        let h = inv * &gxy;
+                        let h: Vec<Complex<f64>> = (0..p)
+                            .map(|i| (0..p).map(|j| inv[(i, j)] * gxy(j)).sum())
+                            .collect();
                         let explained: Complex<f64> =
-                            h.iter().zip(gxy.iter()).map(|(h, g)| h * g.conj()).sum();
+                            h.iter().enumerate().map(|(i, h)| h * gxy(i).conj()).sum();
                         let c = explained.re / self.gyy[k][o];
-                        (h.iter().copied().collect(), c.clamp(0.0, 1.0))
+                        (h, c.clamp(0.0, 1.0))
                     }
                     None => (vec![Complex::new(f64::NAN, f64::NAN); p], f64::NAN),
                 };
@@ -163,5 +178,39 @@ impl WelchMimo {
             }
         }
         Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bins_up_to_a_frequency_are_the_full_estimates_first_bins() {
+        // Two inputs, one output y = 2 x0 - x1 plus a little of neither:
+        // 100 Hz sampling, segments of 64 (df = 1.5625 Hz); up to 20 Hz
+        // keeps bins 1..=12 (12 x 1.5625 = 18.75 Hz).
+        let signal = |n: usize| {
+            let t = n as f64;
+            let x0 = (0.37 * t).sin() + (1.91 * t).cos();
+            let x1 = (0.73 * t).cos() - 0.5 * (2.63 * t).sin();
+            (x0, x1, 2.0 * x0 - x1 + 0.01 * (3.01 * t).sin())
+        };
+        let mut all = WelchMimo::new(100.0, 64, 2, 1).unwrap();
+        let mut low = WelchMimo::new(100.0, 64, 2, 1).unwrap().up_to_hz(20.0);
+        for n in 0..1000 {
+            let (x0, x1, y) = signal(n);
+            all.push(&[x0, x1], &[y]);
+            low.push(&[x0, x1], &[y]);
+        }
+        let (all, low) = (&all.finish().unwrap()[0], &low.finish().unwrap()[0]);
+        assert_eq!(all.frequency_hz.len(), 32);
+        assert_eq!(low.frequency_hz.len(), 12);
+        assert_eq!(low.frequency_hz[11], 18.75);
+        assert_eq!(low.frequency_hz[..], all.frequency_hz[..12]);
+        assert_eq!(low.h1[..], all.h1[..12]);
+        assert_eq!(low.coherence[..], all.coherence[..12]);
+        assert_eq!(low.input_psd[..], all.input_psd[..12]);
+        assert_eq!(low.segments, all.segments);
     }
 }

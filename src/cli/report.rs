@@ -10,7 +10,6 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use clap::Args;
 use ridesim::config::design::load_design;
-use ridesim::config::optimize::load_study_config;
 use ridesim::config::results::{folders_with, read_csv, CsvFile};
 use ridesim::io::{record_inputs, InputFile};
 use ridesim::kinematics::Design;
@@ -30,9 +29,10 @@ pub struct ReportArgs {
     /// file is replaced only if it is a page ridesim wrote.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// The folder holding designs/paper-original.toml, paper-optimized.toml
-    /// and optimize-paper.toml (the seed) of the study's page [default: scenarios, if
-    /// present]; not read for another folder's page.
+    /// The folder holding designs/paper-original.toml and
+    /// paper-optimized.toml of the study's page [default: scenarios, if
+    /// present]; not read for another folder's page (the seed is the
+    /// study's recorded one).
     #[arg(long)]
     pub scenarios: Option<PathBuf>,
     /// No progress bar (report draws none; taken as every command takes it).
@@ -87,31 +87,24 @@ fn ordered(dir: &Path, file: &str, first: &[&str]) -> Vec<String> {
     names
 }
 
-/// Reads the results folder and the designs into the page's input.
-pub fn gather(
-    results: &Path,
-    scenarios: &Path,
-    seed: Option<u64>,
-    command: String,
-) -> anyhow::Result<ReportInput> {
+/// Reads the results folder and the designs into the page's input; the
+/// seed is the one the study's own record leads to
+/// ([`super::report_folders::recorded_study_seed`]), or none.
+pub fn gather(results: &Path, scenarios: &Path, command: String) -> anyhow::Result<ReportInput> {
     anyhow::ensure!(
         results.is_dir(),
         "{}: not a results folder (expected the folder a study wrote)",
         results.display()
     );
+    let (seed, seed_from) = super::report_folders::recorded_study_seed(results).unzip();
     let mut input = ReportInput {
         version: env!("CARGO_PKG_VERSION").to_string(),
         command,
         seed,
+        seed_from: seed_from.unwrap_or_default(),
         date: utc_date(),
         ..ReportInput::default()
     };
-    if input.seed.is_none() {
-        let cfg = scenarios.join("optimize-paper.toml");
-        if cfg.is_file() {
-            input.seed = Some(load_study_config(&cfg)?.settings.seed);
-        }
-    }
     // Each design with the file (and its hash) it was read from, to check
     // the sections drawn for it against (their folders' provenance).
     let mut design_files: Vec<(String, InputFile)> = Vec::new();
@@ -165,6 +158,9 @@ pub fn gather(
     }
     let kin = results.join("kinematics");
     for d in ordered(&kin, "bump.csv", &order) {
+        if let Some(t) = csv(&kin.join(&d).join("summary.csv"))? {
+            input.summaries.push((d.clone(), t));
+        }
         if let Some(t) = csv(&kin.join(&d).join("bump.csv"))? {
             input.bump.push((d, t));
         }
@@ -236,12 +232,7 @@ pub fn gather(
 /// existing `out` is replaced only if it is a page ridesim wrote and no
 /// input of the page. Each section whose folder disagrees with the input
 /// the page shows for it is said on the page and warned about.
-pub fn write_report(
-    results: &Path,
-    scenarios: &Path,
-    seed: Option<u64>,
-    out: &Path,
-) -> anyhow::Result<()> {
+pub fn write_report(results: &Path, scenarios: &Path, out: &Path) -> anyhow::Result<()> {
     let command =
         ridesim::io::Provenance::new("report", super::command_line(), Vec::new()).command_line();
     anyhow::ensure!(
@@ -258,7 +249,7 @@ pub fn write_report(
             }
             return Ok(render_folders(&page)?);
         }
-        let input = gather(results, scenarios, seed, command)?;
+        let input = gather(results, scenarios, command)?;
         for d in &input.input_disagreements {
             super::warn(d);
         }
@@ -290,7 +281,7 @@ pub fn run(args: ReportArgs) -> anyhow::Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| args.results.join("report.html"));
-    write_report(&args.results, &scenarios, None, &out)?;
+    write_report(&args.results, &scenarios, &out)?;
     println!("wrote {}", out.display());
     Ok(())
 }

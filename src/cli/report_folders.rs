@@ -9,19 +9,104 @@
 use std::path::{Path, PathBuf};
 
 use ridesim::config::design::load_design;
+use ridesim::config::optimize::load_study_config;
 use ridesim::config::results::{folders_with, read_csv};
 use ridesim::config::scenario::load_scenario;
-use ridesim::io::{output_folders, read_provenance, sha256_hex, InputFile, Provenance};
-use ridesim::report::html::{
-    unrecorded_text, FolderPage, FolderReport, InputState, SpeedFiles, Table,
+use ridesim::io::{
+    output_folders, read_provenance, record_inputs, sha256_hex, InputFile, Provenance,
 };
+use ridesim::report::html::{
+    is_png, unrecorded_text, FolderPage, FolderReport, InputState, SpeedFiles, Table,
+};
+
+/// The file whose `settings.seed` is the study's seed (its GA's), as
+/// `ridesim study` reads it from its scenarios folder.
+pub const STUDY_CONFIG: &str = "optimize-paper.toml";
+
+/// The seed of the study below `results` (its GA's), from the study's own
+/// record: the [`STUDY_CONFIG`] that its optimization folder
+/// (`study: optimize`, else `study: optimize-nsga2`) records, read again
+/// only when its bytes are still the recorded ones (SHA-256). With it,
+/// where it is from (the file, and the folder whose record names it).
+/// `None` when no such record names the file, or the file is gone or
+/// changed since: the page then gives no seed.
+pub fn recorded_study_seed(results: &Path) -> Option<(u64, String)> {
+    let found = output_folders(results);
+    for step in ["study: optimize", "study: optimize-nsga2"] {
+        for (dir, record) in found.iter().filter(|(_, r)| r.produced_by == step) {
+            let Some(recorded) = record.input_named(STUDY_CONFIG) else {
+                continue;
+            };
+            let at = located(recorded, record);
+            let (config, read) = record_inputs(|| load_study_config(&at));
+            // The bytes just loaded are the recorded ones.
+            let same = read
+                .iter()
+                .find(|r| r.path == at)
+                .is_some_and(|r| r.sha256 == recorded.sha256);
+            if let (true, Ok(config)) = (same, config) {
+                return Some((
+                    config.settings.seed,
+                    format!(
+                        "{}, as {}/provenance.toml records it",
+                        recorded.path.display(),
+                        shown(results, dir)
+                    ),
+                ));
+            }
+        }
+    }
+    None
+}
 
 /// Whether the output folders at or below `root` are the study's (a
 /// folder `ridesim study` made): the study's page is drawn for them.
+///
+/// That is a tree holding the study's folders below a root that is none
+/// of them (the study's `--out`, or a part of it: `results/` with only
+/// `paper/` says what else is missing), unless they are all of one
+/// per-design step just below the root (`results/kinematics/`: four
+/// designs' kinematics): that folder, like one of the study's own, is
+/// reported as what it holds.
 pub fn is_study_tree(root: &Path) -> bool {
-    output_folders(root)
+    if matches!(read_provenance(root), Ok(Some(_))) {
+        return false;
+    }
+    let found = output_folders(root);
+    let steps: Vec<(usize, &str)> = found
         .iter()
-        .any(|(_, p)| p.produced_by.starts_with("study"))
+        .filter_map(|(dir, p)| {
+            let step = p.produced_by.strip_prefix("study: ")?;
+            let depth = dir.strip_prefix(root).map_or(0, |r| r.components().count());
+            Some((depth, step))
+        })
+        .collect();
+    let Some(&(_, first)) = steps.first() else {
+        return false;
+    };
+    let per_design = [
+        "kinematics",
+        "sensitivity",
+        "optimize",
+        "optimize-nsga2",
+        "optimize-ride",
+    ];
+    let one_step_of_designs = per_design.contains(&first)
+        && steps
+            .iter()
+            .all(|&(depth, step)| depth == 1 && step == first);
+    !one_step_of_designs
+}
+
+/// The command a folder's record names: a study's step as the command it
+/// runs (`study: kinematics` is a kinematics folder, `study:
+/// optimize-nsga2` an optimize folder).
+fn command_of(produced_by: &str) -> &str {
+    match produced_by.strip_prefix("study: ") {
+        Some("optimize-nsga2" | "optimize-ride") => "optimize",
+        Some(step) => step,
+        None => produced_by,
+    }
 }
 
 fn csv(path: &Path) -> anyhow::Result<Option<Table>> {
@@ -84,7 +169,7 @@ fn speeds(dir: &Path) -> anyhow::Result<Vec<SpeedFiles>> {
 }
 
 /// The files this page draws from a folder (the rest are listed).
-const DRAWN: [&str; 11] = [
+const DRAWN: [&str; 13] = [
     "bump.csv",
     "steer.csv",
     "compare.csv",
@@ -93,6 +178,8 @@ const DRAWN: [&str; 11] = [
     "convergence.csv",
     "pareto.csv",
     "summary.csv",
+    "roll.csv",
+    "roll.png",
     "roughness.csv",
     "optimized.toml",
     "archive.csv",
@@ -102,7 +189,7 @@ const DRAWN: [&str; 11] = [
 fn folder(dir: &Path, rel: String, record: &Provenance) -> anyhow::Result<FolderReport> {
     let mut f = FolderReport {
         path: rel,
-        produced_by: record.produced_by.clone(),
+        produced_by: command_of(&record.produced_by).to_string(),
         command: record.command_line(),
         version: record.version.clone(),
         ..FolderReport::default()
@@ -129,7 +216,7 @@ fn folder(dir: &Path, rel: String, record: &Provenance) -> anyhow::Result<Folder
         });
     }
     let own = |name: &str| dir.join(name);
-    match record.produced_by.as_str() {
+    match f.produced_by.as_str() {
         "run" => {
             f.summary = csv(&own("summary.csv"))?;
             f.speeds = speeds(dir)?;
@@ -163,6 +250,8 @@ fn folder(dir: &Path, rel: String, record: &Provenance) -> anyhow::Result<Folder
                 f.bump.push((name, t));
             }
             f.steer = csv(&own("steer.csv"))?;
+            f.kinematic_summary = csv(&own("summary.csv"))?;
+            f.roll = csv(&own("roll.csv"))?;
         }
         "compare" => f.kinematic_compare = csv(&own("compare.csv"))?,
         "sensitivity" => f.sensitivity = csv(&own("sensitivity.csv"))?,
@@ -181,17 +270,98 @@ fn folder(dir: &Path, rel: String, record: &Provenance) -> anyhow::Result<Folder
                 f.designs.push(d);
             }
         }
-        "road" => f.roughness = csv(&own("roughness.csv"))?,
-        _ => {}
+        "road" => {
+            f.roughness = csv(&own("roughness.csv"))?;
+            let charts = ["psd.png", "profile.png"].map(PathBuf::from);
+            let listed: Vec<PathBuf> = record
+                .files
+                .iter()
+                .filter(|p| charts.contains(p))
+                .cloned()
+                .collect();
+            as_written(dir, &listed, &mut f);
+        }
+        // A command this page does not know: what it wrote, as written.
+        _ => {
+            let own_files: Vec<PathBuf> = record
+                .files
+                .iter()
+                .filter(|p| !in_an_inner_output_folder(dir, p))
+                .cloned()
+                .collect();
+            as_written(dir, &own_files, &mut f);
+        }
     }
+    let shown: Vec<&String> = f
+        .tables
+        .iter()
+        .map(|t| &t.0)
+        .chain(f.images.iter().map(|i| &i.0))
+        .collect();
     f.other_files = record
         .files
         .iter()
         .filter(|p| p.components().count() == 1)
         .map(|p| p.display().to_string())
-        .filter(|p| !DRAWN.contains(&p.as_str()) && p != "report.html")
+        .filter(|p| !DRAWN.contains(&p.as_str()) && p != "report.html" && !shown.contains(&p))
+        // A file said not to read (a `.png` that is none) is named once, there.
+        .filter(|p| {
+            !f.unreadable
+                .iter()
+                .any(|u| u.starts_with(&format!("{p}: ")))
+        })
         .collect();
     Ok(f)
+}
+
+/// Whether the file `rel` of the folder `dir` lies in a folder below
+/// `dir` that holds a record of its own (that folder is its own section).
+fn in_an_inner_output_folder(dir: &Path, rel: &Path) -> bool {
+    rel.ancestors()
+        .skip(1)
+        .filter(|a| !a.as_os_str().is_empty())
+        .any(|a| dir.join(a).join(ridesim::io::PROVENANCE_FILE).is_file())
+}
+
+/// The CSV and PNG files among `listed` (paths in the folder `dir`, as its
+/// record lists them) that are still there, into `f` as they are: each
+/// CSV as a table, each PNG embedded; a file that does not read as one is
+/// said so, and a file no longer there is left out.
+fn as_written(dir: &Path, listed: &[PathBuf], f: &mut FolderReport) {
+    for rel in listed {
+        let at = dir.join(rel);
+        let name = rel.display().to_string();
+        let ext = rel.extension().and_then(|e| e.to_str()).unwrap_or("");
+        if !at.is_file() || !matches!(ext, "csv" | "png") {
+            continue;
+        }
+        if ext == "csv" {
+            match read_csv(&at) {
+                Ok(Some(t)) => f.tables.push((
+                    name,
+                    Table {
+                        headers: t.headers,
+                        rows: t.rows,
+                    },
+                )),
+                Ok(None) => {}
+                Err(e) => f.unreadable.push(format!(
+                    "{name}: not readable as CSV ({}): not shown.",
+                    e.message
+                )),
+            }
+        } else {
+            match ridesim::io::read_input(&at) {
+                Ok(bytes) if is_png(&bytes) => f.images.push((name, bytes)),
+                Ok(_) => f.unreadable.push(format!(
+                    "{name}: not a PNG file (no PNG signature): not shown."
+                )),
+                Err(e) => f
+                    .unreadable
+                    .push(format!("{name}: not readable ({e}): not shown.")),
+            }
+        }
+    }
 }
 
 /// The sub-folders at or below `root` holding a CSV file but no record,

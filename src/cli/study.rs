@@ -395,7 +395,11 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
         };
         // The runs of one scenario with several designs side by side in
         // `folder` (compare.csv, compare_delta.csv, compare.png), printed.
-        let compare = |folder: &OutDir, runs: &[(String, ScenarioOutcome)]| -> anyhow::Result<()> {
+        // Its record is a run's (as `ridesim run` with several designs).
+        let compare = |folder: &OutDir,
+                       runs: &[(String, ScenarioOutcome)],
+                       inputs: &[&Vec<InputFile>]|
+         -> anyhow::Result<()> {
             let labelled: Vec<(String, &ScenarioOutcome)> =
                 runs.iter().map(|(n, o)| (n.clone(), o)).collect();
             let files = write_design_comparison(&folder.path, &labelled)?;
@@ -403,6 +407,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             for f in files {
                 println!("wrote {}", folder.show(&f).display());
             }
+            step("run", inputs).write_into(&folder.path)?;
             Ok(())
         };
         let coil = |design: &Design, setup: &RideSetup, inputs: &[&Vec<InputFile>]| {
@@ -462,7 +467,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             println!("wrote {}", ride_out.show(&f).display());
         }
         println!();
-        compare(&designs_out, &runs)?;
+        compare(&designs_out, &runs, &[&coil_in, &ga_in, &ride_opt_in])?;
 
         heading(
             9,
@@ -484,7 +489,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
             car(&ga_design, &ga_car, &[&car_in, &ga_in])?,
             car(&ride_optimized, &ride_car, &[&car_in, &ride_opt_in])?,
         ];
-        compare(&cars_out, &cars)?;
+        compare(&cars_out, &cars, &[&car_in, &ga_in, &ride_opt_in])?;
         Ok(())
     })();
     if let Err(e) = steps {
@@ -498,7 +503,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     staged.commit_parts(&parts)?;
     // The page of the whole study, from the folders just swapped in.
     let page = args.out.join("report.html");
-    super::report::write_report(&args.out, s, Some(config.settings.seed), &page)?;
+    super::report::write_report(&args.out, s, &page)?;
     println!("wrote {}", page.display());
 
     println!(

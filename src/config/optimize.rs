@@ -16,6 +16,7 @@ use crate::optimize::encoding::check_bits;
 use crate::optimize::objectives::{ObjectiveKind, ObjectiveSpec, Response, RideMeasure};
 use crate::optimize::sensitivity::check_step;
 use crate::optimize::settings::{Crossover, Method, Settings, Weighting};
+use crate::optimize::summary_metrics::{metric_names, SummaryBound};
 
 use super::optimize_ride::RawRide;
 use super::{parse_toml, InputError};
@@ -48,6 +49,8 @@ struct RawConstraints {
     max_kpi_range_deg: Option<f64>,
     max_scrub_radius_mm: Option<f64>,
     static_tolerance_deg: Option<f64>,
+    /// Bounds on suspension-summary metrics, `"anti_dive_pct >= 10"`.
+    summary: Option<Vec<String>>,
 }
 
 #[derive(Deserialize)]
@@ -149,12 +152,14 @@ fn response_names() -> String {
         .join(", ")
 }
 
-/// The objective names: the bump responses and the ride measures.
+/// The objective names: the bump responses, the ride measures and the
+/// suspension-summary metrics.
 fn objective_names() -> String {
     format!(
-        "{}, {}",
+        "{}, {}, or a suspension-summary metric: {}",
         response_names(),
-        RideMeasure::ALL.map(|m| m.name()).join(", ")
+        RideMeasure::ALL.map(|m| m.name()).join(", "),
+        metric_names()
     )
 }
 
@@ -300,6 +305,16 @@ impl RawConfig {
                 if let Some(v) = value {
                     *slot = v;
                 }
+            }
+            for (i, text) in k.summary.unwrap_or_default().iter().enumerate() {
+                let bound = SummaryBound::parse(text).map_err(|why| {
+                    FieldError::new(
+                        format!("constraints.summary[{i}]"),
+                        format!("{text:?}"),
+                        why,
+                    )
+                })?;
+                l.summary.push(bound);
             }
             c.constraints
                 .validate()

@@ -14,6 +14,7 @@
 use nalgebra::Vector3;
 
 use super::hardpoint::Hardpoint;
+use super::hardpoints::Hardpoints;
 
 type V3 = Vector3<f64>;
 
@@ -151,6 +152,95 @@ pub(super) trait ArmSolver {
     fn contact_z(ev: &Self::Eval) -> f64;
     /// dK_z/dtheta (the wheel's material point at K, rack held), mm/rad.
     fn contact_rate_z(ev: &Self::Eval) -> f64;
+}
+
+/// The upright's angular velocity per unit theta, from its part
+/// `omega_perp` normal to the kingpin axis (unit `axis` through B, B
+/// moving at `b_rate`) and the tie rod's fixed length: the upright's
+/// point G moves normal to G - I (I held: rack held), which gives the
+/// part along the axis. At the tie rod's dead centre (G - I normal to
+/// G's motion about the axis) there is none.
+#[inline]
+pub(super) fn upright_angular_rate(
+    axis: &V3,
+    omega_perp: V3,
+    b: &V3,
+    b_rate: &V3,
+    g: &V3,
+    i: &V3,
+) -> Result<V3, AssemblyFailure> {
+    let gi = g - i;
+    let gb = g - b;
+    let den = gi.dot(&axis.cross(&gb));
+    let num = gi.dot(&(b_rate + omega_perp.cross(&gb)));
+    if !(den.abs() > 1e-9 * (num.abs() + 1e-3 * gi.norm() * gb.norm())) {
+        return Err(AssemblyFailure::TieRodCannotReach);
+    }
+    Ok(omega_perp - axis * (num / den))
+}
+
+/// The points every type's pose moves (CONVENTIONS §2): the lower ball
+/// joint B, the tie rod's outer end G and inner end I (I moved by the
+/// rack), the wheel centre H and the spindle point J.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct MovingPoints {
+    pub b: V3,
+    pub g: V3,
+    pub i: V3,
+    pub h: V3,
+    pub j: V3,
+}
+
+impl MovingPoints {
+    /// Sets them, with the type's own moving point `own` (the upper ball
+    /// joint E, a strut's lower mount S), into `points` (a copy of the
+    /// design's; the body points stay).
+    pub fn place(&self, own: (Hardpoint, V3), points: &mut Hardpoints) {
+        use Hardpoint::*;
+        for (point, at) in [
+            (LowerBallJoint, self.b),
+            own,
+            (TieRodOuter, self.g),
+            (TieRodInner, self.i),
+            (WheelCenter, self.h),
+            (SpindlePoint, self.j),
+        ] {
+            points.set(point, at);
+        }
+    }
+}
+
+/// The assembly branch of the design position, the tail of every type's
+/// set-up: of `branches` (each put into `solver` by `set`), the one whose
+/// pose at theta = 0, rack = 0 reproduces the design best (the smallest
+/// `design_error`, mm; the first of equals). It is kept, and its design
+/// pose returned, if that error is below `tolerance_mm`; otherwise the
+/// design is degenerate (no branch reproduces it).
+pub(super) fn design_branch<S: ArmSolver, B: Copy>(
+    solver: &mut S,
+    branches: &[B],
+    set: impl Fn(&mut S, B),
+    design_error: impl Fn(&S::Eval) -> f64,
+    tolerance_mm: f64,
+) -> Result<S::Eval, AssemblyFailure> {
+    let Some(&first) = branches.first() else {
+        return Err(AssemblyFailure::Degenerate);
+    };
+    let mut best = (f64::INFINITY, first);
+    for &branch in branches {
+        set(solver, branch);
+        if let Ok(ev) = solver.eval(0.0, 0.0) {
+            let err = design_error(&ev);
+            if err < best.0 {
+                best = (err, branch);
+            }
+        }
+    }
+    if !(best.0 < tolerance_mm) {
+        return Err(AssemblyFailure::Degenerate);
+    }
+    set(solver, best.1);
+    solver.eval(0.0, 0.0)
 }
 
 /// A solved point: the travel and rack requested and the pose.

@@ -21,7 +21,10 @@
 use nalgebra::Vector3;
 
 use super::alignment::contact_point;
-use super::assembly::{circle_sphere, ArmSolver, AssemblyFailure, Circle};
+use super::assembly::{
+    circle_sphere, design_branch, upright_angular_rate, ArmSolver, AssemblyFailure, Circle,
+    MovingPoints,
+};
 use super::hardpoint::Hardpoint;
 use super::hardpoints::{Design, Hardpoints, SpringArm};
 
@@ -44,12 +47,8 @@ pub(super) struct Eval {
     sin_phi: f64,
     /// d(phi)/d(theta).
     phi_rate: f64,
-    pub b: V3,
+    pub moving: MovingPoints,
     pub e: V3,
-    g: V3,
-    i: V3,
-    pub h: V3,
-    j: V3,
     pub s: V3,
     pub k: V3,
     /// Velocity of the wheel's material point at K per unit theta.
@@ -156,46 +155,27 @@ impl DoubleWishbone {
             s_local: local(spin),
             spring,
         };
-        // Pick the branches of the design position: the one whose solution
-        // at theta = 0, rack = 0 reproduces the design's E and G.
-        let mut best = (f64::INFINITY, 1.0, 1.0);
-        for us in [1.0, -1.0] {
-            for ts in [1.0, -1.0] {
-                solver.upper_sign = us;
-                solver.tie_rod_sign = ts;
-                if let Ok(ev) = solver.eval(0.0, 0.0) {
-                    let err = (ev.e - e0).norm() + (ev.g - hp[TieRodOuter]).norm();
-                    if err < best.0 {
-                        best = (err, us, ts);
-                    }
-                }
-            }
-        }
-        if !(best.0 < 1e-6 * (1.0 + kingpin_length)) {
-            return Err(AssemblyFailure::Degenerate);
-        }
-        solver.upper_sign = best.1;
-        solver.tie_rod_sign = best.2;
-        let ev = solver.eval(0.0, 0.0)?;
+        // The branches of the design position (upper arm, tie rod): the
+        // pair whose solution reproduces the design's E and G.
+        let ev = design_branch(
+            &mut solver,
+            &[(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)],
+            |solver, (upper_sign, tie_rod_sign)| {
+                solver.upper_sign = upper_sign;
+                solver.tie_rod_sign = tie_rod_sign;
+            },
+            |ev| (ev.e - e0).norm() + (ev.moving.g - hp[TieRodOuter]).norm(),
+            1e-6 * (1.0 + kingpin_length),
+        )?;
         Ok((solver, ev))
     }
 
     /// The moving points of a pose, set into `points` (a copy of the
     /// design's).
     pub fn place(&self, ev: &Eval, points: &mut Hardpoints) {
-        use Hardpoint::*;
-        for (point, at) in [
-            (LowerBallJoint, ev.b),
-            (UpperBallJoint, ev.e),
-            (TieRodOuter, ev.g),
-            (TieRodInner, ev.i),
-            (WheelCenter, ev.h),
-            (SpindlePoint, ev.j),
-        ] {
-            points.set(point, at);
-        }
+        ev.moving.place((Hardpoint::UpperBallJoint, ev.e), points);
         if let Some(sp) = &self.spring {
-            points.set(SpringLower, self.spring_point(sp, ev));
+            points.set(Hardpoint::SpringLower, self.spring_point(sp, ev));
         }
     }
 
@@ -296,26 +276,15 @@ impl ArmSolver for DoubleWishbone {
         let phi_rate = num / den;
         let e_rate = e_dir * phi_rate;
         let omega_perp = kvec.cross(&(e_rate - b_rate)) / kvec.norm_squared();
-        let gi = g - i;
-        let gb = g - b;
-        let den = gi.dot(&khat.cross(&gb));
-        let num = gi.dot(&(b_rate + omega_perp.cross(&gb)));
-        if !(den.abs() > 1e-9 * (num.abs() + 1e-3 * gi.norm() * gb.norm())) {
-            return Err(AssemblyFailure::TieRodCannotReach);
-        }
-        let omega = omega_perp - khat * (num / den);
+        let omega = upright_angular_rate(&khat, omega_perp, &b, &b_rate, &g, &i)?;
         let k_rate = b_rate + omega.cross(&(k - b));
         Ok(Eval {
             theta,
             cos_phi,
             sin_phi,
             phi_rate,
-            b,
+            moving: MovingPoints { b, g, i, h, j },
             e,
-            g,
-            i,
-            h,
-            j,
             s,
             k,
             k_rate,

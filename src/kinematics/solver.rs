@@ -303,15 +303,15 @@ impl Linkage {
     fn corner<'a>(&'a self, state: &'a SolverState) -> Corner<'a> {
         match &state.ev {
             Eval::DoubleWishbone(ev) => Corner {
-                kingpin: (&ev.b, &ev.e),
-                h: &ev.h,
+                kingpin: (&ev.moving.b, &ev.e),
+                h: &ev.moving.h,
                 s: &ev.s,
                 k: &ev.k,
                 k_rate: &ev.k_rate,
             },
             Eval::MacPherson(ev) => Corner {
-                kingpin: (&ev.b, &self.hardpoints[Hardpoint::StrutTopMount]),
-                h: &ev.h,
+                kingpin: (&ev.moving.b, &self.hardpoints[Hardpoint::StrutTopMount]),
+                h: &ev.moving.h,
                 s: &ev.s,
                 k: &ev.k,
                 k_rate: &ev.k_rate,
@@ -338,8 +338,8 @@ impl Linkage {
     /// The upright's instantaneous twist per mm of travel, rack held.
     pub fn upright_twist(&self, state: &SolverState) -> UprightTwist {
         let (origin, b_rate, omega, kz) = match &state.ev {
-            Eval::DoubleWishbone(ev) => (ev.b, ev.b_rate, ev.omega, ev.k_rate.z),
-            Eval::MacPherson(ev) => (ev.b, ev.b_rate, ev.omega, ev.k_rate.z),
+            Eval::DoubleWishbone(ev) => (ev.moving.b, ev.b_rate, ev.omega, ev.k_rate.z),
+            Eval::MacPherson(ev) => (ev.moving.b, ev.b_rate, ev.omega, ev.k_rate.z),
         };
         UprightTwist {
             origin,

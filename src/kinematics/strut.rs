@@ -29,7 +29,10 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::alignment::contact_point;
-use super::assembly::{circle_sphere, ArmSolver, AssemblyFailure, Circle};
+use super::assembly::{
+    circle_sphere, design_branch, upright_angular_rate, ArmSolver, AssemblyFailure, Circle,
+    MovingPoints,
+};
 use super::double_wishbone::SpringAt;
 use super::hardpoint::Hardpoint;
 use super::hardpoints::{Design, Hardpoints};
@@ -40,11 +43,7 @@ type V3 = Vector3<f64>;
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Eval {
     pub theta: f64,
-    pub b: V3,
-    g: V3,
-    i: V3,
-    pub h: V3,
-    j: V3,
+    pub moving: MovingPoints,
     pub s: V3,
     pub k: V3,
     /// The strut's lower mount S now.
@@ -171,22 +170,15 @@ impl Strut {
             seats,
         };
         // The tie-rod branch of the design position: the one that
-        // reproduces G at theta = 0, rack = 0.
-        let mut best = (f64::INFINITY, 1.0);
-        for ts in [1.0, -1.0] {
-            solver.tie_rod_sign = ts;
-            if let Ok(ev) = solver.eval(0.0, 0.0) {
-                let err = (ev.g - hp[TieRodOuter]).norm() + (ev.h - hp[WheelCenter]).norm();
-                if err < best.0 {
-                    best = (err, ts);
-                }
-            }
-        }
-        if !(best.0 < 1e-6 * (1.0 + solver.length0)) {
-            return Err(AssemblyFailure::Degenerate);
-        }
-        solver.tie_rod_sign = best.1;
-        let ev = solver.eval(0.0, 0.0)?;
+        // reproduces G (and H) at theta = 0, rack = 0.
+        let tolerance_mm = 1e-6 * (1.0 + solver.length0);
+        let ev = design_branch(
+            &mut solver,
+            &[1.0, -1.0],
+            |solver, tie_rod_sign| solver.tie_rod_sign = tie_rod_sign,
+            |ev| (ev.moving.g - hp[TieRodOuter]).norm() + (ev.moving.h - hp[WheelCenter]).norm(),
+            tolerance_mm,
+        )?;
         Ok((solver, ev))
     }
 
@@ -194,18 +186,9 @@ impl Strut {
     /// design's; T stays on the body).
     pub fn place(&self, ev: &Eval, points: &mut Hardpoints) {
         use Hardpoint::*;
-        for (point, at) in [
-            (LowerBallJoint, ev.b),
-            (StrutLowerMount, ev.strut_lower),
-            (TieRodOuter, ev.g),
-            (TieRodInner, ev.i),
-            (WheelCenter, ev.h),
-            (SpindlePoint, ev.j),
-        ] {
-            points.set(point, at);
-        }
+        ev.moving.place((StrutLowerMount, ev.strut_lower), points);
         if let Some(seats) = &self.seats {
-            let lower = ev.b + ev.rot * seats.lower_rel;
+            let lower = ev.moving.b + ev.rot * seats.lower_rel;
             let upper = lower + ev.rot * self.spring_vector(seats, ev);
             points.set(SpringLower, lower);
             points.set(SpringUpper, upper);
@@ -318,22 +301,11 @@ impl ArmSolver for Strut {
         }
         let sigma = b_rate.dot(&r) / ur;
         let omega_perp = r.cross(&(axis * sigma - b_rate)) / dist2;
-        let gi = g - i;
-        let gb = g - b;
-        let den = gi.dot(&w.cross(&gb));
-        let num = gi.dot(&(b_rate + omega_perp.cross(&gb)));
-        if !(den.abs() > 1e-9 * (num.abs() + 1e-3 * gi.norm() * gb.norm())) {
-            return Err(AssemblyFailure::TieRodCannotReach);
-        }
-        let omega = omega_perp - w * (num / den);
+        let omega = upright_angular_rate(&w, omega_perp, &b, &b_rate, &g, &i)?;
         let k_rate = b_rate + omega.cross(&(k - b));
         Ok(Eval {
             theta,
-            b,
-            g,
-            i,
-            h,
-            j,
+            moving: MovingPoints { b, g, i, h, j },
             s,
             k,
             strut_lower,

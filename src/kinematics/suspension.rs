@@ -132,6 +132,76 @@ const MACPHERSON_POINTS: [PointRow; 11] = [
 /// The one table per type, in [`SuspensionKind`] order.
 const TABLES: [Table; SuspensionKind::COUNT] = [DOUBLE_WISHBONE, MACPHERSON];
 
+/// A table's rows (each a check of [`super::hardpoints::Design`]'s):
+/// two points that must differ, a point off an axis, one point above
+/// another.
+const fn distinct(point: Hardpoint, other: Hardpoint, expected: &'static str) -> Distinct {
+    Distinct {
+        point,
+        other,
+        expected,
+    }
+}
+
+const fn off_axis(
+    point: Hardpoint,
+    (a, b): (Hardpoint, Hardpoint),
+    axis: &'static str,
+    why: &'static str,
+) -> OffAxis {
+    OffAxis {
+        point,
+        a,
+        b,
+        axis,
+        why,
+    }
+}
+
+const fn above(upper: Hardpoint, lower: Hardpoint, expected: &'static str) -> Above {
+    Above {
+        upper,
+        lower,
+        expected,
+    }
+}
+
+/// The checks of what every type has (CONVENTIONS §2, §10): the lower
+/// arm, the tie rod and the spin axis; each type's table lists them
+/// among its own, in the order its checks run.
+const LOWER_PIVOTS_DISTINCT: Distinct = distinct(
+    LowerRearPivot,
+    LowerFrontPivot,
+    "distinct lower pivots (the lower arm's pivot axis has zero length)",
+);
+const TIE_ROD_DISTINCT: Distinct = distinct(
+    TieRodInner,
+    TieRodOuter,
+    "distinct tie-rod ends (the tie rod has zero length)",
+);
+const SPIN_AXIS_DISTINCT: Distinct = distinct(
+    SpindlePoint,
+    WheelCenter,
+    "distinct points (the spin axis has zero length)",
+);
+const LOWER_BALL_JOINT_OFF_AXIS: OffAxis = off_axis(
+    LowerBallJoint,
+    (LowerFrontPivot, LowerRearPivot),
+    "lower pivot",
+    "",
+);
+
+/// The tie rod's outer end off the kingpin axis `lower_ball_joint` -
+/// `upper` (every type's check, with the type's top of the axis).
+const fn tie_rod_off_kingpin(upper: Hardpoint) -> OffAxis {
+    off_axis(
+        TieRodOuter,
+        (LowerBallJoint, upper),
+        "kingpin",
+        ", so that the tie rod can hold the upright",
+    )
+}
+
 const DOUBLE_WISHBONE: Table = Table {
     name: "double-wishbone",
     label: "double wishbone",
@@ -139,60 +209,35 @@ const DOUBLE_WISHBONE: Table = Table {
     kingpin_upper: UpperBallJoint,
     spring_arm: true,
     distinct: &[
-        Distinct {
-            point: LowerRearPivot,
-            other: LowerFrontPivot,
-            expected: "distinct lower pivots (the lower arm's pivot axis has zero length)",
-        },
-        Distinct {
-            point: UpperRearPivot,
-            other: UpperFrontPivot,
-            expected: "distinct upper pivots (the upper arm's pivot axis has zero length)",
-        },
-        Distinct {
-            point: UpperBallJoint,
-            other: LowerBallJoint,
-            expected: "distinct ball joints (the kingpin axis has zero length)",
-        },
-        Distinct {
-            point: TieRodInner,
-            other: TieRodOuter,
-            expected: "distinct tie-rod ends (the tie rod has zero length)",
-        },
-        Distinct {
-            point: SpindlePoint,
-            other: WheelCenter,
-            expected: "distinct points (the spin axis has zero length)",
-        },
+        LOWER_PIVOTS_DISTINCT,
+        distinct(
+            UpperRearPivot,
+            UpperFrontPivot,
+            "distinct upper pivots (the upper arm's pivot axis has zero length)",
+        ),
+        distinct(
+            UpperBallJoint,
+            LowerBallJoint,
+            "distinct ball joints (the kingpin axis has zero length)",
+        ),
+        TIE_ROD_DISTINCT,
+        SPIN_AXIS_DISTINCT,
     ],
     off_axis: &[
-        OffAxis {
-            point: LowerBallJoint,
-            a: LowerFrontPivot,
-            b: LowerRearPivot,
-            axis: "lower pivot",
-            why: "",
-        },
-        OffAxis {
-            point: UpperBallJoint,
-            a: UpperFrontPivot,
-            b: UpperRearPivot,
-            axis: "upper pivot",
-            why: "",
-        },
-        OffAxis {
-            point: TieRodOuter,
-            a: LowerBallJoint,
-            b: UpperBallJoint,
-            axis: "kingpin",
-            why: ", so that the tie rod can hold the upright",
-        },
+        LOWER_BALL_JOINT_OFF_AXIS,
+        off_axis(
+            UpperBallJoint,
+            (UpperFrontPivot, UpperRearPivot),
+            "upper pivot",
+            "",
+        ),
+        tie_rod_off_kingpin(UpperBallJoint),
     ],
-    above: &[Above {
-        upper: UpperBallJoint,
-        lower: LowerBallJoint,
-        expected: "a point above lower_ball_joint (z larger), so the kingpin axis meets the ground",
-    }],
+    above: &[above(
+        UpperBallJoint,
+        LowerBallJoint,
+        "a point above lower_ball_joint (z larger), so the kingpin axis meets the ground",
+    )],
 };
 
 const MACPHERSON: Table = Table {
@@ -202,59 +247,32 @@ const MACPHERSON: Table = Table {
     kingpin_upper: StrutTopMount,
     spring_arm: false,
     distinct: &[
-        Distinct {
-            point: LowerRearPivot,
-            other: LowerFrontPivot,
-            expected: "distinct lower pivots (the lower arm's pivot axis has zero length)",
-        },
-        Distinct {
-            point: StrutTopMount,
-            other: LowerBallJoint,
-            expected: "distinct points (the kingpin axis lower_ball_joint - strut_top_mount has zero length)",
-        },
-        Distinct {
-            point: StrutLowerMount,
-            other: StrutTopMount,
-            expected: "distinct points (the strut axis strut_lower_mount - strut_top_mount has zero length)",
-        },
-        Distinct {
-            point: TieRodInner,
-            other: TieRodOuter,
-            expected: "distinct tie-rod ends (the tie rod has zero length)",
-        },
-        Distinct {
-            point: SpindlePoint,
-            other: WheelCenter,
-            expected: "distinct points (the spin axis has zero length)",
-        },
+        LOWER_PIVOTS_DISTINCT,
+        distinct(
+            StrutTopMount,
+            LowerBallJoint,
+            "distinct points (the kingpin axis lower_ball_joint - strut_top_mount has zero length)",
+        ),
+        distinct(
+            StrutLowerMount,
+            StrutTopMount,
+            "distinct points (the strut axis strut_lower_mount - strut_top_mount has zero length)",
+        ),
+        TIE_ROD_DISTINCT,
+        SPIN_AXIS_DISTINCT,
     ],
-    off_axis: &[
-        OffAxis {
-            point: LowerBallJoint,
-            a: LowerFrontPivot,
-            b: LowerRearPivot,
-            axis: "lower pivot",
-            why: "",
-        },
-        OffAxis {
-            point: TieRodOuter,
-            a: LowerBallJoint,
-            b: StrutTopMount,
-            axis: "kingpin",
-            why: ", so that the tie rod can hold the upright",
-        },
-    ],
+    off_axis: &[LOWER_BALL_JOINT_OFF_AXIS, tie_rod_off_kingpin(StrutTopMount)],
     above: &[
-        Above {
-            upper: StrutTopMount,
-            lower: LowerBallJoint,
-            expected: "a point above lower_ball_joint (z larger): the top mount above the lower ball joint, so the kingpin axis meets the ground",
-        },
-        Above {
-            upper: StrutTopMount,
-            lower: StrutLowerMount,
-            expected: "a point above strut_lower_mount (z larger), so that the strut axis strut_lower_mount -> strut_top_mount points up",
-        },
+        above(
+            StrutTopMount,
+            LowerBallJoint,
+            "a point above lower_ball_joint (z larger): the top mount above the lower ball joint, so the kingpin axis meets the ground",
+        ),
+        above(
+            StrutTopMount,
+            StrutLowerMount,
+            "a point above strut_lower_mount (z larger), so that the strut axis strut_lower_mount -> strut_top_mount points up",
+        ),
     ],
 };
 

@@ -27,9 +27,16 @@
 //!   sweep;
 //! - |static scrub radius| <= 80 mm (paper-original 38.9 mm);
 //! - static toe, camber, caster and KPI within 0.5 deg of the original's.
+//!
+//! Bounds on suspension-summary metrics (`summary = ["anti_dive_pct >= 10"]`,
+//! [`super::summary_metrics`]) are none by default. Unlike the limits
+//! above, the original design need not meet them: a bound it breaks is
+//! what the search is asked to reach.
 
 use crate::field::FieldError;
-use crate::kinematics::{BumpSweep, Design, Hardpoint, Quantity};
+use crate::kinematics::{BumpSweep, Design, Hardpoint, Quantity, Summary};
+
+use super::summary_metrics::SummaryBound;
 
 /// The limits (see the module docs for the defaults and why).
 #[derive(Debug, Clone, PartialEq)]
@@ -48,6 +55,8 @@ pub struct Constraints {
     pub max_scrub_radius_mm: f64,
     /// Static toe, camber, caster and KPI within +- this of the original's, deg.
     pub static_tolerance_deg: f64,
+    /// Bounds on suspension-summary metrics (CONVENTIONS §11).
+    pub summary: Vec<SummaryBound>,
 }
 
 impl Default for Constraints {
@@ -115,6 +124,7 @@ impl Constraints {
             max_kpi_range_deg: 3.0,
             max_scrub_radius_mm: 80.0,
             static_tolerance_deg: 0.5,
+            summary: Vec::new(),
         }
     }
 
@@ -131,6 +141,15 @@ impl Constraints {
         ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(FieldError::new(key, v.to_string(), "a finite number > 0"));
+            }
+        }
+        for (i, b) in self.summary.iter().enumerate() {
+            if !b.bound.is_finite() {
+                return Err(FieldError::new(
+                    format!("summary[{i}]"),
+                    format!("\"{b}\""),
+                    "a finite bound",
+                ));
             }
         }
         Ok(())
@@ -252,6 +271,22 @@ impl Constraints {
             }
         }
         out
+    }
+
+    /// The summary bounds `summary` breaks, each excess divided by its
+    /// bound's scale (`scales`, one per bound: [`SummaryBound::scale`] of
+    /// the original design's value).
+    pub fn summary_breaches(&self, summary: &Summary, scales: &[f64]) -> Vec<Breach> {
+        self.summary
+            .iter()
+            .zip(scales)
+            .filter_map(|(b, &scale)| b.breach(summary, scale))
+            .map(|(found, excess)| Breach {
+                key: "summary",
+                found,
+                excess,
+            })
+            .collect()
     }
 
     /// The violation of a set of breaches for the engine: in (0, 1e-3),

@@ -21,6 +21,8 @@ pub mod problem;
 pub mod ride;
 pub mod sensitivity;
 pub mod settings;
+mod study_error;
+pub mod summary_metrics;
 pub mod suspension;
 
 pub use encoding::{Chromosome, Encoding, Variable};

@@ -5,9 +5,10 @@
 //! before the unit: `toe_range_deg`, `camber_static_deg`, `motion_ratio_range`.
 
 use crate::field::FieldError;
-use crate::kinematics::{BumpSweep, Quantity};
+use crate::kinematics::{BumpSweep, Quantity, Summary};
 
 use super::ride::RideValues;
+use super::summary_metrics::resolve_metric;
 
 /// Which number of a quantity's bump curve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -137,12 +138,14 @@ impl RideMeasure {
     }
 }
 
-/// What an objective measures: a bump curve's range or static value, or a
-/// ride measure.
+/// What an objective measures: a bump curve's range or static value, a
+/// ride measure, or a metric of the suspension summary (CONVENTIONS §11).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum ObjectiveKind {
     Bump(Response),
     Ride(RideMeasure),
+    /// A summary metric by its full name ([`super::summary_metrics`]).
+    Summary(&'static str),
 }
 
 impl ObjectiveKind {
@@ -150,29 +153,39 @@ impl ObjectiveKind {
         match self {
             ObjectiveKind::Bump(r) => r.name(),
             ObjectiveKind::Ride(m) => m.name().to_string(),
+            ObjectiveKind::Summary(m) => m.to_string(),
         }
     }
 
-    /// The objective named `name`: a bump response or a ride measure.
+    /// The objective named `name`: a bump response, a ride measure or a
+    /// summary metric (by its full name, or its unambiguous short name).
     pub fn from_name(name: &str) -> Option<ObjectiveKind> {
         Response::from_name(name)
             .map(ObjectiveKind::Bump)
             .or_else(|| RideMeasure::from_name(name).map(ObjectiveKind::Ride))
+            .or_else(|| resolve_metric(name).map(ObjectiveKind::Summary))
     }
 
     pub fn label(&self) -> String {
         match self {
             ObjectiveKind::Bump(r) => r.label(),
             ObjectiveKind::Ride(m) => m.label().to_string(),
+            ObjectiveKind::Summary(m) => format!("{m} (suspension summary)"),
         }
     }
 
     /// The value of a design from its bump sweep and, for a ride objective,
-    /// its ride values.
-    pub fn value(&self, sweep: &BumpSweep, ride: Option<&RideValues>) -> Option<f64> {
+    /// its ride values, for a summary objective its summary.
+    pub fn value(
+        &self,
+        sweep: &BumpSweep,
+        ride: Option<&RideValues>,
+        summary: Option<&Summary>,
+    ) -> Option<f64> {
         match self {
             ObjectiveKind::Bump(r) => r.value(sweep),
             ObjectiveKind::Ride(m) => ride.map(|v| m.value(v)),
+            ObjectiveKind::Summary(m) => summary.and_then(|s| s.value(m)),
         }
     }
 }
@@ -199,13 +212,19 @@ pub fn default_sensitivity_responses() -> Vec<Response> {
 /// blow its normalized objective up 170-fold.
 pub const DEFAULT_NORMALIZER_FLOOR: f64 = 0.1;
 
+/// The smallest normalizer of a summary objective, in the metric's own
+/// unit: the summary's gradients are small numbers (paper-original's bump
+/// steer is -0.020 deg/mm), which a floor of 0.1 would swamp; this one
+/// only guards against a zero.
+pub const DEFAULT_SUMMARY_NORMALIZER_FLOOR: f64 = 1e-3;
+
 /// One objective of the optimization: minimize `|response - target|`,
 /// divided by the original design's value of the same (never less than
 /// `normalizer_floor`), times the importance `weight`.
 ///
 /// Without a target a range is driven to 0 and a static value is held at
 /// the original design's value (a deviation of `normalizer_floor` then
-/// counts as 1).
+/// counts as 1); a summary metric is driven to 0 (its magnitude down).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ObjectiveSpec {
     pub kind: ObjectiveKind,
@@ -232,7 +251,10 @@ impl ObjectiveSpec {
             kind,
             weight: 1.0,
             target: None,
-            normalizer_floor: DEFAULT_NORMALIZER_FLOOR,
+            normalizer_floor: match kind {
+                ObjectiveKind::Summary(_) => DEFAULT_SUMMARY_NORMALIZER_FLOOR,
+                _ => DEFAULT_NORMALIZER_FLOOR,
+            },
         }
     }
 
@@ -243,6 +265,11 @@ impl ObjectiveSpec {
     /// Whether it is a ride objective (needs the `[ride]` table).
     pub fn is_ride(&self) -> bool {
         matches!(self.kind, ObjectiveKind::Ride(_))
+    }
+
+    /// Whether it is a suspension-summary objective (needs the candidate's summary).
+    pub fn is_summary(&self) -> bool {
+        matches!(self.kind, ObjectiveKind::Summary(_))
     }
 
     /// Checks the weight (finite, > 0), the target (finite) and the
@@ -326,5 +353,15 @@ mod tests {
             ..stat
         };
         assert_eq!(set.target_for(9.5), 7.0);
+        // A summary metric is driven to 0 unless a target is set, and its
+        // floor is the summary's own.
+        let roll_steer = ObjectiveSpec::of(ObjectiveKind::from_name("roll_steer_axle").unwrap());
+        assert_eq!(roll_steer.name(), "roll_steer_axle_deg_per_deg");
+        assert_eq!(roll_steer.target_for(-0.217), 0.0);
+        assert_eq!(
+            roll_steer.normalizer_floor,
+            DEFAULT_SUMMARY_NORMALIZER_FLOOR
+        );
+        assert!(roll_steer.is_summary() && !roll_steer.is_ride());
     }
 }

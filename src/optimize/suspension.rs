@@ -6,7 +6,7 @@
 //! ([`super::constraints`]).
 
 use crate::field::FieldError;
-use crate::kinematics::{Axle, BumpSweep, Design, KinematicsError, Linkage, SweepRange};
+use crate::kinematics::{Axle, BumpSweep, Design, KinematicsError, Linkage, Summary, SweepRange};
 use crate::progress::Progress;
 
 use super::config::{DesignVariable, StudyConfig, VariableSpec};
@@ -14,99 +14,12 @@ use super::constraints::{static_alignment, Constraints};
 use super::encoding::{Encoding, Variable};
 use super::engine::{summary_objective, Individual, RunResult};
 use super::method::optimize;
-use super::objectives::ObjectiveSpec;
+use super::objectives::{ObjectiveKind, ObjectiveSpec};
 use super::problem::{Evaluation, Problem};
 use super::ride::{RideContext, RideQuadrature, RideValues};
 use super::settings::Method;
-use super::OptimizeError;
-
-/// A study that cannot run on the given design and configuration.
-#[derive(Debug, thiserror::Error)]
-pub enum StudyError {
-    #[error(transparent)]
-    Invalid(FieldError),
-    // The kinematics error is part of the message, not chained as a
-    // source (which would print it twice).
-    #[error("design `{design}` cannot be analysed: {error}")]
-    Design {
-        design: String,
-        error: Box<KinematicsError>,
-    },
-    /// The original design fails over the configured `[sweep] bump` or
-    /// `[sweep] steer` range (`key` = "bump" or "steer").
-    #[error("[sweep] {key} = \"{range}\": design `{design}` cannot be analysed over it: {error}")]
-    Sweep {
-        key: &'static str,
-        range: String,
-        design: String,
-        error: Box<KinematicsError>,
-    },
-    #[error("[sensitivity] step_mm = {step_mm}: the design with `{variable}` moved by {offset_mm:+} mm cannot be analysed over the bump sweep (a smaller step?): {error}")]
-    Perturbed {
-        variable: String,
-        step_mm: f64,
-        offset_mm: f64,
-        error: Box<KinematicsError>,
-    },
-    #[error("response `{response}` is not defined for design `{design}` (a spring quantity of a design without a spring?)")]
-    Undefined { response: String, design: String },
-    #[error(transparent)]
-    Optimize(#[from] OptimizeError),
-    #[error("no feasible design found in {evaluations} evaluations: every candidate failed to assemble over the sweeps or broke a [constraints] limit; narrow the variable bounds or widen the limits")]
-    NoFeasible { evaluations: usize },
-}
-
-impl StudyError {
-    /// The one line `ridesim optimize` prints for this error: an error
-    /// about a configuration key prefixed by the configuration file
-    /// `config`; without a file, a sweep error names the default sweep.
-    pub fn message(&self, config: Option<&std::path::Path>) -> String {
-        match (config, self) {
-            (Some(p), e) if e.is_config_error() => {
-                format!("{}: {}", p.display(), crate::field::error_chain_text(e))
-            }
-            (
-                None,
-                StudyError::Sweep {
-                    key,
-                    range,
-                    design,
-                    error,
-                },
-            ) => format!(
-                "the default sweep {range} ([sweep] {key}): design `{design}` cannot be analysed over it: {error}"
-            ),
-            (_, e) => crate::field::error_chain_text(e),
-        }
-    }
-
-    /// [`StudyError::message`] with the design named by its file
-    /// (`design_file`) instead of its `name` key (`design_name`).
-    pub fn message_naming(
-        &self,
-        config: Option<&std::path::Path>,
-        design_file: &std::path::Path,
-        design_name: &str,
-    ) -> String {
-        self.message(config).replace(
-            &format!("design `{design_name}`"),
-            &format!("the design {}", design_file.display()),
-        )
-    }
-
-    /// Whether the error is about a key of the study configuration (a
-    /// variable, an objective, a sweep, the step, the pick) rather than
-    /// about the design file or the run.
-    pub fn is_config_error(&self) -> bool {
-        matches!(
-            self,
-            StudyError::Invalid(_)
-                | StudyError::Sweep { .. }
-                | StudyError::Perturbed { .. }
-                | StudyError::Undefined { .. }
-        )
-    }
-}
+pub use super::study_error::StudyError;
+use super::summary_metrics::unavailable;
 
 /// The most bump + steer points one design evaluation of an optimization
 /// may take: each of the `population * generations` evaluations sweeps
@@ -235,18 +148,61 @@ fn constraint_value(c: &Constraints, key: &str) -> String {
 }
 
 /// The raw (unnormalized) objective values of a bump sweep and, for ride
-/// objectives, the design's ride values.
+/// objectives, the design's ride values, for summary objectives its summary.
 fn raw_values(
     objectives: &[ObjectiveSpec],
     targets: &[f64],
     sweep: &BumpSweep,
     ride: Option<&RideValues>,
+    summary: Option<&Summary>,
 ) -> Option<Vec<f64>> {
     objectives
         .iter()
         .zip(targets)
-        .map(|(o, t)| o.kind.value(sweep, ride).map(|v| (v - t).abs()))
+        .map(|(o, t)| o.kind.value(sweep, ride, summary).map(|v| (v - t).abs()))
         .collect()
+}
+
+/// Whether the configuration takes each candidate's suspension summary: a
+/// summary objective or a `[constraints] summary` bound.
+pub fn needs_summary(config: &StudyConfig) -> bool {
+    config.objectives.iter().any(ObjectiveSpec::is_summary)
+        || !config.constraints.summary.is_empty()
+}
+
+/// The original design's summary, with every summary objective and bound
+/// checked against it: a metric it lacks is an error naming the
+/// configuration key, the metric and the vehicle input it needs.
+fn original_summary(
+    design: &Design,
+    linkage: &Linkage,
+    config: &StudyConfig,
+) -> Result<Summary, StudyError> {
+    let summary = linkage
+        .summary(&design.vehicle)
+        .map_err(|error| StudyError::Design {
+            design: design.name.clone(),
+            error: Box::new(error),
+        })?;
+    let objectives = config.objectives.iter().enumerate().filter_map(|(i, o)| {
+        let ObjectiveKind::Summary(m) = o.kind else {
+            return None;
+        };
+        Some((format!("objectives[{i}].name"), format!("\"{m}\""), m))
+    });
+    let bounds = config.constraints.summary.iter().enumerate().map(|(i, b)| {
+        (
+            format!("constraints.summary[{i}]"),
+            format!("\"{b}\""),
+            b.metric,
+        )
+    });
+    for (key, value, metric) in objectives.chain(bounds) {
+        if let Some(why) = unavailable(design, &summary, metric) {
+            return Err(StudyError::Invalid(FieldError::new(key, value, why)));
+        }
+    }
+    Ok(summary)
 }
 
 /// The optimization problem over one design.
@@ -267,6 +223,10 @@ pub struct SuspensionProblem {
     /// The ride objectives' context and Gauss-Hermite nodes, when any
     /// objective is a ride objective.
     ride: Option<(RideContext, RideQuadrature)>,
+    /// When a summary objective or bound is configured: each bound's
+    /// excess scale ([`super::summary_metrics::SummaryBound::scale`] of the
+    /// original's value). `None`: no candidate's summary is taken.
+    summary_scales: Option<Vec<f64>>,
 }
 
 impl SuspensionProblem {
@@ -328,22 +288,33 @@ impl SuspensionProblem {
             })?),
             None => None,
         };
+        let summary = if needs_summary(config) {
+            Some(original_summary(design, &linkage, config)?)
+        } else {
+            None
+        };
         let mut targets = Vec::new();
         for o in &config.objectives {
             let v = o
                 .kind
-                .value(&sweep, original_ride.as_ref())
+                .value(&sweep, original_ride.as_ref(), summary.as_ref())
                 .ok_or_else(|| StudyError::Undefined {
                     response: o.name(),
                     design: design.name.clone(),
                 })?;
             targets.push(o.target_for(v));
         }
-        let original_raw = raw_values(&config.objectives, &targets, &sweep, original_ride.as_ref())
-            .ok_or_else(|| StudyError::Undefined {
-                response: "objectives".into(),
-                design: design.name.clone(),
-            })?;
+        let original_raw = raw_values(
+            &config.objectives,
+            &targets,
+            &sweep,
+            original_ride.as_ref(),
+            summary.as_ref(),
+        )
+        .ok_or_else(|| StudyError::Undefined {
+            response: "objectives".into(),
+            design: design.name.clone(),
+        })?;
         config
             .constraints
             .validate()
@@ -380,6 +351,13 @@ impl SuspensionProblem {
             steer_reach: config.steer.min_mm.abs().max(config.steer.max_mm.abs()),
             original_static,
             ride,
+            summary_scales: summary.map(|s| {
+                let bounds = &config.constraints.summary;
+                bounds
+                    .iter()
+                    .map(|b| b.scale(s.value(b.metric).unwrap_or(b.bound)))
+                    .collect()
+            }),
         })
     }
 
@@ -439,10 +417,24 @@ impl SuspensionProblem {
                 .steer_sweep(&self.config.steer)
                 .map_err(|e| fail(e, true))?;
         }
-        let breaches = self
+        let mut breaches = self
             .config
             .constraints
             .breaches(design, &sweep, &self.original_static);
+        let summary = match &self.summary_scales {
+            None => None,
+            Some(scales) => match linkage.summary(&design.vehicle) {
+                Ok(s) => {
+                    let bounds = self.config.constraints.summary_breaches(&s, scales);
+                    breaches.extend(bounds);
+                    Some(s)
+                }
+                // Assembles over the sweeps, but its summary cannot be
+                // taken (its rack lock, the +-30 mm of the fits):
+                // infeasible, graded as a failed ride node.
+                Err(e) => return Err((0.5, format!("suspension summary: {e}"))),
+            },
+        };
         if let Some(v) = Constraints::violation(&breaches) {
             return Err(v);
         }
@@ -458,6 +450,7 @@ impl SuspensionProblem {
             &self.targets,
             &sweep,
             ride.as_ref(),
+            summary.as_ref(),
         )
         .ok_or_else(|| (3.0, "an objective is undefined for this design".to_string()))
     }
@@ -595,10 +588,21 @@ fn describe(design: &Design, config: &StudyConfig, run: &RunResult, pick: Option
         .convergence_tolerance
         .map_or("off".to_string(), |t| format!("{t}"));
     let pick = pick.map_or(String::new(), |i| format!(", Pareto pick {i}"));
+    let bounds: Vec<String> = config
+        .constraints
+        .summary
+        .iter()
+        .map(|b| b.to_string())
+        .collect();
+    let bounds = if bounds.is_empty() {
+        String::new()
+    } else {
+        format!("; summary bounds {}", bounds.join(", "))
+    };
     format!(
         "ridesim optimize of `{}`: method {}, seed {}, population {}, generations {} ({stop}, {} unique evaluations), \
          crossover {} p={}, mutation {}, tournament {}, weighting {}, convergence tolerance {tol}; \
-         bump {} mm, steer {} mm; variables {}; objectives {}{pick}",
+         bump {} mm, steer {} mm; variables {}; objectives {}{bounds}{pick}",
         design.name,
         s.method.name(),
         s.seed,

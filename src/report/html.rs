@@ -11,9 +11,11 @@ mod folders;
 mod full_car;
 mod ride;
 mod sensitivity;
+mod summary;
 
 pub use folders::{
-    render_folders, unrecorded_text, FolderPage, FolderReport, InputState, UNFOLDED_SPEEDS,
+    frf_overlays, is_png, render_folders, unrecorded_text, FolderPage, FolderReport, InputState,
+    OVERLAID_GAINS, SHOWN_ROWS, UNFOLDED_SPEEDS,
 };
 pub use sensitivity::sensitivity_block;
 
@@ -73,10 +75,15 @@ pub struct SpeedFiles {
 pub struct ReportInput {
     pub version: String, // the header's lines:
     pub command: String,
+    /// The study's seed, and where it is from (its recorded file); `None`
+    /// when no record leads to it, and the header gives none.
     pub seed: Option<u64>,
+    pub seed_from: String,
     pub date: String,
     pub designs: Vec<Design>, // paper-original, paper-optimized, the GA design(s)
     pub bump: Vec<(String, Table)>, // each design's kinematics/<design>/bump.csv
+    /// Each design's kinematics/<design>/summary.csv (CONVENTIONS §11).
+    pub summaries: Vec<(String, Table)>,
     pub sensitivity: Option<Table>,
     /// The GA's `optimize/<design>/convergence.csv` and `archive.csv`.
     pub convergence: Option<Table>,
@@ -277,11 +284,11 @@ header{border-bottom:2px solid #444;margin-bottom:1em}
 h1{font-size:1.6em}h2{font-size:1.3em;border-bottom:1px solid #bbb;margin-top:1.6em}
 table{border-collapse:collapse;margin:0.6em 0;font-size:0.85em}
 th,td{border:1px solid #ccc;padding:2px 6px;text-align:right}
-th{background:#eee}td:first-child,th:first-child{text-align:left}
+th{background:#eee}td:first-child,th:first-child,.definition{text-align:left}
 caption{text-align:left;font-weight:bold;padding:4px 0}
 .scroll{overflow-x:auto;max-width:100%}
 figure{margin:0.6em 0}
-svg{max-width:100%;height:auto;display:block}
+svg,img.file{max-width:100%;height:auto;display:block}
 .grid{display:grid;grid-template-columns:repeat(auto-fit,minmax(420px,1fr));gap:8px}
 summary{cursor:pointer;font-weight:bold;margin:0.6em 0}
 .missing{background:#fff3cd;border:1px solid #e0c060;padding:6px}
@@ -313,13 +320,13 @@ pub fn render(input: &ReportInput) -> Result<String, PlotError> {
     s.push_str("</style></head><body>\n<header><h1>ridesim: the ride-comfort study</h1>\n<p>");
     let _ = write!(
         s,
-        "ridesim {} &middot; command <code>{}</code> &middot; seed {} &middot; date {} (UTC)",
+        "ridesim {} &middot; command <code>{}</code>{} &middot; date {} (UTC)",
         escape(&input.version),
         escape(&input.command),
         input
             .seed
-            .map(|v| v.to_string())
-            .unwrap_or_else(|| "unknown (no optimization config)".into()),
+            .map(|v| format!(" &middot; seed {v} ({})", escape(&input.seed_from)))
+            .unwrap_or_default(),
         escape(&input.date)
     );
     s.push_str("</p></header>\n");
@@ -333,7 +340,7 @@ pub fn render(input: &ReportInput) -> Result<String, PlotError> {
     s.push_str(&ride::designs_ride_section(input)?);
     s.push_str(&ride::road_section(input)?);
     s.push_str(&ride::headline_section(input));
-    s.push_str(&full_car::full_car_section(input));
+    s.push_str(&full_car::full_car_section(input)?);
     s.push_str("</body></html>\n");
     Ok(s)
 }
@@ -435,6 +442,7 @@ fn kinematics_section(input: &ReportInput) -> Result<String, PlotError> {
         return Ok(s);
     }
     s.push_str(&bump_block(&input.bump)?);
+    s.push_str(&summary::study_summary_block(&input.summaries));
     s.push_str("</section>\n");
     Ok(s)
 }

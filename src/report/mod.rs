@@ -12,6 +12,7 @@ pub mod chart;
 pub mod html;
 pub mod inputs_check;
 pub mod kinematics;
+pub mod kinematics_tables;
 pub mod optimize;
 pub mod output;
 pub mod ride;

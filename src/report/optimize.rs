@@ -390,5 +390,34 @@ pub fn summary(r: &OptimizeReport) -> (String, f64) {
         "  summary objective (weighted mean): {}\n",
         fixed(summary, 4)
     );
+    push_summary_bounds(&mut t, config, r.compared);
     (t, summary)
+}
+
+/// The `[constraints] summary` bounds with the original's value (the first
+/// compared design) and the optimized design's (the last).
+fn push_summary_bounds(t: &mut String, config: &StudyConfig, compared: &[Compared]) {
+    let bounds = &config.constraints.summary;
+    if bounds.is_empty() {
+        return;
+    }
+    outln!(
+        t,
+        "Summary bounds ([constraints] summary), original -> optimized:"
+    );
+    for b in bounds {
+        let value = |c: Option<&Compared>| {
+            c.and_then(|c| c.summary)
+                .and_then(|s| s.value(b.metric))
+                .map_or("-".to_string(), |v| fixed(v, 4))
+        };
+        outln!(
+            t,
+            "  {:<40} {} -> {}",
+            b.to_string(),
+            value(compared.first()),
+            value(compared.last())
+        );
+    }
+    outln!(t);
 }

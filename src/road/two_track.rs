@@ -238,8 +238,9 @@ pub struct CorrelatedTracks {
     k: usize,
     half: usize,
     fft_len: usize,
-    /// Per (i, j): the block filter's (real, even) spectrum, row-major.
-    filters: Vec<Vec<f64>>,
+    /// Per (i, j): the block filter's (real, even) spectrum, row-major
+    /// (shared by the generators of one road).
+    filters: Arc<Vec<Vec<f64>>>,
     forward: Arc<dyn Fft<f64>>,
     inverse: Arc<dyn Fft<f64>>,
     scratch: Vec<Complex<f64>>,
@@ -290,12 +291,9 @@ impl CorrelatedTracks {
         }
         let half = half as usize;
         let fft_len = (2 * (2 * half + 1)).next_power_of_two().max(1024);
-        let mut planner = FftPlanner::new();
-        let forward = planner.plan_fft_forward(fft_len);
-        let inverse = planner.plan_fft_inverse(fft_len);
-        let filters = design_filters(
-            gd_n0_m3, spacing_m, lateral_m, coherence, half, fft_len, &forward, &inverse,
-        );
+        let design = designed(gd_n0_m3, spacing_m, lateral_m, coherence, half, fft_len);
+        let (forward, inverse) = (design.forward.clone(), design.inverse.clone());
+        let filters = design.filters.clone();
         let scratch_len = forward
             .get_inplace_scratch_len()
             .max(inverse.get_inplace_scratch_len());
@@ -345,22 +343,33 @@ impl CorrelatedTracks {
         let z = &mut self.work;
         for pair in (0..self.k).step_by(2) {
             let second = pair + 1 < self.k;
-            for (i, zi) in z.iter_mut().enumerate() {
-                let b = if second {
-                    self.window[pair + 1][i]
-                } else {
-                    0.0
-                };
-                *zi = Complex::new(self.window[pair][i], b);
+            match self.window.get(pair + 1).filter(|_| second) {
+                Some(wb) => {
+                    for ((zi, &a), &b) in z.iter_mut().zip(&self.window[pair]).zip(wb) {
+                        *zi = Complex::new(a, b);
+                    }
+                }
+                None => {
+                    for (zi, &a) in z.iter_mut().zip(&self.window[pair]) {
+                        *zi = Complex::new(a, 0.0);
+                    }
+                }
             }
             self.forward.process_with_scratch(z, &mut self.scratch);
             let (first, rest) = self.spectra[pair..].split_at_mut(1);
             let a = &mut first[0];
-            for i in 0..n {
-                let zc = z[if i == 0 { 0 } else { n - i }].conj();
-                a[i] = (z[i] + zc) * 0.5;
-                if second {
-                    rest[0][i] = (z[i] - zc) * Complex::new(0.0, -0.5);
+            // Bin i with its mirror n - i (bin 0 with itself).
+            let mirror = |i: usize| if i == 0 { 0 } else { n - i };
+            if second {
+                let b = &mut rest[0];
+                for (i, (ai, bi)) in a.iter_mut().zip(b.iter_mut()).enumerate() {
+                    let (zi, zc) = (z[i], z[mirror(i)].conj());
+                    *ai = (zi + zc) * 0.5;
+                    *bi = (zi - zc) * Complex::new(0.0, -0.5);
+                }
+            } else {
+                for (i, ai) in a.iter_mut().enumerate() {
+                    *ai = (z[i] + z[mirror(i)].conj()) * 0.5;
                 }
             }
         }
@@ -369,16 +378,27 @@ impl CorrelatedTracks {
         let spectra = &self.spectra;
         for pair in (0..self.k).step_by(2) {
             let second = pair + 1 < self.k;
-            for (i, yi) in z.iter_mut().enumerate() {
-                let mut a = Complex::new(0.0, 0.0);
-                let mut b = Complex::new(0.0, 0.0);
-                for (j, s) in spectra.iter().enumerate() {
-                    a += s[i] * self.filters[pair * self.k + j][i];
-                    if second {
-                        b += s[i] * self.filters[(pair + 1) * self.k + j][i];
-                    }
+            if self.k == 2 {
+                // Two tracks: the 2 x 2 filter matrix, without the loops.
+                let [f00, f01, f10, f11] = [0, 1, 2, 3].map(|i| &self.filters[i][..n]);
+                let (s0, s1) = (&spectra[0][..n], &spectra[1][..n]);
+                for i in 0..n {
+                    let a = Complex::new(0.0, 0.0) + s0[i] * f00[i] + s1[i] * f01[i];
+                    let b = Complex::new(0.0, 0.0) + s0[i] * f10[i] + s1[i] * f11[i];
+                    z[i] = a + Complex::new(0.0, 1.0) * b;
                 }
-                *yi = a + Complex::new(0.0, 1.0) * b;
+            } else {
+                for (i, yi) in z.iter_mut().enumerate() {
+                    let mut a = Complex::new(0.0, 0.0);
+                    let mut b = Complex::new(0.0, 0.0);
+                    for (j, s) in spectra.iter().enumerate() {
+                        a += s[i] * self.filters[pair * self.k + j][i];
+                        if second {
+                            b += s[i] * self.filters[(pair + 1) * self.k + j][i];
+                        }
+                    }
+                    *yi = a + Complex::new(0.0, 1.0) * b;
+                }
             }
             self.inverse.process_with_scratch(z, &mut self.scratch);
             self.block[pair].clear();
@@ -390,6 +410,73 @@ impl CorrelatedTracks {
         }
         self.next = 0;
     }
+}
+
+/// A road's block filters with the FFTs they were made with.
+struct Design {
+    key: DesignKey,
+    forward: Arc<dyn Fft<f64>>,
+    inverse: Arc<dyn Fft<f64>>,
+    filters: Arc<Vec<Vec<f64>>>,
+}
+
+/// What the filters depend on, to the bit: G_d(n0), the spacing, the
+/// tracks' lateral positions and the coherence.
+#[derive(PartialEq)]
+struct DesignKey {
+    gd_n0_m3: u64,
+    spacing_m: u64,
+    lateral_m: Vec<u64>,
+    coherence: TrackCoherence,
+}
+
+/// The filters of the last few roads designed in this process, shared:
+/// a speed sweep or a comparison of designs drives one road many times,
+/// and its filters (two FFTs per filter of 2^16 points at 1 cm) are the
+/// same bits each time.
+static DESIGNS: std::sync::Mutex<Vec<Arc<Design>>> = std::sync::Mutex::new(Vec::new());
+
+/// The roads' designs kept (about 2 MB each for two tracks at 1 cm).
+const DESIGNS_KEPT: usize = 4;
+
+/// The design of these filters: the one made before, or made now.
+fn designed(
+    gd_n0_m3: f64,
+    spacing_m: f64,
+    lateral_m: &[f64],
+    coherence: TrackCoherence,
+    half: usize,
+    fft_len: usize,
+) -> Arc<Design> {
+    let key = DesignKey {
+        gd_n0_m3: gd_n0_m3.to_bits(),
+        spacing_m: spacing_m.to_bits(),
+        lateral_m: lateral_m.iter().map(|y| y.to_bits()).collect(),
+        coherence,
+    };
+    let kept = |designs: &Vec<Arc<Design>>| designs.iter().find(|d| d.key == key).cloned();
+    if let Some(d) = DESIGNS.lock().ok().and_then(|d| kept(&d)) {
+        return d;
+    }
+    let mut planner = FftPlanner::new();
+    let forward = planner.plan_fft_forward(fft_len);
+    let inverse = planner.plan_fft_inverse(fft_len);
+    let filters = design_filters(
+        gd_n0_m3, spacing_m, lateral_m, coherence, half, fft_len, &forward, &inverse,
+    );
+    let design = Arc::new(Design {
+        key,
+        forward,
+        inverse,
+        filters: Arc::new(filters),
+    });
+    if let Ok(mut designs) = DESIGNS.lock() {
+        if designs.len() >= DESIGNS_KEPT {
+            designs.remove(0);
+        }
+        designs.push(design.clone());
+    }
+    design
 }
 
 /// The block filters' spectra (see the module doc), per (i, j).
@@ -409,15 +496,25 @@ fn design_filters(
     for bin in 0..=n / 2 {
         let f = bin as f64 / (n as f64 * spacing_m);
         let amplitude = (iso8608_psd_m3(gd_n0_m3, f) / (2.0 * spacing_m)).sqrt();
-        let r = nalgebra::DMatrix::from_fn(k, k, |i, j| match coherence {
+        let coherency = |i: usize, j: usize| match coherence {
             TrackCoherence::Independent => f64::from(u8::from(i == j)),
             _ => isotropic_coherency(f, (lateral_m[i] - lateral_m[j]).abs()),
-        });
-        let eig = r.symmetric_eigen();
-        let sqrt_l = eig.eigenvalues.map(|l| l.max(0.0).sqrt());
-        let root = &eig.eigenvectors
-            * nalgebra::DMatrix::from_diagonal(&sqrt_l)
-            * eig.eigenvectors.transpose();
+        };
+        let root = if k == 2 {
+            // R = [[1, c], [c, 1]]: eigenvectors (1, 1)/sqrt 2 and
+            // (1, -1)/sqrt 2 of 1 + c and 1 - c, so R^1/2 = [[p, m], [m, p]]
+            // with p, m = (sqrt(1 + c) +- sqrt(1 - c)) / 2.
+            let c = coherency(0, 1);
+            let (a, b) = ((1.0 + c).max(0.0).sqrt(), (1.0 - c).max(0.0).sqrt());
+            let (p, m) = (0.5 * (a + b), 0.5 * (a - b));
+            nalgebra::DMatrix::from_row_slice(2, 2, &[p, m, m, p])
+        } else {
+            let eig = nalgebra::DMatrix::from_fn(k, k, coherency).symmetric_eigen();
+            let sqrt_l = eig.eigenvalues.map(|l| l.max(0.0).sqrt());
+            &eig.eigenvectors
+                * nalgebra::DMatrix::from_diagonal(&sqrt_l)
+                * eig.eigenvectors.transpose()
+        };
         for i in 0..k {
             for j in 0..k {
                 let v = Complex::new(amplitude * 0.5 * (root[(i, j)] + root[(j, i)]), 0.0);
@@ -427,9 +524,16 @@ fn design_filters(
         }
     }
     let mut scratch = vec![Complex::new(0.0, 0.0); n];
+    // A filter whose target is an earlier one's (R^1/2 is symmetric, and
+    // two tracks share the diagonal) is that filter: designed once.
+    let mut designed: Vec<(Vec<Complex<f64>>, Vec<f64>)> = Vec::new();
     target
         .into_iter()
         .map(|mut spectrum| {
+            if let Some((_, filter)) = designed.iter().find(|(t, _)| *t == spectrum) {
+                return filter.clone();
+            }
+            let target = spectrum.clone();
             // The impulse response, truncated to +-half with a cosine taper
             // over its outer tenth, then back to a spectrum.
             inverse.process_with_scratch(&mut spectrum, &mut scratch);
@@ -447,7 +551,9 @@ fn design_filters(
                 *v = Complex::new(v.re * w / n as f64, 0.0);
             }
             forward.process_with_scratch(&mut spectrum, &mut scratch);
-            spectrum.iter().map(|c| c.re).collect()
+            let filter: Vec<f64> = spectrum.iter().map(|c| c.re).collect();
+            designed.push((target, filter.clone()));
+            filter
         })
         .collect()
 }
@@ -542,4 +648,44 @@ impl InputSide {
 pub struct RoadTracks {
     pub coherence: TrackCoherence,
     pub side: InputSide,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 2000 samples of both tracks of a class C road at 1 cm, seed `seed`.
+    fn samples(generator: &mut CorrelatedTracks) -> Vec<[f64; 2]> {
+        (0..2000)
+            .map(|_| {
+                let mut row = [0.0; 2];
+                generator.next_samples(&mut row);
+                row
+            })
+            .collect()
+    }
+
+    #[test]
+    fn one_road_designs_its_filters_once_and_gives_the_same_bits() {
+        let road = |seed: u64, gd: f64| {
+            CorrelatedTracks::new(gd, 0.01, seed, &[0.75, -0.75], TrackCoherence::Isotropic)
+                .unwrap()
+        };
+        let (mut a, mut b) = (road(3, 256e-6), road(3, 256e-6));
+        assert!(Arc::ptr_eq(&a.filters, &b.filters), "one design, shared");
+        assert_eq!(samples(&mut a), samples(&mut b));
+        // Another seed drives the same filters with other noise; another
+        // class (G_d four times) has its own filters: twice the heights.
+        let mut c = road(4, 256e-6);
+        assert!(Arc::ptr_eq(&a.filters, &c.filters));
+        assert_ne!(samples(&mut road(3, 256e-6)), samples(&mut c));
+        let mut d = road(3, 4.0 * 256e-6);
+        assert!(!Arc::ptr_eq(&a.filters, &d.filters));
+        for (x, y) in samples(&mut road(3, 256e-6)).iter().zip(samples(&mut d)) {
+            assert!(
+                (2.0 * x[0] - y[0]).abs() <= 1e-12 * y[0].abs().max(1e-9),
+                "{x:?} {y:?}"
+            );
+        }
+    }
 }

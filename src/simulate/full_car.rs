@@ -5,7 +5,7 @@
 //! of the seat and of each wheel's travel.
 
 use crate::analysis::{point_vibration_total_m_s2, RunningStats, Weighting, WelchMimo, WkFilter};
-use crate::vehicle::frf::response_to;
+use crate::vehicle::frf::responses_to;
 use crate::vehicle::{Channel, LinearModel, TrackInput, WheelQuantity};
 
 use super::result::{RunError, SeatComfort, TrackFrfRow, TrackGain};
@@ -98,7 +98,8 @@ impl FullCarTrack {
             seat_z: idx(Channel::SeatAccelZ)?,
             travel_windows: vec![Vec::new(); travels.len()],
             travels,
-            welch: WelchMimo::new(fs, scenario.segment_len(), 2, frf_outputs.len())?,
+            welch: WelchMimo::new(fs, scenario.segment_len(), 2, frf_outputs.len())?
+                .up_to_hz(scenario.frf.max_frequency_hz),
             frf_buffer: vec![0.0; frf_outputs.len()],
             frf_outputs,
             frf_channels,
@@ -165,14 +166,13 @@ impl FullCarTrack {
                 break;
             }
             let w = 2.0 * std::f64::consts::PI * f;
-            let analytic = |input: TrackInput| {
-                let u = input.phasors(&model.wheels, input_delays_s, w);
-                response_to(model, f, &u)
-                    .ok_or_else(|| RunError::Model(format!("singular dynamic stiffness at {f} Hz")))
-            };
-            let (inp, anti) = (
-                analytic(TrackInput::InPhase)?,
-                analytic(TrackInput::AntiPhase)?,
+            let phasors = |input: TrackInput| input.phasors(&model.wheels, input_delays_s, w);
+            let (inp, anti) = (phasors(TrackInput::InPhase), phasors(TrackInput::AntiPhase));
+            let mut both = responses_to(model, f, &[&inp, &anti])
+                .ok_or_else(|| RunError::Model(format!("singular dynamic stiffness at {f} Hz")))?;
+            let (anti, inp) = (
+                both.pop().expect("one response per input"),
+                both.pop().expect("one response per input"),
             );
             let psd = &first.input_psd[b];
             rows.push(TrackFrfRow {

@@ -46,23 +46,40 @@ pub fn response_to(
     frequency_hz: f64,
     inputs: &[Complex<f64>],
 ) -> Option<FrequencyResponse> {
+    responses_to(model, frequency_hz, &[inputs])?.pop()
+}
+
+/// The responses at `frequency_hz` to several sets of input phasors, by
+/// one factorization of the dynamic stiffness K + j w C - w^2 M: x =
+/// (K + j w C - w^2 M)^-1 F u and y = (D + j w V - w^2 A) x + E u for
+/// each u.
+pub fn responses_to(
+    model: &LinearModel,
+    frequency_hz: f64,
+    inputs: &[&[Complex<f64>]],
+) -> Option<Vec<FrequencyResponse>> {
     let n = model.n_coordinates();
     let w = 2.0 * std::f64::consts::PI * frequency_hz;
     let jw = Complex::new(0.0, w);
     let c = |m: &DMatrix<f64>| m.map(|v| Complex::new(v, 0.0));
     let w2 = Complex::new(w * w, 0.0);
-    let dynamic = c(&model.stiffness) + c(&model.damping) * jw - c(&model.mass) * w2;
-    let u = DVector::from_column_slice(inputs);
-    let force = c(&model.forcing) * &u;
-    let x = dynamic.lu().solve(&force)?;
-    debug_assert_eq!(x.len(), n);
+    let dynamic = (c(&model.stiffness) + c(&model.damping) * jw - c(&model.mass) * w2).lu();
     let o = &model.outputs;
-    let y = c(&o.displacement) * &x + c(&o.velocity) * (&x * jw) - c(&o.acceleration) * (&x * w2)
-        + c(&o.input) * &u;
-    Some(FrequencyResponse {
-        frequency_hz,
-        outputs: y.iter().copied().collect(),
-    })
+    let per_x = c(&o.displacement) + c(&o.velocity) * jw - c(&o.acceleration) * w2;
+    let (forcing, through) = (c(&model.forcing), c(&o.input));
+    inputs
+        .iter()
+        .map(|inputs| {
+            let u = DVector::from_column_slice(inputs);
+            let x = dynamic.solve(&(&forcing * &u))?;
+            debug_assert_eq!(x.len(), n);
+            let y = &per_x * &x + &through * &u;
+            Some(FrequencyResponse {
+                frequency_hz,
+                outputs: y.iter().copied().collect(),
+            })
+        })
+        .collect()
 }
 
 /// The response per unit front road displacement with each input delayed

@@ -1,10 +1,15 @@
 //! Helpers shared by the command-line tests: the one way to start the
-//! `ridesim` binary and the one way to get a scratch folder.
+//! `ridesim` binary and the one way to get a scratch folder; a page's
+//! tables and its rendering in [`html`]; CHECK-VALUES' inputs in
+//! [`check_values`].
 
 // Every test file compiles its own copy of this module and uses a part of it.
 #![allow(dead_code)]
 
 use std::path::Path;
+
+pub mod check_values;
+pub mod html;
 
 /// The project folder, where `scenarios/` and `tests/data/` live.
 pub fn project_dir() -> &'static Path {
@@ -57,4 +62,25 @@ pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
         .map(|x| x.unwrap().iter().map(String::from).collect())
         .collect();
     (header, rows)
+}
+
+/// Runs `args` with `--out` a folder that does not exist yet, expects
+/// failure with every `needles` in stderr, no panic, and no output folder;
+/// returns stderr.
+pub fn fails_writing_nothing(args: &[&str], needles: &[&str]) -> String {
+    let dir = temp_dir();
+    let out = dir.path().join("out");
+    let res = ridesim()
+        .args(args)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .failure();
+    let stderr = String::from_utf8(res.get_output().stderr.clone()).unwrap();
+    for n in needles {
+        assert!(stderr.contains(n), "expected {n:?} in: {stderr}");
+    }
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(!out.exists(), "partial output left in {}", out.display());
+    stderr
 }

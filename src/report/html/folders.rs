@@ -5,7 +5,16 @@
 //! (hardpoints, bump curves, sensitivity, convergence and front, the
 //! ride's speeds, the comfort against speed, the comparison of designs).
 //! Nothing on it comes from elsewhere: no study title, no seed and no
-//! hardpoints that the folder's record does not lead to.
+//! hardpoints that the folder's record does not lead to. A run of several
+//! speeds adds the FRF of every speed on one chart ([`overlay`]); a road
+//! folder, and a folder of a kind the page does not know, show the files
+//! they hold as they are ([`files`]).
+
+mod files;
+mod overlay;
+
+pub use files::{is_png, SHOWN_ROWS};
+pub use overlay::{frf_overlays, OVERLAID_GAINS};
 
 use std::fmt::Write as _;
 
@@ -39,7 +48,8 @@ pub struct InputState {
 pub struct FolderReport {
     /// The folder relative to the page's folder (`.` for itself).
     pub path: String,
-    /// The record's `produced_by` (`run`, `kinematics`, ...).
+    /// The command that made it (`run`, `kinematics`, ...): the record's
+    /// `produced_by`, a study's step (`study: kinematics`) as its command.
     pub produced_by: String,
     /// The record's command line and ridesim version.
     pub command: String,
@@ -55,6 +65,10 @@ pub struct FolderReport {
     pub bump: Vec<(String, Table)>,
     /// `steer.csv` of a kinematics folder.
     pub steer: Option<Table>,
+    /// A kinematics folder's suspension summary and roll sweep
+    /// (`summary.csv`, `roll.csv`).
+    pub kinematic_summary: Option<Table>,
+    pub roll: Option<Table>,
     /// A `compare` folder's compare.csv (ranges per design and quantity).
     pub kinematic_compare: Option<Table>,
     pub sensitivity: Option<Table>,
@@ -72,6 +86,17 @@ pub struct FolderReport {
     pub ride_delta: Option<Table>,
     /// A road folder's roughness.csv.
     pub roughness: Option<Table>,
+    /// CSV files shown as they are (first [`SHOWN_ROWS`] rows): every CSV
+    /// of a folder of a kind the page does not know, by its path in the
+    /// folder.
+    pub tables: Vec<(String, Table)>,
+    /// PNG files shown as they are (embedded): a road's psd.png and
+    /// profile.png, every PNG of a folder of a kind the page does not
+    /// know; (path in the folder, bytes).
+    pub images: Vec<(String, Vec<u8>)>,
+    /// Files meant to be shown as they are that could not be (not CSV, not
+    /// PNG), one sentence each.
+    pub unreadable: Vec<String>,
     /// The files of the folder the sections above do not draw (its PNGs
     /// and the like), as its record lists them.
     pub other_files: Vec<String>,
@@ -270,6 +295,13 @@ fn folder_section(f: &FolderReport, root: &str) -> Result<String, PlotError> {
         s.push_str(&csv_table("steer", &format!("{dir}steer.csv"), t, &cols));
         s.push_str("</details>\n");
     }
+    let design = f.bump.first().map_or("", |(name, _)| name.as_str());
+    s.push_str(&super::summary::folder_summary_block(
+        design,
+        f.kinematic_summary.as_ref(),
+        f.roll.as_ref(),
+        &dir,
+    )?);
     if let Some(t) = &f.kinematic_compare {
         let cols: Vec<&str> = t.headers.iter().map(String::as_str).collect();
         s.push_str(&csv_table(
@@ -304,6 +336,7 @@ fn folder_section(f: &FolderReport, root: &str) -> Result<String, PlotError> {
     }
     if !f.speeds.is_empty() {
         let folder = if f.path == "." { "." } else { f.path.as_str() };
+        s.push_str(&overlay::overlay_block(&f.speeds, folder)?);
         let blocks = ride::speeds_block(&f.speeds, folder)?;
         if f.speeds.len() > UNFOLDED_SPEEDS {
             let _ = writeln!(
@@ -337,6 +370,18 @@ fn folder_section(f: &FolderReport, root: &str) -> Result<String, PlotError> {
             &cols,
         ));
     }
+    let heading = if f.produced_by == "road" {
+        "The road's charts (its PNG files)"
+    } else {
+        "What the folder holds (its CSV and PNG files, as written)"
+    };
+    s.push_str(&files::files_block(
+        heading,
+        &dir,
+        &f.tables,
+        &f.images,
+        &f.unreadable,
+    ));
     if !f.other_files.is_empty() {
         let _ = writeln!(
             s,

@@ -8,7 +8,8 @@
 
 use std::fmt::Write as _;
 
-use super::{csv_table, fmt_num, missing, ReportInput, Table};
+use super::{csv_table, figure, fmt_num, missing, ReportInput, Table};
+use crate::report::chart::{LegendPosition, LineChart, LineStyle, PlotError, Series};
 
 /// The seat and roll columns of full-car-designs/compare.csv shown.
 pub const SEAT_COLUMNS: [&str; 12] = [
@@ -260,13 +261,120 @@ fn scaled(v: &[f64], k: f64) -> Vec<f64> {
     v.iter().map(|x| x * k).collect()
 }
 
+/// The designs of `t`, in the order of their first row.
+fn designs(t: &Table) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for (d, _) in keys(t) {
+        if !out.contains(&d) {
+            out.push(d);
+        }
+    }
+    out
+}
+
+/// The speeds of `t` (km/h), ascending, each once.
+fn speeds(t: &Table) -> Vec<f64> {
+    let mut v: Vec<f64> = keys(t).into_iter().map(|(_, s)| s).collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v
+}
+
+/// The seat's a_v (ISO 2631-1 point vibration total value) against
+/// speed: a bar per design at each speed.
+pub fn comfort_chart(car: &Table) -> LineChart {
+    let mut c = LineChart::new(
+        "Full car, nonlinear (full-car-nonlinear.toml): comfort at the driver's seat, a_v per design",
+        "speed (km/h)",
+        "a_v at the seat (m/s²)",
+    );
+    c.legend = LegendPosition::UpperLeft;
+    let at = speeds(car);
+    c.x_ticks = Some(at.clone());
+    for (i, d) in designs(car).into_iter().enumerate() {
+        let points = at
+            .iter()
+            .filter_map(|&v| Some((v, value(car, &d, v, "comfort_total_m_s2")?)))
+            .collect();
+        c.series
+            .push(Series::new(d, points).color(i).style(LineStyle::Bars));
+    }
+    let top = c
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .fold(0.0, f64::max);
+    c.y_range = Some((0.0, top * 1.35));
+    // Each speed's group of bars (80 % of the speeds' spacing, of 20 km/h
+    // for one speed) inside the axis.
+    let spacing = at
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::INFINITY, f64::min);
+    let spacing = if spacing.is_finite() { spacing } else { 20.0 };
+    if let (Some(first), Some(last)) = (at.first(), at.last()) {
+        c.x_range = Some((first - 0.6 * spacing, last + 0.6 * spacing));
+    }
+    c
+}
+
+/// The front-left wheel's rms toe change in ride against speed per
+/// design, on the full car (solid) and on the half car (dashed, the same
+/// design's colour) where `half` holds the design.
+pub fn toe_chart(car: &Table, half: Option<&Table>) -> LineChart {
+    let mut c = LineChart::new(
+        "Front-left toe change in ride: full car (solid) against half car (dashed), nonlinear, per design",
+        "speed (km/h)",
+        "toe change rms (deg, log scale)",
+    );
+    c.legend = LegendPosition::UpperLeft;
+    let at = speeds(car);
+    c.x_ticks = Some(at.clone());
+    let line = |t: &Table, d: &str, col: &str| -> Vec<(f64, f64)> {
+        at.iter()
+            .filter_map(|&v| Some((v, value(t, d, v, col)?)))
+            .collect()
+    };
+    for (i, d) in designs(car).into_iter().enumerate() {
+        let full = line(car, &d, "rms_toe_change_front_left_deg");
+        c.series.push(
+            Series::new(format!("{d}, full car"), full)
+                .color(i)
+                .style(LineStyle::LineMarkers),
+        );
+        if let Some(h) = half {
+            let points = line(h, &d, "rms_toe_change_front_deg");
+            if !points.is_empty() {
+                c.series.push(
+                    Series::new(format!("{d}, half car"), points)
+                        .color(i)
+                        .style(LineStyle::Dashed),
+                );
+            }
+        }
+    }
+    // A log axis: the GA designs' toe change is a thousandth of the
+    // original's, a line on the floor of a linear one.
+    c.log_y = true;
+    let (lo, hi) = c
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .filter(|v| *v > 0.0)
+        .fold((f64::INFINITY, 0.0_f64), |(a, b), v| (a.min(v), b.max(v)));
+    if lo.is_finite() {
+        c.y_range = Some((lo / 2.0, hi * 2.0));
+    }
+    c
+}
+
 /// The section.
-pub fn full_car_section(input: &ReportInput) -> String {
+pub fn full_car_section(input: &ReportInput) -> Result<String, PlotError> {
     let mut s = String::from("<section id=\"full-car\"><h2>10. The whole car: roll, both front wheels and comfort at the seat (nonlinear, full-car-nonlinear.toml)</h2>\n<p>The four designs of the study on the nonlinear full car of <code>scenarios/full-car-nonlinear.toml</code> (the study's step 9, its runs shortened to 60 s): each design on both front corners (the left one its mirror image, CONVENTIONS §9), with that scenario's coil-over, digressive damper, stops and front anti-roll bar, on its isotropic class C two-track road. The seat values are ISO 2631-1's at the driver's seat of the scenario's <code>[seat]</code> table, a_v their point vibration total value; the alignment changes are about the static position, each rms holding its mean. Sources: <code>full-car-designs/compare.csv</code> (the runs' summary.csv values, per design in <code>full-car-designs/&lt;design&gt;/</code>) and, for the half car, <code>ride-designs/compare.csv</code> (section 7).</p>\n");
     let Some(car) = &input.full_car_compare else {
         s.push_str(&missing("full-car-designs/compare.csv"));
         s.push_str("</section>\n");
-        return s;
+        return Ok(s);
     };
     s.push_str(&csv_table(
         "full-car-seat",
@@ -287,8 +395,11 @@ pub fn full_car_section(input: &ReportInput) -> String {
         s.push_str(&missing("ride-designs/compare.csv"));
     }
     s.push_str(&roll_paragraph(car, half));
-    s.push_str("</section>\n");
-    s
+    s.push_str("<div class=\"grid\">\n");
+    s.push_str(&figure(&comfort_chart(car))?);
+    s.push_str(&figure(&toe_chart(car, half))?);
+    s.push_str("</div>\n</section>\n");
+    Ok(s)
 }
 
 #[cfg(test)]
@@ -345,6 +456,30 @@ mod tests {
             ],
             &[&["b", "40.0", "0.015", "0.25", "0.01"]],
         )
+    }
+
+    #[test]
+    fn the_charts_show_each_designs_values_from_the_tables() {
+        let car = car();
+        let c = comfort_chart(&car);
+        // One bar series per design, at 40 km/h, of a_v = sqrt(2.1269).
+        assert_eq!(c.series.len(), 2);
+        assert_eq!(c.series[1].label, "b");
+        assert_eq!(c.series[0].points, vec![(40.0, 2.1269_f64.sqrt())]);
+        assert_eq!(c.x_ticks, Some(vec![40.0]));
+        // The bars (a group of 0.8 x 20 km/h about 40) inside 40 +- 12.
+        assert_eq!(c.x_range, Some((28.0, 52.0)));
+        // Toe: a's and b's full-car front-left values; only b has a half car.
+        let t = toe_chart(&car, Some(&half()));
+        let labels: Vec<&str> = t.series.iter().map(|s| s.label.as_str()).collect();
+        assert_eq!(labels, ["a, full car", "b, full car", "b, half car"]);
+        assert_eq!(t.series[0].points, vec![(40.0, 0.01)]);
+        assert_eq!(t.series[2].points, vec![(40.0, 0.015)]);
+        // The half car's line has its design's colour.
+        assert_eq!(t.series[2].color, t.series[1].color);
+        // On a log axis from half the smallest (0.01) to twice the largest (0.03).
+        assert!(t.log_y);
+        assert_eq!(t.y_range, Some((0.005, 0.06)));
     }
 
     #[test]
