@@ -7,32 +7,19 @@ mod common;
 
 use std::path::Path;
 
+use common::check_values::{check_inputs, PAPER};
 use common::{ridesim, temp_dir};
 use ridesim::config::design::{design_to_toml, load_design, parse_design};
 use ridesim::config::optimize::parse_study_config;
-use ridesim::kinematics::{Design, ForcePath, Linkage, Summary, VehicleInputs};
+use ridesim::kinematics::{Design, Linkage, Summary};
 use ridesim::optimize::config::StudyConfig;
 use ridesim::optimize::suspension::{needs_summary, optimize_design, SuspensionProblem};
 use ridesim::optimize::{Evaluation, Method, Problem};
 use ridesim::progress::NoProgress;
 
-/// CHECK-VALUES' summary inputs: L 2500 mm, h 500 mm, p_bf 0.6, outboard
-/// brakes, 50 mm of rack per revolution, a 40 mm rack lock.
-fn check_inputs() -> VehicleInputs {
-    VehicleInputs {
-        wheelbase_mm: Some(2500.0),
-        cg_height_mm: Some(500.0),
-        brake_front_fraction: Some(0.6),
-        brakes: Some(ForcePath::Outboard),
-        rack_mm_per_rev: Some(50.0),
-        rack_lock_mm: Some(40.0),
-        ..Default::default()
-    }
-}
-
 /// paper-original with CHECK-VALUES' inputs in its `[vehicle]`.
 fn paper_with_inputs() -> Design {
-    let mut d = load_design("scenarios/designs/paper-original.toml").unwrap();
+    let mut d = load_design(PAPER).unwrap();
     d.vehicle = check_inputs();
     d
 }
@@ -198,7 +185,7 @@ fn bad_summary_names_operators_and_bounds_name_the_key_and_the_valid_names() {
 #[test]
 fn a_metric_without_its_input_or_axle_is_a_config_error_naming_both() {
     // paper-original has no [vehicle]: anti_dive_pct needs four inputs.
-    let plain = load_design("scenarios/designs/paper-original.toml").unwrap();
+    let plain = load_design(PAPER).unwrap();
     let c = config(
         "[[objectives]]\nname = \"toe_range_deg\"\n[[objectives]]\nname = \"anti_dive_pct\"\n",
     );
@@ -258,11 +245,7 @@ fn optimize_reaches_a_bound_end_to_end_and_refuses_a_missing_input() {
     // naming the file, the key, the metric and its inputs; nothing written.
     let out = dir.path().join("refused");
     let run = ridesim()
-        .args([
-            "optimize",
-            "scenarios/designs/paper-original.toml",
-            "--config",
-        ])
+        .args(["optimize", PAPER, "--config"])
         .arg(&cfg)
         .arg("--out")
         .arg(&out)

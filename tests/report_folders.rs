@@ -11,14 +11,10 @@ use std::process::Output;
 use std::sync::OnceLock;
 
 use common::html::{assert_inked, check_table, chromium, chromium_renders};
-use common::{project_dir, read_csv as csv, ridesim_process};
+use common::{assert_success, project_dir, read_csv as csv, ridesim_process};
 
 fn ridesim(args: &[&str], paths: &[&Path]) -> Output {
     ridesim_process().args(args).args(paths).output().unwrap()
-}
-
-fn ok(o: &Output) {
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
 /// speed-sweep.toml cut short (20 s, the Welch segment of 10 s twice),
@@ -57,15 +53,15 @@ fn folders() -> &'static (tempfile::TempDir, PathBuf) {
         let root = dir.path().to_path_buf();
         let sweep = scenario(&root, "mysweep", "[30.0, 90.0]");
         let single = scenario(&root, "single", "[50.0]");
-        ok(&ridesim(
+        assert_success(&ridesim(
             &["run", "--quiet", "--out"],
             &[&root.join("tree/sweep"), &sweep],
         ));
-        ok(&ridesim(
+        assert_success(&ridesim(
             &["run", "--quiet", "--out"],
             &[&root.join("single"), &single],
         ));
-        ok(&ridesim(
+        assert_success(&ridesim(
             &[
                 "kinematics",
                 "scenarios/designs/paper-optimized.toml",
@@ -74,7 +70,7 @@ fn folders() -> &'static (tempfile::TempDir, PathBuf) {
             ],
             &[&root.join("tree/kin")],
         ));
-        ok(&ridesim(
+        assert_success(&ridesim(
             &[
                 "road",
                 "scenarios/roads/cobblestone.crg",
@@ -90,7 +86,7 @@ fn folders() -> &'static (tempfile::TempDir, PathBuf) {
 /// The page `report` writes for `dir`.
 fn report(dir: &Path) -> String {
     let out = dir.with_extension("html");
-    ok(&ridesim(&["report"], &[dir, Path::new("--out"), &out]));
+    assert_success(&ridesim(&["report"], &[dir, Path::new("--out"), &out]));
     std::fs::read_to_string(out).unwrap()
 }
 
@@ -203,7 +199,7 @@ fn a_design_changed_since_is_not_shown() {
     )
     .unwrap();
     let out = dir.path().join("kin");
-    ok(&ridesim(
+    assert_success(&ridesim(
         &["kinematics", "--quiet"],
         &[&design, Path::new("--out"), &out],
     ));
@@ -257,7 +253,7 @@ fn a_folder_ridesim_did_not_make_is_refused_in_one_line() {
         std::fs::copy(kin.join(f), copy.join(f)).unwrap();
     }
     let o = ridesim(&["report"], &[&tree, Path::new("--out"), &out]);
-    ok(&o);
+    assert_success(&o);
     let html = std::fs::read_to_string(&out).unwrap();
     assert!(html.contains("mine: no provenance.toml"));
     assert!(String::from_utf8_lossy(&o.stderr).contains("warning: mine: no provenance.toml"));

@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 use common::html::{
     assert_cell, assert_inked, check_table, chromium, chromium_renders, table_cells,
 };
-use common::{project_dir, read_csv as csv, ridesim_process};
+use common::{assert_success, project_dir, read_csv as csv, ridesim_process};
 
 /// One study run, shared by the tests: (its temp dir, results folder).
 fn study() -> &'static (tempfile::TempDir, PathBuf) {
@@ -25,11 +25,7 @@ fn study() -> &'static (tempfile::TempDir, PathBuf) {
             .arg(&out)
             .output()
             .unwrap();
-        assert!(
-            st.status.success(),
-            "{}",
-            String::from_utf8_lossy(&st.stderr)
-        );
+        assert_success(&st);
         (dir, out)
     })
 }
@@ -357,20 +353,7 @@ fn a_partial_results_folder_says_what_is_missing() {
     let dir = tempfile::tempdir().unwrap();
     let results = dir.path().join("results");
     copy_dir(&study().1.join("paper"), &results.join("paper"));
-    let out = dir.path().join("page.html");
-    let st = ridesim_process()
-        .arg("report")
-        .arg(&results)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
-    );
-    let html = std::fs::read_to_string(&out).unwrap();
+    let html = report_page(&results, None, &dir.path().join("page.html"));
     check_table(&html, "ride-summary", &results.join("paper/summary.csv"));
     // No optimization folder, so no record of the study's seed: none is
     // given (not the one of the scenarios folder's optimize-paper.toml).
@@ -402,24 +385,17 @@ fn a_partial_results_folder_says_what_is_missing() {
     assert!(!dir.path().join("x.html").exists());
 }
 
-/// `ridesim report RESULTS --scenarios SCENARIOS`: the page.
-fn report_with(results: &Path, scenarios: &Path) -> String {
-    let out = results.with_extension("html");
-    let st = ridesim_process()
-        .arg("report")
-        .arg(results)
-        .arg("--scenarios")
-        .arg(scenarios)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
-    );
-    std::fs::read_to_string(&out).unwrap()
+/// `ridesim report RESULTS [--scenarios SCENARIOS] --out OUT`: the page,
+/// once the command has succeeded.
+fn report_page(results: &Path, scenarios: Option<&Path>, out: &Path) -> String {
+    let mut command = ridesim_process();
+    command.arg("report").arg(results);
+    if let Some(scenarios) = scenarios {
+        command.arg("--scenarios").arg(scenarios);
+    }
+    let st = command.arg("--out").arg(out).output().unwrap();
+    assert_success(&st);
+    std::fs::read_to_string(out).unwrap()
 }
 
 /// The header's seed is the study's own: the optimize-paper.toml that its
@@ -448,7 +424,7 @@ fn the_seed_is_the_one_the_study_recorded() {
     let seed5 = config.replacen("\nseed = 1 ", "\nseed = 5 ", 1);
     assert_ne!(seed5, config);
     std::fs::write(other.join("optimize-paper.toml"), seed5).unwrap();
-    let html = report_with(&results, &other);
+    let html = report_page(&results, Some(&other), &results.with_extension("html"));
     assert!(html.contains(recorded), "{recorded}");
     assert!(!html.contains("seed 5"));
     // The recorded file no longer has the recorded bytes (its SHA-256 in
@@ -460,7 +436,7 @@ fn the_seed_is_the_one_the_study_recorded() {
         assert!(text.contains(&sha), "{}: no {sha}", p.display());
         std::fs::write(&p, text.replace(&sha, &"0".repeat(64))).unwrap();
     }
-    let html = report_with(&results, &other);
+    let html = report_page(&results, Some(&other), &results.with_extension("html"));
     assert!(
         !html.contains("&middot; seed"),
         "a seed the folder cannot source"
@@ -658,20 +634,7 @@ fn a_folder_of_the_study_is_reported_as_what_it_holds() {
     ];
     let dir = tempfile::tempdir().unwrap();
     for (i, (part, what)) in cases.iter().enumerate() {
-        let out = dir.path().join(format!("{i}.html"));
-        let st = ridesim_process()
-            .arg("report")
-            .arg(r.join(part))
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap();
-        assert!(
-            st.status.success(),
-            "{}",
-            String::from_utf8_lossy(&st.stderr)
-        );
-        let html = std::fs::read_to_string(&out).unwrap();
+        let html = report_page(&r.join(part), None, &dir.path().join(format!("{i}.html")));
         assert!(html.contains(what), "{part}: {what}");
         assert!(!html.contains("ridesim study report"), "{part}");
         assert!(!html.contains("Missing:"), "{part}");

@@ -45,18 +45,32 @@ pub struct WelchMimo {
 }
 
 impl WelchMimo {
+    /// The estimator of `inputs` inputs and `outputs` outputs, segments of
+    /// `segment_len` samples at `sample_rate_hz`.
+    ///
+    /// Only the bins up to `max_frequency_hz` are accumulated and
+    /// estimated (bins 1..=k with k f_s / N <= the limit; all of them for
+    /// `None`): a model's FRF is wanted below its wheel hop, not to the
+    /// Nyquist frequency.
     pub fn new(
         sample_rate_hz: f64,
         segment_len: usize,
         inputs: usize,
         outputs: usize,
+        max_frequency_hz: Option<f64>,
     ) -> Result<Self, AnalysisError> {
         let seg = HannSegments::new(sample_rate_hz, segment_len)?;
         if inputs == 0 {
             return Err(invalid("inputs", inputs, "at least one input"));
         }
         let n = seg.segment_len;
-        let bins = seg.bins();
+        let bins = match max_frequency_hz {
+            Some(f) => {
+                let last = (f / seg.frequency(1) + 1e-9).floor().max(1.0) as usize;
+                (last + 1).min(seg.bins())
+            }
+            None => seg.bins(),
+        };
         let signals = inputs + outputs;
         Ok(WelchMimo {
             seg,
@@ -70,19 +84,6 @@ impl WelchMimo {
             gxy: vec![vec![Complex::new(0.0, 0.0); inputs * outputs]; bins],
             gyy: vec![vec![0.0; outputs]; bins],
         })
-    }
-
-    /// Only the bins up to `max_frequency_hz` accumulated and estimated
-    /// (bins 1..=k with k f_s / N <= the limit): a model's FRF is wanted
-    /// below its wheel hop, not to the Nyquist frequency.
-    pub fn up_to_hz(mut self, max_frequency_hz: f64) -> Self {
-        let df = self.seg.frequency(1);
-        let last = (max_frequency_hz / df + 1e-9).floor().max(1.0) as usize;
-        let bins = (last + 1).min(self.seg.bins());
-        self.gxx.truncate(bins);
-        self.gxy.truncate(bins);
-        self.gyy.truncate(bins);
-        self
     }
 
     /// One sample of every input and output (as many as `new` was given).
@@ -132,8 +133,8 @@ impl WelchMimo {
         self.segments += 1;
     }
 
-    /// The estimates of every output (bins 1..=N/2, or to the limit of
-    /// [`WelchMimo::up_to_hz`]), or an error when not one segment was pushed.
+    /// The estimates of every output (bins 1..=N/2, or to the limit given
+    /// to [`WelchMimo::new`]), or an error when not one segment was pushed.
     pub fn finish(&self) -> Result<Vec<MimoEstimate>, AnalysisError> {
         if self.segments == 0 {
             return Err(self.seg.too_short(self.total));
@@ -196,8 +197,8 @@ mod tests {
             let x1 = (0.73 * t).cos() - 0.5 * (2.63 * t).sin();
             (x0, x1, 2.0 * x0 - x1 + 0.01 * (3.01 * t).sin())
         };
-        let mut all = WelchMimo::new(100.0, 64, 2, 1).unwrap();
-        let mut low = WelchMimo::new(100.0, 64, 2, 1).unwrap().up_to_hz(20.0);
+        let mut all = WelchMimo::new(100.0, 64, 2, 1, None).unwrap();
+        let mut low = WelchMimo::new(100.0, 64, 2, 1, Some(20.0)).unwrap();
         for n in 0..1000 {
             let (x0, x1, y) = signal(n);
             all.push(&[x0, x1], &[y]);

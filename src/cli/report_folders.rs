@@ -69,10 +69,10 @@ pub fn recorded_study_seed(results: &Path) -> Option<(u64, String)> {
 /// designs' kinematics): that folder, like one of the study's own, is
 /// reported as what it holds.
 pub fn is_study_tree(root: &Path) -> bool {
-    if matches!(read_provenance(root), Ok(Some(_))) {
+    let found = output_folders(root);
+    if found.iter().any(|(dir, _)| dir == root) {
         return false;
     }
-    let found = output_folders(root);
     let steps: Vec<(usize, &str)> = found
         .iter()
         .filter_map(|(dir, p)| {

@@ -34,6 +34,18 @@ pub struct Table {
 }
 
 impl Table {
+    /// A table of the text `headers` and `rows` (the tests' tables).
+    #[cfg(test)]
+    pub(crate) fn of_text(headers: &[&str], rows: &[&[&str]]) -> Table {
+        Table {
+            headers: headers.iter().map(|h| h.to_string()).collect(),
+            rows: rows
+                .iter()
+                .map(|r| r.iter().map(|c| c.to_string()).collect())
+                .collect(),
+        }
+    }
+
     /// The index of column `name`.
     pub fn col(&self, name: &str) -> Option<usize> {
         self.headers.iter().position(|h| h == name)

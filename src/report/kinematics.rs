@@ -360,20 +360,32 @@ pub fn linkage_figure(
     }
 }
 
+/// bump.csv and steer.csv as `kinematics` writes them: with the summary,
+/// bump.csv gains the anti-percentages against travel and steer.csv the
+/// steering geometry's columns.
+pub fn sweep_tables(
+    bump: &BumpSweep,
+    steer: Option<&SteerSweep>,
+    summary: Option<&DesignSummary>,
+) -> (Table, Option<Table>) {
+    let bump = match summary {
+        Some(sum) => with_anti(bump_table(bump), &sum.anti),
+        None => bump_table(bump),
+    };
+    let steer = steer.map(|s| match summary.and_then(|sum| sum.steer.as_deref()) {
+        Some(geometry) => with_steer_geometry(steer_table(s), geometry),
+        None => steer_table(s),
+    });
+    (bump, steer)
+}
+
 /// The files of `ridesim kinematics`, in writing order: bump.csv,
 /// steer.csv (front axle), the bump charts, steer.png (front), linkage.png.
 pub fn outputs(k: &DesignKinematics) -> Vec<Output> {
     let name = &k.design.name;
-    let bump = match k.summary {
-        Some(sum) => with_anti(bump_table(k.bump), &sum.anti),
-        None => bump_table(k.bump),
-    };
+    let (bump, steer) = sweep_tables(k.bump, k.steer, k.summary);
     let mut out = vec![Output::table("bump.csv", bump)];
-    if let Some(s) = k.steer {
-        let steer = match k.summary.and_then(|sum| sum.steer.as_deref()) {
-            Some(geometry) => with_steer_geometry(steer_table(s), geometry),
-            None => steer_table(s),
-        };
+    if let Some(steer) = steer {
         out.push(Output::table("steer.csv", steer));
     }
     if let Some(sum) = k.summary {

@@ -8,11 +8,9 @@
 use crate::kinematics::roll::default_roll;
 use crate::kinematics::{Design, KinematicsError, SweepRange};
 use crate::report::kinematics::{
-    bump_table, design_sweeps, solve_bump, static_values, steer_table, SweepsError,
+    design_sweeps, solve_bump, static_values, sweep_tables, SweepsError,
 };
-use crate::report::summary::{
-    design_summary, roll_table, summary_table, with_anti, with_steer_geometry,
-};
+use crate::report::summary::{design_summary, roll_table, summary_table};
 use crate::report::table::Table;
 
 /// A design's kinematics tables ([`kinematics_tables`]).
@@ -78,12 +76,9 @@ pub fn kinematics_tables(
     })?;
     let mut statics = static_values(&bump_sweep);
     statics.extend(sum.anti.columns.iter().map(|&c| (c, sum.summary.value(c))));
-    let steer = steer_sweep.as_ref().map(|s| match &sum.steer {
-        Some(geometry) => with_steer_geometry(steer_table(s), geometry),
-        None => steer_table(s),
-    });
+    let (bump, steer) = sweep_tables(&bump_sweep, steer_sweep.as_ref(), Some(&sum));
     Ok(KinematicsTables {
-        bump: with_anti(bump_table(&bump_sweep), &sum.anti),
+        bump,
         steer,
         statics,
         summary: summary_table(&sum.summary),

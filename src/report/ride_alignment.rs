@@ -56,12 +56,7 @@ pub fn alignment_in_ride_figure(designs: &[(String, RideValues)]) -> Panels {
             s.style = LineStyle::LineMarkers;
             c.series.push(s);
         }
-        let top = c
-            .series
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.1))
-            .fold(0.0, f64::max);
-        c.y_range = Some((0.0, top * 1.35));
+        c.y_from_zero(1.35);
         c
     };
     Panels {

@@ -18,7 +18,9 @@ use crate::report::study_full_car as full_car;
 pub use crate::report::study_full_car::{Delta, Value};
 use std::path::{Path, PathBuf};
 
-use crate::report::chart::{Figure, LegendPosition, LineChart, LineStyle, Panels, Series};
+use crate::report::chart::{
+    bar_x_range, Figure, LegendPosition, LineChart, LineStyle, Panels, Series,
+};
 use crate::report::output::{write_outputs, Output, ReportError};
 use crate::report::ride::measures::{body_accel_rms, travel_rms, tyre_load_ratio};
 use crate::report::ride::{ScenarioOutcome, SPEED_REPORT_SIZE};
@@ -349,20 +351,9 @@ pub fn design_comparison_figure(runs: &[(String, &ScenarioOutcome)]) -> Panels {
         .first()
         .map(|(_, o)| o.speeds.iter().map(|r| r.speed_kmh).collect())
         .unwrap_or_default();
-    let (v0, v1) = speeds
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(*v), b.max(*v))
-        });
-    let spacing = speeds
-        .windows(2)
-        .map(|w| (w[1] - w[0]).abs())
-        .fold(f64::INFINITY, f64::min);
-    let spacing = if spacing.is_finite() && spacing > 0.0 {
-        spacing
-    } else {
-        20.0
-    };
+    // The bar groups' range; the reference's zero line spans it.
+    let bars = bar_x_range(&speeds);
+    let (x0, x1) = bars.unwrap_or((f64::INFINITY, f64::NEG_INFINITY));
     let panel = |m: &Measure| {
         let (_, what, unit, scale, value) = *m;
         let reference = runs.first();
@@ -373,9 +364,7 @@ pub fn design_comparison_figure(runs: &[(String, &ScenarioOutcome)]) -> Panels {
             "change from the reference (%)",
         );
         c.legend = LegendPosition::UpperLeft;
-        if v0.is_finite() {
-            c.x_range = Some((v0 - spacing * 0.6, v1 + spacing * 0.6));
-        }
+        c.x_range = bars;
         if let Some((name, o)) = reference {
             let values: Vec<String> = o
                 .speeds
@@ -390,7 +379,7 @@ pub fn design_comparison_figure(runs: &[(String, &ScenarioOutcome)]) -> Panels {
             c.series.push(
                 Series::new(
                     format!("{name} (reference, {unit}): {}", values.join(", ")),
-                    vec![(v0 - spacing * 0.6, 0.0), (v1 + spacing * 0.6, 0.0)],
+                    vec![(x0, 0.0), (x1, 0.0)],
                 )
                 .color(7)
                 .width(2),
@@ -438,7 +427,7 @@ pub fn design_comparison_figure(runs: &[(String, &ScenarioOutcome)]) -> Panels {
     let mut charts: Vec<LineChart> = MEASURES[1..].iter().map(panel).collect();
     if is_nonlinear(runs) {
         charts.extend(ALIGNMENT_MEASURES.iter().map(panel));
-        charts.push(stop_contact_chart(runs, &speeds, spacing));
+        charts.push(stop_contact_chart(runs, &speeds));
         size_px.1 *= 2;
     }
     Panels {
@@ -457,11 +446,7 @@ pub const COMPARISON_WIDTH_PX: u32 = 2400;
 /// side per design, the contact in the design's colour and the lift-off in
 /// a light tint of it; a zero has no bar. One legend entry per design, in
 /// the colours of the other panels (the reference grey).
-pub fn stop_contact_chart(
-    runs: &[(String, &ScenarioOutcome)],
-    speeds: &[f64],
-    spacing: f64,
-) -> LineChart {
+pub fn stop_contact_chart(runs: &[(String, &ScenarioOutcome)], speeds: &[f64]) -> LineChart {
     let mut c = LineChart::new(
         "front bump-stop contact (dark) and tyre lift-off (light)",
         "speed (km/h)",
@@ -470,14 +455,7 @@ pub fn stop_contact_chart(
     c.legend = LegendPosition::UpperLeft;
     c.log_y = true;
     c.x_ticks = Some(speeds.to_vec());
-    let (v0, v1) = speeds
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(*v), b.max(*v))
-        });
-    if v0.is_finite() {
-        c.x_range = Some((v0 - spacing * 0.6, v1 + spacing * 0.6));
-    }
+    c.x_range = bar_x_range(speeds);
     let what: [Value; 2] = [bump_front, lift_off_front];
     for (i, (label, o)) in runs.iter().enumerate() {
         let palette = if i == 0 { 7 } else { (i - 1) % 10 };

@@ -98,8 +98,13 @@ impl FullCarTrack {
             seat_z: idx(Channel::SeatAccelZ)?,
             travel_windows: vec![Vec::new(); travels.len()],
             travels,
-            welch: WelchMimo::new(fs, scenario.segment_len(), 2, frf_outputs.len())?
-                .up_to_hz(scenario.frf.max_frequency_hz),
+            welch: WelchMimo::new(
+                fs,
+                scenario.segment_len(),
+                2,
+                frf_outputs.len(),
+                Some(scenario.frf.max_frequency_hz),
+            )?,
             frf_buffer: vec![0.0; frf_outputs.len()],
             frf_outputs,
             frf_channels,

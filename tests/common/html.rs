@@ -4,7 +4,7 @@
 use std::path::Path;
 use std::process::Command;
 
-use super::read_csv;
+use super::{assert_success, read_csv};
 
 /// The rows of the page's table `id`, each as (data-col, cell text).
 pub fn table_cells(html: &str, id: &str) -> Vec<Vec<(String, String)>> {
@@ -103,11 +103,7 @@ pub fn chromium_renders(chromium: &Path, page: &Path, (width, height): (u32, u32
         .arg(format!("file://{}", page.display()))
         .output()
         .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
-    );
+    assert_success(&st);
 }
 
 /// The screenshot `shot` is `width` x `height` px and not blank: more

@@ -30,6 +30,15 @@ pub fn ridesim() -> assert_cmd::Command {
     assert_cmd::Command::from_std(ridesim_process())
 }
 
+/// Asserts that a finished command succeeded, showing its stderr if not.
+pub fn assert_success(output: &std::process::Output) {
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
 /// A fresh temporary folder, removed with everything in it when dropped.
 pub fn temp_dir() -> tempfile::TempDir {
     tempfile::tempdir().expect("a temporary folder")

@@ -209,6 +209,45 @@ impl LineChart {
         self.series.push(series);
         self
     }
+
+    /// The y axis from 0 to `headroom` times the series' largest y (the
+    /// room above them is the legend's).
+    pub fn y_from_zero(&mut self, headroom: f64) {
+        let top = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .fold(0.0, f64::max);
+        self.y_range = Some((0.0, top * headroom));
+    }
+}
+
+/// The spacing of groups of bars at the x values `xs`: their smallest
+/// gap, or 20 (km/h: one speed) where there is none.
+pub fn bar_spacing(xs: &[f64]) -> f64 {
+    let spacing = xs
+        .windows(2)
+        .map(|w| (w[1] - w[0]).abs())
+        .fold(f64::INFINITY, f64::min);
+    if spacing.is_finite() && spacing > 0.0 {
+        spacing
+    } else {
+        20.0
+    }
+}
+
+/// An x range holding whole the groups of bars at `xs` (each 80 % of
+/// their [`bar_spacing`] wide): 0.6 of the spacing beyond the first and
+/// the last; `None` without an x.
+pub fn bar_x_range(xs: &[f64]) -> Option<(f64, f64)> {
+    let spacing = bar_spacing(xs);
+    let (lo, hi) = xs
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(*v), b.max(*v))
+        });
+    lo.is_finite()
+        .then_some((lo - 0.6 * spacing, hi + 0.6 * spacing))
 }
 
 /// Default size of a single chart, in pixels.

@@ -9,7 +9,7 @@
 use std::fmt::Write as _;
 
 use super::{csv_table, figure, fmt_num, missing, ReportInput, Table};
-use crate::report::chart::{LegendPosition, LineChart, LineStyle, PlotError, Series};
+use crate::report::chart::{bar_x_range, LegendPosition, LineChart, LineStyle, PlotError, Series};
 
 /// The seat and roll columns of full-car-designs/compare.csv shown.
 pub const SEAT_COLUMNS: [&str; 12] = [
@@ -292,30 +292,22 @@ pub fn comfort_chart(car: &Table) -> LineChart {
     let at = speeds(car);
     c.x_ticks = Some(at.clone());
     for (i, d) in designs(car).into_iter().enumerate() {
-        let points = at
-            .iter()
-            .filter_map(|&v| Some((v, value(car, &d, v, "comfort_total_m_s2")?)))
-            .collect();
+        let points = against_speed(car, &d, &at, "comfort_total_m_s2");
         c.series
             .push(Series::new(d, points).color(i).style(LineStyle::Bars));
     }
-    let top = c
-        .series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.1))
-        .fold(0.0, f64::max);
-    c.y_range = Some((0.0, top * 1.35));
-    // Each speed's group of bars (80 % of the speeds' spacing, of 20 km/h
-    // for one speed) inside the axis.
-    let spacing = at
-        .windows(2)
-        .map(|w| w[1] - w[0])
-        .fold(f64::INFINITY, f64::min);
-    let spacing = if spacing.is_finite() { spacing } else { 20.0 };
-    if let (Some(first), Some(last)) = (at.first(), at.last()) {
-        c.x_range = Some((first - 0.6 * spacing, last + 0.6 * spacing));
-    }
+    c.y_from_zero(1.35);
+    // Each speed's group of bars inside the axis.
+    c.x_range = bar_x_range(&at);
     c
+}
+
+/// Design `design`'s value of `col` in `t` at each of the speeds `at`
+/// that `t` has a row for.
+fn against_speed(t: &Table, design: &str, at: &[f64], col: &str) -> Vec<(f64, f64)> {
+    at.iter()
+        .filter_map(|&v| Some((v, value(t, design, v, col)?)))
+        .collect()
 }
 
 /// The front-left wheel's rms toe change in ride against speed per
@@ -330,20 +322,15 @@ pub fn toe_chart(car: &Table, half: Option<&Table>) -> LineChart {
     c.legend = LegendPosition::UpperLeft;
     let at = speeds(car);
     c.x_ticks = Some(at.clone());
-    let line = |t: &Table, d: &str, col: &str| -> Vec<(f64, f64)> {
-        at.iter()
-            .filter_map(|&v| Some((v, value(t, d, v, col)?)))
-            .collect()
-    };
     for (i, d) in designs(car).into_iter().enumerate() {
-        let full = line(car, &d, "rms_toe_change_front_left_deg");
+        let full = against_speed(car, &d, &at, "rms_toe_change_front_left_deg");
         c.series.push(
             Series::new(format!("{d}, full car"), full)
                 .color(i)
                 .style(LineStyle::LineMarkers),
         );
         if let Some(h) = half {
-            let points = line(h, &d, "rms_toe_change_front_deg");
+            let points = against_speed(h, &d, &at, "rms_toe_change_front_deg");
             if !points.is_empty() {
                 c.series.push(
                     Series::new(format!("{d}, half car"), points)
@@ -406,16 +393,6 @@ pub fn full_car_section(input: &ReportInput) -> Result<String, PlotError> {
 mod tests {
     use super::*;
 
-    fn table(headers: &[&str], rows: &[&[&str]]) -> Table {
-        Table {
-            headers: headers.iter().map(|h| h.to_string()).collect(),
-            rows: rows
-                .iter()
-                .map(|r| r.iter().map(|c| c.to_string()).collect())
-                .collect(),
-        }
-    }
-
     /// A full-car compare.csv of two designs at one speed: a_v's parts
     /// chosen so that a_v² = 0.3² + 0.4² + 1.2² + (0.63 * 1.0)² +
     /// (0.40 * 0.5)² = 0.09 + 0.16 + 1.44 + 0.3969 + 0.04 = 2.1269.
@@ -446,7 +423,7 @@ mod tests {
     /// The half car's compare.csv: design b only, and at 40 km/h written
     /// "40.0" (joined by number, not text).
     fn half() -> Table {
-        table(
+        Table::of_text(
             &[
                 "design",
                 "speed_kmh",

@@ -324,12 +324,7 @@ fn alignment_chart(t: &Table, col: &str, what: &str) -> LineChart {
         s.style = LineStyle::LineMarkers;
         c.series.push(s);
     }
-    let top = c
-        .series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.1))
-        .fold(0.0, f64::max);
-    c.y_range = Some((0.0, top * 1.4));
+    c.y_from_zero(1.4);
     c
 }
 

@@ -166,20 +166,10 @@ pub fn folder_summary_block(
 mod tests {
     use super::*;
 
-    fn table(headers: &[&str], rows: &[&[&str]]) -> Table {
-        Table {
-            headers: headers.iter().map(|h| h.to_string()).collect(),
-            rows: rows
-                .iter()
-                .map(|r| r.iter().map(|c| c.to_string()).collect())
-                .collect(),
-        }
-    }
-
     #[test]
     fn designs_side_by_side_keep_each_value_and_mark_a_missing_metric() {
         let h = ["metric", "value", "unit", "definition"];
-        let a = table(
+        let a = Table::of_text(
             &h,
             &[
                 &[
@@ -191,7 +181,7 @@ mod tests {
                 &["anti_dive_pct", "-4.0674", "%", "anti-dive"],
             ],
         );
-        let b = table(
+        let b = Table::of_text(
             &h,
             &[&[
                 "camber_gain_deg_per_mm",
