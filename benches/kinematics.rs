@@ -32,8 +32,10 @@ fn benches(c: &mut Criterion) {
         b.iter(|| black_box(linkage.bump_sweep(black_box(&bump)).unwrap()))
     });
     // The work of the Python API's `kinematics(design)` without Python:
-    // the linkage, the 61-point sweep, the summary and roll sweep, and their
-    // tables (python/bench/bench.py compares the call with this).
+    // the linkage from the design, the 61-point sweep, its anti columns
+    // and static values, as tables of numbers (python/bench/bench.py
+    // compares the call with this; the summary and roll sweep are
+    // computed on their own, when asked for).
     c.bench_function("kinematics as the Python API computes it", |b| {
         b.iter(|| black_box(kinematics_tables(black_box(&design), "bench", &bump, None).unwrap()))
     });

@@ -111,6 +111,40 @@ fn the_roll_sweep_and_the_anti_curve_match_the_check_values() {
     assert!(rounds_to(anti.rows[30][0], -4.0674, 4));
 }
 
+/// The tables the Python call builds: the anti columns at the design
+/// position are the summary's values, bit for bit (the same slopes at the
+/// design state); bump.csv's anti column is the anti sweep; the static
+/// values hold them after the bump quantities; and summary.csv is the one
+/// `ridesim kinematics` writes (its rows from `Linkage::summary`).
+#[test]
+fn the_kinematics_tables_carry_the_anti_columns_and_statics() {
+    use ridesim::report::kinematics_tables::{kinematics_tables, summary_tables};
+    use ridesim::report::summary::summary_table;
+    let mut design = load_design(PAPER).unwrap();
+    design.vehicle = check_inputs();
+    let l = Linkage::new(&design).unwrap();
+    let summary = l.summary(&check_inputs()).unwrap();
+    let at_design = l.anti_at_design(&check_inputs());
+    assert_eq!(at_design.len(), 1);
+    let (name, v) = at_design[0];
+    assert_eq!(name, "anti_dive_pct");
+    assert_eq!(v.to_bits(), summary.value(name).unwrap().to_bits());
+    let bump = SweepRange::paper_bump();
+    let t = kinematics_tables(&design, "test", &bump, None).unwrap();
+    let column = t.bump.column("anti_dive_pct").unwrap();
+    let anti = l.anti_sweep(&bump, &check_inputs()).unwrap();
+    assert_eq!(column.len(), 61);
+    for (got, row) in column.iter().zip(&anti.rows) {
+        assert_eq!(*got, Some(row[0]));
+    }
+    assert_eq!(t.statics.last(), Some(&("anti_dive_pct", Some(v))));
+    assert_eq!(t.bump.header[0], "travel_mm");
+    assert_eq!(t.statics.len(), t.bump.header.len() - 1);
+    let s = summary_tables(&design, "test").unwrap();
+    assert_eq!(s.summary, summary_table(&summary));
+    assert_eq!(s.roll.len(), 13, "-3..3 deg by 0.5");
+}
+
 /// §11's identities at phi = 0, to 1e-9 (the roll coefficients are
 /// central differences at 0.01 deg and the gradients at 0.01 mm, each
 /// with an O(h^2) error far below that): travel per roll = K_y pi/180,

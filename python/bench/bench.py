@@ -5,9 +5,13 @@
    tables converted to numpy) against the Rust criterion benches:
    ``cargo bench --bench kinematics -- "bump sweep"`` (the sweep alone) and
    ``-- "kinematics as the Python API computes it"`` (the same work as the
-   call, ``report::kinematics_tables``: the sweep, the summary and roll
-   sweep, and their tables). Their estimates are read from target/criterion
-   when present.
+   call, ``report::kinematics_tables``: the linkage from the design, the
+   sweep, its anti columns and static values as tables of numbers; the
+   summary and roll sweep, computed on first use, are not in either).
+   Their estimates are read from target/criterion when present. The
+   call is also alternated with the library's same work timed inside the
+   extension (``_ridesim._time_kinematics_tables``), in one process, which
+   a drifting machine's speed cancels out of.
 2. ``run(paper.toml, out=DIR)`` against the CLI's wall time
    (``ridesim run scenarios/paper.toml --out DIR --quiet``), the median of
    several runs each.
@@ -60,14 +64,27 @@ def kinematics_overhead(repeat: int) -> None:
     d = ridesim.load_design(ROOT / "scenarios/designs/paper-original.toml")
     ridesim.kinematics(d)
     n = 2000
-    best = min(timeit.repeat(lambda: ridesim.kinematics(d), number=n, repeat=repeat)) / n
-    print(f"kinematics(61 points), Python call with numpy tables: {best * 1e6:.1f} us")
+    # The call and the library's same work without Python, alternated in
+    # this process (this machine's speed drifts by 15 % or more between
+    # runs): the ratio of each round, and its median over the rounds.
+    py_t, rust_t = [], []
+    for _ in range(repeat):
+        rust_t.append(ridesim._ridesim._time_kinematics_tables(d, n))
+        py_t.append(timeit.timeit(lambda: ridesim.kinematics(d), number=n) / n)
+    ratios = sorted(p / r for p, r in zip(py_t, rust_t))
+    py_med, rust_med = statistics.median(py_t), statistics.median(rust_t)
+    print(f"kinematics(61 points), Python call with numpy tables: {py_med * 1e6:.1f} us median "
+          f"({min(py_t) * 1e6:.1f} best) of {repeat} x {n} calls")
+    print(f"  the same work in Rust, alternated with it in this process: {rust_med * 1e6:.1f} us median "
+          f"-> Python / Rust = {statistics.median(ratios):.2f}x median of the rounds "
+          f"({ratios[0]:.2f}-{ratios[-1]:.2f})")
     for bench in ("bump sweep -30..30 step 1 (61 points)", "kinematics as the Python API computes it"):
         rust = criterion_estimate_s(bench)
         if rust is None:
             print(f"  Rust bench {bench!r}: not run (cargo bench --bench kinematics)")
         else:
-            print(f"  Rust bench {bench!r}: {rust * 1e6:.1f} us -> Python / Rust = {best / rust:.2f}x")
+            print(f"  Rust bench {bench!r} (criterion's median): {rust * 1e6:.1f} us -> Python / Rust = "
+                  f"{py_med / rust:.2f}x")
 
 
 def run_against_cli(repeat: int) -> None:

@@ -74,35 +74,20 @@ def load_scenario(path: PathLike) -> Scenario:
     return _ridesim.load_scenario(os.fspath(path))
 
 
-@dataclass(frozen=True)
-class KinematicsResult:
-    """A design's bump and steer sweeps (``ridesim kinematics``)."""
+#: A design's bump and steer sweeps (``ridesim kinematics``): ``.bump``
+#: (bump.csv, with the anti-percentages the design's ``[vehicle]`` inputs
+#: allow), ``.steer`` (steer.csv, or None without a steer range),
+#: ``.static`` (each bump.csv quantity at the design position), and
+#: ``.summary`` (summary.csv) and ``.roll`` (roll.csv, -3 to 3 deg by 0.5),
+#: computed on first use. Immutable; pickles as its tables and design.
+KinematicsResult = _ridesim.KinematicsResult
 
-    #: bump.csv: travel_mm and every quantity, a row per sweep point.
-    bump: Table
-    #: steer.csv, or None when no steer sweep was asked for.
-    steer: Optional[Table]
-    #: The static value (design position) of every bump.csv quantity.
-    static: Dict[str, float]
-    #: summary.csv: the suspension summary (metric, value, unit,
-    #: definition) with the design's own ``[vehicle]`` inputs.
-    summary: Table
-    #: roll.csv: camber and toe against body roll, -3 to 3 deg by 0.5.
-    roll: Table
-
-
-def kinematics(
-    design: Design,
-    bump: Range = (-30.0, 30.0, 1.0),
-    steer: Optional[Range] = None,
-) -> KinematicsResult:
-    """Bump sweep over ``bump`` = (min, max, step) mm of wheel travel (+ bump)
-    and, if ``steer`` = (min, max, step) mm of rack travel is given, the
-    steer sweep (front designs only)."""
-    r = _ridesim.kinematics(design, tuple(map(float, bump)), None if steer is None else tuple(map(float, steer)))
-    return KinematicsResult(
-        bump=r["bump"], steer=r["steer"], static=r["static"], summary=r["summary"], roll=r["roll"]
-    )
+#: ``kinematics(design, bump=(-30, 30, 1), steer=None)``: the bump sweep
+#: over ``bump`` = (min, max, step) mm of wheel travel (+ bump) and, if
+#: ``steer`` = (min, max, step) mm of rack travel is given, the steer sweep
+#: (front designs only), as a :class:`KinematicsResult`. The extension's
+#: function itself: the call adds nothing in Python.
+kinematics = _ridesim.kinematics
 
 
 def _speed_index(speeds_kmh: Sequence[float], speed_kmh: float) -> int:

@@ -1,6 +1,6 @@
 """Type stubs of the compiled extension (PyO3); the API is in ridesim/__init__.py."""
 
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -57,11 +57,32 @@ class Scenario:
 def load_design(path: str) -> Design: ...
 def load_scenario(path: str) -> Scenario: ...
 def _scenario_from_state(text: str, path: str, files: Dict[str, bytes]) -> Scenario: ...
+class KinematicsResult:
+    """A design's bump and steer sweeps (``ridesim kinematics``); its summary
+    and roll sweep are computed when first asked for. Immutable; pickles."""
+
+    def __init__(
+        self, bump: Table, steer: Optional[Table], statics: Dict[str, float], design: Design
+    ) -> None: ...
+    @property
+    def bump(self) -> Table: ...
+    @property
+    def steer(self) -> Optional[Table]: ...
+    @property
+    def static(self) -> Dict[str, float]: ...
+    @property
+    def summary(self) -> Table: ...
+    @property
+    def roll(self) -> Table: ...
+
 def kinematics(
     design: Design,
-    bump: Tuple[float, float, float] = ...,
-    steer: Optional[Tuple[float, float, float]] = ...,
-) -> Dict[str, Any]: ...
+    bump: Sequence[float] = ...,
+    steer: Optional[Sequence[float]] = ...,
+) -> KinematicsResult: ...
+def _time_kinematics_tables(
+    design: Design, number: int, bump: Sequence[float] = ..., steer: Optional[Sequence[float]] = ...
+) -> float: ...
 def run(
     scenario: Scenario,
     front_design: Optional[Design] = ...,

@@ -8,11 +8,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ridesim::config::optimize::load_study_config;
 use ridesim::config::scenario::{parse_scenario_from, DesignOverrides};
-use ridesim::kinematics::SweepRange;
 use ridesim::optimize::config::{StudyConfig, StudyOverrides};
 use ridesim::optimize::settings::Method;
 use ridesim::optimize::suspension::optimize_design;
-use ridesim::report::kinematics_tables::kinematics_tables;
 use ridesim::report::optimize::{convergence_table, design_table};
 use ridesim::report::ride::memory::run_scenario_in_memory;
 use ridesim::report::ride::tables::{frf_table, summary_table};
@@ -30,47 +28,6 @@ use crate::interrupt::interruptible;
 use crate::scenario::PyScenario;
 use crate::tables::{fields_to_py, history_to_py, table_to_py};
 use crate::{input_error, input_error_of};
-
-/// A sweep range from its (min, max, step) in mm; `what` names it.
-fn sweep_range(what: &str, r: (f64, f64, f64)) -> PyResult<SweepRange> {
-    SweepRange::new(r.0, r.1, r.2)
-        .map_err(|e| input_error(format!("{what} = ({}, {}, {}): {e}", r.0, r.1, r.2)))
-}
-
-/// Bump (and, if asked, steer) sweeps of a design: bump.csv and steer.csv
-/// as tables (with the anti-percentage and steering columns the binary
-/// writes), the static value of every bump.csv quantity, and the
-/// suspension summary (summary.csv) and roll sweep (roll.csv, the binary's
-/// default -3:3:0.5 deg) with the design's own `[vehicle]` inputs.
-#[pyfunction]
-#[pyo3(signature = (design, bump=(-30.0, 30.0, 1.0), steer=None))]
-pub fn kinematics<'py>(
-    py: Python<'py>,
-    design: &PyDesign,
-    bump: (f64, f64, f64),
-    steer: Option<(f64, f64, f64)>,
-) -> PyResult<Bound<'py, PyDict>> {
-    let bump = sweep_range("bump", bump)?;
-    let steer = steer.map(|s| sweep_range("steer", s)).transpose()?;
-    let shown = design.shown();
-    let tables = py
-        .detach(|| kinematics_tables(&design.design, &shown, &bump, steer.as_ref()))
-        .map_err(|e| input_error_of(&e))?;
-    let out = PyDict::new(py);
-    out.set_item("bump", table_to_py(py, &tables.bump)?)?;
-    match tables.steer {
-        Some(t) => out.set_item("steer", table_to_py(py, &t)?)?,
-        None => out.set_item("steer", py.None())?,
-    }
-    let statics_py = PyDict::new(py);
-    for (name, v) in tables.statics {
-        statics_py.set_item(name, v.unwrap_or(f64::NAN))?;
-    }
-    out.set_item("static", statics_py)?;
-    out.set_item("summary", table_to_py(py, &tables.summary)?)?;
-    out.set_item("roll", table_to_py(py, &tables.roll)?)?;
-    Ok(out)
-}
 
 /// The scenario's setup with the given designs on its design-coupled
 /// axles (as `--front-design` / `--rear-design`: each held in memory

@@ -9,6 +9,7 @@
 mod calls;
 mod design;
 mod interrupt;
+mod kinematics;
 mod scenario;
 mod tables;
 
@@ -42,7 +43,9 @@ fn _ridesim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(design::load_design, m)?)?;
     m.add_function(wrap_pyfunction!(scenario::load_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(scenario::_scenario_from_state, m)?)?;
-    m.add_function(wrap_pyfunction!(calls::kinematics, m)?)?;
+    m.add_class::<kinematics::PyKinematicsResult>()?;
+    m.add_function(wrap_pyfunction!(kinematics::kinematics, m)?)?;
+    m.add_function(wrap_pyfunction!(kinematics::_time_kinematics_tables, m)?)?;
     m.add_function(wrap_pyfunction!(calls::run, m)?)?;
     m.add_function(wrap_pyfunction!(calls::optimize, m)?)?;
     m.add_function(wrap_pyfunction!(calls::road_roughness, m)?)?;

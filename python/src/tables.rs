@@ -1,15 +1,20 @@
 //! Tables to Python: a dict from column name to a numpy array, with the
 //! columns of the CSV file the binary writes, built from the very table
-//! data its CSV writer takes ([`Table`]: the fields as written; a column
-//! of numbers becomes float64, read back exactly from the shortest
-//! round-trip text, an empty field NaN; any other column an array of
-//! str). New columns of the library's tables appear here unchanged.
+//! data its CSV writer takes: a [`NumberTable`]'s columns as float64,
+//! each value as its field reads back ([`csv_number_value`]); a
+//! [`Table`]'s fields as written (a column of numbers becomes float64,
+//! read back exactly from the shortest round-trip text, an empty field
+//! NaN; any other column an array of str). New columns of the library's
+//! tables appear here unchanged.
 
-use numpy::PyArray1;
+use std::collections::BTreeMap;
+use std::sync::Mutex;
+
+use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::{PyDict, PyList, PyString};
 use ridesim::report::ride::history::ColumnHistory;
-use ridesim::report::table::Table;
+use ridesim::report::table::{csv_number_value, NumberTable, Table};
 
 /// The numbers of a column of fields, or `None` if a field is not one.
 fn numbers(fields: &[&str]) -> Option<Vec<f64>> {
@@ -54,6 +59,46 @@ pub fn fields_to_py<'py>(
 /// A library table as a dict of arrays.
 pub fn table_to_py<'py>(py: Python<'py>, table: &Table) -> PyResult<Bound<'py, PyDict>> {
     fields_to_py(py, &table.header, &table.rows)
+}
+
+/// The Python str of a library column name, made once per process: the
+/// names are the library's constants, and a call returns the same few
+/// dozen of them each time (a dict key's hash is then already known).
+pub fn column_name<'py>(py: Python<'py>, name: &'static str) -> Bound<'py, PyString> {
+    static NAMES: Mutex<BTreeMap<(usize, usize), Py<PyString>>> = Mutex::new(BTreeMap::new());
+    let key = (name.as_ptr() as usize, name.len());
+    let mut names = NAMES.lock().unwrap_or_else(|e| e.into_inner());
+    names
+        .entry(key)
+        .or_insert_with(|| PyString::new(py, name).unbind())
+        .bind(py)
+        .clone()
+}
+
+/// A float64 array of `values`, each as its CSV field reads back
+/// ([`csv_number_value`]), written straight into the new array.
+fn number_array<'py>(py: Python<'py>, values: &[Option<f64>]) -> Bound<'py, PyArray1<f64>> {
+    // SAFETY: the array is new, one-dimensional and contiguous with
+    // `values.len()` elements, and nothing else holds it yet; every
+    // element is written before it is returned.
+    unsafe {
+        let array = PyArray1::<f64>::new(py, [values.len()], false);
+        let data = std::slice::from_raw_parts_mut(array.data(), values.len());
+        for (out, v) in data.iter_mut().zip(values) {
+            *out = csv_number_value(*v);
+        }
+        array
+    }
+}
+
+/// A table of numbers as a dict of float64 arrays, each value as its CSV
+/// field reads back (so equal to the binary's file to the digit).
+pub fn numbers_to_py<'py>(py: Python<'py>, table: &NumberTable) -> PyResult<Bound<'py, PyDict>> {
+    let dict = PyDict::new(py);
+    for (name, column) in table.header.iter().zip(&table.columns) {
+        dict.set_item(column_name(py, name), number_array(py, column))?;
+    }
+    Ok(dict)
 }
 
 /// A time history held in memory as a dict of arrays (the columns moved,

@@ -95,6 +95,12 @@ def test_bad_ranges_and_options() -> None:
     d = ridesim.load_design(DESIGNS / "paper-original.toml")
     with pytest.raises(ridesim.InputError, match="bump"):
         ridesim.kinematics(d, bump=(-30, 30, 0))
+    # A range is any sequence of three numbers; anything else is refused
+    # by its argument's name.
+    assert len(ridesim.kinematics(d, bump=[-10, 10, 5]).bump["travel_mm"]) == 5
+    for bad in ((-30, 30), "abc", (-30, "x", 1)):
+        with pytest.raises(ridesim.InputError, match=r"^steer = .*: expected \(min, max, step\) in mm"):
+            ridesim.kinematics(d, steer=bad)
     with pytest.raises(ridesim.InputError, match="--method x: expected ga or nsga2"):
         ridesim.optimize(d, method="x")
     with pytest.raises(ridesim.InputError, match="vehicle"):

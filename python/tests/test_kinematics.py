@@ -26,6 +26,43 @@ def test_kinematics_equals_the_cli_csvs(name: str, tmp_path) -> None:
     assert r.bump["travel_mm"][0] == -30.0 and r.bump["travel_mm"][-1] == 30.0
 
 
+VEHICLE = """
+[vehicle]
+wheelbase_mm = 2500.0
+cg_height_mm = 500.0
+brake_front_fraction = 0.6
+drive_front_fraction = 0.4
+brakes = "outboard"
+drive = "inboard"
+rack_mm_per_rev = 50.0
+rack_lock_mm = 40.0
+"""
+
+
+def test_the_vehicle_inputs_columns_equal_the_cli_csvs(tmp_path) -> None:
+    """With a [vehicle] table, bump.csv gains the anti-percentages and
+    steer.csv the steering geometry; the call's tables carry them to the
+    digit, and the anti statics are the summary's values (CONVENTIONS §11).
+    CHECK-VALUES gives anti-dive -4.0674 % for paper-original."""
+    text = (DESIGNS / "paper-original.toml").read_text() + VEHICLE
+    path = tmp_path / "with-vehicle.toml"
+    path.write_text(text)
+    cli("kinematics", path, "--bump=-30:30:1", "--steer=-30:30:2.5", "--out", tmp_path / "k")
+    r = ridesim.kinematics(ridesim.Design.from_toml(text), steer=(-30, 30, 2.5))
+    file = read_csv(tmp_path / "k/bump.csv")
+    assert {"anti_dive_pct", "anti_lift_drive_pct"} <= set(file)
+    assert_tables_equal(r.bump, file)
+    assert r.steer is not None
+    steer = read_csv(tmp_path / "k/steer.csv")
+    assert "steering_ratio" in steer
+    assert_tables_equal(r.steer, steer)
+    assert_tables_equal(r.summary, read_csv(tmp_path / "k/summary.csv"))
+    values = dict(zip(r.summary["metric"], r.summary["value"]))
+    for name in ("anti_dive_pct", "anti_lift_drive_pct"):
+        assert r.static[name] == values[name], name
+    assert abs(r.static["anti_dive_pct"] - -4.0674) < 5e-4
+
+
 def test_static_values_are_the_design_position_row() -> None:
     """The static value of a quantity is its value at zero travel (the
     design position, CONVENTIONS §1): the bump table's row at 0 mm."""

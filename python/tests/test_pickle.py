@@ -34,6 +34,11 @@ def test_scenario_and_results_pickle() -> None:
     k = ridesim.kinematics(ridesim.load_design(DESIGNS / "paper-original.toml"))
     k2 = pickle.loads(pickle.dumps(k))
     assert_tables_equal(k2.bump, k.bump) and k2.static == k.static
+    # The summary, computed on first use, by the copy from its own design.
+    assert_tables_equal(k2.summary, k.summary)
+    assert_tables_equal(k2.roll, k.roll)
+    k3 = pickle.loads(pickle.dumps(k))
+    assert_tables_equal(k3.roll, k.roll)
 
 
 def test_a_scenario_runs_where_its_files_do_not_exist(tmp_path) -> None:

@@ -350,6 +350,16 @@ impl Linkage {
         Ok(AntiSweep { columns, rows })
     }
 
+    /// The anti-percentages at the design position whose inputs are all
+    /// given (the summary's values, the anti columns' static values).
+    pub fn anti_at_design(&self, inputs: &VehicleInputs) -> Vec<(&'static str, f64)> {
+        let slopes = anti_slopes(self, &self.design_state());
+        anti_metrics(self.axle(), inputs, 0.0, slopes)
+            .into_iter()
+            .filter_map(|(name, v)| v.ok().map(|v| (name, v)))
+            .collect()
+    }
+
     /// The summary of the design with the vehicle inputs `inputs` (their
     /// own checks first). Fails only where the linkage cannot be solved
     /// (a bump sweep of +-30 mm, the roll coefficients, the rack lock).

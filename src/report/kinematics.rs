@@ -5,6 +5,8 @@
 
 use std::path::Path;
 
+use crate::kinematics::steering::SteerGeometry;
+use crate::kinematics::summary::AntiSweep;
 use crate::kinematics::Summary;
 use crate::kinematics::{
     Axle, BumpSweep, Design, Hardpoints, KinematicsError, Linkage, Pose, Quantity, SteerPoint,
@@ -14,10 +16,10 @@ use crate::report::chart::linkage::linkage_views;
 use crate::report::chart::{Figure, LegendPosition, LineChart, LineStyle, Panels, Series};
 use crate::report::output::Output;
 use crate::report::summary::{
-    roll_figure, roll_table, summary_comparison_table, summary_comparison_text, summary_table,
+    roll_figure, roll_numbers, summary_comparison_table, summary_comparison_text, summary_table,
     summary_text, with_anti, with_steer_geometry, DesignSummary,
 };
-use crate::report::table::{csv_number, Table};
+use crate::report::table::{csv_number, NumberTable, Table};
 use crate::report::text::{fmt_opt, outln};
 
 /// Pixel size of one linkage view.
@@ -155,35 +157,37 @@ pub fn static_values(bump: &BumpSweep) -> Vec<(&'static str, Option<f64>)> {
 /// bump.csv: travel and every [`Quantity`] the design reports (a strut's
 /// four strut columns last; a double wishbone has none), one row per
 /// sweep point.
-pub fn bump_table(bump: &BumpSweep) -> Table {
+pub fn bump_numbers(bump: &BumpSweep) -> NumberTable {
     let quantities = bump.quantities();
-    let mut t = Table::new(&bump.csv_columns());
-    t.rows = bump
-        .points
-        .iter()
-        .map(|p| {
-            let mut row = vec![csv_number(Some(p.travel_mm))];
-            row.extend(quantities.iter().map(|q| csv_number(q.value(p))));
-            row
-        })
-        .collect();
+    let mut t = NumberTable {
+        header: bump.csv_columns(),
+        columns: Vec::with_capacity(quantities.len() + 1),
+    };
+    t.columns
+        .push(bump.points.iter().map(|p| Some(p.travel_mm)).collect());
+    for q in quantities {
+        t.columns
+            .push(bump.points.iter().map(|p| q.value(p)).collect());
+    }
     t
 }
 
+/// bump.csv as its fields ([`bump_numbers`]).
+pub fn bump_table(bump: &BumpSweep) -> Table {
+    bump_numbers(bump).to_table()
+}
+
 /// steer.csv: rack travel, toe and camber of both wheels.
+pub fn steer_numbers(steer: &SteerSweep) -> NumberTable {
+    NumberTable::from_rows(
+        &STEER_CSV_COLUMNS,
+        steer.points.iter().map(|p| p.csv_values().map(Some)),
+    )
+}
+
+/// steer.csv as its fields ([`steer_numbers`]).
 pub fn steer_table(steer: &SteerSweep) -> Table {
-    let mut t = Table::new(&STEER_CSV_COLUMNS);
-    t.rows = steer
-        .points
-        .iter()
-        .map(|p| {
-            p.csv_values()
-                .iter()
-                .map(|v| csv_number(Some(*v)))
-                .collect()
-        })
-        .collect();
-    t
+    steer_numbers(steer).to_table()
 }
 
 /// Puts the legend in a corner the curves leave free (a box of 40 % of
@@ -360,21 +364,25 @@ pub fn linkage_figure(
     }
 }
 
-/// bump.csv and steer.csv as `kinematics` writes them: with the summary,
-/// bump.csv gains the anti-percentages against travel and steer.csv the
-/// steering geometry's columns.
+/// bump.csv and steer.csv as `kinematics` writes them: with the vehicle
+/// inputs, bump.csv gains the anti-percentages against travel (`anti`)
+/// and steer.csv the steering geometry's columns (`steer_geometry`).
 pub fn sweep_tables(
     bump: &BumpSweep,
     steer: Option<&SteerSweep>,
-    summary: Option<&DesignSummary>,
-) -> (Table, Option<Table>) {
-    let bump = match summary {
-        Some(sum) => with_anti(bump_table(bump), &sum.anti),
-        None => bump_table(bump),
-    };
-    let steer = steer.map(|s| match summary.and_then(|sum| sum.steer.as_deref()) {
-        Some(geometry) => with_steer_geometry(steer_table(s), geometry),
-        None => steer_table(s),
+    anti: Option<&AntiSweep>,
+    steer_geometry: Option<&[SteerGeometry]>,
+) -> (NumberTable, Option<NumberTable>) {
+    let mut bump = bump_numbers(bump);
+    if let Some(anti) = anti {
+        with_anti(&mut bump, anti);
+    }
+    let steer = steer.map(|s| {
+        let mut t = steer_numbers(s);
+        if let Some(geometry) = steer_geometry {
+            with_steer_geometry(&mut t, geometry);
+        }
+        t
     });
     (bump, steer)
 }
@@ -383,14 +391,22 @@ pub fn sweep_tables(
 /// steer.csv (front axle), the bump charts, steer.png (front), linkage.png.
 pub fn outputs(k: &DesignKinematics) -> Vec<Output> {
     let name = &k.design.name;
-    let (bump, steer) = sweep_tables(k.bump, k.steer, k.summary);
-    let mut out = vec![Output::table("bump.csv", bump)];
+    let (bump, steer) = sweep_tables(
+        k.bump,
+        k.steer,
+        k.summary.map(|sum| &sum.anti),
+        k.summary.and_then(|sum| sum.steer.as_deref()),
+    );
+    let mut out = vec![Output::table("bump.csv", bump.to_table())];
     if let Some(steer) = steer {
-        out.push(Output::table("steer.csv", steer));
+        out.push(Output::table("steer.csv", steer.to_table()));
     }
     if let Some(sum) = k.summary {
         out.push(Output::table("summary.csv", summary_table(&sum.summary)));
-        out.push(Output::table("roll.csv", roll_table(&sum.roll)));
+        out.push(Output::table(
+            "roll.csv",
+            roll_numbers(&sum.roll).to_table(),
+        ));
         out.push(Output::figure(
             "roll.png",
             Figure::Panels(roll_figure(name, &sum.roll)),

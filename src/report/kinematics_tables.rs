@@ -1,36 +1,43 @@
-//! One design's kinematics as tables, in memory: the work of the Python
-//! API's `kinematics(design, bump, steer)` (python/src/calls.rs), which
-//! `benches/kinematics.rs` measures without Python. The tables are those
-//! `ridesim kinematics` writes: bump.csv and steer.csv with the anti and
-//! steering columns, summary.csv and roll.csv (the default roll sweep),
-//! and the static value of every bump.csv quantity.
+//! One design's kinematics as tables of numbers, in memory: the work of
+//! the Python API's `kinematics(design, bump, steer)` (python/src/calls.rs),
+//! which `benches/kinematics.rs` measures without Python. The tables are
+//! those `ridesim kinematics` writes, before formatting: bump.csv with the
+//! anti columns and steer.csv with the steering geometry's, and the static
+//! value of every bump.csv quantity ([`kinematics_tables`]); summary.csv
+//! and roll.csv (the default roll sweep), which the call computes only
+//! when they are asked for ([`summary_tables`]).
 
 use crate::kinematics::roll::default_roll;
-use crate::kinematics::{Design, KinematicsError, SweepRange};
+use crate::kinematics::{Design, KinematicsError, Linkage, SweepRange};
 use crate::report::kinematics::{
     design_sweeps, solve_bump, static_values, sweep_tables, SweepsError,
 };
-use crate::report::summary::{design_summary, roll_table, summary_table};
-use crate::report::table::Table;
+use crate::report::summary::{roll_numbers, summary_table};
+use crate::report::table::{NumberTable, Table};
 
-/// A design's kinematics tables ([`kinematics_tables`]).
+/// A design's sweep tables ([`kinematics_tables`]).
 #[derive(Debug, Clone)]
 pub struct KinematicsTables {
     /// bump.csv, with the anti-percentages against travel.
-    pub bump: Table,
+    pub bump: NumberTable,
     /// steer.csv with the steering geometry's columns (when asked).
-    pub steer: Option<Table>,
+    pub steer: Option<NumberTable>,
     /// Each bump.csv quantity's value at the design position, then the
     /// anti-percentages'.
     pub statics: Vec<(&'static str, Option<f64>)>,
-    /// summary.csv.
-    pub summary: Table,
-    /// roll.csv over [`default_roll`].
-    pub roll: Table,
 }
 
-/// Why [`kinematics_tables`] failed: a sweep, or the summary (naming the
-/// design's `origin`; the cause follows in the chain).
+/// A design's summary.csv and roll.csv ([`summary_tables`]).
+#[derive(Debug, Clone)]
+pub struct SummaryTables {
+    pub summary: Table,
+    /// roll.csv over [`default_roll`].
+    pub roll: NumberTable,
+}
+
+/// Why [`kinematics_tables`] or [`summary_tables`] failed: a sweep, or
+/// the summary (naming the design's `origin`, as `ridesim kinematics`
+/// does; the cause follows in the chain).
 #[derive(Debug, thiserror::Error)]
 pub enum KinematicsTablesError {
     #[error(transparent)]
@@ -43,9 +50,17 @@ pub enum KinematicsTablesError {
     },
 }
 
+fn summary_error(origin: &str) -> impl FnOnce(KinematicsError) -> KinematicsTablesError + '_ {
+    move |source| KinematicsTablesError::Summary {
+        origin: origin.to_string(),
+        source,
+    }
+}
+
 /// The bump sweep over `bump` (and the steer sweep over `steer`, if
-/// given) of `design`, with its summary and roll sweep from the design's
-/// own `[vehicle]` inputs, as the tables `ridesim kinematics` writes.
+/// given) of `design`, with the columns the design's own `[vehicle]`
+/// inputs add, as `ridesim kinematics` writes them in bump.csv and
+/// steer.csv.
 pub fn kinematics_tables(
     design: &Design,
     origin: &str,
@@ -62,26 +77,56 @@ pub fn kinematics_tables(
             (d.linkage, d.bump, d.steer)
         }
     };
-    let steer_range = steer_sweep.as_ref().and(steer);
-    let sum = design_summary(
-        &linkage,
-        &design.vehicle,
-        bump,
-        steer_range,
-        &default_roll(),
-    )
-    .map_err(|source| KinematicsTablesError::Summary {
-        origin: origin.to_string(),
-        source,
-    })?;
+    let inputs = &design.vehicle;
+    let anti = linkage
+        .anti_sweep(bump, inputs)
+        .map_err(summary_error(origin))?;
+    let geometry = match (&steer_sweep, steer) {
+        (Some(_), Some(range)) => Some(
+            linkage
+                .steer_geometry(range, inputs.wheelbase_mm, inputs.rack_mm_per_rev)
+                .map_err(summary_error(origin))?,
+        ),
+        _ => None,
+    };
     let mut statics = static_values(&bump_sweep);
-    statics.extend(sum.anti.columns.iter().map(|&c| (c, sum.summary.value(c))));
-    let (bump, steer) = sweep_tables(&bump_sweep, steer_sweep.as_ref(), Some(&sum));
+    statics.extend(
+        linkage
+            .anti_at_design(inputs)
+            .into_iter()
+            .map(|(name, v)| (name, Some(v))),
+    );
+    let (bump, steer) = sweep_tables(
+        &bump_sweep,
+        steer_sweep.as_ref(),
+        Some(&anti),
+        geometry.as_deref(),
+    );
     Ok(KinematicsTables {
         bump,
         steer,
         statics,
-        summary: summary_table(&sum.summary),
-        roll: roll_table(&sum.roll),
+    })
+}
+
+/// summary.csv and roll.csv of `design` with its own `[vehicle]` inputs,
+/// as `ridesim kinematics` writes them (roll over [`default_roll`]).
+pub fn summary_tables(
+    design: &Design,
+    origin: &str,
+) -> Result<SummaryTables, KinematicsTablesError> {
+    let linkage = Linkage::new(design).map_err(|source| SweepsError::Assembly {
+        origin: origin.to_string(),
+        source: Box::new(source),
+    })?;
+    let summary = linkage
+        .summary(&design.vehicle)
+        .map_err(summary_error(origin))?;
+    let roll = linkage
+        .roll_sweep(&default_roll())
+        .map_err(summary_error(origin))?;
+    Ok(SummaryTables {
+        summary: summary_table(&summary),
+        roll: roll_numbers(&roll),
     })
 }

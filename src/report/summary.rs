@@ -9,7 +9,7 @@ use crate::kinematics::{
     KinematicsError, Linkage, RollSweep, Summary, SweepRange, VehicleInputs, ROLL_CSV_COLUMNS,
 };
 use crate::report::chart::{LineChart, LineStyle, Panels, Series};
-use crate::report::table::{csv_number, Table};
+use crate::report::table::{csv_number, NumberTable, Table};
 use crate::report::text::outln;
 
 /// Pixel size of roll.png (camber and toe against roll).
@@ -71,39 +71,26 @@ pub fn summary_table(summary: &Summary) -> Table {
 }
 
 /// roll.csv: one row per roll angle.
-pub fn roll_table(roll: &RollSweep) -> Table {
-    let mut t = Table::new(&ROLL_CSV_COLUMNS);
-    t.rows = roll
-        .points
-        .iter()
-        .map(|p| p.csv_values().iter().map(|v| csv_number(*v)).collect())
-        .collect();
-    t
+pub fn roll_numbers(roll: &RollSweep) -> NumberTable {
+    NumberTable::from_rows(
+        &ROLL_CSV_COLUMNS,
+        roll.points.iter().map(|p| p.csv_values()),
+    )
 }
 
-/// `table` (steer.csv) with the steering columns appended, row by row.
-pub fn with_steer_geometry(mut table: Table, geometry: &[SteerGeometry]) -> Table {
-    table
-        .header
-        .extend(STEER_GEOMETRY_COLUMNS.iter().map(|c| c.to_string()));
-    for (row, g) in table.rows.iter_mut().zip(geometry) {
-        row.extend(g.csv_values().iter().map(|v| csv_number(*v)));
+/// steer.csv's `table` with the steering columns appended, row by row.
+pub fn with_steer_geometry(table: &mut NumberTable, geometry: &[SteerGeometry]) {
+    let rows: Vec<_> = geometry.iter().map(|g| g.csv_values()).collect();
+    for (i, name) in STEER_GEOMETRY_COLUMNS.iter().enumerate() {
+        table.push_column(name, rows.iter().map(|r| r[i]).collect());
     }
-    table
 }
 
-/// `table` (bump.csv) with the anti-percentage columns appended.
-pub fn with_anti(mut table: Table, anti: &AntiSweep) -> Table {
-    if anti.columns.is_empty() {
-        return table;
+/// bump.csv's `table` with the anti-percentage columns appended.
+pub fn with_anti(table: &mut NumberTable, anti: &AntiSweep) {
+    for (i, name) in anti.columns.iter().enumerate() {
+        table.push_column(name, anti.rows.iter().map(|r| Some(r[i])).collect());
     }
-    table
-        .header
-        .extend(anti.columns.iter().map(|c| c.to_string()));
-    for (row, values) in table.rows.iter_mut().zip(&anti.rows) {
-        row.extend(values.iter().map(|v| csv_number(Some(*v))));
-    }
-    table
 }
 
 /// roll.png: camber (to ground and to body) and toe of both wheels

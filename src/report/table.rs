@@ -59,6 +59,86 @@ pub fn csv_number(value: Option<f64>) -> String {
     }
 }
 
+/// The number a [`csv_number`] field reads back as, bit for bit:
+/// `parse(csv_number(value))`, with an empty field (`None`) as NaN. Rust's
+/// `{v}` is the shortest text that round-trips, so this is `v` itself
+/// but for the magnitudes written as `0` (the Python package's tables).
+pub fn csv_number_value(value: Option<f64>) -> f64 {
+    match value {
+        Some(v) if v.abs() < CSV_ZERO_BELOW => 0.0,
+        Some(v) => v,
+        None => f64::NAN,
+    }
+}
+
+/// A table of numbers before formatting: a header and one column of
+/// values per name (`None` an undefined value, an empty CSV field). The
+/// CLI writes it as [`NumberTable::to_table`]; the Python package takes
+/// its columns as they are ([`csv_number_value`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct NumberTable {
+    pub header: Vec<&'static str>,
+    pub columns: Vec<Vec<Option<f64>>>,
+}
+
+impl NumberTable {
+    /// Columns `header`, filled from `rows` (one slice of values per row,
+    /// in header order).
+    pub fn from_rows<R: AsRef<[Option<f64>]>>(
+        header: &[&'static str],
+        rows: impl IntoIterator<Item = R>,
+    ) -> NumberTable {
+        let mut t = NumberTable {
+            header: header.to_vec(),
+            columns: vec![Vec::new(); header.len()],
+        };
+        for row in rows {
+            t.push_row(row.as_ref());
+        }
+        t
+    }
+
+    /// Appends one row (values in header order).
+    pub fn push_row(&mut self, values: &[Option<f64>]) {
+        debug_assert_eq!(values.len(), self.columns.len());
+        for (column, v) in self.columns.iter_mut().zip(values) {
+            column.push(*v);
+        }
+    }
+
+    /// Appends a column (as long as the others).
+    pub fn push_column(&mut self, name: &'static str, values: Vec<Option<f64>>) {
+        debug_assert!(self.columns.first().is_none_or(|c| c.len() == values.len()));
+        self.header.push(name);
+        self.columns.push(values);
+    }
+
+    /// The number of rows.
+    pub fn len(&self) -> usize {
+        self.columns.first().map_or(0, Vec::len)
+    }
+
+    /// Whether the table has no rows.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The values of the column named `name`, top to bottom.
+    pub fn column(&self, name: &str) -> Option<&[Option<f64>]> {
+        let i = self.header.iter().position(|h| *h == name)?;
+        Some(&self.columns[i])
+    }
+
+    /// The table as its CSV fields ([`csv_number`] of every value).
+    pub fn to_table(&self) -> Table {
+        let mut t = Table::new(&self.header);
+        t.rows = (0..self.len())
+            .map(|r| self.columns.iter().map(|c| csv_number(c[r])).collect())
+            .collect();
+        t
+    }
+}
+
 /// A number for the ride CSVs: shortest round-trip form, plain for
 /// magnitudes in [1e-3, 1e7) and zero, scientific (`1.5e-5`) otherwise;
 /// empty if not finite.
@@ -110,6 +190,53 @@ mod tests {
         assert_eq!(csv_number(Some(0.0056)), "0.0056");
         assert_eq!(csv_number(Some(-2.5e-6)), "-0.0000025");
         assert_eq!(csv_number(Some(1.5)), "1.5");
+    }
+
+    /// The value the Python package takes is what the CSV field reads
+    /// back as, to the bit: the zero rule, -0.0, None as NaN, and values
+    /// that need all 17 digits.
+    #[test]
+    fn csv_number_value_is_the_field_read_back() {
+        let values = [
+            Some(2.22e-14),
+            Some(-1.19e-15),
+            Some(-0.0),
+            Some(1e-10),
+            Some(-9.99e-11),
+            Some(0.1 + 0.2),
+            Some(-2.5e-6),
+            Some(1.0 / 3.0),
+            Some(-123456.78901234567),
+            Some(f64::MAX),
+            Some(f64::INFINITY),
+            Some(f64::NEG_INFINITY),
+        ];
+        for v in values {
+            let read: f64 = csv_number(v).parse().unwrap();
+            assert_eq!(csv_number_value(v).to_bits(), read.to_bits(), "{v:?}");
+        }
+        assert_eq!(csv_number_value(Some(-0.0)).to_bits(), 0.0f64.to_bits());
+        assert!(csv_number_value(None).is_nan());
+        assert_eq!(csv_number(None), "");
+        assert!(csv_number_value(Some(f64::NAN)).is_nan());
+        assert_eq!(
+            csv_number(Some(f64::NAN)).parse::<f64>().map(f64::is_nan),
+            Ok(true)
+        );
+    }
+
+    #[test]
+    fn a_number_table_writes_its_columns_as_rows() {
+        let mut t = NumberTable::from_rows(
+            &["a", "b"],
+            [[Some(1.0), None], [Some(2.5e-14), Some(-0.5)]],
+        );
+        t.push_column("c", vec![Some(3.0), Some(4.0)]);
+        assert_eq!(t.len(), 2);
+        assert_eq!(t.column("b"), Some(&[None, Some(-0.5)][..]));
+        let fields = t.to_table();
+        assert_eq!(fields.header, ["a", "b", "c"]);
+        assert_eq!(fields.rows, [["1", "", "3"], ["0", "-0.5", "4"]]);
     }
 
     #[test]
