@@ -114,7 +114,7 @@ def run_against_cli(repeat: int) -> None:
     print(f"run(paper.toml) in memory (no file, no PNG): {(time.perf_counter() - s0) * 1e3:.0f} ms")
 
 
-def sweep_scaling(tasks_n: int) -> None:
+def sweep_scaling(tasks_n: int, rounds: int) -> None:
     try:
         import distributed
     except ImportError:
@@ -132,29 +132,37 @@ def sweep_scaling(tasks_n: int) -> None:
         ridesim.run(s, time_history=False, threads=1)
         task_s = time.perf_counter() - t0
     print(f"sweep: one task (paper.toml at 60 km/h, {s.duration_s:.0f} s, one thread) takes {task_s:.3f} s")
-    throughput = {}
-    for workers in (1, 2):
-        with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=None,
-                                      silence_logs=40) as cluster, distributed.Client(cluster) as client:
-            tasks = [{"scenario": s.replace(seed=i + 1)} for i in range(4)]
-            ridesim.sweep(client, tasks, progress=False)  # warm the workers up
-            tasks = [{"scenario": s.replace(seed=i + 1)} for i in range(tasks_n)]
-            t = time.perf_counter()
-            ridesim.sweep(client, tasks, progress=False)
-            throughput[workers] = tasks_n / (time.perf_counter() - t)
-        print(f"  {workers} worker(s): {throughput[workers]:.2f} tasks/s")
-    print(f"  2 workers / 1 worker = {throughput[2] / throughput[1]:.2f}x")
+    # 1 and 2 workers alternated, `rounds` times (this machine's speed
+    # drifts between runs): each round's ratio, and the median.
+    ratios = []
+    for r in range(rounds):
+        throughput = {}
+        for workers in (1, 2):
+            with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=None,
+                                          silence_logs=40) as cluster, distributed.Client(cluster) as client:
+                tasks = [{"scenario": s.replace(seed=i + 1)} for i in range(4)]
+                ridesim.sweep(client, tasks, progress=False)  # warm the workers up
+                tasks = [{"scenario": s.replace(seed=i + 1)} for i in range(tasks_n)]
+                t = time.perf_counter()
+                ridesim.sweep(client, tasks, progress=False)
+                throughput[workers] = tasks_n / (time.perf_counter() - t)
+        ratios.append(throughput[2] / throughput[1])
+        print(f"  round {r + 1}: 1 worker {throughput[1]:.2f} tasks/s, 2 workers {throughput[2]:.2f} tasks/s "
+              f"-> {ratios[-1]:.2f}x")
+    print(f"  2 workers / 1 worker = {statistics.median(ratios):.2f}x median of {rounds} rounds "
+          f"({min(ratios):.2f}-{max(ratios):.2f})")
 
 
 def main() -> int:
     p = argparse.ArgumentParser(description="ridesim Python package benchmarks")
     p.add_argument("--repeat", type=int, default=7)
     p.add_argument("--tasks", type=int, default=24, help="sweep tasks per cluster size")
+    p.add_argument("--rounds", type=int, default=3, help="sweep rounds of 1 then 2 workers")
     args = p.parse_args()
     os.chdir(ROOT)
     kinematics_overhead(args.repeat)
     run_against_cli(args.repeat)
-    sweep_scaling(args.tasks)
+    sweep_scaling(args.tasks, args.rounds)
     return 0
 
 
