@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import ridesim
-from conftest import DESIGNS, assert_tables_equal, cli, read_csv
+from conftest import DESIGNS, assert_tables_equal, cli, cli_error, read_csv
 
 
 @pytest.mark.parametrize("name", ["paper-original", "paper-optimized"])
@@ -61,6 +61,27 @@ def test_the_vehicle_inputs_columns_equal_the_cli_csvs(tmp_path) -> None:
     for name in ("anti_dive_pct", "anti_lift_drive_pct"):
         assert r.static[name] == values[name], name
     assert abs(r.static["anti_dive_pct"] - -4.0674) < 5e-4
+
+
+def test_a_summary_the_cli_cannot_compute_raises_its_message_on_first_use(tmp_path) -> None:
+    """paper-original's tie rod reaches dead centre at 58.9 mm of rack
+    (CHECK-VALUES), so a 70 mm lock fails `ridesim kinematics` on the
+    summary. The call returns its sweeps; `.summary` (and `.roll`) raise
+    InputError with the command's line, each time they are asked for."""
+    path = tmp_path / "lock.toml"
+    path.write_text((DESIGNS / "paper-original.toml").read_text()
+                    + "\n[vehicle]\nrack_lock_mm = 70.0\nrack_mm_per_rev = 50.0\nwheelbase_mm = 2500.0\n")
+    expected = cli_error("kinematics", path, "--out", tmp_path / "k")
+    assert "suspension summary: rack_lock_mm = 70" in expected
+    assert not (tmp_path / "k").exists()
+    r = ridesim.kinematics(ridesim.load_design(path))
+    assert len(r.bump["travel_mm"]) == 61
+    for _ in range(2):
+        with pytest.raises(ridesim.InputError) as e:
+            r.summary
+        assert str(e.value) == expected
+    with pytest.raises(ridesim.InputError):
+        r.roll
 
 
 def test_static_values_are_the_design_position_row() -> None:
