@@ -13,7 +13,7 @@ use check_values::{check_inputs, PAPER, STRUT};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use ridesim::config::design::load_design;
 use ridesim::kinematics::{Linkage, SweepRange};
-use ridesim::report::kinematics_tables::kinematics_tables;
+use ridesim::report::kinematics_tables::{kinematics_tables, summary_tables};
 
 fn benches(c: &mut Criterion) {
     let design = load_design(PAPER).expect("paper design");
@@ -39,6 +39,11 @@ fn benches(c: &mut Criterion) {
     c.bench_function("kinematics as the Python API computes it", |b| {
         b.iter(|| black_box(kinematics_tables(black_box(&design), "bench", &bump, None).unwrap()))
     });
+    // Its `.summary` / `.roll` on first use: summary.csv and roll.csv.
+    c.bench_function(
+        "kinematics summary tables as the Python API computes them",
+        |b| b.iter(|| black_box(summary_tables(black_box(&design), "bench").unwrap())),
+    );
     let steer = SweepRange::default_steer();
     c.bench_function("design evaluation: prepare + bump 61 + steer 25", |b| {
         b.iter(|| {

@@ -78,6 +78,12 @@ def kinematics_overhead(repeat: int) -> None:
     print(f"  the same work in Rust, alternated with it in this process: {rust_med * 1e6:.1f} us median "
           f"-> Python / Rust = {statistics.median(ratios):.2f}x median of the rounds "
           f"({ratios[0]:.2f}-{ratios[-1]:.2f})")
+    # The summary and roll tables, on a result's first `.summary`.
+    with_summary = min(timeit.repeat(lambda: ridesim.kinematics(d).summary, number=n // 4, repeat=5)) / (n // 4)
+    first_summary = with_summary - min(py_t)
+    rust = criterion_estimate_s("kinematics summary tables as the Python API computes them")
+    print(f"  a result's first .summary (and .roll): {first_summary * 1e6:.1f} us"
+          + ("" if rust is None else f"; its Rust bench: {rust * 1e6:.1f} us -> {first_summary / rust:.2f}x"))
     for bench in ("bump sweep -30..30 step 1 (61 points)", "kinematics as the Python API computes it"):
         rust = criterion_estimate_s(bench)
         if rust is None:

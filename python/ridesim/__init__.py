@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass, field
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
@@ -48,7 +48,6 @@ __version__ = "0.1.0"
 Table = Dict[str, np.ndarray]
 
 PathLike = Union[str, "os.PathLike[str]"]
-Range = Tuple[float, float, float]
 
 
 def _restore_design(text: str, origin: Optional[str]) -> Design:

@@ -1,6 +1,7 @@
-"""Type stubs of the compiled extension (PyO3); the API is in ridesim/__init__.py."""
+"""Type stubs of the compiled extension (PyO3); ridesim/__init__.py is the API, and re-exports
+the extension's `kinematics` and `KinematicsResult` as they are."""
 
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -62,7 +63,7 @@ class KinematicsResult:
     and roll sweep are computed when first asked for. Immutable; pickles."""
 
     def __init__(
-        self, bump: Table, steer: Optional[Table], statics: Dict[str, float], design: Design
+        self, bump: Table, steer: Optional[Table], static: Dict[str, float], design: Design
     ) -> None: ...
     @property
     def bump(self) -> Table: ...
@@ -75,13 +76,15 @@ class KinematicsResult:
     @property
     def roll(self) -> Table: ...
 
+RangeLike = Union[Sequence[float], npt.NDArray[np.float64]]
+
 def kinematics(
     design: Design,
-    bump: Sequence[float] = ...,
-    steer: Optional[Sequence[float]] = ...,
+    bump: Optional[RangeLike] = ...,
+    steer: Optional[RangeLike] = ...,
 ) -> KinematicsResult: ...
 def _time_kinematics_tables(
-    design: Design, number: int, bump: Sequence[float] = ..., steer: Optional[Sequence[float]] = ...
+    design: Design, number: int, bump: Optional[RangeLike] = ..., steer: Optional[RangeLike] = ...
 ) -> float: ...
 def run(
     scenario: Scenario,

@@ -2,9 +2,12 @@
 //! `ridesim kinematics` writes (bump.csv, steer.csv, the static values),
 //! and its summary.csv and roll.csv, computed when first asked for.
 
+use std::sync::OnceLock;
+
+use pyo3::gc::PyVisit;
 use pyo3::prelude::*;
-use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyTuple};
+use pyo3::PyTraverseError;
 use ridesim::kinematics::SweepRange;
 use ridesim::report::kinematics_tables::{
     kinematics_tables, summary_tables, KinematicsTablesError,
@@ -58,24 +61,29 @@ pub struct PyKinematicsResult {
     #[pyo3(get, name = "static")]
     statics: Py<PyDict>,
     design: Py<PyDesign>,
-    /// summary.csv and roll.csv, once computed.
-    summary_tables: PyOnceLock<(Py<PyDict>, Py<PyDict>)>,
+    /// summary.csv and roll.csv, once computed (a std lock: the cycle
+    /// collector reads it without the GIL's token).
+    summary_tables: OnceLock<(Py<PyDict>, Py<PyDict>)>,
 }
 
 impl PyKinematicsResult {
-    /// (summary.csv, roll.csv), computed on first use.
+    /// (summary.csv, roll.csv), computed on first use; an error is not
+    /// kept (each use raises it again). Two threads asking at once may both
+    /// compute them; the first kept is the one every use returns.
     fn summary_tables<'a>(&'a self, py: Python<'_>) -> PyResult<&'a (Py<PyDict>, Py<PyDict>)> {
-        self.summary_tables.get_or_try_init(py, || {
-            let design = self.design.get();
-            let shown = design.shown();
-            let tables = py
-                .detach(|| summary_tables(&design.design, &shown))
-                .map_err(|e| input_error_of(&e))?;
-            Ok((
-                table_to_py(py, &tables.summary)?.unbind(),
-                numbers_to_py(py, &tables.roll)?.unbind(),
-            ))
-        })
+        if let Some(tables) = self.summary_tables.get() {
+            return Ok(tables);
+        }
+        let design = self.design.get();
+        let shown = design.shown();
+        let tables = py
+            .detach(|| summary_tables(&design.design, &shown))
+            .map_err(|e| input_error_of(&e))?;
+        let computed = (
+            table_to_py(py, &tables.summary)?.unbind(),
+            numbers_to_py(py, &tables.roll)?.unbind(),
+        );
+        Ok(self.summary_tables.get_or_init(|| computed))
     }
 }
 
@@ -83,25 +91,39 @@ impl PyKinematicsResult {
 impl PyKinematicsResult {
     /// The result of these tables and this design (what it unpickles from).
     #[new]
-    #[pyo3(signature = (bump, steer, statics, design))]
+    #[pyo3(signature = (bump, steer, r#static, design))]
     fn new(
         bump: Py<PyDict>,
         steer: Option<Py<PyDict>>,
-        statics: Py<PyDict>,
+        r#static: Py<PyDict>,
         design: Py<PyDesign>,
     ) -> Self {
         PyKinematicsResult {
             bump,
             steer,
-            statics,
+            statics: r#static,
             design,
-            summary_tables: PyOnceLock::new(),
+            summary_tables: OnceLock::new(),
         }
+    }
+
+    /// The objects it holds, for Python's cycle collector (a result held
+    /// in one of its own tables is a cycle; the dicts break it).
+    fn __traverse__(&self, visit: PyVisit<'_>) -> Result<(), PyTraverseError> {
+        visit.call(&self.bump)?;
+        visit.call(&self.steer)?;
+        visit.call(&self.statics)?;
+        visit.call(&self.design)?;
+        if let Some((summary, roll)) = self.summary_tables.get() {
+            visit.call(summary)?;
+            visit.call(roll)?;
+        }
+        Ok(())
     }
 
     /// summary.csv: the suspension summary (metric, value, unit,
     /// definition) with the design's own `[vehicle]` inputs. Computed on
-    /// first use (about twice the bump sweep's time); raises InputError
+    /// first use (about 0.1 ms); raises InputError
     /// where `ridesim kinematics` fails on it.
     #[getter]
     fn summary(&self, py: Python<'_>) -> PyResult<Py<PyDict>> {
@@ -130,25 +152,34 @@ impl PyKinematicsResult {
         PyTuple::new(py, [slf.get_type().into_any(), args.into_any()])
     }
 
-    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+    fn __repr__(&self, py: Python<'_>) -> String {
         let rows = self
             .bump
             .bind(py)
-            .get_item("travel_mm")?
-            .map_or(Ok(0), |c| c.len())?;
-        Ok(format!(
+            .get_item("travel_mm")
+            .ok()
+            .flatten()
+            .and_then(|c| c.len().ok())
+            .map_or_else(|| "?".to_string(), |n| n.to_string());
+        format!(
             "KinematicsResult(design={}, bump: {} rows, steer: {})",
             self.design.get().shown(),
             rows,
             if self.steer.is_some() { "yes" } else { "None" },
-        ))
+        )
     }
 }
 
-/// Bump (and, if asked, steer) sweeps of a design: bump.csv and steer.csv
-/// as tables (with the anti-percentage and steering columns the binary
-/// writes) and the static value of every bump.csv quantity, with the
-/// design's own `[vehicle]` inputs.
+/// Bump sweep over `bump` = (min, max, step) mm of wheel travel (+ bump;
+/// default -30..30 by 1) and, if `steer` = (min, max, step) mm of rack
+/// travel is given, the steer sweep (front designs only), as `ridesim
+/// kinematics` computes them with the design's own `[vehicle]` inputs.
+///
+/// Returns a KinematicsResult: `.bump` (bump.csv, with the anti-percentage
+/// columns), `.steer` (steer.csv with the steering columns, or None),
+/// `.static` (each bump.csv quantity at the design position, as its CSV
+/// field reads back), and `.summary` (summary.csv) and `.roll` (roll.csv),
+/// computed on first use. Raises InputError with the command's message.
 #[pyfunction]
 #[pyo3(signature = (design, bump=None, steer=None), text_signature = "(design, bump=(-30, 30, 1), steer=None)")]
 pub fn kinematics(
@@ -175,7 +206,7 @@ pub fn kinematics(
         },
         statics: statics.unbind(),
         design: design.unbind(),
-        summary_tables: PyOnceLock::new(),
+        summary_tables: OnceLock::new(),
     })
 }
 

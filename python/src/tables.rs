@@ -78,14 +78,15 @@ pub fn column_name<'py>(py: Python<'py>, name: &'static str) -> Bound<'py, PyStr
 /// A float64 array of `values`, each as its CSV field reads back
 /// ([`csv_number_value`]), written straight into the new array.
 fn number_array<'py>(py: Python<'py>, values: &[Option<f64>]) -> Bound<'py, PyArray1<f64>> {
-    // SAFETY: the array is new, one-dimensional and contiguous with
-    // `values.len()` elements, and nothing else holds it yet; every
-    // element is written before it is returned.
+    // SAFETY: the array is new, one-dimensional, aligned and contiguous
+    // with `values.len()` elements, and nothing else holds it yet. Its
+    // elements are uninitialized, so each is written through the raw
+    // pointer (no reference to them is made) before the array is returned.
     unsafe {
         let array = PyArray1::<f64>::new(py, [values.len()], false);
-        let data = std::slice::from_raw_parts_mut(array.data(), values.len());
-        for (out, v) in data.iter_mut().zip(values) {
-            *out = csv_number_value(*v);
+        let data = array.data();
+        for (i, v) in values.iter().enumerate() {
+            data.add(i).write(csv_number_value(*v));
         }
         array
     }

@@ -95,7 +95,10 @@ def test_static_values_are_the_design_position_row() -> None:
         if np.isnan(col[at0]):
             assert np.isnan(v), k
         else:
-            # The table prints |v| < 1e-10 as 0 (round-off): the same to 1e-10.
+            # The design position is solved on its own, the sweep's 0 mm row
+            # by walking to it: the same but for round-off (1e-10 at most).
+            # Both are as their CSV fields read back (|v| < 1e-10 is 0).
+            assert v == 0.0 or abs(v) >= 1e-10, (k, v)
             assert abs(v - col[at0]) <= 1e-10, (k, v, col[at0])
     # Static camber of paper-original is defined and small (degrees).
     assert abs(r.static["camber_deg"]) < 5.0

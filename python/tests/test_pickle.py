@@ -39,6 +39,10 @@ def test_scenario_and_results_pickle() -> None:
     assert_tables_equal(k2.roll, k.roll)
     k3 = pickle.loads(pickle.dumps(k))
     assert_tables_equal(k3.roll, k.roll)
+    # What it unpickles from: its tables and its design, by their names.
+    k4 = ridesim.KinematicsResult(bump=k.bump, steer=None, static=k.static, design=ridesim.load_design(DESIGNS / "paper-original.toml"))
+    assert k4.bump is k.bump and k4.static is k.static and k4.steer is None
+    assert_tables_equal(k4.summary, k.summary)
 
 
 def test_a_scenario_runs_where_its_files_do_not_exist(tmp_path) -> None:

@@ -1,5 +1,5 @@
 //! One design's kinematics as tables of numbers, in memory: the work of
-//! the Python API's `kinematics(design, bump, steer)` (python/src/calls.rs),
+//! the Python API's `kinematics(design, bump, steer)` (python/src/kinematics.rs),
 //! which `benches/kinematics.rs` measures without Python. The tables are
 //! those `ridesim kinematics` writes, before formatting: bump.csv with the
 //! anti columns and steer.csv with the steering geometry's, and the static
@@ -30,6 +30,7 @@ pub struct KinematicsTables {
 /// A design's summary.csv and roll.csv ([`summary_tables`]).
 #[derive(Debug, Clone)]
 pub struct SummaryTables {
+    /// summary.csv: metric, value, unit, definition.
     pub summary: Table,
     /// roll.csv over [`default_roll`].
     pub roll: NumberTable,

@@ -59,10 +59,11 @@ pub fn csv_number(value: Option<f64>) -> String {
     }
 }
 
-/// The number a [`csv_number`] field reads back as, bit for bit:
-/// `parse(csv_number(value))`, with an empty field (`None`) as NaN. Rust's
-/// `{v}` is the shortest text that round-trips, so this is `v` itself
-/// but for the magnitudes written as `0` (the Python package's tables).
+/// The number a [`csv_number`] field reads back as: `parse(csv_number(value))`,
+/// bit for bit but for a NaN's sign and payload (any NaN reads back as a
+/// NaN), with an empty field (`None`) as NaN. Rust's `{v}` is the shortest
+/// text that round-trips, so this is `v` itself but for |v| <
+/// [`CSV_ZERO_BELOW`] and -0.0, written as `0` (the Python package's tables).
 pub fn csv_number_value(value: Option<f64>) -> f64 {
     match value {
         Some(v) if v.abs() < CSV_ZERO_BELOW => 0.0,
@@ -129,11 +130,18 @@ impl NumberTable {
         Some(&self.columns[i])
     }
 
-    /// The table as its CSV fields ([`csv_number`] of every value).
+    /// The table as its CSV fields ([`csv_number`] of every value; a row
+    /// past a shorter column's end has an empty field there).
     pub fn to_table(&self) -> Table {
+        let rows = self.columns.iter().map(Vec::len).max().unwrap_or(0);
         let mut t = Table::new(&self.header);
-        t.rows = (0..self.len())
-            .map(|r| self.columns.iter().map(|c| csv_number(c[r])).collect())
+        t.rows = (0..rows)
+            .map(|r| {
+                self.columns
+                    .iter()
+                    .map(|c| csv_number(c.get(r).copied().flatten()))
+                    .collect()
+            })
             .collect();
         t
     }
@@ -237,6 +245,9 @@ mod tests {
         let fields = t.to_table();
         assert_eq!(fields.header, ["a", "b", "c"]);
         assert_eq!(fields.rows, [["1", "", "3"], ["0", "-0.5", "4"]]);
+        // A shorter column (a table built by hand) leaves its fields empty.
+        t.columns[2].pop();
+        assert_eq!(t.to_table().rows[1], ["0", "-0.5", ""]);
     }
 
     #[test]
