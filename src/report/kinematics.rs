@@ -84,16 +84,22 @@ pub enum SweepsError {
     RearSteer { origin: String, range: SweepRange },
 }
 
+/// The linkage of `design` (from `origin`), assembled at the design
+/// position.
+pub fn assemble(design: &Design, origin: &str) -> Result<Linkage, SweepsError> {
+    Linkage::new(design).map_err(|source| SweepsError::Assembly {
+        origin: origin.to_string(),
+        source: Box::new(source),
+    })
+}
+
 /// The linkage of `design` (from `origin`) and its bump sweep over `range`.
 pub fn solve_bump(
     design: &Design,
     origin: &str,
     range: &SweepRange,
 ) -> Result<(Linkage, BumpSweep), SweepsError> {
-    let linkage = Linkage::new(design).map_err(|source| SweepsError::Assembly {
-        origin: origin.to_string(),
-        source: Box::new(source),
-    })?;
+    let linkage = assemble(design, origin)?;
     let bump = linkage
         .bump_sweep(range)
         .map_err(|source| SweepsError::Bump {
@@ -172,22 +178,12 @@ pub fn bump_numbers(bump: &BumpSweep) -> NumberTable {
     t
 }
 
-/// bump.csv as its fields ([`bump_numbers`]).
-pub fn bump_table(bump: &BumpSweep) -> Table {
-    bump_numbers(bump).to_table()
-}
-
 /// steer.csv: rack travel, toe and camber of both wheels.
 pub fn steer_numbers(steer: &SteerSweep) -> NumberTable {
     NumberTable::from_rows(
         &STEER_CSV_COLUMNS,
         steer.points.iter().map(|p| p.csv_values().map(Some)),
     )
-}
-
-/// steer.csv as its fields ([`steer_numbers`]).
-pub fn steer_table(steer: &SteerSweep) -> Table {
-    steer_numbers(steer).to_table()
 }
 
 /// Puts the legend in a corner the curves leave free (a box of 40 % of

@@ -8,9 +8,9 @@
 //! when they are asked for ([`summary_tables`]).
 
 use crate::kinematics::roll::default_roll;
-use crate::kinematics::{Design, KinematicsError, Linkage, SweepRange};
+use crate::kinematics::{Design, KinematicsError, SweepRange};
 use crate::report::kinematics::{
-    design_sweeps, solve_bump, static_values, sweep_tables, SweepsError,
+    assemble, design_sweeps, solve_bump, static_values, sweep_tables, SweepsError,
 };
 use crate::report::summary::{roll_numbers, summary_table};
 use crate::report::table::{NumberTable, Table};
@@ -116,10 +116,7 @@ pub fn summary_tables(
     design: &Design,
     origin: &str,
 ) -> Result<SummaryTables, KinematicsTablesError> {
-    let linkage = Linkage::new(design).map_err(|source| SweepsError::Assembly {
-        origin: origin.to_string(),
-        source: Box::new(source),
-    })?;
+    let linkage = assemble(design, origin)?;
     let summary = linkage
         .summary(&design.vehicle)
         .map_err(summary_error(origin))?;
