@@ -12,7 +12,7 @@ use crate::kinematics::{Design, KinematicsError, SweepRange};
 use crate::report::kinematics::{
     assemble, design_sweeps, solve_bump, static_values, sweep_tables, SweepsError,
 };
-use crate::report::summary::{roll_numbers, summary_table};
+use crate::report::summary::{roll_numbers, summary_table, sweep_columns};
 use crate::report::table::{NumberTable, Table};
 
 /// A design's sweep tables ([`kinematics_tables`]).
@@ -78,18 +78,11 @@ pub fn kinematics_tables(
             (d.linkage, d.bump, d.steer)
         }
     };
+    // A steer range asked of a rear design has failed above: the steer
+    // sweep and its columns are there exactly when `steer` is.
     let inputs = &design.vehicle;
-    let anti = linkage
-        .anti_sweep(bump, inputs)
-        .map_err(summary_error(origin))?;
-    let geometry = match (&steer_sweep, steer) {
-        (Some(_), Some(range)) => Some(
-            linkage
-                .steer_geometry(range, inputs.wheelbase_mm, inputs.rack_mm_per_rev)
-                .map_err(summary_error(origin))?,
-        ),
-        _ => None,
-    };
+    let (geometry, anti) =
+        sweep_columns(&linkage, inputs, bump, steer).map_err(summary_error(origin))?;
     let mut statics = static_values(&bump_sweep);
     statics.extend(
         linkage

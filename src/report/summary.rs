@@ -38,18 +38,34 @@ pub fn design_summary(
     steer: Option<&SweepRange>,
     roll: &SweepRange,
 ) -> Result<DesignSummary, KinematicsError> {
+    let summary = linkage.summary(inputs)?;
+    let roll_sweep = linkage.roll_sweep(roll)?;
+    let (steer, anti) = sweep_columns(linkage, inputs, bump, steer)?;
     Ok(DesignSummary {
-        summary: linkage.summary(inputs)?,
+        summary,
         roll_range: *roll,
-        roll: linkage.roll_sweep(roll)?,
-        steer: match steer {
-            Some(range) => {
-                Some(linkage.steer_geometry(range, inputs.wheelbase_mm, inputs.rack_mm_per_rev)?)
-            }
-            None => None,
-        },
-        anti: linkage.anti_sweep(bump, inputs)?,
+        roll: roll_sweep,
+        steer,
+        anti,
     })
+}
+
+/// The columns the vehicle inputs add to the sweeps: the steering
+/// geometry per steer.csv row over `steer` (if given: a front axle's) and
+/// the anti-percentages per bump.csv row over `bump`.
+pub fn sweep_columns(
+    linkage: &Linkage,
+    inputs: &VehicleInputs,
+    bump: &SweepRange,
+    steer: Option<&SweepRange>,
+) -> Result<(Option<Vec<SteerGeometry>>, AntiSweep), KinematicsError> {
+    let geometry = match steer {
+        Some(range) => {
+            Some(linkage.steer_geometry(range, inputs.wheelbase_mm, inputs.rack_mm_per_rev)?)
+        }
+        None => None,
+    };
+    Ok((geometry, linkage.anti_sweep(bump, inputs)?))
 }
 
 /// summary.csv: metric, value, unit, definition.
@@ -93,52 +109,65 @@ pub fn with_anti(table: &mut NumberTable, anti: &AntiSweep) {
     }
 }
 
-/// roll.png: camber (to ground and to body) and toe of both wheels
-/// against roll.
-pub fn roll_figure(name: &str, roll: &RollSweep) -> Panels {
+/// roll.png's series: (legend, roll.csv column, colour, dashed), the
+/// camber panel's then the toe panel's.
+const ROLL_CAMBER_SERIES: [(&str, &str, usize, bool); 4] = [
+    ("right to ground", "camber_ground_right_deg", 0, false),
+    ("left to ground", "camber_ground_left_deg", 1, true),
+    ("right to body", "camber_body_right_deg", 2, false),
+    ("left to body", "camber_body_left_deg", 3, true),
+];
+const ROLL_TOE_SERIES: [(&str, &str, usize, bool); 3] = [
+    ("right", "toe_right_deg", 0, false),
+    ("left", "toe_left_deg", 1, true),
+    ("mean steer (+ left)", "steer_mean_deg", 2, false),
+];
+
+/// roll.png's two charts: camber (to ground and to body) and toe of both
+/// wheels against roll, each series the (roll, value) points `points`
+/// gives for its roll.csv column; `title_prefix` begins each title. The
+/// legends are left where the caller puts them.
+pub fn roll_charts(title_prefix: &str, points: impl Fn(&str) -> Vec<(f64, f64)>) -> [LineChart; 2] {
     let x_label = "roll (deg, + right side down)";
-    let mut camber = LineChart::new(
-        format!("{name}: camber vs roll"),
-        x_label,
-        "camber (deg, + top out)",
-    );
-    let mut toe = LineChart::new(
-        format!("{name}: toe vs roll"),
-        x_label,
-        "toe (deg, + toe-in)",
-    );
-    let pts = |f: &dyn Fn(&crate::kinematics::RollPoint) -> f64| -> Vec<(f64, f64)> {
-        roll.points.iter().map(|p| (p.roll_deg, f(p))).collect()
+    let chart = |what: &str, y_label: &str, series: &[(&str, &str, usize, bool)]| {
+        let mut c = LineChart::new(format!("{title_prefix}{what} vs roll"), x_label, y_label);
+        c.series = series
+            .iter()
+            .map(|&(label, column, color, dashed)| {
+                let s = Series::new(label, points(column)).color(color);
+                if dashed {
+                    s.style(LineStyle::Dashed)
+                } else {
+                    s
+                }
+            })
+            .collect();
+        c
     };
-    camber
-        .series
-        .push(Series::new("right to ground", pts(&|p| p.right.camber_ground_deg)).color(0));
-    camber.series.push(
-        Series::new("left to ground", pts(&|p| p.left.camber_ground_deg))
-            .color(1)
-            .style(LineStyle::Dashed),
-    );
-    camber
-        .series
-        .push(Series::new("right to body", pts(&|p| p.right.camber_body_deg)).color(2));
-    camber.series.push(
-        Series::new("left to body", pts(&|p| p.left.camber_body_deg))
-            .color(3)
-            .style(LineStyle::Dashed),
-    );
-    toe.series
-        .push(Series::new("right", pts(&|p| p.right.toe_deg)).color(0));
-    toe.series.push(
-        Series::new("left", pts(&|p| p.left.toe_deg))
-            .color(1)
-            .style(LineStyle::Dashed),
-    );
-    toe.series
-        .push(Series::new("mean steer (+ left)", pts(&|p| p.steer_mean_deg)).color(2));
-    crate::report::kinematics::place_legend(&mut camber);
-    crate::report::kinematics::place_legend(&mut toe);
+    [
+        chart("camber", "camber (deg, + top out)", &ROLL_CAMBER_SERIES),
+        chart("toe", "toe (deg, + toe-in)", &ROLL_TOE_SERIES),
+    ]
+}
+
+/// roll.png: [`roll_charts`] of the sweep, each legend where the curves
+/// leave room.
+pub fn roll_figure(name: &str, roll: &RollSweep) -> Panels {
+    let points = |column: &str| -> Vec<(f64, f64)> {
+        let Some(i) = ROLL_CSV_COLUMNS.iter().position(|c| *c == column) else {
+            return Vec::new();
+        };
+        roll.points
+            .iter()
+            .filter_map(|p| p.csv_values()[i].map(|v| (p.roll_deg, v)))
+            .collect()
+    };
+    let mut charts = roll_charts(&format!("{name}: "), points);
+    for c in &mut charts {
+        crate::report::kinematics::place_legend(c);
+    }
     Panels {
-        charts: vec![camber, toe],
+        charts: charts.into(),
         columns: 2,
         size_px: ROLL_FIGURE_PX,
     }

@@ -5,7 +5,8 @@
 
 use std::fmt::Write as _;
 
-use super::super::chart::{LegendPosition, LineChart, LineStyle, PlotError, Series};
+use super::super::chart::{LegendPosition, LineChart, PlotError};
+use super::super::summary::roll_charts;
 use super::{escape, figure, fmt_cell, Table};
 
 /// The metric names of several summary.csv tables, in the order they first
@@ -93,35 +94,15 @@ pub fn study_summary_block(summaries: &[(String, Table)]) -> String {
 }
 
 /// Camber (to ground and to body) and toe of both wheels against roll,
-/// from roll.csv: the two panels of roll.png.
-fn roll_charts(roll: &Table) -> Vec<LineChart> {
-    let x_label = "roll (deg, + right side down)";
-    let mut camber = LineChart::new("camber vs roll", x_label, "camber (deg, + top out)");
-    let mut toe = LineChart::new("toe vs roll", x_label, "toe (deg, + toe-in)");
-    let line = |name: &str, col: &str, color: usize, dashed: bool| {
-        let s = Series::new(name, roll.xy("roll_deg", col, 1.0)).color(color);
-        if dashed {
-            s.style(LineStyle::Dashed)
-        } else {
-            s
-        }
-    };
-    camber.series = vec![
-        line("right to ground", "camber_ground_right_deg", 0, false),
-        line("left to ground", "camber_ground_left_deg", 1, true),
-        line("right to body", "camber_body_right_deg", 2, false),
-        line("left to body", "camber_body_left_deg", 3, true),
-    ];
-    toe.series = vec![
-        line("right", "toe_right_deg", 0, false),
-        line("left", "toe_left_deg", 1, true),
-        line("mean steer (+ left)", "steer_mean_deg", 2, false),
-    ];
-    for c in [&mut camber, &mut toe] {
+/// from roll.csv: the two panels of roll.png ([`roll_charts`]), the
+/// columns the file lacks left out.
+fn roll_chart_panels(roll: &Table) -> Vec<LineChart> {
+    let mut charts = roll_charts("", |column| roll.xy("roll_deg", column, 1.0));
+    for c in &mut charts {
         c.series.retain(|s| !s.points.is_empty());
         c.legend = LegendPosition::UpperLeft;
     }
-    vec![camber, toe]
+    charts.into()
 }
 
 /// A kinematics folder's block (`dir` its path on the page, with a
@@ -143,7 +124,7 @@ pub fn folder_summary_block(
         ));
     }
     if let Some(t) = roll {
-        let charts: Vec<LineChart> = roll_charts(t)
+        let charts: Vec<LineChart> = roll_chart_panels(t)
             .into_iter()
             .filter(|c| !c.series.is_empty())
             .collect();
