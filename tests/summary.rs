@@ -111,6 +111,23 @@ fn the_roll_sweep_and_the_anti_curve_match_the_check_values() {
     assert!(rounds_to(anti.rows[30][0], -4.0674, 4));
 }
 
+/// The optimizer hands the summary its own sweep over the paper's range
+/// (`Linkage::summary_with`): the same summary, every metric to the bit,
+/// as the summary solving that sweep itself.
+#[test]
+fn a_summary_from_a_given_paper_sweep_is_the_same_to_the_bit() {
+    for path in [PAPER, STRUT] {
+        let l = Linkage::new(&load_design(path).unwrap()).unwrap();
+        let own = l.summary(&check_inputs()).unwrap();
+        let sweep = l.bump_sweep(&SweepRange::paper_bump()).unwrap();
+        let given = l.summary_with(&check_inputs(), Some(&sweep)).unwrap();
+        assert_eq!(own.metrics.len(), given.metrics.len());
+        for (a, b) in own.metrics.iter().zip(&given.metrics) {
+            assert_eq!((a.name, a.value.to_bits()), (b.name, b.value.to_bits()));
+        }
+    }
+}
+
 /// The tables the Python call builds: the anti columns at the design
 /// position are the summary's values, bit for bit (the same slopes at the
 /// design state); bump.csv's anti column is the anti sweep; the static

@@ -15,7 +15,7 @@ use super::steering::{
     ackermann_lotus_pct, ackermann_pct, inner_outer_deg, turning_circle_kerb_mm,
     turning_radius_lotus_mm,
 };
-use super::sweep::SweepRange;
+use super::sweep::{BumpSweep, SweepRange};
 use super::vehicle_inputs::{ForcePath, VehicleInputs};
 use super::{BumpPoint, KinematicsError};
 
@@ -165,13 +165,20 @@ pub fn base_name(name: &str) -> &str {
     name
 }
 
-/// The full name of a metric given with or without its unit suffix.
+/// The full name of a metric given as itself (`anti_dive_pct`) or without
+/// its unit suffix (`roll_steer_axle`) where exactly one metric has that
+/// name; `None` for any other name.
 pub fn metric_name(name: &str) -> Option<&'static str> {
-    SUMMARY_METRIC_NAMES
-        .iter()
-        .find(|m| **m == name)
-        .or_else(|| SUMMARY_METRIC_NAMES.iter().find(|m| base_name(m) == name))
-        .copied()
+    if let Some(m) = SUMMARY_METRIC_NAMES.into_iter().find(|m| *m == name) {
+        return Some(m);
+    }
+    let mut by_base = SUMMARY_METRIC_NAMES
+        .into_iter()
+        .filter(|m| base_name(m) == name);
+    match (by_base.next(), by_base.next()) {
+        (Some(m), None) => Some(m),
+        _ => None,
+    }
 }
 
 /// Least-squares slope of (x, y) pairs.
@@ -364,6 +371,17 @@ impl Linkage {
     /// own checks first). Fails only where the linkage cannot be solved
     /// (a bump sweep of +-30 mm, the roll coefficients, the rack lock).
     pub fn summary(&self, inputs: &VehicleInputs) -> Result<Summary, KinematicsError> {
+        self.summary_with(inputs, None)
+    }
+
+    /// [`Linkage::summary`], its fits taken from `paper_bump` when given:
+    /// this linkage's sweep over [`SweepRange::paper_bump`], already solved
+    /// (the optimizer's own bump sweep, when it is over that range).
+    pub fn summary_with(
+        &self,
+        inputs: &VehicleInputs,
+        paper_bump: Option<&BumpSweep>,
+    ) -> Result<Summary, KinematicsError> {
         let mut out = Summary::default();
         let design = self.design_state();
         let at0 = self.bump_point(&design);
@@ -384,7 +402,14 @@ impl Linkage {
             "deg/mm",
             "d toe / d travel at design, + toe-in in bump",
         );
-        let bump = self.bump_sweep(&SweepRange::paper_bump())?;
+        let solved;
+        let bump = match paper_bump {
+            Some(b) => b,
+            None => {
+                solved = self.bump_sweep(&SweepRange::paper_bump())?;
+                &solved
+            }
+        };
         let fit = |w: f64, f: fn(&BumpPoint) -> f64| {
             let pts: Vec<(f64, f64)> = bump
                 .points

@@ -8,7 +8,7 @@
 //! summary is computed only when a summary objective or bound is configured.
 
 use crate::field::significant;
-use crate::kinematics::summary::{base_name, SUMMARY_METRIC_NAMES};
+use crate::kinematics::summary::{metric_name, SUMMARY_METRIC_NAMES};
 use crate::kinematics::{Design, Summary};
 
 /// The summary's rows that are not properties of the hardpoints: the
@@ -22,17 +22,10 @@ pub fn optimizable_metrics() -> impl Iterator<Item = &'static str> {
         .filter(|m| !NOT_OPTIMIZABLE.contains(m))
 }
 
-/// The metric `name` names: a full name (`anti_dive_pct`), or a name
-/// without its unit suffix (`roll_steer_axle`) when exactly one metric has it.
+/// The optimizable metric `name` names ([`metric_name`]: a full name, or
+/// a name without its unit suffix when exactly one metric has it).
 pub fn resolve_metric(name: &str) -> Option<&'static str> {
-    if let Some(m) = optimizable_metrics().find(|m| *m == name) {
-        return Some(m);
-    }
-    let mut by_base = optimizable_metrics().filter(|m| base_name(m) == name);
-    match (by_base.next(), by_base.next()) {
-        (Some(m), None) => Some(m),
-        _ => None,
-    }
+    metric_name(name).filter(|m| !NOT_OPTIMIZABLE.contains(m))
 }
 
 /// The names an objective or a bound may give, for messages.
@@ -173,6 +166,7 @@ pub fn unavailable(design: &Design, summary: &Summary, metric: &str) -> Option<S
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kinematics::summary::base_name;
 
     #[test]
     fn short_names_resolve_only_where_one_metric_has_them() {

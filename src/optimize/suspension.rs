@@ -170,16 +170,24 @@ pub fn needs_summary(config: &StudyConfig) -> bool {
         || !config.constraints.summary.is_empty()
 }
 
+/// The study's bump sweep `sweep` when it is over the summary's own range
+/// ([`SweepRange::paper_bump`]), for the summary to take its fits from
+/// rather than solve the same points again.
+fn paper_bump<'a>(config: &StudyConfig, sweep: &'a BumpSweep) -> Option<&'a BumpSweep> {
+    (config.bump == SweepRange::paper_bump()).then_some(sweep)
+}
+
 /// The original design's summary, with every summary objective and bound
 /// checked against it: a metric it lacks is an error naming the
 /// configuration key, the metric and the vehicle input it needs.
 fn original_summary(
     design: &Design,
     linkage: &Linkage,
+    sweep: &BumpSweep,
     config: &StudyConfig,
 ) -> Result<Summary, StudyError> {
     let summary = linkage
-        .summary(&design.vehicle)
+        .summary_with(&design.vehicle, paper_bump(config, sweep))
         .map_err(|error| StudyError::Design {
             design: design.name.clone(),
             error: Box::new(error),
@@ -289,7 +297,7 @@ impl SuspensionProblem {
             None => None,
         };
         let summary = if needs_summary(config) {
-            Some(original_summary(design, &linkage, config)?)
+            Some(original_summary(design, &linkage, &sweep, config)?)
         } else {
             None
         };
@@ -423,17 +431,19 @@ impl SuspensionProblem {
             .breaches(design, &sweep, &self.original_static);
         let summary = match &self.summary_scales {
             None => None,
-            Some(scales) => match linkage.summary(&design.vehicle) {
-                Ok(s) => {
-                    let bounds = self.config.constraints.summary_breaches(&s, scales);
-                    breaches.extend(bounds);
-                    Some(s)
+            Some(scales) => {
+                match linkage.summary_with(&design.vehicle, paper_bump(&self.config, &sweep)) {
+                    Ok(s) => {
+                        let bounds = self.config.constraints.summary_breaches(&s, scales);
+                        breaches.extend(bounds);
+                        Some(s)
+                    }
+                    // Assembles over the sweeps, but its summary cannot be
+                    // taken (its rack lock, the +-30 mm of the fits):
+                    // infeasible, graded as a failed ride node.
+                    Err(e) => return Err((0.5, format!("suspension summary: {e}"))),
                 }
-                // Assembles over the sweeps, but its summary cannot be
-                // taken (its rack lock, the +-30 mm of the fits):
-                // infeasible, graded as a failed ride node.
-                Err(e) => return Err((0.5, format!("suspension summary: {e}"))),
-            },
+            }
         };
         if let Some(v) = Constraints::violation(&breaches) {
             return Err(v);
