@@ -11,7 +11,7 @@ use anyhow::Context;
 use clap::Args;
 use ridesim::config::design::load_design;
 use ridesim::config::results::{folders_with, read_csv, CsvFile};
-use ridesim::io::{record_inputs, InputFile};
+use ridesim::io::{output_folders, record_inputs, InputFile, Provenance};
 use ridesim::kinematics::Design;
 use ridesim::report::html::{
     is_ridesim_page, render, render_folders, ReportInput, SpeedFiles, Table,
@@ -90,18 +90,21 @@ fn ordered(dir: &Path, file: &str, first: &[&str]) -> Vec<String> {
 /// Reads the results folder and the designs into the page's input; the
 /// seed is the one the study's own record leads to
 /// ([`super::report_folders::recorded_study_seed`]), or none.
-pub fn gather(results: &Path, scenarios: &Path, command: String) -> anyhow::Result<ReportInput> {
+pub fn gather(
+    results: &Path,
+    found: &[(PathBuf, Provenance)],
+    scenarios: &Path,
+    command: String,
+) -> anyhow::Result<ReportInput> {
     anyhow::ensure!(
         results.is_dir(),
         "{}: not a results folder (expected the folder a study wrote)",
         results.display()
     );
-    let (seed, seed_from) = super::report_folders::recorded_study_seed(results).unzip();
     let mut input = ReportInput {
         version: env!("CARGO_PKG_VERSION").to_string(),
         command,
-        seed,
-        seed_from: seed_from.unwrap_or_default(),
+        seed: super::report_folders::recorded_study_seed(results, found),
         date: utc_date(),
         ..ReportInput::default()
     };
@@ -242,14 +245,16 @@ pub fn write_report(results: &Path, scenarios: &Path, out: &Path) -> anyhow::Res
         if results.exists() { "not a folder" } else { "no such folder" }
     );
     let (page, inputs) = record_inputs(|| -> anyhow::Result<String> {
-        if !super::report_folders::is_study_tree(results) {
-            let page = super::report_folders::gather_folders(results, command, utc_date())?;
+        // Every record below the results, read once for the whole page.
+        let found = output_folders(results);
+        if !super::report_folders::is_study_tree(results, &found) {
+            let page = super::report_folders::gather_folders(results, &found, command, utc_date())?;
             for u in &page.unrecorded {
                 super::warn(&ridesim::report::html::unrecorded_text(u));
             }
             return Ok(render_folders(&page)?);
         }
-        let input = gather(results, scenarios, command)?;
+        let input = gather(results, &found, scenarios, command)?;
         for d in &input.input_disagreements {
             super::warn(d);
         }

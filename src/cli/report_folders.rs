@@ -12,9 +12,7 @@ use ridesim::config::design::load_design;
 use ridesim::config::optimize::load_study_config;
 use ridesim::config::results::{folders_with, read_csv};
 use ridesim::config::scenario::load_scenario;
-use ridesim::io::{
-    output_folders, read_provenance, record_inputs, sha256_hex, InputFile, Provenance,
-};
+use ridesim::io::{read_provenance, record_inputs, sha256_hex, InputFile, Provenance};
 use ridesim::report::html::{
     is_png, unrecorded_text, FolderPage, FolderReport, InputState, SpeedFiles, Table,
 };
@@ -30,8 +28,10 @@ pub const STUDY_CONFIG: &str = "optimize-paper.toml";
 /// where it is from (the file, and the folder whose record names it).
 /// `None` when no such record names the file, or the file is gone or
 /// changed since: the page then gives no seed.
-pub fn recorded_study_seed(results: &Path) -> Option<(u64, String)> {
-    let found = output_folders(results);
+pub fn recorded_study_seed(
+    results: &Path,
+    found: &[(PathBuf, Provenance)],
+) -> Option<(u64, String)> {
     for step in ["study: optimize", "study: optimize-nsga2"] {
         for (dir, record) in found.iter().filter(|(_, r)| r.produced_by == step) {
             let Some(recorded) = record.input_named(STUDY_CONFIG) else {
@@ -68,8 +68,7 @@ pub fn recorded_study_seed(results: &Path) -> Option<(u64, String)> {
 /// per-design step just below the root (`results/kinematics/`: four
 /// designs' kinematics): that folder, like one of the study's own, is
 /// reported as what it holds.
-pub fn is_study_tree(root: &Path) -> bool {
-    let found = output_folders(root);
+pub fn is_study_tree(root: &Path, found: &[(PathBuf, Provenance)]) -> bool {
     if found.iter().any(|(dir, _)| dir == root) {
         return false;
     }
@@ -407,10 +406,14 @@ fn shown(root: &Path, dir: &Path) -> String {
 /// The page of the output folders at or below `root`, made by `command`
 /// on `date`. A folder with no record at all is refused (one line: what
 /// produced it cannot be told).
-pub fn gather_folders(root: &Path, command: String, date: String) -> anyhow::Result<FolderPage> {
+pub fn gather_folders(
+    root: &Path,
+    found: &[(PathBuf, Provenance)],
+    command: String,
+    date: String,
+) -> anyhow::Result<FolderPage> {
     // A record that is present but not ridesim's is named, not skipped.
     read_provenance(root)?;
-    let found = output_folders(root);
     anyhow::ensure!(
         !found.is_empty(),
         "{}",
@@ -425,7 +428,7 @@ pub fn gather_folders(root: &Path, command: String, date: String) -> anyhow::Res
         unrecorded: unrecorded(root, &recorded),
         ..FolderPage::default()
     };
-    for (dir, record) in &found {
+    for (dir, record) in found {
         page.folders.push(folder(dir, shown(root, dir), record)?);
     }
     Ok(page)

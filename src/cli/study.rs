@@ -106,7 +106,7 @@ pub fn run(args: StudyArgs) -> anyhow::Result<()> {
     let s = &args.scenarios;
     let original = s.join("designs/paper-original.toml");
     let paper_optimized = s.join("designs/paper-optimized.toml");
-    let optimize_config = s.join("optimize-paper.toml");
+    let optimize_config = s.join(super::report_folders::STUDY_CONFIG);
     let optimize_ride = s.join("optimize-ride.toml");
     let paper = s.join("paper.toml");
     let speed_sweep = s.join("speed-sweep.toml");

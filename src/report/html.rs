@@ -87,10 +87,9 @@ pub struct SpeedFiles {
 pub struct ReportInput {
     pub version: String, // the header's lines:
     pub command: String,
-    /// The study's seed, and where it is from (its recorded file); `None`
+    /// The study's seed and where it is from (its recorded file); `None`
     /// when no record leads to it, and the header gives none.
-    pub seed: Option<u64>,
-    pub seed_from: String,
+    pub seed: Option<(u64, String)>,
     pub date: String,
     pub designs: Vec<Design>, // paper-original, paper-optimized, the GA design(s)
     pub bump: Vec<(String, Table)>, // each design's kinematics/<design>/bump.csv
@@ -337,7 +336,8 @@ pub fn render(input: &ReportInput) -> Result<String, PlotError> {
         escape(&input.command),
         input
             .seed
-            .map(|v| format!(" &middot; seed {v} ({})", escape(&input.seed_from)))
+            .as_ref()
+            .map(|(v, from)| format!(" &middot; seed {v} ({})", escape(from)))
             .unwrap_or_default(),
         escape(&input.date)
     );
