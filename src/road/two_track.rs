@@ -343,7 +343,7 @@ impl CorrelatedTracks {
         let z = &mut self.work;
         for pair in (0..self.k).step_by(2) {
             let second = pair + 1 < self.k;
-            match self.window.get(pair + 1).filter(|_| second) {
+            match self.window.get(pair + 1) {
                 Some(wb) => {
                     for ((zi, &a), &b) in z.iter_mut().zip(&self.window[pair]).zip(wb) {
                         *zi = Complex::new(a, b);

@@ -316,18 +316,18 @@ impl Recorder {
         };
         match &full {
             // The full car's body and travel FRFs: the two-input estimate's
-            // in-phase gains (against q_avg), beside the in-phase analytic ones.
+            // in-phase gains (against q_avg), beside the in-phase analytic
+            // ones it has solved (the delayed inputs of every wheel).
             Some(full) => {
                 frf_segments = full.segments;
                 for t in &full.track_frf {
-                    let r = analytic(t.frequency_hz)?;
                     let (b, tr) = (&t.outputs[0], &t.outputs[4]);
                     frf.push(FrfRow {
                         frequency_hz: t.frequency_hz,
                         body_accel_gain: b.in_phase_gain,
-                        body_accel_gain_analytic: r.gain(body),
+                        body_accel_gain_analytic: b.in_phase_gain_analytic,
                         travel_front_gain: tr.in_phase_gain,
-                        travel_front_gain_analytic: r.gain(travel),
+                        travel_front_gain_analytic: tr.in_phase_gain_analytic,
                         coherence: b.coherence,
                         travel_front_coherence: tr.coherence,
                         alignment: None,
